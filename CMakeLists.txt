@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.18)
+project(viscodea VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VISCODEA_BUILD_CLI "Build the viscodea command-line tool" ON)
+option(VISCODEA_BUILD_TESTS "Build the tests" ON)
+option(VISCODEA_MPI "Build the MPI-parallel sweep" OFF)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(GSL REQUIRED)
+find_package(Threads REQUIRED)
+find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
+find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+
+set(VISCODEA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wstrict-prototypes -Wmissing-prototypes -Wformat=2 -Wundef)
+
+# ---- library: sources by concern (physics / numerics / results) ----------
+set(VISCODEA_SOURCES
+  src/status.c
+  src/config.c
+  src/spring.c
+  src/homog.c
+  src/equilibrium.c
+  src/waveform.c
+  src/system_homog.c
+  src/driver.c
+  src/steady.c
+  src/quasistatic.c
+  src/run.c)
+
+add_library(viscodea_obj OBJECT ${VISCODEA_SOURCES})
+target_include_directories(viscodea_obj PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${SUNDIALS_INCLUDE_DIR})
+target_compile_definitions(viscodea_obj PRIVATE VISCODEA_BUILDING)
+target_compile_options(viscodea_obj PRIVATE ${VISCODEA_WARNINGS})
+set_target_properties(viscodea_obj PROPERTIES C_VISIBILITY_PRESET hidden)
+set(VISCODEA_LINK ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} GSL::gsl GSL::gslcblas Threads::Threads m)
+
+add_library(viscodea SHARED $<TARGET_OBJECTS:viscodea_obj>)
+target_include_directories(viscodea PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(viscodea PRIVATE ${VISCODEA_LINK})
+set_target_properties(viscodea PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  C_VISIBILITY_PRESET hidden)
+
+add_library(viscodea_static STATIC $<TARGET_OBJECTS:viscodea_obj>)
+target_include_directories(viscodea_static PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
+set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
+
+# ---- command-line tool ----------------------------------------------------
+if(VISCODEA_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+
+# ---- tests and benchmarks -------------------------------------------------
+if(VISCODEA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

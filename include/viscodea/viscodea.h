@@ -1,0 +1,310 @@
+/*
+ * viscodea: viscoelastic dielectric elastomer actuators under cyclic voltage.
+ *
+ * Public C API. The library never prints and never exits: every function
+ * that can fail returns a status code (vsc_status) and, where it takes a
+ * vsc_error, fills it with a message naming the offending key.
+ *
+ * Units: SI throughout. Every physical field carries its unit in its name
+ * (thickness_m, mu_Pa, tau_s, peak_V, ...); stretches and strains are
+ * dimensionless.
+ *
+ * Thread safety: no mutable global state. Distinct vsc_result objects and
+ * distinct vsc_config objects may be used from different threads at once;
+ * vsc_run() is reentrant.
+ */
+#ifndef VISCODEA_VISCODEA_H
+#define VISCODEA_VISCODEA_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(VISCODEA_BUILDING) && defined(__GNUC__)
+#define VSC_API __attribute__((visibility("default")))
+#else
+#define VSC_API
+#endif
+
+#define VSC_VERSION_MAJOR 0
+#define VSC_VERSION_MINOR 1
+#define VSC_VERSION_PATCH 0
+#define VSC_VERSION_STRING "0.1.0"
+
+/** Version of the library actually linked, "MAJOR.MINOR.PATCH". */
+VSC_API const char *vsc_version(void);
+
+/* ------------------------------------------------------------------------
+ * Status codes: 0 success, > 0 information, < 0 failure.
+ * ------------------------------------------------------------------------ */
+#define VSC_STATUS_TABLE(X)                                                   \
+  X(VSC_OK, 0, "success")                                                     \
+  X(VSC_INSTABILITY, 1,                                                       \
+    "the run ended at an electromechanical instability (fold of the "         \
+    "equilibrium branch)")                                                    \
+  X(VSC_EINVAL, -1, "invalid argument or parameter")                          \
+  X(VSC_ENOMEM, -2, "out of memory")                                          \
+  X(VSC_ESOLVER, -3, "the time integrator failed")                            \
+  X(VSC_ENOEQUIL, -4, "no mechanical equilibrium")                            \
+  X(VSC_ENOCONV, -5, "an iteration did not converge")                         \
+  X(VSC_ERANGE, -6, "index out of range")                                     \
+  X(VSC_EUNKNOWN_KEY, -7, "unknown configuration key")                        \
+  X(VSC_EMISSING, -8, "a required configuration key is missing")
+
+#define VSC_STATUS_ENUM_(name, value, text) name = value,
+typedef enum vsc_status { VSC_STATUS_TABLE(VSC_STATUS_ENUM_) } vsc_status;
+#undef VSC_STATUS_ENUM_
+
+/** Static text for a status code; never NULL. */
+VSC_API const char *vsc_status_string(int status);
+
+/** Detailed error report filled by functions that can fail. */
+typedef struct vsc_error {
+  int status;        /**< the vsc_status returned */
+  char key[96];      /**< "section.key" concerned, or "" */
+  char message[384]; /**< human-readable reason, with the accepted range */
+} vsc_error;
+
+/* ------------------------------------------------------------------------
+ * Physical parameters.
+ * ------------------------------------------------------------------------ */
+
+/** Strain-energy law of a spring. */
+typedef enum vsc_spring_model {
+  VSC_SPRING_GENT = 0,        /**< Gent: W = -(mu J/2) ln(1 - (I1-3)/J) */
+  VSC_SPRING_NEO_HOOKEAN = 1  /**< neo-Hookean, the limit J -> infinity */
+} vsc_spring_model;
+
+/** A hyperelastic spring. */
+typedef struct vsc_spring {
+  vsc_spring_model model;
+  double mu_Pa; /**< small-strain shear modulus, Pa (> 0) */
+  double jlim;  /**< Gent extension limit of I1 - 3 (> 0); unused for neo-Hookean */
+} vsc_spring;
+
+/** Equibiaxial Cauchy stress of a spring at in-plane stretch a, Pa:
+ *  sigma = mu (a^2 - a^-4) / (1 - (2 a^2 + a^-4 - 3)/J). Returns NaN outside
+ *  the Gent limit or for a <= 0. */
+VSC_API double vsc_spring_stress(const vsc_spring *spring, double a);
+
+#define VSC_MAX_BRANCHES 16
+#define VSC_NAME_MAX 48
+
+/** A Maxwell branch: spring in series with a Newtonian dashpot of
+ *  viscosity eta = tau_s * spring.mu_Pa (Pa s). */
+typedef struct vsc_branch {
+  char name[VSC_NAME_MAX]; /**< the NAME of its [branch.NAME] section */
+  vsc_spring spring;
+  double tau_s; /**< relaxation time, s (> 0) */
+} vsc_branch;
+
+/** Voltage waveforms. Only triangle today; the enum grows. */
+typedef enum vsc_waveform_kind {
+  VSC_WAVE_TRIANGLE = 0 /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
+} vsc_waveform_kind;
+
+typedef struct vsc_voltage_params {
+  vsc_waveform_kind waveform;
+  double peak_V;       /**< peak voltage, V (>= 0) */
+  double ramp_V_per_s; /**< ramp rate, V/s (> 0) */
+  int cycles;          /**< number of cycles (>= 1) */
+} vsc_voltage_params;
+
+/** Numerical options. Tolerances are parameters, not constants. */
+typedef struct vsc_solver_params {
+  double rtol;    /**< CVODE relative tolerance (default 1e-8) */
+  double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-10) */
+  long max_steps; /**< step limit for a whole run (default 5e6); exceeding it is an error */
+  int samples_per_segment; /**< history samples per smooth piece of the waveform (default 64) */
+} vsc_solver_params;
+
+/** A complete model + load + numerics description. Plain data: copy it freely. */
+typedef struct vsc_config {
+  /* [elastomer] */
+  double thickness_m;          /**< H0, unstretched elastomer thickness, m */
+  double prestretch;           /**< lambda_p, equibiaxial prestretch (> 1) */
+  double permittivity_F_per_m; /**< epsilon, F/m */
+  /* [equilibrium] */
+  vsc_spring equilibrium; /**< spring alpha, sees lambda */
+  /* [branch.NAME] */
+  int n_branches;                      /**< 0 .. VSC_MAX_BRANCHES */
+  vsc_branch branch[VSC_MAX_BRANCHES]; /**< spring beta_k sees lambda/xi_k */
+  /* [electrode] */
+  double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
+  vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
+  /* [voltage] */
+  vsc_voltage_params voltage;
+  /* [solver] */
+  vsc_solver_params solver;
+} vsc_config;
+
+/** Initialise a configuration with every required key unset (NaN / 0) and
+ *  the optional ones at their defaults: what a config file starts from. */
+VSC_API void vsc_config_init(vsc_config *cfg);
+
+/** Which of the seed paper's presets. */
+typedef enum vsc_seed_case {
+  VSC_SEED_HYDROGEL = 0,     /**< 0.5 mm PAAm-LiCl hydrogel electrodes */
+  VSC_SEED_CARBON_GREASE = 1 /**< compliant electrodes */
+} vsc_seed_case;
+
+/** Initialise with the seed paper's parameters (4 kV, 250 V/s, 30 cycles,
+ *  lambda_p = 3 as the project's stated assumption). */
+VSC_API void vsc_config_init_seed(vsc_config *cfg, vsc_seed_case which);
+
+/** Set one key from its text value, as read from a config file.
+ *  section is e.g. "elastomer" or "branch.beta" (the branch is created on
+ *  first use), key e.g. "thickness". Values are parsed with strtod and must
+ *  be finite. Range checks happen in vsc_config_validate().
+ *  Returns VSC_OK, VSC_EUNKNOWN_KEY (message carries a did-you-mean) or
+ *  VSC_EINVAL. */
+VSC_API int vsc_config_set(vsc_config *cfg, const char *section,
+                           const char *key, const char *value, vsc_error *err);
+
+/** Set a numeric key by its dotted name "section.key" (last dot separates
+ *  the key). Only keys whose value is a number; VSC_EINVAL otherwise. */
+VSC_API int vsc_config_set_number(vsc_config *cfg, const char *dotted_key,
+                                  double value, vsc_error *err);
+
+/** Read a numeric key by its dotted name. */
+VSC_API int vsc_config_get_number(const vsc_config *cfg,
+                                  const char *dotted_key, double *value,
+                                  vsc_error *err);
+
+/** Check completeness and physical ranges. Returns VSC_OK, VSC_EMISSING or
+ *  VSC_EINVAL with err->key naming the key and err->message the range. */
+VSC_API int vsc_config_validate(const vsc_config *cfg, vsc_error *err);
+
+/** Name of a spring model as used in config files ("gent", "neo-hookean"). */
+VSC_API const char *vsc_spring_model_name(vsc_spring_model model);
+/** Name of a waveform as used in config files ("triangle"). */
+VSC_API const char *vsc_waveform_name(vsc_waveform_kind kind);
+
+/** Duration of one voltage cycle, s. */
+VSC_API double vsc_config_period_s(const vsc_config *cfg);
+
+/** Cauchy stress of the prestretch, sigma_p = sigma_alpha(lambda_p), Pa. */
+VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
+
+/* ------------------------------------------------------------------------
+ * Running a simulation.
+ * ------------------------------------------------------------------------ */
+
+typedef struct vsc_run_options {
+  int record_history; /**< keep a time history (default 1) */
+  int compute_steady; /**< compute the periodic steady state (default 1) */
+} vsc_run_options;
+
+VSC_API void vsc_run_options_default(vsc_run_options *opt);
+
+/** Metrics of one completed voltage cycle. */
+typedef struct vsc_cycle {
+  int cycle;              /**< 1-based cycle number */
+  double max_strain;      /**< maximum areal strain over the cycle (continuous solution) */
+  double time_of_max_s;   /**< time of that maximum, s from the start of the run */
+  double max_stretch;     /**< lambda at the maximum */
+  double residual_strain; /**< areal strain at the end of the cycle (V back to 0) */
+  double residual_stretch;/**< lambda at the end of the cycle */
+  double end_time_s;      /**< time at the end of the cycle, s */
+} vsc_cycle;
+
+/** Where the run stopped at a fold of the equilibrium branch. */
+typedef struct vsc_instability {
+  int occurred;     /**< 0: none */
+  double time_s;    /**< time of the fold, s */
+  double voltage_V; /**< voltage at the fold, V */
+  double stretch;   /**< lambda at the fold */
+  double strain;    /**< areal strain at the fold */
+  int cycle;        /**< 1-based cycle in which it happened */
+} vsc_instability;
+
+/** The periodic steady state (limit cycle) of the cycle map. */
+typedef struct vsc_steady {
+  int found;              /**< 1 when computed; 0 if it does not exist or failed */
+  double max_strain;      /**< maximum areal strain over the limit cycle */
+  double time_of_max_s;   /**< time of that maximum within the cycle, s from the cycle start */
+  double residual_strain; /**< areal strain at the end of the limit cycle */
+  int iterations;         /**< root-finder iterations */
+  double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution */
+  char note[160];         /**< why it was not found, when found == 0 */
+} vsc_steady;
+
+/** Solver statistics summed over the whole run (steady state included). */
+typedef struct vsc_stats {
+  long steps;      /**< CVODE steps */
+  long rhs_evals;  /**< right-hand-side evaluations */
+  long jac_evals;  /**< Jacobian evaluations */
+  long root_evals; /**< root (event) function evaluations */
+  long newton_iters; /**< Newton iterations of the equilibrium solve */
+} vsc_stats;
+
+typedef struct vsc_result vsc_result;
+
+/** Simulate cfg (validated first). On VSC_OK or VSC_INSTABILITY, *out holds
+ *  a result the caller frees with vsc_result_free(). On failure (< 0) *out
+ *  is NULL and err says why. opt may be NULL for defaults; err may be NULL. */
+VSC_API int vsc_run(const vsc_config *cfg, const vsc_run_options *opt,
+                    vsc_result **out, vsc_error *err);
+
+VSC_API void vsc_result_free(vsc_result *res);
+
+/** Number of completed cycles (fewer than configured after an instability). */
+VSC_API int vsc_result_n_cycles(const vsc_result *res);
+/** Cycle i, 0-based; NULL when out of range. Owned by res. */
+VSC_API const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i);
+VSC_API const vsc_instability *vsc_result_instability(const vsc_result *res);
+VSC_API const vsc_steady *vsc_result_steady(const vsc_result *res);
+VSC_API const vsc_stats *vsc_result_stats(const vsc_result *res);
+/** Maximum strain of the first cycle; NaN when no cycle completed. */
+VSC_API double vsc_result_first_max_strain(const vsc_result *res);
+/** Maximum strain of the last completed cycle; NaN when none completed. */
+VSC_API double vsc_result_last_max_strain(const vsc_result *res);
+/** steady max strain minus first-cycle max strain; NaN without both. */
+VSC_API double vsc_result_shift(const vsc_result *res);
+
+/** Time history, row-major: rows x cols doubles, owned by res. Columns:
+ *  time_s, voltage_V, stretch, one xi per branch, areal_strain.
+ *  Empty (rows = 0) when record_history was 0. */
+VSC_API size_t vsc_result_history_rows(const vsc_result *res);
+VSC_API size_t vsc_result_history_cols(const vsc_result *res);
+VSC_API const double *vsc_result_history_data(const vsc_result *res);
+/** Column name with its unit, e.g. "time_s", "xi_beta"; NULL out of range. */
+VSC_API const char *vsc_result_history_name(const vsc_result *res, size_t col);
+
+/* ------------------------------------------------------------------------
+ * Quasi-static equilibrium (no time integration).
+ * ------------------------------------------------------------------------ */
+
+/** Which quasi-static limit of the viscoelastic model. */
+typedef enum vsc_quasistatic {
+  VSC_QS_INSTANTANEOUS = 0, /**< dashpots frozen at the prestretch: xi = lambda_p */
+  VSC_QS_RELAXED = 1        /**< dashpots fully relaxed: xi = lambda, branches carry no stress */
+} vsc_quasistatic;
+
+/** Closed form of (1') solved for V: the voltage (V) that holds the
+ *  membrane at stretch lambda. Returns VSC_EINVAL when lambda is outside
+ *  the admissible range or no real voltage holds it (V^2 < 0). */
+VSC_API int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode,
+                                    double stretch, double *voltage_V,
+                                    vsc_error *err);
+
+/** Equilibrium stretch at voltage V on the branch continuous with V = 0.
+ *  Returns VSC_OK, or VSC_ENOEQUIL past the fold of that branch. */
+VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
+                                    double voltage_V, double *stretch,
+                                    vsc_error *err);
+
+/** Critical (pull-in) voltage of the branch: the fold of V(lambda).
+ *  *exists = 0 when V(lambda) rises monotonically up to the strain-stiffening
+ *  limit (no pull-in); voltage_V and stretch are then left untouched. */
+VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
+                                 int *exists, double *voltage_V,
+                                 double *stretch, vsc_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* VISCODEA_VISCODEA_H */

@@ -1,0 +1,418 @@
+/* CVODE driver: pieces, events, per-cycle metrics, history. */
+#include "driver.h"
+
+#include <cvode/cvode.h>
+#include <math.h>
+#include <nvector/nvector_serial.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+struct vsc_driver {
+  SUNContext sun;
+  void *mem;
+  N_Vector y;
+  SUNMatrix jac;
+  SUNLinearSolver ls;
+  const vsc_system *sys;
+  const vsc_waveform *wf;
+  vsc_solver_params sp;
+  int n;             /* CVODE size: sys->n, or 1 (a dummy) when sys->n == 0 */
+  int piece;         /* piece being integrated: selects V(t) */
+  int cvode_ready;   /* CVodeInit done */
+  int fatal;         /* a callback failed fatally */
+  char msg[256];     /* last CVODE error message */
+  vsc_stats stats;   /* summed over finished CVODE (re)initialisations */
+  vsc_stats seen;    /* counters of the current initialisation already summed */
+  double jac_buf[VSC_MAX_BRANCHES * VSC_MAX_BRANCHES];
+};
+
+static void err_handler(int code, const char *module, const char *function,
+                        char *msg, void *user_data) {
+  vsc_driver *d = user_data;
+  if (code < 0) {
+    snprintf(d->msg, sizeof d->msg, "%s: %s: %s", module, function, msg);
+  }
+}
+
+static int rhs_cb(sunrealtype t, N_Vector yv, N_Vector ydotv, void *ud) {
+  vsc_driver *d = ud;
+  double *ydot = N_VGetArrayPointer(ydotv);
+  if (d->sys->n == 0) {
+    ydot[0] = 0.0;
+    return 0;
+  }
+  double dv = 0.0;
+  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  const int rc = d->sys->ops->rhs(d->sys->ctx, t, v, dv, N_VGetArrayPointer(yv), ydot);
+  if (rc < 0) {
+    d->fatal = 1;
+  }
+  return rc;
+}
+
+static int jac_cb(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J,
+                  void *ud, N_Vector t1, N_Vector t2, N_Vector t3) {
+  (void)fy;
+  (void)t1;
+  (void)t2;
+  (void)t3;
+  vsc_driver *d = ud;
+  const int n = d->n;
+  if (d->sys->n == 0) {
+    SM_ELEMENT_D(J, 0, 0) = 0.0;
+    return 0;
+  }
+  double dv = 0.0;
+  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->jac(d->sys->ctx, t, v, dv, N_VGetArrayPointer(yv), d->jac_buf) != 0) {
+    return 1;
+  }
+  for (int c = 0; c < n; c++) {
+    for (int r = 0; r < n; r++) {
+      SM_ELEMENT_D(J, r, c) = d->jac_buf[c * n + r];
+    }
+  }
+  return 0;
+}
+
+static int root_cb(sunrealtype t, N_Vector yv, sunrealtype *g, void *ud) {
+  vsc_driver *d = ud;
+  double dv = 0.0;
+  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->events(d->sys->ctx, t, v, dv, N_VGetArrayPointer(yv), g) != 0) {
+    d->fatal = 1;
+    return -1;
+  }
+  return 0;
+}
+
+/* what + ": " + detail (detail may be "") */
+static int fail(vsc_error *err, int status, const char *what, const char *detail) {
+  if (err) {
+    err->status = status;
+    err->key[0] = '\0';
+    snprintf(err->message, sizeof err->message, "%s%s%s", what, detail[0] ? ": " : "", detail);
+  }
+  return status;
+}
+
+int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
+                   const vsc_solver_params *sp, vsc_driver **out,
+                   vsc_error *err) {
+  *out = NULL;
+  if (sys->n > VSC_MAX_BRANCHES) {
+    return fail(err, VSC_EINVAL, "too many states for the dense solver", "");
+  }
+  vsc_driver *d = calloc(1, sizeof *d);
+  if (d == NULL) {
+    return fail(err, VSC_ENOMEM, "out of memory allocating the integrator", "");
+  }
+  d->sys = sys;
+  d->wf = wf;
+  d->sp = *sp;
+  d->n = sys->n > 0 ? sys->n : 1;
+  if (SUNContext_Create(NULL, &d->sun) != 0) {
+    free(d);
+    return fail(err, VSC_ENOMEM, "SUNContext_Create failed", "");
+  }
+  d->y = N_VNew_Serial(d->n, d->sun);
+  d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
+  d->ls = (d->jac != NULL && d->y != NULL) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
+  d->mem = CVodeCreate(CV_BDF, d->sun);
+  if (d->y == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
+    vsc_driver_free(d);
+    return fail(err, VSC_ENOMEM, "out of memory allocating CVODE", "");
+  }
+  CVodeSetErrHandlerFn(d->mem, err_handler, d);
+  *out = d;
+  return VSC_OK;
+}
+
+void vsc_driver_free(vsc_driver *d) {
+  if (d == NULL) {
+    return;
+  }
+  if (d->mem) {
+    CVodeFree(&d->mem);
+  }
+  if (d->ls) {
+    SUNLinSolFree(d->ls);
+  }
+  if (d->jac) {
+    SUNMatDestroy(d->jac);
+  }
+  if (d->y) {
+    N_VDestroy(d->y);
+  }
+  if (d->sun) {
+    SUNContext_Free(&d->sun);
+  }
+  free(d);
+}
+
+/* Add what CVODE counted since the last call (its counters restart at
+ * every CVodeReInit). */
+static void collect_stats(vsc_driver *d) {
+  long v = 0;
+  if (!d->cvode_ready) {
+    return;
+  }
+  if (CVodeGetNumSteps(d->mem, &v) == CV_SUCCESS) {
+    d->stats.steps += v - d->seen.steps;
+    d->seen.steps = v;
+  }
+  if (CVodeGetNumRhsEvals(d->mem, &v) == CV_SUCCESS) {
+    d->stats.rhs_evals += v - d->seen.rhs_evals;
+    d->seen.rhs_evals = v;
+  }
+  if (CVodeGetNumJacEvals(d->mem, &v) == CV_SUCCESS) {
+    d->stats.jac_evals += v - d->seen.jac_evals;
+    d->seen.jac_evals = v;
+  }
+  if (CVodeGetNumGEvals(d->mem, &v) == CV_SUCCESS) {
+    d->stats.root_evals += v - d->seen.root_evals;
+    d->seen.root_evals = v;
+  }
+}
+
+void vsc_driver_stats(vsc_driver *d, vsc_stats *st) {
+  collect_stats(d);
+  *st = d->stats;
+  st->newton_iters = d->sys->newton_iters ? *d->sys->newton_iters : 0;
+}
+
+/* (Re)initialise CVODE at the start of a piece: the waveform's kink makes
+ * the right-hand side non-smooth there, so the multistep history restarts. */
+static int start_piece(vsc_driver *d, double t0, double t1, double scale,
+                       vsc_error *err) {
+  int rc;
+  if (!d->cvode_ready) {
+    rc = CVodeInit(d->mem, rhs_cb, t0, d->y);
+    if (rc == CV_SUCCESS) {
+      rc = CVodeSetUserData(d->mem, d);
+    }
+    if (rc == CV_SUCCESS) {
+      rc = CVodeSetLinearSolver(d->mem, d->ls, d->jac);
+    }
+    if (rc == CV_SUCCESS) {
+      rc = CVodeSetJacFn(d->mem, jac_cb);
+    }
+    if (rc == CV_SUCCESS) {
+      rc = CVodeRootInit(d->mem, VSC_N_EVENTS, root_cb);
+    }
+    if (rc == CV_SUCCESS) {
+      int dir[VSC_N_EVENTS];
+      dir[VSC_EVENT_MARGIN] = -1;  /* stable -> past the fold */
+      dir[VSC_EVENT_DSTRAIN] = -1; /* rising -> falling: a maximum */
+      rc = CVodeSetRootDirection(d->mem, dir);
+    }
+    if (rc == CV_SUCCESS) {
+      rc = CVodeSetNoInactiveRootWarn(d->mem);
+    }
+    if (rc == CV_SUCCESS) {
+      rc = CVodeSetMaxNumSteps(d->mem, d->sp.max_steps);
+    }
+    if (rc != CV_SUCCESS) {
+      return fail(err, VSC_ESOLVER, "CVODE set-up failed", d->msg);
+    }
+    d->cvode_ready = 1;
+  } else {
+    collect_stats(d);
+    memset(&d->seen, 0, sizeof d->seen);
+    rc = CVodeReInit(d->mem, t0, d->y);
+    if (rc != CV_SUCCESS) {
+      return fail(err, VSC_ESOLVER, "CVodeReInit failed", d->msg);
+    }
+  }
+  rc = CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
+  if (rc == CV_SUCCESS) {
+    rc = CVodeSetStopTime(d->mem, t1);
+  }
+  if (rc != CV_SUCCESS) {
+    return fail(err, VSC_ESOLVER, "CVODE tolerance set-up failed", d->msg);
+  }
+  return VSC_OK;
+}
+
+static int push_history(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) {
+  if (tr == NULL || !tr->record_history) {
+    return VSC_OK;
+  }
+  if (tr->rows == tr->cap) {
+    const size_t cap = tr->cap ? 2 * tr->cap : 1024;
+    double *h = realloc(tr->hist, cap * tr->cols * sizeof *h);
+    if (h == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording the history", "");
+    }
+    tr->hist = h;
+    tr->cap = cap;
+  }
+  double dv = 0.0;
+  double *row = tr->hist + tr->rows * tr->cols;
+  row[0] = t;
+  row[1] = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->history_row(d->sys->ctx, row[1], N_VGetArrayPointer(d->y), row + 2) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording the history", "");
+  }
+  tr->rows++;
+  return VSC_OK;
+}
+
+/* Observe the state in d->y at t and take it as a candidate maximum. */
+static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
+                     double *stretch, double *strain, vsc_error *err) {
+  double dv = 0.0;
+  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->observe(d->sys->ctx, v, N_VGetArrayPointer(d->y), stretch, strain) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed", "");
+  }
+  if (tr != NULL && (reset || *strain > tr->cur_max_strain)) {
+    tr->cur_max_strain = *strain;
+    tr->cur_max_time_s = t;
+    tr->cur_max_stretch = *stretch;
+  }
+  return VSC_OK;
+}
+
+static int push_cycle(vsc_track *tr, int cycle, double t, double stretch,
+                      double strain, vsc_error *err) {
+  if (tr->n_cycles == tr->cap_cycles) {
+    const int cap = tr->cap_cycles ? 2 * tr->cap_cycles : 64;
+    vsc_cycle *c = realloc(tr->cycles, (size_t)cap * sizeof *c);
+    if (c == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording cycles", "");
+    }
+    tr->cycles = c;
+    tr->cap_cycles = cap;
+  }
+  vsc_cycle *c = &tr->cycles[tr->n_cycles++];
+  c->cycle = cycle + 1;
+  c->max_strain = tr->cur_max_strain;
+  c->time_of_max_s = tr->cur_max_time_s;
+  c->max_stretch = tr->cur_max_stretch;
+  c->residual_strain = strain;
+  c->residual_stretch = stretch;
+  c->end_time_s = t;
+  return VSC_OK;
+}
+
+static int cvode_failure(vsc_driver *d, int flag, vsc_error *err) {
+  if (d->fatal) {
+    return fail(err, VSC_ENOEQUIL, "no equilibrium on the followed branch (equilibrium solve failed)", "");
+  }
+  if (flag == CV_TOO_MUCH_WORK) {
+    return fail(err, VSC_ESOLVER,
+                "step limit reached (solver.max_steps)", d->msg);
+  }
+  return fail(err, VSC_ESOLVER, "CVODE failed", d->msg);
+}
+
+int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
+                      double rtol_scale, vsc_track *tr, vsc_error *err) {
+  double *yv = N_VGetArrayPointer(d->y);
+  if (d->sys->n == 0) {
+    yv[0] = 0.0;
+  } else {
+    memcpy(yv, y, (size_t)d->sys->n * sizeof *y);
+  }
+  const int per = d->wf->pieces_per_cycle;
+  double stretch = 0.0;
+  double strain = 0.0;
+  int rc;
+  for (int k = k0; k < k1; k++) {
+    const vsc_piece pc = vsc_waveform_piece(d->wf, k);
+    d->piece = k;
+    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
+    if (k == k0 && (rc = push_history(d, tr, pc.t0_s, err)) != VSC_OK) {
+      return rc;
+    }
+    if ((rc = candidate(d, tr, pc.t0_s, k % per == 0, &stretch, &strain, err)) != VSC_OK) {
+      return rc;
+    }
+    const int nout = (tr && tr->record_history && d->sp.samples_per_segment > 1)
+                         ? d->sp.samples_per_segment : 1;
+    for (int i = 1; i <= nout; i++) {
+      const double tout = (i == nout) ? pc.t1_s
+                                      : pc.t0_s + (pc.t1_s - pc.t0_s) * i / nout;
+      for (;;) {
+        double tret = 0.0;
+        const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
+        if (flag == CV_ROOT_RETURN) {
+          int found[VSC_N_EVENTS] = {0, 0};
+          CVodeGetRootInfo(d->mem, found);
+          if (found[VSC_EVENT_MARGIN]) {
+            if ((rc = candidate(d, NULL, tret, 0, &stretch, &strain, err)) != VSC_OK) {
+              return rc;
+            }
+            if ((rc = push_history(d, tr, tret, err)) != VSC_OK) {
+              return rc;
+            }
+            if (tr) {
+              double dv = 0.0;
+              tr->inst.occurred = 1;
+              tr->inst.time_s = tret;
+              tr->inst.voltage_V = vsc_waveform_eval(d->wf, k, tret, &dv);
+              tr->inst.stretch = stretch;
+              tr->inst.strain = strain;
+              tr->inst.cycle = pc.cycle + 1;
+            }
+            if (d->sys->n > 0) {
+              memcpy(y, yv, (size_t)d->sys->n * sizeof *y);
+            }
+            collect_stats(d);
+            return VSC_INSTABILITY;
+          }
+          if (found[VSC_EVENT_DSTRAIN]) {
+            if ((rc = candidate(d, tr, tret, 0, &stretch, &strain, err)) != VSC_OK) {
+              return rc;
+            }
+            if ((rc = push_history(d, tr, tret, err)) != VSC_OK) {
+              return rc;
+            }
+          }
+          continue;
+        }
+        if (flag < 0) {
+          return cvode_failure(d, flag, err);
+        }
+        break;
+      }
+      if ((rc = push_history(d, tr, tout, err)) != VSC_OK) {
+        return rc;
+      }
+    }
+    if ((rc = candidate(d, tr, pc.t1_s, 0, &stretch, &strain, err)) != VSC_OK) {
+      return rc;
+    }
+    if (tr && pc.ends_cycle && (rc = push_cycle(tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
+      return rc;
+    }
+    collect_stats(d);
+    if (d->stats.steps > d->sp.max_steps) {
+      return fail(err, VSC_ESOLVER, "step limit reached (solver.max_steps)", "");
+    }
+  }
+  if (d->sys->n > 0) {
+    memcpy(y, yv, (size_t)d->sys->n * sizeof *y);
+  }
+  return VSC_OK;
+}
+
+void vsc_track_init(vsc_track *t, int record_history, size_t cols) {
+  memset(t, 0, sizeof *t);
+  t->record_history = record_history;
+  t->cols = cols;
+}
+
+void vsc_track_free(vsc_track *t) {
+  free(t->hist);
+  free(t->cycles);
+  memset(t, 0, sizeof *t);
+}

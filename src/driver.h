@@ -1,0 +1,44 @@
+/* Time integration of a vsc_system over waveform pieces with CVODE (BDF,
+ * dense direct linear solver), with the events the study needs: the fold
+ * (instability) and local maxima of the strain. Records per-cycle metrics
+ * and, optionally, a time history. */
+#ifndef VSC_DRIVER_H
+#define VSC_DRIVER_H
+
+#include "system.h"
+#include "waveform.h"
+
+typedef struct vsc_track {
+  int record_history;
+  double *hist;      /* rows x cols, row-major */
+  size_t rows, cap, cols;
+  vsc_cycle *cycles; /* completed cycles */
+  int n_cycles, cap_cycles;
+  vsc_instability inst;
+  /* running maximum of the current cycle */
+  double cur_max_strain, cur_max_time_s, cur_max_stretch;
+} vsc_track;
+
+typedef struct vsc_driver vsc_driver;
+
+/* Allocate CVODE for sys. Returns VSC_OK or a negative status (err filled). */
+int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
+                   const vsc_solver_params *sp, vsc_driver **out,
+                   vsc_error *err);
+void vsc_driver_free(vsc_driver *d);
+
+/* Integrate pieces [k0, k1) from state y (length sys->n), updated in place
+ * to the state at the end. Times are those of the waveform pieces. Cycle
+ * metrics go to track (may be NULL); a fold stops the integration with
+ * VSC_INSTABILITY and track->inst filled. rtol_scale multiplies the
+ * configured tolerances (1 for the run itself). */
+int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
+                      double rtol_scale, vsc_track *track, vsc_error *err);
+
+/* Statistics accumulated over every call so far. */
+void vsc_driver_stats(vsc_driver *d, vsc_stats *st);
+
+void vsc_track_init(vsc_track *t, int record_history, size_t cols);
+void vsc_track_free(vsc_track *t);
+
+#endif

@@ -1,0 +1,210 @@
+/* Safeguarded Newton for the equilibrium stretch, with fold detection. */
+#include "equilibrium.h"
+
+#include <math.h>
+
+/* Largest relative step while following the branch into unexplored
+ * territory. A fold (f' changing sign) narrower than this could be missed;
+ * 2 % is far below the width of any fold of Gent or neo-Hookean laws. */
+#define BRANCH_STEP_REL 0.02
+#define MAX_ITERS 2000
+#define REL_TOL 1e-14
+
+int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, double *f,
+             double *fp) {
+  double a = 0.0;
+  double a1 = 0.0;
+  if (vsc_homog_A(m, lam, xi, &a, &a1, NULL) != 0) {
+    return -1;
+  }
+  const double l2 = lam * lam;
+  const double l4 = l2 * l2;
+  *f = a / l4;
+  *fp = (lam * a1 - 4.0 * a) / (l4 * lam);
+  return 0;
+}
+
+/* D = lambda A' - 4 A (sign of f') and D' = lambda A'' - 3 A'. */
+static int eval_d(const vsc_homog *m, double lam, const double *xi, double *d,
+                  double *dd) {
+  double a = 0.0;
+  double a1 = 0.0;
+  double a2 = 0.0;
+  if (vsc_homog_A(m, lam, xi, &a, &a1, &a2) != 0) {
+    return -1;
+  }
+  *d = lam * a1 - 4.0 * a;
+  *dd = lam * a2 - 3.0 * a1;
+  return 0;
+}
+
+/* Zero of D in [lo, hi] with D(lo) > 0 >= D(hi): Newton safeguarded by
+ * bisection. */
+static int locate_fold(const vsc_homog *m, const double *xi, double lo,
+                       double hi, double *lam_fold, int *iters) {
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 200; it++) {
+    double d = 0.0;
+    double dd = 0.0;
+    if (eval_d(m, x, xi, &d, &dd) != 0) {
+      return -1;
+    }
+    (*iters)++;
+    if (d > 0.0) {
+      lo = x;
+    } else {
+      hi = x;
+    }
+    double next = (dd != 0.0) ? x - d / dd : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+    }
+    if (fabs(next - x) <= REL_TOL * x || hi - lo <= REL_TOL * hi) {
+      *lam_fold = next;
+      return 0;
+    }
+    x = next;
+  }
+  return -1;
+}
+
+int vsc_eq_fold(const vsc_homog *m, const double *xi, double lam_lo,
+                int *found, double *lam_fold, double *f_fold) {
+  const double lim = vsc_homog_lambda_limit(m, xi);
+  double x = lam_lo;
+  double f = 0.0;
+  double fp = 0.0;
+  int iters = 0;
+  *found = 0;
+  if (vsc_eq_f(m, x, xi, &f, &fp) != 0 || !(fp > 0.0)) {
+    return -1;
+  }
+  for (int it = 0; it < 100000; it++) {
+    double next = x * (1.0 + BRANCH_STEP_REL);
+    if (next >= lim) {
+      next = 0.5 * (x + lim);
+      if (next - x <= REL_TOL * x) {
+        return 0; /* reached the stiffening limit: no fold */
+      }
+    }
+    if (vsc_eq_f(m, next, xi, &f, &fp) != 0) {
+      return -1;
+    }
+    if (!(fp > 0.0)) {
+      if (locate_fold(m, xi, x, next, lam_fold, &iters) != 0) {
+        return -1;
+      }
+      double fpf = 0.0;
+      if (vsc_eq_f(m, *lam_fold, xi, f_fold, &fpf) != 0) {
+        return -1;
+      }
+      *found = 1;
+      return 0;
+    }
+    x = next;
+  }
+  return -1;
+}
+
+int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
+                 double hint, vsc_eq *out) {
+  const double target = m->c_F_per_m3 * voltage_V * voltage_V;
+  const double lim = vsc_homog_lambda_limit(m, xi);
+  double lam = hint;
+  double f = 0.0;
+  double fp = 0.0;
+  int iters = 0;
+
+  if (!(lam > 0.0) || !(lam < lim)) {
+    lam = isfinite(lim) ? fmin(m->lp, 0.5 * (lim + 1.0)) : m->lp;
+  }
+  /* Step down until the start is on a stable branch (f' > 0) and admissible. */
+  for (;;) {
+    if (vsc_eq_f(m, lam, xi, &f, &fp) == 0 && fp > 0.0) {
+      break;
+    }
+    lam /= 1.0 + BRANCH_STEP_REL;
+    if (++iters > MAX_ITERS) {
+      return -1;
+    }
+  }
+
+  double lo = 0.0;    /* verified point on the branch with f < target */
+  double hi = lim;    /* verified bound: f >= target there, or the fold */
+  int hi_verified = 0;
+  out->beyond = 0;
+  for (;;) {
+    if (++iters > MAX_ITERS) {
+      return -1;
+    }
+    const double r = f - target;
+    if (r < 0.0) {
+      lo = lam;
+    } else {
+      hi = lam;
+      hi_verified = 1;
+    }
+    double step = -r / fp;
+    const double cap = BRANCH_STEP_REL * lam;
+    if (step > cap) {
+      step = cap;
+    } else if (step < -cap) {
+      step = -cap;
+    }
+    double next = lam + step;
+    if (next <= lo || next >= hi) {
+      /* Overshoot: bisect between verified points only, never towards an
+       * unexplored bound, which may lie beyond a fold. */
+      next = (hi_verified && lo > 0.0) ? 0.5 * (lo + hi)
+             : (next >= hi) ? 0.5 * (lam + hi)
+                            : 0.5 * (lam + lo);
+    }
+    if (fabs(next - lam) <= REL_TOL * lam) {
+      break;
+    }
+    double fn = 0.0;
+    double fpn = 0.0;
+    if (vsc_eq_f(m, next, xi, &fn, &fpn) != 0) {
+      hi = next; /* inadmissible: the limit is closer than thought */
+      continue;
+    }
+    if (!(fpn > 0.0)) {
+      /* Crossed the fold between lam (f' > 0) and next. */
+      double lam_f = 0.0;
+      const double a = (next > lam) ? lam : next;
+      const double b = (next > lam) ? next : lam;
+      if (next < lam || locate_fold(m, xi, a, b, &lam_f, &iters) != 0) {
+        return -1;
+      }
+      double ff = 0.0;
+      double fpf = 0.0;
+      if (vsc_eq_f(m, lam_f, xi, &ff, &fpf) != 0) {
+        return -1;
+      }
+      if (target > ff) {
+        out->lam = lam_f;
+        out->dR_dlam = 0.0;
+        out->margin = -(target - ff) / m->mu_ref_Pa;
+        out->beyond = 1;
+        out->iters = iters;
+        return 0;
+      }
+      hi = lam_f;
+      hi_verified = 1;
+      next = 0.5 * (lam + lam_f);
+      if (vsc_eq_f(m, next, xi, &fn, &fpn) != 0 || !(fpn > 0.0)) {
+        return -1;
+      }
+    }
+    lam = next;
+    f = fn;
+    fp = fpn;
+  }
+  const double l2 = lam * lam;
+  out->lam = lam;
+  /* dR/dlambda = lambda^4 f' + 4 lambda^3 (f - target) */
+  out->dR_dlam = l2 * l2 * fp + 4.0 * l2 * lam * (f - target);
+  out->margin = lam * fp / m->mu_ref_Pa;
+  out->iters = iters;
+  return 0;
+}

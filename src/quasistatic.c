@@ -1,0 +1,99 @@
+/* Quasi-static limits: instantaneous (xi = lambda_p) and fully relaxed
+ * (xi = lambda, so the branch springs carry no stress). */
+#include <math.h>
+#include <stdio.h>
+
+#include "equilibrium.h"
+#include "viscodea/viscodea.h"
+
+static int setup(const vsc_config *cfg, vsc_quasistatic mode, vsc_homog *m, double *xi, vsc_error *err) {
+  int rc = vsc_config_validate(cfg, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  vsc_config c = *cfg;
+  if (mode == VSC_QS_RELAXED) {
+    c.n_branches = 0;
+  }
+  vsc_homog_init(m, &c);
+  for (int b = 0; b < m->nb; b++) {
+    xi[b] = cfg->prestretch;
+  }
+  return VSC_OK;
+}
+
+/* message "what VALUE tail" */
+static int fail(vsc_error *err, int status, const char *what, double v, const char *tail) {
+  if (err) {
+    err->status = status;
+    err->key[0] = '\0';
+    snprintf(err->message, sizeof err->message, "%s %g%s", what, v, tail);
+  }
+  return status;
+}
+
+int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode, double stretch, double *voltage_V,
+                            vsc_error *err) {
+  vsc_homog m;
+  double xi[VSC_MAX_BRANCHES];
+  int rc = setup(cfg, mode, &m, xi, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  double f = 0.0;
+  double fp = 0.0;
+  if (!(stretch > 0.0) || vsc_eq_f(&m, stretch, xi, &f, &fp) != 0) {
+    return fail(err, VSC_EINVAL, "stretch", stretch, " is outside the admissible range");
+  }
+  if (f < 0.0) {
+    return fail(err, VSC_EINVAL, "no real voltage holds stretch", stretch, " (it needs a compressive load)");
+  }
+  *voltage_V = sqrt(f / m.c_F_per_m3);
+  return VSC_OK;
+}
+
+int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode, double voltage_V, double *stretch,
+                            vsc_error *err) {
+  vsc_homog m;
+  double xi[VSC_MAX_BRANCHES];
+  int rc = setup(cfg, mode, &m, xi, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  /* Follow the branch from V = 0 (where lambda = lambda_p) in voltage
+   * steps, so that the root is the one continuous with the rest state. */
+  double lam = m.lp;
+  const int steps = 64;
+  for (int k = 1; k <= steps; k++) {
+    vsc_eq eq;
+    if (vsc_eq_solve(&m, xi, voltage_V * k / steps, lam, &eq) != 0) {
+      return fail(err, VSC_ENOCONV, "equilibrium solve failed at", voltage_V * k / steps, " V");
+    }
+    if (eq.beyond) {
+      return fail(err, VSC_ENOEQUIL, "no equilibrium at", voltage_V, " V: past the fold (pull-in) of the branch");
+    }
+    lam = eq.lam;
+  }
+  *stretch = lam;
+  return VSC_OK;
+}
+
+int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exists, double *voltage_V,
+                         double *stretch, vsc_error *err) {
+  vsc_homog m;
+  double xi[VSC_MAX_BRANCHES];
+  int rc = setup(cfg, mode, &m, xi, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  double lam_f = 0.0;
+  double f_f = 0.0;
+  if (vsc_eq_fold(&m, xi, m.lp, exists, &lam_f, &f_f) != 0) {
+    return fail(err, VSC_ENOCONV, "fold search failed from stretch", m.lp, "");
+  }
+  if (*exists) {
+    *voltage_V = sqrt(f_f / m.c_F_per_m3);
+    *stretch = lam_f;
+  }
+  return VSC_OK;
+}

@@ -1,0 +1,170 @@
+/* vsc_run: validate, build the system, integrate every cycle, find the
+ * limit cycle; and the result accessors. */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "driver.h"
+#include "result.h"
+#include "steady.h"
+#include "system_homog.h"
+#include "viscodea/viscodea.h"
+#include "waveform.h"
+
+/* The limit cycle's map is integrated this much tighter than the run. */
+#define STEADY_TOL_SCALE 1e-2
+
+static pthread_once_t gsl_once = PTHREAD_ONCE_INIT;
+static void gsl_quiet(void) { gsl_set_error_handler_off(); }
+
+void vsc_run_options_default(vsc_run_options *opt) {
+  opt->record_history = 1;
+  opt->compute_steady = 1;
+}
+
+static int fail(vsc_error *err, int status, const char *msg) {
+  if (err) {
+    err->status = status;
+    err->key[0] = '\0';
+    snprintf(err->message, sizeof err->message, "%s", msg);
+  }
+  return status;
+}
+
+int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err) {
+  vsc_error local;
+  if (err == NULL) {
+    err = &local;
+  }
+  memset(err, 0, sizeof *err);
+  if (out == NULL) {
+    return fail(err, VSC_EINVAL, "vsc_run: NULL result pointer");
+  }
+  *out = NULL;
+  pthread_once(&gsl_once, gsl_quiet);
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  if (opt) {
+    o = *opt;
+  }
+  int rc = vsc_config_validate(cfg, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  vsc_waveform wf;
+  if (vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
+    return VSC_EINVAL;
+  }
+  vsc_homog_sys hs;
+  vsc_system sys;
+  vsc_homog_system(&hs, cfg, &sys);
+
+  vsc_result *res = calloc(1, sizeof *res);
+  if (res == NULL) {
+    return fail(err, VSC_ENOMEM, "out of memory");
+  }
+  res->cfg = *cfg;
+  vsc_driver *d = NULL;
+  if ((rc = vsc_driver_new(&sys, &wf, &cfg->solver, &d, err)) != VSC_OK) {
+    free(res);
+    return rc;
+  }
+  vsc_track tr;
+  vsc_track_init(&tr, o.record_history, (size_t)(2 + sys.n_hist));
+  double y[VSC_MAX_BRANCHES + 1];
+  sys.ops->initial(sys.ctx, y);
+  const int run_rc = vsc_driver_pieces(d, 0, vsc_waveform_n_pieces(&wf), y, 1.0, &tr, err);
+  if (run_rc < 0) {
+    vsc_track_free(&tr);
+    vsc_driver_free(d);
+    free(res);
+    return run_rc;
+  }
+  if (run_rc == VSC_INSTABILITY) {
+    snprintf(res->steady.note, sizeof res->steady.note, "not computed: the run ended in an instability");
+  } else if (o.compute_steady) {
+    rc = vsc_steady_solve(d, &sys, &wf, y, STEADY_TOL_SCALE, &res->steady, err);
+    if (rc < 0) {
+      vsc_track_free(&tr);
+      vsc_driver_free(d);
+      free(res);
+      return rc;
+    }
+  } else {
+    snprintf(res->steady.note, sizeof res->steady.note, "not requested");
+  }
+  vsc_driver_stats(d, &res->stats);
+  vsc_driver_free(d);
+
+  res->cycles = tr.cycles;
+  res->n_cycles = tr.n_cycles;
+  res->inst = tr.inst;
+  res->hist = tr.hist;
+  res->rows = tr.rows;
+  res->cols = tr.cols;
+  res->names = calloc(res->cols ? res->cols : 1, sizeof *res->names);
+  if (res->names == NULL) {
+    vsc_track_free(&tr);
+    free(res);
+    return fail(err, VSC_ENOMEM, "out of memory");
+  }
+  snprintf(res->names[0], sizeof res->names[0], "time_s");
+  snprintf(res->names[1], sizeof res->names[1], "voltage_V");
+  for (int j = 0; j < sys.n_hist; j++) {
+    snprintf(res->names[2 + j], sizeof res->names[2 + j], "%s", sys.hist_names[j]);
+  }
+  *out = res;
+  return run_rc;
+}
+
+void vsc_result_free(vsc_result *res) {
+  if (res == NULL) {
+    return;
+  }
+  free(res->cycles);
+  free(res->hist);
+  free(res->names);
+  free(res);
+}
+
+int vsc_result_n_cycles(const vsc_result *res) { return res ? res->n_cycles : 0; }
+
+const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i) {
+  if (res == NULL || i < 0 || i >= res->n_cycles) {
+    return NULL;
+  }
+  return &res->cycles[i];
+}
+
+const vsc_instability *vsc_result_instability(const vsc_result *res) { return res ? &res->inst : NULL; }
+const vsc_steady *vsc_result_steady(const vsc_result *res) { return res ? &res->steady : NULL; }
+const vsc_stats *vsc_result_stats(const vsc_result *res) { return res ? &res->stats : NULL; }
+
+double vsc_result_first_max_strain(const vsc_result *res) {
+  return (res && res->n_cycles > 0) ? res->cycles[0].max_strain : NAN;
+}
+
+double vsc_result_last_max_strain(const vsc_result *res) {
+  return (res && res->n_cycles > 0) ? res->cycles[res->n_cycles - 1].max_strain : NAN;
+}
+
+double vsc_result_shift(const vsc_result *res) {
+  if (res == NULL || res->n_cycles == 0 || !res->steady.found) {
+    return NAN;
+  }
+  return res->steady.max_strain - res->cycles[0].max_strain;
+}
+
+size_t vsc_result_history_rows(const vsc_result *res) { return res ? res->rows : 0; }
+size_t vsc_result_history_cols(const vsc_result *res) { return res ? res->cols : 0; }
+const double *vsc_result_history_data(const vsc_result *res) { return res ? res->hist : NULL; }
+
+const char *vsc_result_history_name(const vsc_result *res, size_t col) {
+  if (res == NULL || col >= res->cols) {
+    return NULL;
+  }
+  return res->names[col];
+}
