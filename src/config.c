@@ -72,6 +72,10 @@ const char *vsc_spring_model_name(vsc_spring_model model) {
   return model == VSC_SPRING_NEO_HOOKEAN ? "neo-hookean" : "gent";
 }
 
+const char *vsc_method_name(vsc_method method) {
+  return method == VSC_METHOD_ADAMS ? "adams" : method == VSC_METHOD_BDF ? "bdf" : "auto";
+}
+
 const char *vsc_waveform_name(vsc_waveform_kind kind) {
   (void)kind;
   return "triangle";
@@ -84,7 +88,7 @@ static const char *const spring_keys[] = {"model", "mu", "jlim", NULL};
 static const char *const branch_keys[] = {"model", "mu", "jlim", "tau", NULL};
 static const char *const electrode_keys[] = {"thickness", "model", "mu", "jlim", NULL};
 static const char *const voltage_keys[] = {"waveform", "peak", "ramp", "cycles", NULL};
-static const char *const solver_keys[] = {"rtol", "atol", "max_steps", "samples_per_segment", NULL};
+static const char *const solver_keys[] = {"method", "rtol", "atol", "max_steps", "samples_per_segment", NULL};
 static const char *const section_names[] = {"elastomer", "equilibrium", "branch.NAME", "electrode",
                                             "voltage", "solver", NULL};
 
@@ -312,7 +316,18 @@ int vsc_config_set(vsc_config *cfg, const char *section, const char *key, const 
     }
   } else if (strcmp(section, "solver") == 0) {
     keys = solver_keys;
-    if (strcmp(key, "rtol") == 0) {
+    if (strcmp(key, "method") == 0) {
+      if (strcmp(value, "auto") == 0) {
+        cfg->solver.method = VSC_METHOD_AUTO;
+      } else if (strcmp(value, "adams") == 0) {
+        cfg->solver.method = VSC_METHOD_ADAMS;
+      } else if (strcmp(value, "bdf") == 0) {
+        cfg->solver.method = VSC_METHOD_BDF;
+      } else {
+        return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected 'auto', 'adams' or 'bdf'", dotted, value);
+      }
+      rc = VSC_OK;
+    } else if (strcmp(key, "rtol") == 0) {
       rc = parse_double(dotted, value, &cfg->solver.rtol, err);
     } else if (strcmp(key, "atol") == 0) {
       rc = parse_double(dotted, value, &cfg->solver.atol, err);
@@ -358,7 +373,9 @@ static int split_key(const char *dotted, char *section, size_t ns, char *key, si
   return VSC_OK;
 }
 
-static int is_text_key(const char *key) { return strcmp(key, "model") == 0 || strcmp(key, "waveform") == 0; }
+static int is_text_key(const char *key) {
+  return strcmp(key, "model") == 0 || strcmp(key, "waveform") == 0 || strcmp(key, "method") == 0;
+}
 
 int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value, vsc_error *err) {
   char section[96];

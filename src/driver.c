@@ -122,7 +122,7 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
   d->y = N_VNew_Serial(d->n, d->sun);
   d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
   d->ls = (d->jac != NULL && d->y != NULL) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
-  d->mem = CVodeCreate(CV_BDF, d->sun);
+  d->mem = CVodeCreate(sp->method == VSC_METHOD_ADAMS ? CV_ADAMS : CV_BDF, d->sun);
   if (d->y == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
     vsc_driver_free(d);
     return fail(err, VSC_ENOMEM, "out of memory allocating CVODE", "");
@@ -227,6 +227,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     if (rc != CV_SUCCESS) {
       return fail(err, VSC_ESOLVER, "CVodeReInit failed", d->msg);
     }
+
   }
   rc = CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
   if (rc == CV_SUCCESS) {

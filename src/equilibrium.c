@@ -9,6 +9,12 @@
 #define BRANCH_STEP_REL 0.02
 #define MAX_ITERS 2000
 #define REL_TOL 1e-14
+/* Newton converges quadratically: once a step is below EARLY_REL (and the
+ * iterate is well inside the branch, where f''/f' is of order one), the
+ * updated iterate is accurate to about EARLY_REL^2 and is accepted without
+ * another evaluation. */
+#define EARLY_REL 1e-7
+#define EARLY_MARGIN 1e-2
 
 int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, double *f,
              double *fp) {
@@ -160,6 +166,11 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
                             : 0.5 * (lam + lo);
     }
     if (fabs(next - lam) <= REL_TOL * lam) {
+      break;
+    }
+    if (fabs(next - lam) <= EARLY_REL * lam && lam * fp > EARLY_MARGIN * m->mu_ref_Pa) {
+      /* f and f' are kept from lam: only the derivative outputs use them. */
+      lam = next;
       break;
     }
     double fn = 0.0;

@@ -25,6 +25,20 @@ void vsc_run_options_default(vsc_run_options *opt) {
   opt->compute_steady = 1;
 }
 
+/* Adams takes the fewest steps on the smooth, slow creep of the seed's
+ * problem; a relaxation time short against a waveform piece makes the ODE
+ * stiff, where Adams' small stability region would force tiny steps. */
+#define STIFF_TAU_FRACTION 0.05
+
+static vsc_method choose_method(const vsc_config *cfg, double period_s) {
+  for (int b = 0; b < cfg->n_branches; b++) {
+    if (cfg->branch[b].tau_s < STIFF_TAU_FRACTION * period_s) {
+      return VSC_METHOD_BDF;
+    }
+  }
+  return VSC_METHOD_ADAMS;
+}
+
 static int fail(vsc_error *err, int status, const char *msg) {
   if (err) {
     err->status = status;
@@ -67,8 +81,12 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     return fail(err, VSC_ENOMEM, "out of memory");
   }
   res->cfg = *cfg;
+  vsc_solver_params sp = cfg->solver;
+  if (sp.method == VSC_METHOD_AUTO) {
+    sp.method = choose_method(cfg, wf.period_s);
+  }
   vsc_driver *d = NULL;
-  if ((rc = vsc_driver_new(&sys, &wf, &cfg->solver, &d, err)) != VSC_OK) {
+  if ((rc = vsc_driver_new(&sys, &wf, &sp, &d, err)) != VSC_OK) {
     free(res);
     return rc;
   }

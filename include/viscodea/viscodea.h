@@ -112,8 +112,16 @@ typedef struct vsc_voltage_params {
   int cycles;          /**< number of cycles (>= 1) */
 } vsc_voltage_params;
 
+/** Linear multistep family used by CVODE. */
+typedef enum vsc_method {
+  VSC_METHOD_AUTO = 0,  /**< Adams unless a relaxation time is short against the period (stiff): BDF */
+  VSC_METHOD_ADAMS = 1, /**< Adams-Moulton, orders 1-12: non-stiff, fewest steps when tau >> period */
+  VSC_METHOD_BDF = 2    /**< BDF, orders 1-5: stiff problems (tau << period) */
+} vsc_method;
+
 /** Numerical options. Tolerances are parameters, not constants. */
 typedef struct vsc_solver_params {
+  vsc_method method; /**< default VSC_METHOD_AUTO */
   double rtol;    /**< CVODE relative tolerance (default 1e-8) */
   double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-10) */
   long max_steps; /**< step limit for a whole run (default 5e6); exceeding it is an error */
@@ -179,6 +187,8 @@ VSC_API int vsc_config_validate(const vsc_config *cfg, vsc_error *err);
 
 /** Name of a spring model as used in config files ("gent", "neo-hookean"). */
 VSC_API const char *vsc_spring_model_name(vsc_spring_model model);
+/** Name of a solver method as used in config files ("auto", "adams", "bdf"). */
+VSC_API const char *vsc_method_name(vsc_method method);
 /** Name of a waveform as used in config files ("triangle"). */
 VSC_API const char *vsc_waveform_name(vsc_waveform_kind kind);
 
