@@ -4,6 +4,7 @@
  * that the CLI, the fitter, sweeps and the Python binding address
  * parameters the same way ("branch.beta.tau"). */
 #include <ctype.h>
+#include <stddef.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -48,6 +49,11 @@ void vsc_config_init(vsc_config *cfg) {
   cfg->solver.atol = 1e-10;
   cfg->solver.max_steps = 5000000;
   cfg->solver.samples_per_segment = 64;
+  cfg->geometry.shape = VSC_SHAPE_HOMOGENEOUS;
+  cfg->geometry.electrode_radius_m = NAN;
+  cfg->geometry.ring_radius_m = NAN;
+  cfg->geometry.elements = 0;
+  cfg->circuit.resistance_ohm = 0.0;
 }
 
 void vsc_config_init_seed(vsc_config *cfg, vsc_seed_case which) {
@@ -72,6 +78,8 @@ const char *vsc_spring_model_name(vsc_spring_model model) {
   return model == VSC_SPRING_NEO_HOOKEAN ? "neo-hookean" : "gent";
 }
 
+const char *vsc_shape_name(vsc_shape shape) { return shape == VSC_SHAPE_CIRCULAR ? "circular" : "homogeneous"; }
+
 const char *vsc_method_name(vsc_method method) {
   return method == VSC_METHOD_ADAMS ? "adams" : method == VSC_METHOD_BDF ? "bdf" : "auto";
 }
@@ -81,16 +89,72 @@ const char *vsc_waveform_name(vsc_waveform_kind kind) {
   return "triangle";
 }
 
-/* ---- key tables ------------------------------------------------------- */
+/* ---- key table ---------------------------------------------------------
+ * Every key is one row: where it lives in vsc_config (or in vsc_branch for
+ * [branch.NAME]) and how its text is parsed. set, get and the did-you-mean
+ * lists all read this table, so adding a key is adding a row. */
 
-static const char *const elastomer_keys[] = {"thickness", "prestretch", "permittivity", NULL};
-static const char *const spring_keys[] = {"model", "mu", "jlim", NULL};
-static const char *const branch_keys[] = {"model", "mu", "jlim", "tau", NULL};
-static const char *const electrode_keys[] = {"thickness", "model", "mu", "jlim", NULL};
-static const char *const voltage_keys[] = {"waveform", "peak", "ramp", "cycles", NULL};
-static const char *const solver_keys[] = {"method", "rtol", "atol", "max_steps", "samples_per_segment", NULL};
-static const char *const section_names[] = {"elastomer", "equilibrium", "branch.NAME", "electrode",
-                                            "voltage", "solver", NULL};
+typedef enum key_type { K_DOUBLE, K_INT, K_LONG, K_ENUM } key_type;
+
+typedef struct enum_name {
+  const char *name;
+  int value;
+} enum_name;
+
+static const enum_name spring_models[] = {
+    {"gent", VSC_SPRING_GENT}, {"neo-hookean", VSC_SPRING_NEO_HOOKEAN}, {"neohookean", VSC_SPRING_NEO_HOOKEAN}, {NULL, 0}};
+static const enum_name waveforms[] = {{"triangle", VSC_WAVE_TRIANGLE}, {NULL, 0}};
+static const enum_name methods[] = {
+    {"auto", VSC_METHOD_AUTO}, {"adams", VSC_METHOD_ADAMS}, {"bdf", VSC_METHOD_BDF}, {NULL, 0}};
+static const enum_name shapes[] = {{"homogeneous", VSC_SHAPE_HOMOGENEOUS}, {"circular", VSC_SHAPE_CIRCULAR}, {NULL, 0}};
+
+typedef struct key_def {
+  const char *section; /* "branch" rows are relative to a vsc_branch */
+  const char *key;
+  key_type type;
+  size_t offset;
+  long min, max;            /* K_INT / K_LONG range */
+  const enum_name *names;   /* K_ENUM */
+} key_def;
+
+#define CFG(field) offsetof(vsc_config, field)
+#define BR(field) offsetof(vsc_branch, field)
+static const key_def key_table[] = {
+    {"elastomer", "thickness", K_DOUBLE, CFG(thickness_m), 0, 0, NULL},
+    {"elastomer", "prestretch", K_DOUBLE, CFG(prestretch), 0, 0, NULL},
+    {"elastomer", "permittivity", K_DOUBLE, CFG(permittivity_F_per_m), 0, 0, NULL},
+    {"equilibrium", "model", K_ENUM, CFG(equilibrium.model), 0, 0, spring_models},
+    {"equilibrium", "mu", K_DOUBLE, CFG(equilibrium.mu_Pa), 0, 0, NULL},
+    {"equilibrium", "jlim", K_DOUBLE, CFG(equilibrium.jlim), 0, 0, NULL},
+    {"branch", "model", K_ENUM, BR(spring.model), 0, 0, spring_models},
+    {"branch", "mu", K_DOUBLE, BR(spring.mu_Pa), 0, 0, NULL},
+    {"branch", "jlim", K_DOUBLE, BR(spring.jlim), 0, 0, NULL},
+    {"branch", "tau", K_DOUBLE, BR(tau_s), 0, 0, NULL},
+    {"electrode", "thickness", K_DOUBLE, CFG(electrode_thickness_m), 0, 0, NULL},
+    {"electrode", "model", K_ENUM, CFG(electrode.model), 0, 0, spring_models},
+    {"electrode", "mu", K_DOUBLE, CFG(electrode.mu_Pa), 0, 0, NULL},
+    {"electrode", "jlim", K_DOUBLE, CFG(electrode.jlim), 0, 0, NULL},
+    {"voltage", "waveform", K_ENUM, CFG(voltage.waveform), 0, 0, waveforms},
+    {"voltage", "peak", K_DOUBLE, CFG(voltage.peak_V), 0, 0, NULL},
+    {"voltage", "ramp", K_DOUBLE, CFG(voltage.ramp_V_per_s), 0, 0, NULL},
+    {"voltage", "cycles", K_INT, CFG(voltage.cycles), 1, 100000000L, NULL},
+    {"solver", "method", K_ENUM, CFG(solver.method), 0, 0, methods},
+    {"solver", "rtol", K_DOUBLE, CFG(solver.rtol), 0, 0, NULL},
+    {"solver", "atol", K_DOUBLE, CFG(solver.atol), 0, 0, NULL},
+    {"solver", "max_steps", K_LONG, CFG(solver.max_steps), 100, 2000000000L, NULL},
+    {"solver", "samples_per_segment", K_INT, CFG(solver.samples_per_segment), 1, 1000000L, NULL},
+    {"geometry", "shape", K_ENUM, CFG(geometry.shape), 0, 0, shapes},
+    {"geometry", "electrode_radius", K_DOUBLE, CFG(geometry.electrode_radius_m), 0, 0, NULL},
+    {"geometry", "ring_radius", K_DOUBLE, CFG(geometry.ring_radius_m), 0, 0, NULL},
+    {"geometry", "elements", K_INT, CFG(geometry.elements), 2, 100000L, NULL},
+    {"circuit", "resistance", K_DOUBLE, CFG(circuit.resistance_ohm), 0, 0, NULL},
+};
+#undef CFG
+#undef BR
+#define N_KEYS (sizeof key_table / sizeof key_table[0])
+
+static const char *const section_names[] = {"elastomer", "equilibrium", "branch.NAME", "electrode", "voltage",
+                                            "solver",    "geometry",    "circuit",     NULL};
 
 static size_t edit_distance(const char *a, const char *b) {
   const size_t la = strlen(a);
@@ -116,12 +180,12 @@ static size_t edit_distance(const char *a, const char *b) {
   return prev[lb];
 }
 
-/* Writes " (did you mean 'x'?)" into buf when a candidate is close. */
-static void did_you_mean(const char *word, const char *const *cands, char *buf, size_t n) {
+/* " (did you mean 'x'?)" when a candidate is close enough, else "". */
+static void did_you_mean(const char *word, const char *const *cands, size_t n_cands, char *buf, size_t n) {
   buf[0] = '\0';
   size_t best = 64;
   const char *pick = NULL;
-  for (size_t i = 0; cands[i]; i++) {
+  for (size_t i = 0; i < n_cands; i++) {
     const size_t dist = edit_distance(word, cands[i]);
     if (dist < best) {
       best = dist;
@@ -134,16 +198,27 @@ static void did_you_mean(const char *word, const char *const *cands, char *buf, 
   }
 }
 
-static void list_keys(const char *const *keys, char *buf, size_t n) {
+static void join(const char *const *words, size_t n_words, char *buf, size_t n) {
   buf[0] = '\0';
   size_t used = 0;
-  for (size_t i = 0; keys[i] && used + 2 < n; i++) {
-    const int w = snprintf(buf + used, n - used, "%s%s", i ? ", " : "", keys[i]);
+  for (size_t i = 0; i < n_words && used + 2 < n; i++) {
+    const int w = snprintf(buf + used, n - used, "%s%s", i ? ", " : "", words[i]);
     if (w < 0) {
       break;
     }
     used += (size_t)w;
   }
+}
+
+/* Keys of a table section, for messages. */
+static size_t section_keys(const char *table_section, const char **out, size_t max) {
+  size_t n = 0;
+  for (size_t i = 0; i < N_KEYS && n < max; i++) {
+    if (strcmp(key_table[i].section, table_section) == 0) {
+      out[n++] = key_table[i].key;
+    }
+  }
+  return n;
 }
 
 static int parse_double(const char *dotted, const char *value, double *out, vsc_error *err) {
@@ -163,7 +238,7 @@ static int parse_double(const char *dotted, const char *value, double *out, vsc_
   return VSC_OK;
 }
 
-static int parse_long(const char *dotted, const char *value, long *out, vsc_error *err) {
+static int parse_long(const key_def *k, const char *dotted, const char *value, long *out, vsc_error *err) {
   errno = 0;
   char *end = NULL;
   const long v = strtol(value, &end, 10);
@@ -173,32 +248,66 @@ static int parse_long(const char *dotted, const char *value, long *out, vsc_erro
   if (end == value || (end && *end != '\0') || errno == ERANGE) {
     return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected a whole number", dotted, value);
   }
+  if (v < k->min || v > k->max) {
+    return set_error(err, VSC_EINVAL, dotted, "%s = %ld: must be between %ld and %ld", dotted, v, k->min, k->max);
+  }
   *out = v;
   return VSC_OK;
 }
 
-static int parse_model(const char *dotted, const char *value, vsc_spring_model *m, vsc_error *err) {
-  if (strcmp(value, "gent") == 0) {
-    *m = VSC_SPRING_GENT;
-  } else if (strcmp(value, "neo-hookean") == 0 || strcmp(value, "neohookean") == 0) {
-    *m = VSC_SPRING_NEO_HOOKEAN;
-  } else {
-    return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected 'gent' or 'neo-hookean'", dotted, value);
+static int parse_enum(const key_def *k, const char *dotted, const char *value, int *out, vsc_error *err) {
+  for (const enum_name *e = k->names; e->name; e++) {
+    if (strcmp(e->name, value) == 0) {
+      *out = e->value;
+      return VSC_OK;
+    }
   }
-  return VSC_OK;
+  const char *words[16];
+  size_t n = 0;
+  for (const enum_name *e = k->names; e->name && n < 16; e++) {
+    words[n++] = e->name;
+  }
+  char list[160];
+  char hint[96];
+  join(words, n, list, sizeof list);
+  did_you_mean(value, words, n, hint, sizeof hint);
+  return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected one of %s%s", dotted, value, list, hint);
 }
 
-static int set_spring(vsc_spring *s, const char *dotted, const char *key, const char *value, vsc_error *err) {
-  if (strcmp(key, "model") == 0) {
-    return parse_model(dotted, value, &s->model, err);
+/* Store text into the field k describes, at base. */
+static int store(const key_def *k, void *base, const char *dotted, const char *value, vsc_error *err) {
+  char *field = (char *)base + k->offset;
+  int rc = VSC_OK;
+  switch (k->type) {
+  case K_DOUBLE: {
+    double v = 0.0;
+    if ((rc = parse_double(dotted, value, &v, err)) == VSC_OK) {
+      memcpy(field, &v, sizeof v);
+    }
+    break;
   }
-  if (strcmp(key, "mu") == 0) {
-    return parse_double(dotted, value, &s->mu_Pa, err);
+  case K_INT:
+  case K_LONG: {
+    long v = 0;
+    if ((rc = parse_long(k, dotted, value, &v, err)) == VSC_OK) {
+      if (k->type == K_INT) {
+        const int iv = (int)v;
+        memcpy(field, &iv, sizeof iv);
+      } else {
+        memcpy(field, &v, sizeof v);
+      }
+    }
+    break;
   }
-  if (strcmp(key, "jlim") == 0) {
-    return parse_double(dotted, value, &s->jlim, err);
+  case K_ENUM: {
+    int v = 0;
+    if ((rc = parse_enum(k, dotted, value, &v, err)) == VSC_OK) {
+      memcpy(field, &v, sizeof v); /* every vsc_* enum is int-sized */
+    }
+    break;
   }
-  return VSC_EUNKNOWN_KEY;
+  }
+  return rc;
 }
 
 static int valid_branch_name(const char *name) {
@@ -213,22 +322,45 @@ static int valid_branch_name(const char *name) {
   return 1;
 }
 
-static vsc_branch *find_branch(vsc_config *cfg, const char *name) {
+static vsc_branch *find_branch(const vsc_config *cfg, const char *name) {
   for (int b = 0; b < cfg->n_branches; b++) {
     if (strcmp(cfg->branch[b].name, name) == 0) {
-      return &cfg->branch[b];
+      return (vsc_branch *)&cfg->branch[b];
     }
   }
   return NULL;
 }
 
-static int unknown_key(const char *section, const char *key, const char *const *keys, vsc_error *err) {
+/* Look a key up: the row, and the base address its offset is relative to
+ * (NULL base for a branch that does not exist yet). */
+static const key_def *lookup(const char *section, const char *key, const char **table_section) {
+  *table_section = strncmp(section, "branch.", 7) == 0 ? "branch" : section;
+  for (size_t i = 0; i < N_KEYS; i++) {
+    if (strcmp(key_table[i].section, *table_section) == 0 && strcmp(key_table[i].key, key) == 0) {
+      return &key_table[i];
+    }
+  }
+  return NULL;
+}
+
+static int unknown(const char *section, const char *key, const char *table_section, vsc_error *err) {
   char dotted[96];
-  char hint[96];
-  char list[160];
   snprintf(dotted, sizeof dotted, "%s.%s", section, key);
-  did_you_mean(key, keys, hint, sizeof hint);
-  list_keys(keys, list, sizeof list);
+  const char *words[32];
+  const size_t n = section_keys(table_section, words, 32);
+  char hint[96];
+  char list[200];
+  if (n == 0) {
+    did_you_mean(section, section_names, sizeof section_names / sizeof section_names[0] - 1, hint, sizeof hint);
+    if (strcmp(section, "branch") == 0) {
+      snprintf(hint, sizeof hint, " (a branch section is [branch.NAME], e.g. [branch.beta])");
+    }
+    join(section_names, sizeof section_names / sizeof section_names[0] - 1, list, sizeof list);
+    return set_error(err, VSC_EUNKNOWN_KEY, dotted, "unknown section [%s]%s; known sections: %s", section, hint,
+                     list);
+  }
+  did_you_mean(key, words, n, hint, sizeof hint);
+  join(words, n, list, sizeof list);
   return set_error(err, VSC_EUNKNOWN_KEY, dotted, "unknown key '%s' in [%s]%s; known keys: %s", key, section, hint,
                    list);
 }
@@ -239,125 +371,33 @@ int vsc_config_set(vsc_config *cfg, const char *section, const char *key, const 
   }
   char dotted[96];
   snprintf(dotted, sizeof dotted, "%s.%s", section, key);
-  int rc = VSC_EUNKNOWN_KEY;
-  const char *const *keys = NULL;
-  if (strcmp(section, "elastomer") == 0) {
-    keys = elastomer_keys;
-    if (strcmp(key, "thickness") == 0) {
-      rc = parse_double(dotted, value, &cfg->thickness_m, err);
-    } else if (strcmp(key, "prestretch") == 0) {
-      rc = parse_double(dotted, value, &cfg->prestretch, err);
-    } else if (strcmp(key, "permittivity") == 0) {
-      rc = parse_double(dotted, value, &cfg->permittivity_F_per_m, err);
-    }
-  } else if (strcmp(section, "equilibrium") == 0) {
-    keys = spring_keys;
-    rc = set_spring(&cfg->equilibrium, dotted, key, value, err);
-  } else if (strncmp(section, "branch.", 7) == 0) {
-    keys = branch_keys;
-    const char *name = section + 7;
-    if (!valid_branch_name(name)) {
-      return set_error(err, VSC_EINVAL, dotted,
-                       "[%s]: a branch name is 1 to %d letters, digits, '_' or '-'", section, VSC_NAME_MAX - 1);
-    }
-    int known = 0;
-    for (size_t i = 0; keys[i]; i++) {
-      known |= strcmp(keys[i], key) == 0;
-    }
-    if (!known) {
-      return unknown_key(section, key, keys, err);
-    }
-    vsc_branch *br = find_branch(cfg, name);
-    if (br == NULL) {
-      if (cfg->n_branches >= VSC_MAX_BRANCHES) {
-        return set_error(err, VSC_EINVAL, dotted, "[%s]: at most %d branches", section, VSC_MAX_BRANCHES);
-      }
-      br = &cfg->branch[cfg->n_branches++];
-      memset(br, 0, sizeof *br);
-      snprintf(br->name, sizeof br->name, "%s", name);
-      br->spring.model = VSC_SPRING_GENT;
-      br->spring.mu_Pa = NAN;
-      br->spring.jlim = NAN;
-      br->tau_s = NAN;
-    }
-    if (strcmp(key, "tau") == 0) {
-      rc = parse_double(dotted, value, &br->tau_s, err);
-    } else {
-      rc = set_spring(&br->spring, dotted, key, value, err);
-    }
-  } else if (strcmp(section, "electrode") == 0) {
-    keys = electrode_keys;
-    if (strcmp(key, "thickness") == 0) {
-      rc = parse_double(dotted, value, &cfg->electrode_thickness_m, err);
-    } else {
-      rc = set_spring(&cfg->electrode, dotted, key, value, err);
-    }
-  } else if (strcmp(section, "voltage") == 0) {
-    keys = voltage_keys;
-    if (strcmp(key, "waveform") == 0) {
-      if (strcmp(value, "triangle") != 0) {
-        return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected 'triangle'", dotted, value);
-      }
-      cfg->voltage.waveform = VSC_WAVE_TRIANGLE;
-      rc = VSC_OK;
-    } else if (strcmp(key, "peak") == 0) {
-      rc = parse_double(dotted, value, &cfg->voltage.peak_V, err);
-    } else if (strcmp(key, "ramp") == 0) {
-      rc = parse_double(dotted, value, &cfg->voltage.ramp_V_per_s, err);
-    } else if (strcmp(key, "cycles") == 0) {
-      long v = 0;
-      rc = parse_long(dotted, value, &v, err);
-      if (rc == VSC_OK) {
-        if (v < 1 || v > 100000000L) {
-          return set_error(err, VSC_EINVAL, dotted, "%s = %ld: must be between 1 and 100000000", dotted, v);
-        }
-        cfg->voltage.cycles = (int)v;
-      }
-    }
-  } else if (strcmp(section, "solver") == 0) {
-    keys = solver_keys;
-    if (strcmp(key, "method") == 0) {
-      if (strcmp(value, "auto") == 0) {
-        cfg->solver.method = VSC_METHOD_AUTO;
-      } else if (strcmp(value, "adams") == 0) {
-        cfg->solver.method = VSC_METHOD_ADAMS;
-      } else if (strcmp(value, "bdf") == 0) {
-        cfg->solver.method = VSC_METHOD_BDF;
-      } else {
-        return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected 'auto', 'adams' or 'bdf'", dotted, value);
-      }
-      rc = VSC_OK;
-    } else if (strcmp(key, "rtol") == 0) {
-      rc = parse_double(dotted, value, &cfg->solver.rtol, err);
-    } else if (strcmp(key, "atol") == 0) {
-      rc = parse_double(dotted, value, &cfg->solver.atol, err);
-    } else if (strcmp(key, "max_steps") == 0) {
-      rc = parse_long(dotted, value, &cfg->solver.max_steps, err);
-    } else if (strcmp(key, "samples_per_segment") == 0) {
-      long v = 0;
-      rc = parse_long(dotted, value, &v, err);
-      if (rc == VSC_OK) {
-        if (v < 1 || v > 1000000) {
-          return set_error(err, VSC_EINVAL, dotted, "%s = %ld: must be between 1 and 1000000", dotted, v);
-        }
-        cfg->solver.samples_per_segment = (int)v;
-      }
-    }
-  } else {
-    char hint[96];
-    char list[160];
-    did_you_mean(section, section_names, hint, sizeof hint);
-    if (strcmp(section, "branch") == 0) {
-      snprintf(hint, sizeof hint, " (a branch section is [branch.NAME], e.g. [branch.beta])");
-    }
-    list_keys(section_names, list, sizeof list);
-    return set_error(err, VSC_EUNKNOWN_KEY, dotted, "unknown section [%s]%s; known sections: %s", section, hint,
-                     list);
+  const char *table_section = NULL;
+  const key_def *k = lookup(section, key, &table_section);
+  if (k == NULL) {
+    return unknown(section, key, table_section, err);
   }
-  if (rc == VSC_EUNKNOWN_KEY) {
-    return unknown_key(section, key, keys, err);
+  if (strcmp(table_section, "branch") != 0) {
+    return store(k, cfg, dotted, value, err);
   }
-  return rc;
+  const char *name = section + 7;
+  if (!valid_branch_name(name)) {
+    return set_error(err, VSC_EINVAL, dotted, "[%s]: a branch name is 1 to %d letters, digits, '_' or '-'",
+                     section, VSC_NAME_MAX - 1);
+  }
+  vsc_branch *br = find_branch(cfg, name);
+  if (br == NULL) {
+    if (cfg->n_branches >= VSC_MAX_BRANCHES) {
+      return set_error(err, VSC_EINVAL, dotted, "[%s]: at most %d branches", section, VSC_MAX_BRANCHES);
+    }
+    br = &cfg->branch[cfg->n_branches++];
+    memset(br, 0, sizeof *br);
+    snprintf(br->name, sizeof br->name, "%s", name);
+    br->spring.model = VSC_SPRING_GENT;
+    br->spring.mu_Pa = NAN;
+    br->spring.jlim = NAN;
+    br->tau_s = NAN;
+  }
+  return store(k, br, dotted, value, err);
 }
 
 /* Split "a.b.c" at the last dot into section "a.b" and key "c". */
@@ -373,22 +413,44 @@ static int split_key(const char *dotted, char *section, size_t ns, char *key, si
   return VSC_OK;
 }
 
-static int is_text_key(const char *key) {
-  return strcmp(key, "model") == 0 || strcmp(key, "waveform") == 0 || strcmp(key, "method") == 0;
-}
-
-int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value, vsc_error *err) {
+/* The numeric key's row and the address of its value. */
+static int numeric_field(const vsc_config *cfg, const char *dotted_key, const key_def **k, const char **field,
+                         vsc_error *err) {
   char section[96];
   char key[48];
   int rc = split_key(dotted_key, section, sizeof section, key, sizeof key, err);
   if (rc != VSC_OK) {
     return rc;
   }
-  if (is_text_key(key)) {
+  const char *table_section = NULL;
+  *k = lookup(section, key, &table_section);
+  if (*k == NULL) {
+    return unknown(section, key, table_section, err);
+  }
+  if ((*k)->type == K_ENUM) {
     return set_error(err, VSC_EINVAL, dotted_key, "%s is not a numeric key", dotted_key);
   }
+  const void *base = cfg;
+  if (strcmp(table_section, "branch") == 0) {
+    base = find_branch(cfg, section + 7);
+    if (base == NULL) {
+      return set_error(err, VSC_EUNKNOWN_KEY, dotted_key, "%s: the configuration has no [%s] section", dotted_key,
+                       section);
+    }
+  }
+  *field = (const char *)base + (*k)->offset;
+  return VSC_OK;
+}
+
+int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value, vsc_error *err) {
+  const key_def *k = NULL;
+  const char *field = NULL;
+  int rc = numeric_field(cfg, dotted_key, &k, &field, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
   char text[40];
-  if (strcmp(key, "cycles") == 0 || strcmp(key, "max_steps") == 0 || strcmp(key, "samples_per_segment") == 0) {
+  if (k->type != K_DOUBLE) {
     if (value != floor(value) || fabs(value) > 1e15) {
       return set_error(err, VSC_EINVAL, dotted_key, "%s = %.17g: expected a whole number", dotted_key, value);
     }
@@ -396,94 +458,28 @@ int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value,
   } else {
     snprintf(text, sizeof text, "%.17g", value);
   }
-  return vsc_config_set(cfg, section, key, text, err);
+  return store(k, (char *)field - k->offset, dotted_key, text, err);
 }
 
 int vsc_config_get_number(const vsc_config *cfg, const char *dotted_key, double *value, vsc_error *err) {
-  char section[96];
-  char key[48];
-  int rc = split_key(dotted_key, section, sizeof section, key, sizeof key, err);
+  const key_def *k = NULL;
+  const char *field = NULL;
+  int rc = numeric_field(cfg, dotted_key, &k, &field, err);
   if (rc != VSC_OK) {
     return rc;
   }
-  const vsc_spring *spring = NULL;
-  if (strcmp(section, "elastomer") == 0) {
-    if (strcmp(key, "thickness") == 0) {
-      *value = cfg->thickness_m;
-      return VSC_OK;
-    }
-    if (strcmp(key, "prestretch") == 0) {
-      *value = cfg->prestretch;
-      return VSC_OK;
-    }
-    if (strcmp(key, "permittivity") == 0) {
-      *value = cfg->permittivity_F_per_m;
-      return VSC_OK;
-    }
-  } else if (strcmp(section, "equilibrium") == 0) {
-    spring = &cfg->equilibrium;
-  } else if (strcmp(section, "electrode") == 0) {
-    if (strcmp(key, "thickness") == 0) {
-      *value = cfg->electrode_thickness_m;
-      return VSC_OK;
-    }
-    spring = &cfg->electrode;
-  } else if (strncmp(section, "branch.", 7) == 0) {
-    for (int b = 0; b < cfg->n_branches; b++) {
-      if (strcmp(cfg->branch[b].name, section + 7) == 0) {
-        if (strcmp(key, "tau") == 0) {
-          *value = cfg->branch[b].tau_s;
-          return VSC_OK;
-        }
-        spring = &cfg->branch[b].spring;
-      }
-    }
-    if (spring == NULL) {
-      return set_error(err, VSC_EUNKNOWN_KEY, dotted_key, "%s: no [%s] section in the configuration", dotted_key,
-                       section);
-    }
-  } else if (strcmp(section, "voltage") == 0) {
-    if (strcmp(key, "peak") == 0) {
-      *value = cfg->voltage.peak_V;
-      return VSC_OK;
-    }
-    if (strcmp(key, "ramp") == 0) {
-      *value = cfg->voltage.ramp_V_per_s;
-      return VSC_OK;
-    }
-    if (strcmp(key, "cycles") == 0) {
-      *value = cfg->voltage.cycles;
-      return VSC_OK;
-    }
-  } else if (strcmp(section, "solver") == 0) {
-    if (strcmp(key, "rtol") == 0) {
-      *value = cfg->solver.rtol;
-      return VSC_OK;
-    }
-    if (strcmp(key, "atol") == 0) {
-      *value = cfg->solver.atol;
-      return VSC_OK;
-    }
-    if (strcmp(key, "max_steps") == 0) {
-      *value = (double)cfg->solver.max_steps;
-      return VSC_OK;
-    }
-    if (strcmp(key, "samples_per_segment") == 0) {
-      *value = cfg->solver.samples_per_segment;
-      return VSC_OK;
-    }
+  if (k->type == K_DOUBLE) {
+    memcpy(value, field, sizeof *value);
+  } else if (k->type == K_INT) {
+    int v = 0;
+    memcpy(&v, field, sizeof v);
+    *value = v;
+  } else {
+    long v = 0;
+    memcpy(&v, field, sizeof v);
+    *value = (double)v;
   }
-  if (spring != NULL) {
-    if (strcmp(key, "mu") == 0) {
-      *value = spring->mu_Pa;
-      return VSC_OK;
-    }
-    if (strcmp(key, "jlim") == 0) {
-      *value = spring->jlim;
-      return VSC_OK;
-    }
-  }
-  return set_error(err, VSC_EUNKNOWN_KEY, dotted_key, "%s is not a numeric configuration key", dotted_key);
+  return VSC_OK;
 }
 
 /* ---- validation ------------------------------------------------------- */
@@ -598,6 +594,26 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
   if (cfg->solver.max_steps < 100) {
     return set_error(err, VSC_EINVAL, "solver.max_steps", "solver.max_steps = %ld: must be >= 100",
                      cfg->solver.max_steps);
+  }
+  if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    if ((rc = need(cfg->geometry.electrode_radius_m, "geometry.electrode_radius", err)) != VSC_OK ||
+        (rc = need(cfg->geometry.ring_radius_m, "geometry.ring_radius", err)) != VSC_OK) {
+      return rc;
+    }
+    if (!(cfg->geometry.electrode_radius_m > 0.0)) {
+      return set_error(err, VSC_EINVAL, "geometry.electrode_radius",
+                       "geometry.electrode_radius = %g: must be > 0 (m, prestretched state)",
+                       cfg->geometry.electrode_radius_m);
+    }
+    if (!(cfg->geometry.ring_radius_m > cfg->geometry.electrode_radius_m)) {
+      return set_error(err, VSC_EINVAL, "geometry.ring_radius",
+                       "geometry.ring_radius = %g: must be > geometry.electrode_radius = %g (m)",
+                       cfg->geometry.ring_radius_m, cfg->geometry.electrode_radius_m);
+    }
+  }
+  if (!(cfg->circuit.resistance_ohm >= 0.0)) {
+    return set_error(err, VSC_EINVAL, "circuit.resistance", "circuit.resistance = %g: must be >= 0 (ohm)",
+                     cfg->circuit.resistance_ohm);
   }
   if (cfg->solver.samples_per_segment < 1) {
     return set_error(err, VSC_EINVAL, "solver.samples_per_segment", "solver.samples_per_segment = %d: must be >= 1",

@@ -68,6 +68,18 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   if (rc != VSC_OK) {
     return rc;
   }
+  if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS) {
+    err->status = VSC_EINVAL;
+    snprintf(err->key, sizeof err->key, "geometry.shape");
+    snprintf(err->message, sizeof err->message, "geometry.shape = circular is not available in this build yet");
+    return VSC_EINVAL;
+  }
+  if (cfg->circuit.resistance_ohm != 0.0) {
+    err->status = VSC_EINVAL;
+    snprintf(err->key, sizeof err->key, "circuit.resistance");
+    snprintf(err->message, sizeof err->message, "circuit.resistance > 0 is not available in this build yet");
+    return VSC_EINVAL;
+  }
   vsc_waveform wf;
   if (vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
     return VSC_EINVAL;

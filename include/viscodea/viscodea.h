@@ -128,6 +128,25 @@ typedef struct vsc_solver_params {
   int samples_per_segment; /**< history samples per smooth piece of the waveform (default 64) */
 } vsc_solver_params;
 
+/** Shape of the actuator model. */
+typedef enum vsc_shape {
+  VSC_SHAPE_HOMOGENEOUS = 0, /**< the seed's model: homogeneous equibiaxial state, constant prestress load */
+  VSC_SHAPE_CIRCULAR = 1     /**< radial boundary-value problem: electroded disc in a passive annulus on a rigid ring */
+} vsc_shape;
+
+/** Geometry, given in the prestretched state as a user measures it. */
+typedef struct vsc_geometry_params {
+  vsc_shape shape;           /**< default VSC_SHAPE_HOMOGENEOUS */
+  double electrode_radius_m; /**< radius of the electroded disc after prestretch, m (NaN: unset) */
+  double ring_radius_m;      /**< radius of the rigid ring, m (NaN: unset) */
+  int elements;              /**< radial mesh size for shape = circular (0: default) */
+} vsc_geometry_params;
+
+/** External circuit. */
+typedef struct vsc_circuit_params {
+  double resistance_ohm; /**< series resistance between supply and actuator, ohm (default 0) */
+} vsc_circuit_params;
+
 /** A complete model + load + numerics description. Plain data: copy it freely. */
 typedef struct vsc_config {
   /* [elastomer] */
@@ -146,6 +165,10 @@ typedef struct vsc_config {
   vsc_voltage_params voltage;
   /* [solver] */
   vsc_solver_params solver;
+  /* [geometry] */
+  vsc_geometry_params geometry;
+  /* [circuit] */
+  vsc_circuit_params circuit;
 } vsc_config;
 
 /** Initialise a configuration with every required key unset (NaN / 0) and
@@ -187,6 +210,8 @@ VSC_API int vsc_config_validate(const vsc_config *cfg, vsc_error *err);
 
 /** Name of a spring model as used in config files ("gent", "neo-hookean"). */
 VSC_API const char *vsc_spring_model_name(vsc_spring_model model);
+/** Name of a shape as used in config files ("homogeneous", "circular"). */
+VSC_API const char *vsc_shape_name(vsc_shape shape);
 /** Name of a solver method as used in config files ("auto", "adams", "bdf"). */
 VSC_API const char *vsc_method_name(vsc_method method);
 /** Name of a waveform as used in config files ("triangle"). */
