@@ -45,8 +45,8 @@ void vsc_config_init(vsc_config *cfg) {
   cfg->voltage.peak_V = NAN;
   cfg->voltage.ramp_V_per_s = NAN;
   cfg->voltage.cycles = 0;
-  cfg->solver.rtol = 1e-8;
-  cfg->solver.atol = 1e-10;
+  cfg->solver.rtol = 1e-9;
+  cfg->solver.atol = 1e-11;
   cfg->solver.max_steps = 5000000;
   cfg->solver.samples_per_segment = 64;
   cfg->geometry.shape = VSC_SHAPE_HOMOGENEOUS;

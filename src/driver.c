@@ -187,7 +187,7 @@ void vsc_driver_stats(vsc_driver *d, vsc_stats *st) {
 
 /* (Re)initialise CVODE at the start of a piece: the waveform's kink makes
  * the right-hand side non-smooth there, so the multistep history restarts. */
-static int start_piece(vsc_driver *d, double t0, double t1, double scale,
+static int start_piece(vsc_driver *d, double t0, double t1, double scale, int continuing,
                        vsc_error *err) {
   int rc;
   if (!d->cvode_ready) {
@@ -216,11 +216,12 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     if (rc == CV_SUCCESS) {
       rc = CVodeSetMaxNumSteps(d->mem, d->sp.max_steps);
     }
+
     if (rc != CV_SUCCESS) {
       return fail(err, VSC_ESOLVER, "CVODE set-up failed", d->msg);
     }
     d->cvode_ready = 1;
-  } else {
+  } else if (!continuing) {
     collect_stats(d);
     memset(&d->seen, 0, sizeof d->seen);
     rc = CVodeReInit(d->mem, t0, d->y);
@@ -229,7 +230,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     }
 
   }
-  rc = CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
+  rc = continuing ? CV_SUCCESS : CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
   if (rc == CV_SUCCESS) {
     rc = CVodeSetStopTime(d->mem, t1);
   }
@@ -327,7 +328,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
   for (int k = k0; k < k1; k++) {
     const vsc_piece pc = vsc_waveform_piece(d->wf, k);
     d->piece = k;
-    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, err);
+    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, 0, err);
     if (rc != VSC_OK) {
       return rc;
     }

@@ -122,8 +122,8 @@ typedef enum vsc_method {
 /** Numerical options. Tolerances are parameters, not constants. */
 typedef struct vsc_solver_params {
   vsc_method method; /**< default VSC_METHOD_AUTO */
-  double rtol;    /**< CVODE relative tolerance (default 1e-8) */
-  double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-10) */
+  double rtol;    /**< CVODE relative tolerance (default 1e-9) */
+  double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-11) */
   long max_steps; /**< step limit for a whole run (default 5e6); exceeding it is an error */
   int samples_per_segment; /**< history samples per smooth piece of the waveform (default 64) */
 } vsc_solver_params;
