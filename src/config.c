@@ -335,6 +335,9 @@ static vsc_branch *find_branch(const vsc_config *cfg, const char *name) {
  * (NULL base for a branch that does not exist yet). */
 static const key_def *lookup(const char *section, const char *key, const char **table_section) {
   *table_section = strncmp(section, "branch.", 7) == 0 ? "branch" : section;
+  if (strcmp(section, "branch") == 0) {
+    return NULL; /* the "branch" rows need a [branch.NAME] */
+  }
   for (size_t i = 0; i < N_KEYS; i++) {
     if (strcmp(key_table[i].section, *table_section) == 0 && strcmp(key_table[i].key, key) == 0) {
       return &key_table[i];
@@ -350,7 +353,7 @@ static int unknown(const char *section, const char *key, const char *table_secti
   const size_t n = section_keys(table_section, words, 32);
   char hint[96];
   char list[200];
-  if (n == 0) {
+  if (n == 0 || strcmp(section, "branch") == 0) {
     did_you_mean(section, section_names, sizeof section_names / sizeof section_names[0] - 1, hint, sizeof hint);
     if (strcmp(section, "branch") == 0) {
       snprintf(hint, sizeof hint, " (a branch section is [branch.NAME], e.g. [branch.beta])");
