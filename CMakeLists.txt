@@ -62,6 +62,10 @@ target_include_directories(viscodea_static PUBLIC
 target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 
+if(VISCODEA_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # ---- command-line tool ----------------------------------------------------
 if(VISCODEA_BUILD_CLI)
   add_subdirectory(cli)
@@ -69,7 +73,6 @@ endif()
 
 # ---- tests and benchmarks -------------------------------------------------
 if(VISCODEA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)

@@ -1,0 +1,61 @@
+# The viscodea command-line tool: build/viscodea.
+#
+# Commands are cli/cmd_NAME.c, found by the glob below, and one line each in
+# COMMAND_TABLE (cli/main.c).
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+
+file(GLOB VISCODEA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.c)
+
+add_executable(viscodea_cli
+  main.c
+  atomic_file.c
+  config_file.c
+  csv_out.c
+  json_out.c
+  origins.c
+  overrides.c
+  report.c
+  ${VISCODEA_CLI_COMMANDS})
+# The library target is already called viscodea; the program keeps the name.
+set_target_properties(viscodea_cli PROPERTIES
+  OUTPUT_NAME viscodea
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  C_STANDARD 11
+  C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+# mkstemp, fsync, fchmod (POSIX.1-2008) and realpath (its XSI part) on top of C11.
+target_compile_definitions(viscodea_cli PRIVATE _XOPEN_SOURCE=700)
+if(DEFINED VISCODEA_WARNINGS)
+  target_compile_options(viscodea_cli PRIVATE ${VISCODEA_WARNINGS})
+else()
+  target_compile_options(viscodea_cli PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::INIH PkgConfig::CJSON)
+install(TARGETS viscodea_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/docs/viscodea.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# ---- tests of the tool (tests/cli/) ------------------------------------------
+if(VISCODEA_BUILD_TESTS)
+  # The top level calls enable_testing() after add_subdirectory(cli); without
+  # it here, this directory's tests would never reach ctest.
+  enable_testing()
+  set(CLI_TEST_DIR ${PROJECT_SOURCE_DIR}/tests/cli)
+  # Debian's interpreter: the first python3 on PATH may lack numpy/pytest.
+  set(VISCODEA_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and pytest for the CLI tests")
+  set(CLI_TEST_ENV
+    VISCODEA=$<TARGET_FILE:viscodea_cli>
+    VISCODEA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples
+    VISCODEA_DOCS=${PROJECT_SOURCE_DIR}/docs
+    PYTHONDONTWRITEBYTECODE=1)
+
+  add_test(NAME cli_usage COMMAND bash ${CLI_TEST_DIR}/test_usage.sh)
+  set_tests_properties(cli_usage PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
+
+  # One ctest per pytest file; pytest reports each case inside it.
+  foreach(name errors outputs atomic presets)
+    add_test(NAME cli_${name}
+      COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_${name}.py)
+    set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
+  endforeach()
+endif()

@@ -1,0 +1,40 @@
+/* Shared by every viscodea command: exit statuses, the command table,
+ * small helpers. Only the CLI talks to the user; the library never prints. */
+#ifndef VISCODEA_CLI_H
+#define VISCODEA_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* Exit statuses, documented in --help, docs/cli.md and docs/viscodea.1.
+ * Scripts branch on them, so their meaning never changes. */
+enum cli_exit {
+  CLI_EXIT_OK = 0,          /* success */
+  CLI_EXIT_USAGE = 1,       /* bad command line or configuration */
+  CLI_EXIT_IO = 2,          /* cannot read an input or write an output */
+  CLI_EXIT_INSTABILITY = 3, /* the run ended at an instability; outputs were written */
+  CLI_EXIT_NUMERIC = 4      /* the simulation failed numerically (or memory ran out) */
+};
+
+/* Room for one diagnostic line: a path, a line number and a library
+ * message (vsc_error.message is 384 bytes). */
+#define CLI_MSG_MAX 1024
+
+/* A command is cli/cmd_NAME.c, which starts with CLI_COMMAND(NAME); and
+ * defines the two functions declared here (argv[0] is "NAME"), plus one
+ * line in the command table in main.c. CMake picks up cmd_*.c by itself. */
+#define CLI_COMMAND(name)                                                                                    \
+  int cli_cmd_##name(int argc, char **argv);                                                                 \
+  void cli_help_##name(FILE *out)
+
+/* Writes "viscodea: <message>\n" to stderr. */
+void cli_errorf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* snprintf into a diagnostic buffer; truncation is harmless for a message. */
+void cli_msgf(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* Flushes stdout and reports a failed write (a full disk, a closed pipe):
+ * returns CLI_EXIT_OK or CLI_EXIT_IO. */
+int cli_finish_stdout(void);
+
+#endif /* VISCODEA_CLI_H */

@@ -1,0 +1,269 @@
+/* viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]
+ *                         [-o history.csv] [--cycles-csv cycles.csv]
+ *
+ * Order of work, so that a failure leaves nothing behind: read and check
+ * every input, check the output paths, run, build every output in memory,
+ * write the files atomically, and only then print to stdout. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "cli.h"
+#include "config_file.h"
+#include "csv_out.h"
+#include "json_out.h"
+#include "overrides.h"
+#include "report.h"
+#include "viscodea/viscodea.h"
+
+CLI_COMMAND(run);
+
+typedef struct run_args {
+  const char *config;
+  const char **sets; /* the --set arguments, in order (pointers into argv) */
+  int n_sets;
+  int json;
+  int help;
+  const char *history;    /* -o */
+  const char *cycles_csv; /* --cycles-csv */
+} run_args;
+
+void cli_help_run(FILE *out) {
+  fputs("usage: viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]\n"
+        "                    [-o HISTORY.csv] [--cycles-csv CYCLES.csv]\n"
+        "\n"
+        "Simulate the actuator described by CONFIG.ini (see examples/*.ini) under\n"
+        "its cyclic voltage; print each cycle's maximum and residual areal strain,\n"
+        "the periodic steady state and the shift, or the instability that ended\n"
+        "the run. SI units throughout.\n"
+        "\n"
+        "Options:\n"
+        "  --set SECTION.KEY=VALUE  override one key of CONFIG.ini, after the file;\n"
+        "                           the last dot separates the key:\n"
+        "                           --set branch.beta.tau=150. Repeatable; a later\n"
+        "                           --set of the same key wins.\n"
+        "  --json                   print one JSON object instead of the tables\n"
+        "  -o, --output FILE        write the time history as CSV (time_s,\n"
+        "                           voltage_V, stretch, xi_BRANCH..., areal_strain)\n"
+        "  --cycles-csv FILE        write one CSV row per cycle (cycle, max_strain,\n"
+        "                           time_of_max_s, residual_strain)\n"
+        "  -h, --help               show this help\n"
+        "\n"
+        "Output files are written only when the run succeeds (or ends at an\n"
+        "instability), each to a temporary file renamed over the target.\n"
+        "\n"
+        "Exit status:\n"
+        "  0  success\n"
+        "  1  bad usage or configuration (the message names file, line and key)\n"
+        "  2  I/O error: cannot read the configuration or write an output\n"
+        "  3  the run ended at an electromechanical instability; the report,\n"
+        "     the JSON and the output files are still produced\n"
+        "  4  numerical failure of the simulation (or out of memory)\n",
+        out);
+}
+
+/* The value of an option given as "--opt VALUE" or "--opt=VALUE"; NULL
+ * when argv[*i] is not that option. */
+static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
+  const char *arg = argv[*i];
+  const size_t len = strlen(name);
+  if (strncmp(arg, name, len) != 0) {
+    return NULL;
+  }
+  if (arg[len] == '=' && name[1] == '-') {
+    return arg + len + 1;
+  }
+  if (arg[len] != '\0') {
+    return NULL;
+  }
+  if (*i + 1 >= argc) {
+    *missing = 1;
+    return NULL;
+  }
+  return argv[++*i];
+}
+
+static int parse_args(int argc, char **argv, run_args *a) {
+  memset(a, 0, sizeof *a);
+  a->sets = malloc((size_t)argc * sizeof *a->sets);
+  if (a->sets == NULL) {
+    cli_errorf("run: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  int options_done = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i];
+    int missing = 0;
+    const char *v = NULL;
+    if (options_done || arg[0] != '-' || arg[1] == '\0') {
+      if (a->config != NULL) {
+        cli_errorf("run: one configuration file only, got '%s' and '%s'", a->config, arg);
+        return CLI_EXIT_USAGE;
+      }
+      a->config = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      options_done = 1;
+    } else if (strcmp(arg, "--json") == 0) {
+      a->json = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      a->help = 1;
+    } else if ((v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+      a->sets[a->n_sets++] = v;
+    } else if ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+               (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL)) {
+      a->history = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--cycles-csv", &missing)) != NULL) {
+      a->cycles_csv = v;
+    } else if (missing) {
+      cli_errorf("run: option '%s' needs a value; see 'viscodea run --help'", arg);
+      return CLI_EXIT_USAGE;
+    } else {
+      cli_errorf("run: unknown option '%s'; see 'viscodea run --help'", arg);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (a->help) {
+    return CLI_EXIT_OK;
+  }
+  if (a->config == NULL) {
+    cli_errorf("run: no configuration file; usage: viscodea run CONFIG.ini [options], "
+               "e.g. viscodea run examples/paper-hydrogel.ini");
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* A message that begins with the file's name is located (FILE:LINE: ...)
+ * and printed as is, as compilers do; any other gets the program's name. */
+static void print_diagnostic(const char *path, const char *msg) {
+  const size_t len = strlen(path);
+  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
+    fprintf(stderr, "%s\n", msg);
+  } else {
+    cli_errorf("%s", msg);
+  }
+}
+
+/* Reads the file, applies the overrides, validates. */
+static int load_config(const run_args *a, vsc_config *cfg, cli_origins *org) {
+  char msg[CLI_MSG_MAX];
+  int rc = cli_config_load(a->config, cfg, org, msg, sizeof msg);
+  for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
+    rc = cli_override_apply(cfg, org, a->sets[i], msg, sizeof msg);
+  }
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (rc == CLI_EXIT_OK && vsc_config_validate(cfg, &err) != VSC_OK) {
+    cli_origins_explain(org, &err, msg, sizeof msg);
+    rc = CLI_EXIT_USAGE;
+  }
+  if (rc != CLI_EXIT_OK) {
+    print_diagnostic(a->config, msg);
+  }
+  return rc;
+}
+
+static int check_outputs(const run_args *a) {
+  char msg[CLI_MSG_MAX];
+  const char *inputs[] = {a->config};
+  const char *outs[] = {a->history, a->cycles_csv};
+  for (size_t i = 0; i < 2; i++) {
+    const int rc = outs[i] ? cli_output_check(outs[i], inputs, 1, msg, sizeof msg) : CLI_EXIT_OK;
+    if (rc != CLI_EXIT_OK) {
+      cli_errorf("%s", msg);
+      return rc;
+    }
+  }
+  if (a->history && a->cycles_csv && cli_same_file(a->history, a->cycles_csv)) {
+    cli_errorf("-o and --cycles-csv name the same file '%s'", a->history);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int exit_for_run_failure(int status) {
+  if (status == VSC_EINVAL || status == VSC_EMISSING || status == VSC_EUNKNOWN_KEY) {
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_NUMERIC;
+}
+
+/* Everything after a successful vsc_run(): files, then stdout. */
+static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res, int status) {
+  cJSON *json = NULL;
+  if (a->json && (json = cli_json_run(cfg, res, status)) == NULL) {
+    cli_errorf("out of memory building the JSON output");
+    return CLI_EXIT_NUMERIC;
+  }
+  cli_output outs[2];
+  size_t n_outs = 0;
+  if (a->history) {
+    outs[n_outs++] = (cli_output){a->history, cli_csv_history, res, NULL};
+  }
+  if (a->cycles_csv) {
+    outs[n_outs++] = (cli_output){a->cycles_csv, cli_csv_cycles, res, NULL};
+  }
+  char msg[CLI_MSG_MAX];
+  int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
+  if (rc != CLI_EXIT_OK) {
+    cli_errorf("%s", msg);
+  } else if (json != NULL) {
+    if (cli_json_print(stdout, json) != 0) {
+      cli_errorf("out of memory printing the JSON output");
+      rc = CLI_EXIT_NUMERIC;
+    }
+  } else {
+    cli_report_run(stdout, a->config, cfg, res);
+  }
+  cJSON_Delete(json);
+  if (rc == CLI_EXIT_OK) {
+    rc = cli_finish_stdout();
+  }
+  return rc;
+}
+
+int cli_cmd_run(int argc, char **argv) {
+  run_args a;
+  int rc = parse_args(argc, argv, &a);
+  if (rc != CLI_EXIT_OK || a.help) {
+    if (a.help && rc == CLI_EXIT_OK) {
+      cli_help_run(stdout);
+      rc = cli_finish_stdout();
+    }
+    free(a.sets);
+    return rc;
+  }
+  vsc_config cfg;
+  cli_origins org;
+  rc = load_config(&a, &cfg, &org);
+  if (rc == CLI_EXIT_OK) {
+    rc = check_outputs(&a);
+  }
+  vsc_result *res = NULL;
+  int status = VSC_OK;
+  if (rc == CLI_EXIT_OK) {
+    vsc_run_options opt;
+    vsc_run_options_default(&opt);
+    opt.record_history = a.history != NULL;
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    status = vsc_run(&cfg, &opt, &res, &err);
+    if (status < 0) {
+      cli_errorf("run failed: %s: %s", vsc_status_string(status), err.message);
+      rc = exit_for_run_failure(status);
+    }
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = emit(&a, &cfg, res, status);
+  }
+  if (rc == CLI_EXIT_OK && status == VSC_INSTABILITY) {
+    const vsc_instability *in = vsc_result_instability(res);
+    cli_errorf("the run ended at an electromechanical instability at t = %.3f s (V = %.1f V, cycle %d)",
+               in->time_s, in->voltage_V, in->cycle);
+    rc = CLI_EXIT_INSTABILITY;
+  }
+  vsc_result_free(res);
+  cli_origins_free(&org);
+  free(a.sets);
+  return rc;
+}

@@ -1,0 +1,33 @@
+/* CSV outputs: see csv_out.h. */
+#include "csv_out.h"
+
+#include "viscodea/viscodea.h"
+
+int cli_csv_history(FILE *fp, const void *result) {
+  const vsc_result *res = result;
+  const size_t rows = vsc_result_history_rows(res);
+  const size_t cols = vsc_result_history_cols(res);
+  const double *data = vsc_result_history_data(res);
+  for (size_t j = 0; j < cols; j++) {
+    const char *name = vsc_result_history_name(res, j);
+    fprintf(fp, "%s%s", j ? "," : "", name ? name : "?");
+  }
+  fputc('\n', fp);
+  for (size_t i = 0; i < rows && !ferror(fp); i++) {
+    for (size_t j = 0; j < cols; j++) {
+      fprintf(fp, "%s%.17g", j ? "," : "", data[i * cols + j]);
+    }
+    fputc('\n', fp);
+  }
+  return ferror(fp) ? -1 : 0;
+}
+
+int cli_csv_cycles(FILE *fp, const void *result) {
+  const vsc_result *res = result;
+  fputs("cycle,max_strain,time_of_max_s,residual_strain\n", fp);
+  for (int i = 0; i < vsc_result_n_cycles(res); i++) {
+    const vsc_cycle *c = vsc_result_cycle(res, i);
+    fprintf(fp, "%d,%.17g,%.17g,%.17g\n", c->cycle, c->max_strain, c->time_of_max_s, c->residual_strain);
+  }
+  return ferror(fp) ? -1 : 0;
+}

@@ -1,0 +1,97 @@
+"""Outputs are complete or absent: written to a temporary file beside the
+target and renamed; never over an input; nothing left behind on failure."""
+
+import os
+import resource
+import signal
+
+import pytest
+
+from cli_helpers import HYDROGEL, preset, run
+
+
+@pytest.fixture
+def cfg(tmp_path):
+    path = tmp_path / "cfg.ini"
+    path.write_text(preset(HYDROGEL))
+    return path
+
+
+def files_in(d):
+    return sorted(p.name for p in d.iterdir())
+
+
+@pytest.mark.parametrize("spelling", ["same", "dot-slash", "symlink", "hardlink"])
+@pytest.mark.parametrize("option", ["-o", "--cycles-csv"])
+def test_output_equal_to_input_is_refused(tmp_path, cfg, spelling, option):
+    original = cfg.read_bytes()
+    target = {"same": str(cfg), "dot-slash": "./cfg.ini", "symlink": "link.ini", "hardlink": "hard.ini"}[spelling]
+    if spelling == "symlink":
+        os.symlink("cfg.ini", tmp_path / "link.ini")
+    if spelling == "hardlink":
+        os.link(cfg, tmp_path / "hard.ini")
+    before = files_in(tmp_path)
+    proc = run("run", "cfg.ini", option, target, cwd=tmp_path)
+    assert proc.returncode == 1, proc.stderr
+    assert "input" in proc.stderr and target in proc.stderr, proc.stderr
+    assert cfg.read_bytes() == original
+    assert files_in(tmp_path) == before
+
+
+def test_the_two_outputs_must_differ(tmp_path, cfg):
+    proc = run("run", "cfg.ini", "-o", "a.csv", "--cycles-csv", "./a.csv", cwd=tmp_path)
+    assert proc.returncode == 1, proc.stderr
+    assert files_in(tmp_path) == ["cfg.ini"]
+
+
+@pytest.mark.parametrize("target", ["missing-dir/h.csv", ".", "/dev/null"])
+def test_unwritable_target_exits_2_before_running(tmp_path, cfg, target):
+    (tmp_path / "cycles.csv").write_text("old\n")
+    proc = run("run", "cfg.ini", "--cycles-csv", "cycles.csv", "-o", target, cwd=tmp_path)
+    assert proc.returncode == 2, proc.stderr
+    assert target in proc.stderr and proc.stdout == ""
+    assert (tmp_path / "cycles.csv").read_text() == "old\n"
+    assert files_in(tmp_path) == ["cfg.ini", "cycles.csv"]
+
+
+def test_failure_while_writing_leaves_targets_and_no_temporaries(tmp_path, cfg):
+    """A write that fails half-way (here: a 16 KiB file-size limit, EFBIG,
+    against a history of some 400 KB) must leave both targets as they were
+    and remove the temporary files."""
+    (tmp_path / "history.csv").write_text("old history\n")
+    (tmp_path / "cycles.csv").write_text("old cycles\n")
+
+    def limit_file_size():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # get EFBIG, not a signal
+        resource.setrlimit(resource.RLIMIT_FSIZE, (16384, 16384))
+
+    proc = run("run", "cfg.ini", "--json", "--cycles-csv", "cycles.csv", "-o", "history.csv", cwd=tmp_path,
+               preexec_fn=limit_file_size)
+    assert proc.returncode == 2, proc.stderr
+    assert "history.csv" in proc.stderr and proc.stdout == ""
+    assert (tmp_path / "history.csv").read_text() == "old history\n"
+    assert (tmp_path / "cycles.csv").read_text() == "old cycles\n"
+    assert files_in(tmp_path) == ["cfg.ini", "cycles.csv", "history.csv"]
+
+
+def test_success_replaces_targets_and_leaves_no_temporaries(tmp_path, cfg):
+    (tmp_path / "history.csv").write_text("old\n")
+    old_umask = os.umask(0o022)
+    try:
+        proc = run("run", "cfg.ini", "--cycles-csv", "cycles.csv", "-o", "history.csv", cwd=tmp_path)
+    finally:
+        os.umask(old_umask)
+    assert proc.returncode == 0, proc.stderr
+    assert files_in(tmp_path) == ["cfg.ini", "cycles.csv", "history.csv"]
+    assert (tmp_path / "history.csv").read_text().startswith("time_s,")
+    # An ordinary file (mkstemp alone would leave 0600).
+    for name in ("history.csv", "cycles.csv"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o644, name
+
+
+def test_output_through_a_symlinked_directory(tmp_path, cfg):
+    (tmp_path / "real").mkdir()
+    os.symlink("real", tmp_path / "via")
+    proc = run("run", "cfg.ini", "--cycles-csv", "via/cycles.csv", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert files_in(tmp_path / "real") == ["cycles.csv"]
