@@ -12,6 +12,7 @@ endif()
 option(VISCODEA_BUILD_CLI "Build the viscodea command-line tool" ON)
 option(VISCODEA_BUILD_TESTS "Build the tests" ON)
 option(VISCODEA_MPI "Build the MPI-parallel sweep" OFF)
+option(VISCODEA_FUZZ "Build the tests/fuzz harnesses as libFuzzer binaries (clang; see make fuzz)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install clean deps asan
+.PHONY: all configure build test bench paper install clean deps asan valgrind fuzz fuzz-ci fuzz-build
 
 all: build
 
@@ -34,12 +34,46 @@ paper: build
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
-# AddressSanitizer + UndefinedBehaviorSanitizer build and test run.
+# AddressSanitizer + UndefinedBehaviorSanitizer build and the whole test
+# suite on it, the CLI tests included (the binary they spawn is
+# instrumented). Every sanitizer report goes to a file in
+# build-asan/sanitizer-logs, so that one from a process whose exit status a
+# test does not look at still fails the target; exitcode=99 makes the
+# others visible as a wrong exit status too.
+ASAN_LOGS = $(CURDIR)/build-asan/sanitizer-logs
 asan:
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS)
+	rm -rf $(ASAN_LOGS) && mkdir -p $(ASAN_LOGS)
+	cd build-asan && \
+	  ASAN_OPTIONS=detect_leaks=1:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$(ASAN_LOGS)/asan \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan \
+	  ctest --output-on-failure -j$(JOBS)
+	@if [ -n "$$(ls -A $(ASAN_LOGS))" ]; then \
+	  echo "sanitizer reports:"; cat $(ASAN_LOGS)/*; exit 1; \
+	else echo "asan: no sanitizer report"; fi
+
+# valgrind memcheck over the CLI on the examples and every failure class:
+# zero errors, zero definite or indirect leaks (scripts/valgrind.sh).
+valgrind: build
+	./scripts/valgrind.sh $(BUILD)
+
+# libFuzzer harnesses (tests/fuzz/), built with clang + ASan + UBSan in
+# build-fuzz. `make fuzz` runs each for FUZZ_SECONDS (default 10 minutes);
+# `make fuzz-ci` for 60 s each. See docs/robustness.md.
+FUZZ_SECONDS ?= 600
+FUZZ_CC ?= clang
+fuzz-build:
+	CC=$(FUZZ_CC) cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DVISCODEA_FUZZ=ON \
+	  -DCMAKE_C_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_targets
+
+fuzz: fuzz-build
+	./scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
+fuzz-ci: fuzz-build
+	./scripts/fuzz.sh build-fuzz 60
 
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-fuzz

@@ -9,6 +9,7 @@ file(GLOB VISCODEA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cm
 
 add_executable(viscodea_cli
   main.c
+  cli.c
   atomic_file.c
   config_file.c
   csv_out.c
@@ -59,3 +60,17 @@ if(VISCODEA_BUILD_TESTS)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
   endforeach()
 endif()
+
+# ---- the CLI without main() and its commands --------------------------------
+# Every cli/*.c but main.c and cmd_*.c, with the tool's own definitions and
+# libraries (read here, after they are set): the fuzz harnesses
+# (tests/fuzz/) call the readers directly. Built only when they need it.
+file(GLOB VISCODEA_CLI_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+list(FILTER VISCODEA_CLI_CORE_SOURCES EXCLUDE REGEX "/(main|cmd_[^/]*)\\.c$")
+add_library(viscodea_cli_core STATIC EXCLUDE_FROM_ALL ${VISCODEA_CLI_CORE_SOURCES})
+target_include_directories(viscodea_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+get_target_property(VISCODEA_CLI_DEFS viscodea_cli COMPILE_DEFINITIONS)
+get_target_property(VISCODEA_CLI_LIBS viscodea_cli LINK_LIBRARIES)
+target_compile_definitions(viscodea_cli_core PUBLIC ${VISCODEA_CLI_DEFS})
+target_link_libraries(viscodea_cli_core PUBLIC ${VISCODEA_CLI_LIBS})
+set_target_properties(viscodea_cli_core PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

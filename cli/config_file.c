@@ -302,18 +302,17 @@ static int create_empty_branches(ini_ctx *c) {
   return 0;
 }
 
-int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n) {
+int cli_config_parse(const char *name, const char *text, size_t len, vsc_config *cfg, cli_origins *org,
+                     char *msg, size_t n) {
   vsc_config_init(cfg);
-  cli_origins_init(org, path);
-  char *text = NULL;
-  size_t len = 0;
-  int rc = slurp(path, &text, &len, msg, n);
-  if (rc != CLI_EXIT_OK) {
-    return rc;
+  cli_origins_init(org, name);
+  if (len > CLI_CONFIG_MAX_BYTES) {
+    cli_msgf(msg, n, "%s: larger than %d bytes: not a viscodea configuration file", name, CLI_CONFIG_MAX_BYTES);
+    return CLI_EXIT_USAGE;
   }
   ini_ctx c;
   memset(&c, 0, sizeof c);
-  c.path = path;
+  c.path = name;
   c.text = text;
   c.len = len;
   c.cfg = cfg;
@@ -325,24 +324,37 @@ int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *m
   if (ret == 0 && !c.oom && c.err_line == 0) {
     create_empty_branches(&c);
   }
-  rc = CLI_EXIT_OK;
+  int rc = CLI_EXIT_OK;
   if (c.oom || ret == -2) {
-    cli_msgf(msg, n, "%s: out of memory reading the file", path);
+    cli_msgf(msg, n, "%s: out of memory reading the file", name);
     rc = CLI_EXIT_NUMERIC;
   } else if (ret > 0 && (c.err_line == 0 || ret < c.err_line)) {
     /* inih's own syntax check fired first: a line that is neither a
      * section header nor key = value. */
     char quoted[80];
     quote_line(&c, ret, quoted, sizeof quoted);
-    cli_msgf(msg, n, "%s:%d: expected '[section]' or 'key = value', found '%s'", path, ret, quoted);
+    cli_msgf(msg, n, "%s:%d: expected '[section]' or 'key = value', found '%s'", name, ret, quoted);
     rc = CLI_EXIT_USAGE;
   } else if (c.err_line != 0) {
     cli_msgf(msg, n, "%s", c.err);
     rc = CLI_EXIT_USAGE;
   } else if (ret < 0) {
-    cli_msgf(msg, n, "%s: the INI parser failed (code %d)", path, ret);
+    cli_msgf(msg, n, "%s: the INI parser failed (code %d)", name, ret);
     rc = CLI_EXIT_IO;
   }
+  return rc;
+}
+
+int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n) {
+  vsc_config_init(cfg);
+  cli_origins_init(org, path);
+  char *text = NULL;
+  size_t len = 0;
+  int rc = slurp(path, &text, &len, msg, n);
+  if (rc != CLI_EXIT_OK) {
+    return rc;
+  }
+  rc = cli_config_parse(path, text, len, cfg, org, msg, n);
   free(text);
   return rc;
 }

@@ -20,4 +20,12 @@
  * a trailing newline. */
 int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n);
 
+/* The same on a buffer already in memory: text[0..len) need not be
+ * NUL-terminated and is only read; name stands for the file in messages
+ * and must outlive org. cli_config_load() is this after reading the file;
+ * the fuzz harness (tests/fuzz/) calls it directly. Same returns, except
+ * that it never returns CLI_EXIT_IO for a read error. */
+int cli_config_parse(const char *name, const char *text, size_t len, vsc_config *cfg, cli_origins *org,
+                     char *msg, size_t n);
+
 #endif /* VISCODEA_CLI_CONFIG_FILE_H */

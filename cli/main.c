@@ -1,7 +1,5 @@
 /* viscodea: command dispatch, --help, --version. Each command lives in its
  * own cmd_NAME.c and is listed once in COMMAND_TABLE below. */
-#include <errno.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -28,31 +26,6 @@ COMMAND_TABLE(DECLARE_)
 static const cli_command commands[] = {COMMAND_TABLE(ENTRY_)};
 #undef ENTRY_
 static const size_t n_commands = sizeof commands / sizeof commands[0];
-
-void cli_errorf(const char *fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  fputs("viscodea: ", stderr);
-  vfprintf(stderr, fmt, ap);
-  fputc('\n', stderr);
-  va_end(ap);
-}
-
-void cli_msgf(char *msg, size_t n, const char *fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(msg, n, fmt, ap);
-  va_end(ap);
-}
-
-int cli_finish_stdout(void) {
-  errno = 0;
-  if (fflush(stdout) != 0 || ferror(stdout)) {
-    cli_errorf("cannot write to standard output: %s", errno ? strerror(errno) : "write error");
-    return CLI_EXIT_IO;
-  }
-  return CLI_EXIT_OK;
-}
 
 static const cli_command *find_command(const char *name) {
   for (size_t i = 0; i < n_commands; i++) {

@@ -15,6 +15,11 @@
 #include "spring.h"
 #include "viscodea/viscodea.h"
 
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+static int set_error(vsc_error *err, int status, const char *key,
+                     const char *fmt, ...);
 static int set_error(vsc_error *err, int status, const char *key,
                      const char *fmt, ...) {
   if (err) {

@@ -17,3 +17,9 @@ if(VISCODEA_BUILD_CLI)
   set_tests_properties(scipy_reference PROPERTIES
     ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea" TIMEOUT 300)
 endif()
+
+# Fuzz harnesses (tests/fuzz/): replayed on their corpus as ctests here,
+# libFuzzer binaries with -DVISCODEA_FUZZ=ON (`make fuzz`).
+if(VISCODEA_BUILD_CLI)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# valgrind memcheck over the viscodea CLI: the shipped examples with every
+# output, and each class of failure (bad configuration, --set, unreadable
+# input, output that is the input, instability, step limit). Every case must
+# end with its documented exit status, no memcheck error and no definite or
+# indirect leak (memcheck's exit status 99 marks either).
+#   scripts/valgrind.sh BUILD_DIR      (make valgrind)
+set -uo pipefail
+build=${1:?usage: scripts/valgrind.sh BUILD_DIR}
+repo=$(cd "$(dirname "$0")/.." && pwd)
+bin="$build/viscodea"
+ex="$repo/examples"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+VG=(valgrind --quiet --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect
+    --errors-for-leak-kinds=definite,indirect --track-origins=yes)
+fails=0
+passes=0
+
+# check EXPECTED_STATUS NAME ARGS...
+check() {
+  local want=$1 name=$2
+  shift 2
+  "${VG[@]}" --log-file="$tmp/$name.vg" "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+  local got=$?
+  if [ "$got" -eq "$want" ] && [ ! -s "$tmp/$name.vg" ]; then
+    passes=$((passes + 1))
+    echo "ok   $name (exit $got)"
+  else
+    fails=$((fails + 1))
+    echo "FAIL $name: exit $got, expected $want"
+    cat "$tmp/$name.vg" "$tmp/$name.err"
+  fi
+}
+
+printf '[elastomer]\nthicknes = 1e-3\n' >"$tmp/bad-key.ini"
+printf '[elastomer]\nthickness = 1e-3\n[voltage\n' >"$tmp/bad-syntax.ini"
+cp "$ex/paper-hydrogel.ini" "$tmp/in.ini"
+
+for f in "$ex"/*.ini; do
+  n=$(basename "$f" .ini)
+  check 0 "$n" run "$f"
+  check 0 "$n-json-outputs" run "$f" --json -o "$tmp/$n-history.csv" --cycles-csv "$tmp/$n-cycles.csv"
+done
+check 0 help --help
+check 0 version --version
+check 0 help-run help run
+check 1 no-args
+check 1 unknown-command frobnicate
+check 1 bad-key run "$tmp/bad-key.ini"
+check 1 bad-syntax run "$tmp/bad-syntax.ini"
+check 1 bad-set run "$ex/paper-hydrogel.ini" --set voltage.peak=abc
+check 1 missing-key run "$ex/paper-hydrogel.ini" --set branch.extra.mu=1e3
+check 1 output-is-input run "$tmp/in.ini" -o "$tmp/in.ini"
+check 2 missing-file run "$tmp/does-not-exist.ini"
+check 2 directory run "$tmp"
+check 3 instability run "$ex/paper-hydrogel.ini" --set elastomer.prestretch=2 --set voltage.peak=7000 \
+  --set voltage.ramp=10 --set voltage.cycles=1 --json -o "$tmp/inst.csv"
+check 4 step-limit run "$ex/paper-hydrogel.ini" --set solver.max_steps=100 -o "$tmp/never.csv"
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,35 @@
+# Fuzz harnesses: every tests/fuzz/fuzz_NAME.c is one harness (see fuzz.h).
+# Adding one is adding that file, its seed inputs in corpus/NAME/ and,
+# optionally, a libFuzzer dictionary NAME.dict.
+#
+#  - VISCODEA_FUZZ=ON (clang, `make fuzz`): fuzz_NAME is a libFuzzer binary;
+#    the whole build is instrumented by the CMAKE_C_FLAGS the Makefile gives.
+#  - otherwise: fuzz_NAME_replay runs the harness once on each file of
+#    corpus/NAME/ and regressions/NAME/, as the ctest fuzz_replay_NAME
+#    (under ASan + UBSan in `make asan`).
+#
+# The harnesses call the CLI's readers directly: they link viscodea_cli_core
+# (cli/CMakeLists.txt), every cli/*.c but main.c and the commands.
+file(GLOB VISCODEA_FUZZ_HARNESSES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.c)
+
+add_custom_target(fuzz_targets)
+foreach(src ${VISCODEA_FUZZ_HARNESSES})
+  get_filename_component(harness ${src} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" name ${harness})
+  if(VISCODEA_FUZZ)
+    add_executable(${harness} ${src})
+    target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+    set(bin ${harness})
+  else()
+    add_executable(${harness}_replay ${src} ${CMAKE_CURRENT_SOURCE_DIR}/replay.c)
+    set(bin ${harness}_replay)
+    set(dirs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+      list(APPEND dirs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    endif()
+    add_test(NAME fuzz_replay_${name} COMMAND ${bin} ${dirs})
+  endif()
+  target_compile_options(${bin} PRIVATE -Wall -Wextra)
+  target_link_libraries(${bin} PRIVATE viscodea_cli_core)
+  add_dependencies(fuzz_targets ${bin})
+endforeach()

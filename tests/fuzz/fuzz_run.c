@@ -1,0 +1,92 @@
+/* Fuzz harness: a configuration file that passes validation, simulated.
+ * Reads the input as cli/config_file.c does, then runs vsc_run() on it with
+ * the cost capped (at most 2 cycles, solver.max_steps <= 20000, 16 history
+ * samples per piece) so that one input takes milliseconds, not minutes.
+ *
+ * Properties, for every input: no crash, leak or undefined behaviour; the
+ * status is one of the documented codes; a failure carries a message and
+ * no result; a success or an instability reports only finite numbers
+ * (cycle metrics, history, steady state, the instability itself): a
+ * numerical problem must be an error, never a NaN printed as a result. */
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "config_file.h"
+#include "fuzz.h"
+#include "origins.h"
+#include "viscodea/viscodea.h"
+
+static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
+  const int n = vsc_result_n_cycles(r);
+  FUZZ_ASSERT(n >= 0 && n <= cfg->voltage.cycles);
+  FUZZ_ASSERT(rc == VSC_INSTABILITY || n == cfg->voltage.cycles);
+  for (int k = 0; k < n; k++) {
+    const vsc_cycle *c = vsc_result_cycle(r, k);
+    FUZZ_ASSERT(c != NULL && c->cycle == k + 1);
+    FUZZ_ASSERT(isfinite(c->max_strain) && isfinite(c->residual_strain));
+    FUZZ_ASSERT(isfinite(c->max_stretch) && c->max_stretch > 0.0);
+    FUZZ_ASSERT(isfinite(c->residual_stretch) && c->residual_stretch > 0.0);
+    FUZZ_ASSERT(isfinite(c->time_of_max_s) && isfinite(c->end_time_s));
+    FUZZ_ASSERT(c->max_strain >= c->residual_strain);
+  }
+  const vsc_instability *in = vsc_result_instability(r);
+  FUZZ_ASSERT((rc == VSC_INSTABILITY) == (in->occurred != 0));
+  if (in->occurred) {
+    FUZZ_ASSERT(isfinite(in->time_s) && isfinite(in->voltage_V) && isfinite(in->stretch) &&
+                isfinite(in->strain));
+  }
+  const vsc_steady *s = vsc_result_steady(r);
+  if (s->found) {
+    FUZZ_ASSERT(isfinite(s->max_strain) && isfinite(s->residual_strain) && isfinite(s->time_of_max_s));
+  } else {
+    FUZZ_ASSERT(s->note[0] != '\0');
+  }
+  const size_t rows = vsc_result_history_rows(r);
+  const size_t cols = vsc_result_history_cols(r);
+  const double *h = vsc_result_history_data(r);
+  FUZZ_ASSERT(cols == (size_t)(4 + cfg->n_branches));
+  for (size_t i = 0; i < rows * cols; i++) {
+    FUZZ_ASSERT(isfinite(h[i]));
+  }
+  for (size_t j = 0; j < cols; j++) {
+    FUZZ_ASSERT(vsc_result_history_name(r, j) != NULL);
+  }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  vsc_config cfg;
+  cli_origins org;
+  char msg[CLI_MSG_MAX];
+  const int rc = cli_config_parse("fuzz.ini", (const char *)data, size, &cfg, &org, msg, sizeof msg);
+  cli_origins_free(&org);
+  vsc_error err;
+  if (rc != CLI_EXIT_OK || vsc_config_validate(&cfg, &err) != VSC_OK) {
+    return 0; /* fuzz_config covers refused inputs */
+  }
+  if (cfg.voltage.cycles > 2) {
+    cfg.voltage.cycles = 2;
+  }
+  if (cfg.solver.max_steps > 20000) {
+    cfg.solver.max_steps = 20000;
+  }
+  if (cfg.solver.samples_per_segment > 16) {
+    cfg.solver.samples_per_segment = 16;
+  }
+  vsc_run_options opt;
+  vsc_run_options_default(&opt);
+  vsc_result *r = NULL;
+  memset(&err, 0, sizeof err);
+  const int run_rc = vsc_run(&cfg, &opt, &r, &err);
+  FUZZ_ASSERT(run_rc == VSC_OK || run_rc == VSC_INSTABILITY || run_rc == VSC_EINVAL || run_rc == VSC_ENOMEM ||
+              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV);
+  if (run_rc < 0) {
+    FUZZ_ASSERT(r == NULL);
+    FUZZ_ASSERT(err.status == run_rc && err.message[0] != '\0');
+    return 0;
+  }
+  FUZZ_ASSERT(r != NULL);
+  check_result(&cfg, r, run_rc);
+  vsc_result_free(r);
+  return 0;
+}
