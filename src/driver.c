@@ -179,6 +179,8 @@ static void collect_stats(vsc_driver *d) {
   }
 }
 
+double vsc_driver_rtol(const vsc_driver *d) { return d->sp.rtol; }
+
 void vsc_driver_stats(vsc_driver *d, vsc_stats *st) {
   collect_stats(d);
   *st = d->stats;

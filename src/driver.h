@@ -35,6 +35,9 @@ void vsc_driver_free(vsc_driver *d);
 int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
                       double rtol_scale, vsc_track *track, vsc_error *err);
 
+/* The configured relative tolerance (before any rtol_scale). */
+double vsc_driver_rtol(const vsc_driver *d);
+
 /* Statistics accumulated over every call so far. */
 void vsc_driver_stats(vsc_driver *d, vsc_stats *st);
 

@@ -3,10 +3,20 @@
  * The Jacobian is a forward difference of P; P itself is integrated at
  * tighter tolerances than the run so that the difference quotient and the
  * fixed point are accurate (the map contracts slowly when tau >> period,
- * which amplifies the integration error of P by 1/(1 - P')). */
+ * which amplifies the integration error of P by 1/(1 - P')).
+ *
+ * That amplification can exceed any fixed tolerance (tau / period = 3e7:
+ * the map is the identity to 3e-8), so a converged fixed point is checked:
+ * one Newton step with P integrated ten times tighter must move it by less
+ * than STEADY_MAX_REL_ERROR. If not, or if the iteration stalls at the
+ * noise floor of P, the solve is repeated from there with P ten times
+ * tighter, at most STEADY_LEVELS times and never below the tolerance
+ * CVODE can honour; past that the limit cycle is reported as not found,
+ * with the reason, rather than as an inaccurate number. */
 #include "steady.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multiroots.h>
 #include <math.h>
 #include <stdio.h>
@@ -16,6 +26,15 @@
 
 #define STEADY_MAX_ITERS 60
 #define FD_REL_STEP 1e-6
+/* Accuracy check and refinement (see above): each level integrates P ten
+ * times tighter; a fixed point is accepted when a Newton step with a map
+ * ten times tighter still moves it by at most STEADY_MAX_REL_ERROR of its
+ * size (~1e-6 in the strain). RTOL_FLOOR: the smallest relative tolerance
+ * asked of CVODE (a few hundred units of rounding on stretches ~ 3). */
+#define STEADY_LEVELS 3
+#define STEADY_REFINE 0.1
+#define STEADY_MAX_REL_ERROR 1e-6
+#define STEADY_RTOL_FLOOR 1e-14
 
 typedef struct map_ctx {
   vsc_driver *d;
@@ -97,6 +116,87 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
   return rc;
 }
 
+/* How far the fixed point x moves when the map is integrated
+ * STEADY_REFINE times tighter: the max-norm of one Newton step with that
+ * map and the solver's Jacobian J of F. INFINITY when J is singular or
+ * memory runs out; -1 when the integration failed. */
+static double fixed_point_error(map_ctx *mc, const gsl_vector *x, const gsl_matrix *J, int n) {
+  double y0[VSC_MAX_BRANCHES];
+  double y1[VSC_MAX_BRANCHES];
+  for (int i = 0; i < n; i++) {
+    y0[i] = gsl_vector_get(x, (size_t)i);
+  }
+  const double scale = mc->tol_scale;
+  mc->tol_scale = scale * STEADY_REFINE;
+  const int rc = eval_map(mc, y0, y1);
+  mc->tol_scale = scale;
+  if (rc != GSL_SUCCESS) {
+    return -1.0;
+  }
+  gsl_matrix *lu = gsl_matrix_alloc((size_t)n, (size_t)n);
+  gsl_permutation *perm = gsl_permutation_alloc((size_t)n);
+  gsl_vector *f = gsl_vector_alloc((size_t)n);
+  gsl_vector *dx = gsl_vector_alloc((size_t)n);
+  double err = INFINITY;
+  int sign = 0;
+  if (lu && perm && f && dx && gsl_matrix_memcpy(lu, J) == GSL_SUCCESS &&
+      gsl_linalg_LU_decomp(lu, perm, &sign) == GSL_SUCCESS) {
+    for (int i = 0; i < n; i++) {
+      gsl_vector_set(f, (size_t)i, y1[i] - y0[i]);
+    }
+    if (gsl_linalg_LU_solve(lu, perm, f, dx) == GSL_SUCCESS) {
+      err = 0.0;
+      for (int i = 0; i < n; i++) {
+        const double d = fabs(gsl_vector_get(dx, (size_t)i));
+        err = isfinite(d) ? fmax(err, d) : INFINITY;
+      }
+    }
+  }
+  gsl_matrix_free(lu);
+  gsl_permutation_free(perm);
+  gsl_vector_free(f);
+  gsl_vector_free(dx);
+  return err;
+}
+
+static double max_abs(const gsl_vector *v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    m = fmax(m, fabs(gsl_vector_get(v, (size_t)i)));
+  }
+  return m;
+}
+
+/* One hybridsj solve from x at the map tolerance in mc. Returns 1 when
+ * converged, 0 when not (*status: the GSL status that stopped it). */
+static int hybrid_solve(gsl_multiroot_fdfsolver *s, gsl_multiroot_function_fdf *fn, gsl_vector *x, int n,
+                        vsc_steady *out, int *status) {
+  *status = gsl_multiroot_fdfsolver_set(s, fn, x);
+  if (*status != GSL_SUCCESS) {
+    return 0;
+  }
+  /* The guess may already be the fixed point (no voltage, or a run that
+   * ended on the limit cycle): iterating from it would only add noise. */
+  out->map_residual = max_abs(s->f, n);
+  if (out->map_residual <= 1e-14 * max_abs(s->x, n)) {
+    return 1;
+  }
+  for (int iter = 0; iter < STEADY_MAX_ITERS; iter++) {
+    out->iterations++;
+    *status = gsl_multiroot_fdfsolver_iterate(s);
+    if (*status != GSL_SUCCESS) {
+      return 0;
+    }
+    const double xmax = max_abs(s->x, n);
+    out->map_residual = max_abs(s->f, n);
+    if (max_abs(s->dx, n) <= 1e-13 * xmax || out->map_residual <= 1e-14 * xmax) {
+      return 1;
+    }
+  }
+  *status = GSL_EMAXITER;
+  return 0;
+}
+
 int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                      double map_tol_scale, vsc_steady *out, vsc_error *err) {
   memset(out, 0, sizeof *out);
@@ -122,30 +222,32 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
     for (int i = 0; i < n; i++) {
       gsl_vector_set(x, (size_t)i, y_guess[i]);
     }
-    int status = gsl_multiroot_fdfsolver_set(s, &fn, x);
-    int iter = 0;
-    while (status == GSL_SUCCESS && iter < STEADY_MAX_ITERS) {
-      iter++;
-      status = gsl_multiroot_fdfsolver_iterate(s);
-      if (status != GSL_SUCCESS) {
-        break;
+    const double rtol = vsc_driver_rtol(d);
+    int status = GSL_SUCCESS;
+    double fp_err = 0.0;
+    for (int level = 0; level < STEADY_LEVELS; level++) {
+      mc.tol_scale = map_tol_scale * pow(STEADY_REFINE, level);
+      const int more = level + 1 < STEADY_LEVELS && rtol * mc.tol_scale * STEADY_REFINE * STEADY_REFINE >= STEADY_RTOL_FLOOR;
+      out->found = hybrid_solve(s, &fn, x, n, out, &status);
+      if (!out->found && !mc.unstable && !mc.failed && more &&
+          (status == GSL_ENOPROG || status == GSL_ENOPROGJ)) {
+        /* stalled at the noise floor of P: retry with P more accurate */
+        gsl_vector_memcpy(x, s->x);
+        continue;
       }
-      double fmax = 0.0;
-      double dxmax = 0.0;
-      double xmax = 0.0;
-      for (int i = 0; i < n; i++) {
-        fmax = fmax > fabs(gsl_vector_get(s->f, (size_t)i)) ? fmax : fabs(gsl_vector_get(s->f, (size_t)i));
-        dxmax = dxmax > fabs(gsl_vector_get(s->dx, (size_t)i)) ? dxmax : fabs(gsl_vector_get(s->dx, (size_t)i));
-        xmax = xmax > fabs(gsl_vector_get(s->x, (size_t)i)) ? xmax : fabs(gsl_vector_get(s->x, (size_t)i));
+      if (!out->found || rtol * mc.tol_scale * STEADY_REFINE < STEADY_RTOL_FLOOR) {
+        break; /* not converged, or no tighter map to check against */
       }
-      out->map_residual = fmax;
-      if (dxmax <= 1e-13 * xmax || fmax <= 1e-14 * xmax) {
-        status = GSL_SUCCESS;
-        out->found = 1;
+      fp_err = fixed_point_error(&mc, s->x, s->J, n);
+      if (fp_err >= 0.0 && fp_err <= STEADY_MAX_REL_ERROR * max_abs(s->x, n)) {
+        break; /* accurate */
+      }
+      out->found = 0;
+      gsl_vector_memcpy(x, s->x);
+      if (fp_err < 0.0 || !more) {
         break;
       }
     }
-    out->iterations = iter;
     for (int i = 0; i < n; i++) {
       y[i] = gsl_vector_get(s->x, (size_t)i);
     }
@@ -158,9 +260,14 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
       } else if (mc.failed) {
         snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
                  mc.err.message);
+      } else if (status == GSL_SUCCESS) {
+        snprintf(out->note, sizeof out->note,
+                 "limit cycle not determined to accuracy: the cycle map is too close to the identity "
+                 "(tau >> period); a tighter integration still moves it by %.2g",
+                 fp_err);
       } else {
         snprintf(out->note, sizeof out->note, "steady-state iteration did not converge in %d iterations (%s)",
-                 iter, gsl_strerror(status));
+                 out->iterations, gsl_strerror(status));
       }
       return VSC_OK;
     }
@@ -168,7 +275,7 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
   /* One cycle on the limit cycle, tracked, for its metrics. */
   vsc_track tr;
   vsc_track_init(&tr, 0, 0);
-  const int rc = vsc_driver_pieces(d, 0, wf->pieces_per_cycle, n ? y : (double[1]){0.0}, map_tol_scale, &tr, &mc.err);
+  const int rc = vsc_driver_pieces(d, 0, wf->pieces_per_cycle, n ? y : (double[1]){0.0}, mc.tol_scale, &tr, &mc.err);
   if (rc == VSC_OK && tr.n_cycles == 1) {
     out->max_strain = tr.cycles[0].max_strain;
     out->time_of_max_s = tr.cycles[0].time_of_max_s;
