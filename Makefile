@@ -73,7 +73,7 @@ fuzz: fuzz-build
 	./scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
 
 fuzz-ci: fuzz-build
-	./scripts/fuzz.sh build-fuzz 60
+	FUZZ_FLAGS=-seed=1 ./scripts/fuzz.sh build-fuzz 60
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz

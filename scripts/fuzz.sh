@@ -9,6 +9,8 @@
 # with the input saved as BUILD_DIR/fuzz/artifacts/NAME/crash-... : copy it
 # into tests/fuzz/regressions/NAME/ when fixing it, so it stays a test.
 # Prints, per harness, the executions, the time and the corpus size.
+# FUZZ_FLAGS adds libFuzzer flags (make fuzz-ci: -seed=1, so that a CI
+# failure replays the same way locally).
 set -euo pipefail
 build=${1:?usage: scripts/fuzz.sh BUILD_DIR SECONDS [HARNESS...]}
 seconds=${2:?usage: scripts/fuzz.sh BUILD_DIR SECONDS [HARNESS...]}
@@ -45,7 +47,7 @@ for harness in "$@"; do
   echo "== $harness: ${seconds} s, log $log"
   set +e
   "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
-    -print_final_stats=1 -artifact_prefix="$art/" "${dict[@]}" "$work" "${seeds[@]}" >"$log" 2>&1
+    -print_final_stats=1 -artifact_prefix="$art/" ${FUZZ_FLAGS:-} "${dict[@]}" "$work" "${seeds[@]}" >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

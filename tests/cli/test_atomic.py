@@ -95,3 +95,33 @@ def test_output_through_a_symlinked_directory(tmp_path, cfg):
     proc = run("run", "cfg.ini", "--cycles-csv", "via/cycles.csv", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert files_in(tmp_path / "real") == ["cycles.csv"]
+
+
+def test_killed_run_leaves_the_old_target_or_the_complete_new_one(tmp_path, cfg):
+    """A run killed at any moment (SIGKILL: no clean-up possible) leaves the
+    target either as it was or complete, never half-written; at most a
+    hidden temporary '.history.csv.XXXXXX' beside it. Kill times are spread
+    over the whole run, the writing phase included (~120k history rows)."""
+    import subprocess
+    import time
+    from cli_helpers import VISCODEA
+    args = [VISCODEA, "run", "cfg.ini", "--set", "solver.samples_per_segment=2000", "-o", "history.csv"]
+    t0 = time.monotonic()
+    ref = subprocess.run(args, cwd=tmp_path, capture_output=True)
+    duration = time.monotonic() - t0
+    assert ref.returncode == 0, ref.stderr
+    complete = (tmp_path / "history.csv").read_bytes()
+    assert complete.count(b"\n") > 100000
+    for i in range(12):
+        (tmp_path / "history.csv").write_bytes(b"old\n")
+        proc = subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(duration * 1.5 * i / 11)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        got = (tmp_path / "history.csv").read_bytes()
+        assert got in (b"old\n", complete), f"kill {i}: {len(got)} bytes, neither old nor complete"
+        for leftover in tmp_path.iterdir():
+            assert leftover.name in ("cfg.ini", "history.csv") or leftover.name.startswith(".history.csv."), \
+                leftover.name
+            if leftover.name.startswith(".history.csv."):
+                leftover.unlink()
