@@ -338,6 +338,46 @@ VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
                                  int *exists, double *voltage_V,
                                  double *stretch, vsc_error *err);
 
+/* ------------------------------------------------------------------------
+ * Language bindings: heap configurations and struct layouts.
+ *
+ * For callers that cannot embed the structs above (Python's ctypes): the
+ * structs grow between versions, so a binding allocates the configuration
+ * here and reads result fields at the offsets the library reports.
+ * ------------------------------------------------------------------------ */
+
+/** A configuration on the heap, initialised with vsc_config_init().
+ *  The caller owns it and frees it with vsc_config_free(). NULL when out of
+ *  memory. */
+VSC_API vsc_config *vsc_config_new(void);
+
+/** Free a configuration from vsc_config_new(); NULL is accepted. */
+VSC_API void vsc_config_free(vsc_config *cfg);
+
+/** sizeof(vsc_config) in bytes in the linked library. */
+VSC_API size_t vsc_config_sizeof(void);
+
+/** How a field reported by vsc_struct_field() is stored. */
+typedef enum vsc_field_kind {
+  VSC_FIELD_INT = 0,    /**< int */
+  VSC_FIELD_LONG = 1,   /**< long */
+  VSC_FIELD_DOUBLE = 2, /**< double */
+  VSC_FIELD_CHARS = 3   /**< NUL-terminated char array of the reported size */
+} vsc_field_kind;
+
+/** sizeof a public struct given by its C name ("vsc_config", "vsc_error",
+ *  "vsc_cycle", "vsc_instability", "vsc_steady", "vsc_stats",
+ *  "vsc_run_options"), in bytes; 0 for any other name or NULL. */
+VSC_API size_t vsc_struct_size(const char *type);
+
+/** Layout of one field of a public struct: type is its C name (as for
+ *  vsc_struct_size()), field the member name ("max_strain").
+ *  Fills *offset (bytes from the start of the struct), *kind (a
+ *  vsc_field_kind) and *size (bytes); any of them may be NULL.
+ *  Returns VSC_OK, or VSC_EINVAL for an unknown type or field. */
+VSC_API int vsc_struct_field(const char *type, const char *field,
+                             size_t *offset, int *kind, size_t *size);
+
 #ifdef __cplusplus
 }
 #endif
