@@ -63,6 +63,10 @@ target_include_directories(viscodea_static PUBLIC
 target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 
+# ---- install: libraries, headers, viscodea.pc, CMake package, Python ----
+include(cmake/viscodeaInstall.cmake)
+include(cmake/viscodeaDocs.cmake)
+
 # ---- command-line tool ----------------------------------------------------
 if(VISCODEA_BUILD_CLI)
   add_subdirectory(cli)

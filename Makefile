@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install clean deps asan
+.PHONY: all configure build test bench paper install docs clean deps asan
 
 all: build
 
@@ -33,6 +33,10 @@ paper: build
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# API reference (Doxygen, warnings are errors): $(BUILD)/docs/api/html/index.html
+docs: configure
+	cmake --build $(BUILD) --target docs
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build and test run.
 asan:

@@ -17,3 +17,20 @@ if(VISCODEA_BUILD_CLI)
   set_tests_properties(scipy_reference PROPERTIES
     ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea" TIMEOUT 300)
 endif()
+
+# ---- the library as a product (docs/library.md) ------------------------------
+# Python binding (python/) over the build tree's shared library.
+add_test(NAME python_binding
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+set_tests_properties(python_binding PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;VISCODEA_LIBRARY=$<TARGET_FILE:viscodea>;PYTHONDONTWRITEBYTECODE=1;VISCODEA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;VISCODEA_BIN=$<$<TARGET_EXISTS:viscodea_cli>:$<TARGET_FILE:viscodea_cli>>")
+# cmake --install into a temporary prefix; examples/api/*.c built against it
+# with pkg-config and with a CMake project, run and checked; Python from there.
+add_test(NAME install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 600)
+# The API reference builds without a warning: every public symbol documented.
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME api_docs COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/docs/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
+endif()

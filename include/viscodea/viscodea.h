@@ -1,5 +1,6 @@
-/*
- * viscodea: viscoelastic dielectric elastomer actuators under cyclic voltage.
+/**
+ * @file viscodea.h
+ * @brief viscodea: viscoelastic dielectric elastomer actuators under cyclic voltage.
  *
  * Public C API. The library never prints and never exits: every function
  * that can fail returns a status code (vsc_status) and, where it takes a
@@ -22,16 +23,19 @@
 extern "C" {
 #endif
 
+/** Marks the functions exported by the shared library. Building it
+ *  (VISCODEA_BUILDING), every other symbol is hidden; for users of the
+ *  header it is empty. */
 #if defined(VISCODEA_BUILDING) && defined(__GNUC__)
 #define VSC_API __attribute__((visibility("default")))
 #else
 #define VSC_API
 #endif
 
-#define VSC_VERSION_MAJOR 0
-#define VSC_VERSION_MINOR 1
-#define VSC_VERSION_PATCH 0
-#define VSC_VERSION_STRING "0.1.0"
+#define VSC_VERSION_MAJOR 0 /**< major version of this header; the soname is libviscodea.so.MAJOR */
+#define VSC_VERSION_MINOR 1 /**< minor version of this header */
+#define VSC_VERSION_PATCH 0 /**< patch version of this header */
+#define VSC_VERSION_STRING "0.1.0" /**< "MAJOR.MINOR.PATCH" of this header; compare vsc_version() */
 
 /** Version of the library actually linked, "MAJOR.MINOR.PATCH". */
 VSC_API const char *vsc_version(void);
@@ -39,6 +43,8 @@ VSC_API const char *vsc_version(void);
 /* ------------------------------------------------------------------------
  * Status codes: 0 success, > 0 information, < 0 failure.
  * ------------------------------------------------------------------------ */
+/** Every status code once, as X(name, value, text): the enum vsc_status
+ *  and vsc_status_string() are generated from it. */
 #define VSC_STATUS_TABLE(X)                                                   \
   X(VSC_OK, 0, "success")                                                     \
   X(VSC_INSTABILITY, 1,                                                       \
@@ -53,7 +59,12 @@ VSC_API const char *vsc_version(void);
   X(VSC_EUNKNOWN_KEY, -7, "unknown configuration key")                        \
   X(VSC_EMISSING, -8, "a required configuration key is missing")
 
+/** @cond VSC_INTERNAL */
 #define VSC_STATUS_ENUM_(name, value, text) name = value,
+/** @endcond */
+/** Status code returned by the library's functions: VSC_OK (0) success,
+ *  VSC_INSTABILITY (> 0) a result that ended at an instability, negative
+ *  values failures. Names, values and texts: VSC_STATUS_TABLE. */
 typedef enum vsc_status { VSC_STATUS_TABLE(VSC_STATUS_ENUM_) } vsc_status;
 #undef VSC_STATUS_ENUM_
 
@@ -79,7 +90,7 @@ typedef enum vsc_spring_model {
 
 /** A hyperelastic spring. */
 typedef struct vsc_spring {
-  vsc_spring_model model;
+  vsc_spring_model model; /**< strain-energy law */
   double mu_Pa; /**< small-strain shear modulus, Pa (> 0) */
   double jlim;  /**< Gent extension limit of I1 - 3 (> 0); unused for neo-Hookean */
 } vsc_spring;
@@ -89,14 +100,14 @@ typedef struct vsc_spring {
  *  the Gent limit or for a <= 0. */
 VSC_API double vsc_spring_stress(const vsc_spring *spring, double a);
 
-#define VSC_MAX_BRANCHES 16
-#define VSC_NAME_MAX 48
+#define VSC_MAX_BRANCHES 16 /**< most Maxwell branches a configuration holds */
+#define VSC_NAME_MAX 48     /**< size of a branch name buffer, NUL included */
 
 /** A Maxwell branch: spring in series with a Newtonian dashpot of
  *  viscosity eta = tau_s * spring.mu_Pa (Pa s). */
 typedef struct vsc_branch {
   char name[VSC_NAME_MAX]; /**< the NAME of its [branch.NAME] section */
-  vsc_spring spring;
+  vsc_spring spring; /**< the branch's spring, sees lambda / xi */
   double tau_s; /**< relaxation time, s (> 0) */
 } vsc_branch;
 
@@ -105,8 +116,9 @@ typedef enum vsc_waveform_kind {
   VSC_WAVE_TRIANGLE = 0 /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
 } vsc_waveform_kind;
 
+/** The applied voltage, section [voltage]. */
 typedef struct vsc_voltage_params {
-  vsc_waveform_kind waveform;
+  vsc_waveform_kind waveform; /**< shape of one cycle */
   double peak_V;       /**< peak voltage, V (>= 0) */
   double ramp_V_per_s; /**< ramp rate, V/s (> 0) */
   int cycles;          /**< number of cycles (>= 1) */
@@ -162,13 +174,13 @@ typedef struct vsc_config {
   double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
   vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
   /* [voltage] */
-  vsc_voltage_params voltage;
+  vsc_voltage_params voltage; /**< applied voltage */
   /* [solver] */
-  vsc_solver_params solver;
+  vsc_solver_params solver; /**< numerical options */
   /* [geometry] */
-  vsc_geometry_params geometry;
+  vsc_geometry_params geometry; /**< actuator shape */
   /* [circuit] */
-  vsc_circuit_params circuit;
+  vsc_circuit_params circuit; /**< external circuit */
 } vsc_config;
 
 /** Initialise a configuration with every required key unset (NaN / 0) and
@@ -227,11 +239,13 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * Running a simulation.
  * ------------------------------------------------------------------------ */
 
+/** What vsc_run() computes besides the per-cycle metrics. */
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
   int compute_steady; /**< compute the periodic steady state (default 1) */
 } vsc_run_options;
 
+/** Fill opt with the defaults: history recorded, steady state computed. */
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
 
 /** Metrics of one completed voltage cycle. */
@@ -275,6 +289,8 @@ typedef struct vsc_stats {
   long newton_iters; /**< Newton iterations of the equilibrium solve */
 } vsc_stats;
 
+/** Opaque result of vsc_run(): cycles, instability, steady state, history.
+ *  Owned by the caller of vsc_run(), freed with vsc_result_free(). */
 typedef struct vsc_result vsc_result;
 
 /** Simulate cfg (validated first). On VSC_OK or VSC_INSTABILITY, *out holds
@@ -283,14 +299,18 @@ typedef struct vsc_result vsc_result;
 VSC_API int vsc_run(const vsc_config *cfg, const vsc_run_options *opt,
                     vsc_result **out, vsc_error *err);
 
+/** Free a result and everything its accessors returned; NULL is accepted. */
 VSC_API void vsc_result_free(vsc_result *res);
 
 /** Number of completed cycles (fewer than configured after an instability). */
 VSC_API int vsc_result_n_cycles(const vsc_result *res);
 /** Cycle i, 0-based; NULL when out of range. Owned by res. */
 VSC_API const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i);
+/** The instability that ended the run (occurred = 0 if none). Owned by res. */
 VSC_API const vsc_instability *vsc_result_instability(const vsc_result *res);
+/** The periodic steady state (found = 0 if not computed). Owned by res. */
 VSC_API const vsc_steady *vsc_result_steady(const vsc_result *res);
+/** Solver statistics of the run. Owned by res. */
 VSC_API const vsc_stats *vsc_result_stats(const vsc_result *res);
 /** Maximum strain of the first cycle; NaN when no cycle completed. */
 VSC_API double vsc_result_first_max_strain(const vsc_result *res);
@@ -303,7 +323,9 @@ VSC_API double vsc_result_shift(const vsc_result *res);
  *  time_s, voltage_V, stretch, one xi per branch, areal_strain.
  *  Empty (rows = 0) when record_history was 0. */
 VSC_API size_t vsc_result_history_rows(const vsc_result *res);
+/** Number of history columns (see vsc_result_history_rows()). */
 VSC_API size_t vsc_result_history_cols(const vsc_result *res);
+/** The history, rows x cols doubles in row-major order. Owned by res. */
 VSC_API const double *vsc_result_history_data(const vsc_result *res);
 /** Column name with its unit, e.g. "time_s", "xi_beta"; NULL out of range. */
 VSC_API const char *vsc_result_history_name(const vsc_result *res, size_t col);

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Installs viscodea into a temporary prefix and uses it from outside the
+# build tree: builds examples/api/*.c with pkg-config (shared) and with a
+# separate CMake project (shared and static), runs them and checks their
+# output; then runs the Python binding's tests from the installed package.
+#
+# usage: test_install.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
+here="$src/tests/install"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/viscodea-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix="$tmp/prefix"
+# Nothing from the build tree may leak into what is tested below.
+unset VISCODEA_LIBRARY LD_LIBRARY_PATH PYTHONPATH PKG_CONFIG_PATH
+
+cmake --install "$build" --prefix "$prefix" >"$tmp/install.log"
+
+fail() { echo "test_install: $*" >&2; exit 1; }
+
+pc=$(find "$prefix" -name viscodea.pc)
+[ -n "$pc" ] || fail "no viscodea.pc installed"
+libdir=$(dirname "$(dirname "$pc")")
+for f in "$prefix/include/viscodea/viscodea.h" "$libdir/libviscodea.a" "$libdir/libviscodea.so" \
+         "$libdir/cmake/viscodea/viscodeaConfig.cmake"; do
+  [ -e "$f" ] || fail "not installed: $f"
+done
+soname=$(readelf -d "$libdir/libviscodea.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
+[ "$soname" = "libviscodea.so.0" ] || fail "soname '$soname', expected libviscodea.so.0"
+[ -e "$libdir/$soname" ] || fail "no $libdir/$soname"
+# Only the public vsc_ API is exported.
+extra=$(nm -D --defined-only "$libdir/libviscodea.so" | awk '{print $3}' | grep -v '^vsc_' || true)
+[ -z "$extra" ] || fail "symbols exported beyond vsc_*: $extra"
+# Man pages of the CLI, when docs/ has them.
+for m in "$src"/docs/*.1; do
+  [ -e "$m" ] || continue
+  [ -e "$prefix/share/man/man1/$(basename "$m")" ] || fail "man page $(basename "$m") not installed"
+done
+
+export PKG_CONFIG_PATH="$libdir/pkgconfig"
+[ "$(pkg-config --modversion viscodea)" = "$(sed -n 's/^project(viscodea VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")" ] \
+  || fail "pkg-config --modversion disagrees with CMakeLists.txt"
+
+run_check() { # NAME EXE...: run the example(s), check the output
+  local name=$1; shift
+  : >"$tmp/out.txt"
+  if [ "$name" = first_cycle ]; then
+    "$@" >>"$tmp/out.txt" && "$@" grease >>"$tmp/out.txt"
+  else
+    "$@" >>"$tmp/out.txt"
+  fi || fail "$* failed"
+  /usr/bin/python3 "$here/check_examples.py" "$name" "$tmp/out.txt" || fail "$* printed wrong values"
+}
+
+n=0
+for c in "$src"/examples/api/*.c; do
+  name=$(basename "$c" .c)
+  # pkg-config, shared library, found at run time through LD_LIBRARY_PATH.
+  cc -std=c11 -Wall -Wextra -Wpedantic -Werror -pthread $(pkg-config --cflags viscodea) \
+     "$c" -o "$tmp/$name.pc" $(pkg-config --libs viscodea) || fail "pkg-config build of $name"
+  LD_LIBRARY_PATH="$libdir" run_check "$name" "$tmp/$name.pc"
+  ldd_line=$(LD_LIBRARY_PATH="$libdir" ldd "$tmp/$name.pc" | grep libviscodea)
+  case "$ldd_line" in *"$libdir/"*) ;; *) fail "$name.pc loads $ldd_line, not the installed library" ;; esac
+  # pkg-config --static, linked against libviscodea.a.
+  cc -std=c11 -Wall -Wextra -Werror -pthread $(pkg-config --cflags viscodea) "$c" -o "$tmp/$name.pcs" \
+     $(pkg-config --static --libs viscodea | sed "s/-lviscodea/-Wl,-Bstatic -lviscodea -Wl,-Bdynamic/") \
+     || fail "pkg-config --static build of $name"
+  if ldd "$tmp/$name.pcs" | grep -q libviscodea; then fail "$name.pcs is not static in viscodea"; fi
+  run_check "$name" "$tmp/$name.pcs"
+  n=$((n + 1))
+done
+[ "$n" -gt 0 ] || fail "no examples/api/*.c"
+
+# A separate CMake project: find_package(viscodea), both targets.
+cmake -S "$here/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DEXAMPLES_DIR="$src/examples/api" >"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "CMake consumer configure"; }
+cmake --build "$tmp/consumer" -j2 >>"$tmp/consumer.log" 2>&1 || { cat "$tmp/consumer.log"; fail "CMake consumer build"; }
+for c in "$src"/examples/api/*.c; do
+  name=$(basename "$c" .c)
+  run_check "$name" "$tmp/consumer/${name}_shared"
+  run_check "$name" "$tmp/consumer/${name}_static"
+  ldd "$tmp/consumer/${name}_shared" | grep -q "$libdir/libviscodea.so.0" \
+    || fail "${name}_shared does not load the installed library"
+done
+
+# Python: the installed package, from outside the source tree.
+pydir=$(dirname "$(find "$prefix" -path '*/viscodea/__init__.py')")
+pydir=$(dirname "$pydir")
+( cd "$tmp" && PYTHONPATH="$pydir" VISCODEA_EXPECT_PREFIX="$prefix" PYTHONDONTWRITEBYTECODE=1 \
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider "$src/python/tests" ) || fail "Python tests from the installed prefix"
+echo "test_install: ok ($n examples, pkg-config shared + static, CMake shared + static, Python)"
