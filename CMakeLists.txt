@@ -67,6 +67,10 @@ set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 include(cmake/viscodeaInstall.cmake)
 include(cmake/viscodeaDocs.cmake)
 
+if(VISCODEA_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # ---- command-line tool ----------------------------------------------------
 if(VISCODEA_BUILD_CLI)
   add_subdirectory(cli)
@@ -74,7 +78,6 @@ endif()
 
 # ---- tests and benchmarks -------------------------------------------------
 if(VISCODEA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)

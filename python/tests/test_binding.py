@@ -276,3 +276,16 @@ def test_threads(hydrogel):
         t.join()
     assert out == serial
     assert len({s["first_max_strain"] for s in serial}) == 3
+
+
+def test_plot_example(tmp_path):
+    """examples/python/plot_history.py draws the strain history."""
+    script = os.path.join(os.environ["VISCODEA_EXAMPLES"], "python", "plot_history.py")
+    png = tmp_path / "strain.png"
+    ini = os.path.join(os.environ["VISCODEA_EXAMPLES"], "paper-hydrogel.ini")
+    out = subprocess.run([sys.executable, script, ini, "-o", str(png)], capture_output=True, text=True,
+                         cwd=str(tmp_path))
+    assert out.returncode == 0, out.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    first = float(re.search(r"as configured\s+first max (\S+) %", out.stdout).group(1)) / 100
+    assert abs(first - REF_FIRST_MAX["hydrogel"]) <= REF_TOL + 5e-7  # printed to 4 decimals of a percent

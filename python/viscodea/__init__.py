@@ -589,10 +589,14 @@ class Result:
             }
         else:
             self.instability = None
+        iterations = lib.read(st, "vsc_steady", "iterations", _INT)
         self.steady = {
             "found": found,
-            "iterations": lib.read(st, "vsc_steady", "iterations", _INT),
-            "map_residual": _finite(lib.read(st, "vsc_steady", "map_residual", _DOUBLE)),
+            "iterations": iterations,
+            # As `run --json`: no residual when the root finder never ran.
+            "map_residual": _finite(lib.read(st, "vsc_steady", "map_residual", _DOUBLE))
+            if found or iterations > 0
+            else None,
             "time_of_max": _finite(lib.read(st, "vsc_steady", "time_of_max_s", _DOUBLE)) if found else None,
             "note": lib.read(st, "vsc_steady", "note", _CHARS),
         }

@@ -87,6 +87,8 @@ done
 # Python: the installed package, from outside the source tree.
 pydir=$(dirname "$(find "$prefix" -path '*/viscodea/__init__.py')")
 pydir=$(dirname "$pydir")
+cli_bin=""; [ -x "$prefix/bin/viscodea" ] && cli_bin="$prefix/bin/viscodea"
 ( cd "$tmp" && PYTHONPATH="$pydir" VISCODEA_EXPECT_PREFIX="$prefix" PYTHONDONTWRITEBYTECODE=1 \
+    VISCODEA_BIN="$cli_bin" VISCODEA_EXAMPLES="$src/examples" \
     /usr/bin/python3 -m pytest -q -p no:cacheprovider "$src/python/tests" ) || fail "Python tests from the installed prefix"
 echo "test_install: ok ($n examples, pkg-config shared + static, CMake shared + static, Python)"
