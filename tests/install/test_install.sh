@@ -10,7 +10,7 @@ build=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
 here="$src/tests/install"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/viscodea-install.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+[ -n "${VISCODEA_KEEP_TMP:-}" ] || trap 'rm -rf "$tmp"' EXIT
 prefix="$tmp/prefix"
 # Nothing from the build tree may leak into what is tested below.
 unset VISCODEA_LIBRARY LD_LIBRARY_PATH PYTHONPATH PKG_CONFIG_PATH
@@ -32,6 +32,10 @@ soname=$(readelf -d "$libdir/libviscodea.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/
 # Only the public vsc_ API is exported.
 extra=$(nm -D --defined-only "$libdir/libviscodea.so" | awk '{print $3}' | grep -v '^vsc_' || true)
 [ -z "$extra" ] || fail "symbols exported beyond vsc_*: $extra"
+# ...and each of them is declared in the installed header, and vice versa.
+exported=$(nm -D --defined-only "$libdir/libviscodea.so" | awk '{print $3}' | sort)
+declared=$(sed -n 's/^VSC_API[^(]*[ *]\(vsc_[A-Za-z0-9_]*\)(.*/\1/p' "$prefix/include/viscodea/viscodea.h" | sort)
+[ "$exported" = "$declared" ] || fail "exported and declared functions differ: $(diff <(echo "$exported") <(echo "$declared") | grep '^[<>]' | tr '\n' ' ')"
 # Man pages of the CLI, when docs/ has them.
 for m in "$src"/docs/*.1; do
   [ -e "$m" ] || continue
@@ -60,13 +64,17 @@ for c in "$src"/examples/api/*.c; do
   cc -std=c11 -Wall -Wextra -Wpedantic -Werror -pthread $(pkg-config --cflags viscodea) \
      "$c" -o "$tmp/$name.pc" $(pkg-config --libs viscodea) || fail "pkg-config build of $name"
   LD_LIBRARY_PATH="$libdir" run_check "$name" "$tmp/$name.pc"
-  ldd_line=$(LD_LIBRARY_PATH="$libdir" ldd "$tmp/$name.pc" | grep libviscodea)
-  case "$ldd_line" in *"$libdir/"*) ;; *) fail "$name.pc loads $ldd_line, not the installed library" ;; esac
+  deps=$(LD_LIBRARY_PATH="$libdir" ldd "$tmp/$name.pc")
+  case "$deps" in *"libviscodea.so.0 => $libdir/libviscodea.so.0"*) ;;
+    *) fail "$name.pc does not load the installed library: $deps" ;; esac
   # pkg-config --static, linked against libviscodea.a.
   cc -std=c11 -Wall -Wextra -Werror -pthread $(pkg-config --cflags viscodea) "$c" -o "$tmp/$name.pcs" \
      $(pkg-config --static --libs viscodea | sed "s/-lviscodea/-Wl,-Bstatic -lviscodea -Wl,-Bdynamic/") \
      || fail "pkg-config --static build of $name"
-  if ldd "$tmp/$name.pcs" | grep -q libviscodea; then fail "$name.pcs is not static in viscodea"; fi
+  # (ldd's output is captured first: grep -q would close the pipe early
+  # and pipefail would then see ldd die of SIGPIPE.)
+  deps=$(ldd "$tmp/$name.pcs")
+  case "$deps" in *libviscodea*) fail "$name.pcs is not static in viscodea" ;; esac
   run_check "$name" "$tmp/$name.pcs"
   n=$((n + 1))
 done
@@ -80,8 +88,10 @@ for c in "$src"/examples/api/*.c; do
   name=$(basename "$c" .c)
   run_check "$name" "$tmp/consumer/${name}_shared"
   run_check "$name" "$tmp/consumer/${name}_static"
-  ldd "$tmp/consumer/${name}_shared" | grep -q "$libdir/libviscodea.so.0" \
-    || fail "${name}_shared does not load the installed library"
+  deps=$(ldd "$tmp/consumer/${name}_shared")
+  case "$deps" in *"$libdir/libviscodea.so.0"*) ;; *) fail "${name}_shared does not load the installed library" ;; esac
+  deps=$(ldd "$tmp/consumer/${name}_static")
+  case "$deps" in *libviscodea*) fail "${name}_static is not static in viscodea" ;; esac
 done
 
 # Python: the installed package, from outside the source tree.
