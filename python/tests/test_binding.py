@@ -289,3 +289,15 @@ def test_plot_example(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     first = float(re.search(r"as configured\s+first max (\S+) %", out.stdout).group(1)) / 100
     assert abs(first - REF_FIRST_MAX["hydrogel"]) <= REF_TOL + 5e-7  # printed to 4 decimals of a percent
+
+
+def test_layout_mismatch_is_detected():
+    """The binding reads result fields at the offsets the library reports;
+    a field the library lacks, or of another type, is an error, not garbage."""
+    lib = viscodea._lib()
+    with pytest.raises(viscodea.ViscodeaError, match="versions differ"):
+        lib.field("vsc_cycle", "no_such_field", viscodea._DOUBLE)
+    with pytest.raises(viscodea.ViscodeaError, match="versions differ"):
+        lib.field("vsc_cycle", "max_strain", viscodea._INT)
+    with pytest.raises(viscodea.ViscodeaError, match="does not describe"):
+        lib.size("vsc_result")
