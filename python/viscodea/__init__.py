@@ -169,7 +169,7 @@ class _Lib:
     def field(self, type_name, field, kind):
         """(offset, ctype or None for chars, size) of type_name.field, checked
         against the kind this binding expects."""
-        k = (type_name, field)
+        k = (type_name, field, kind)
         if k not in self._fields:
             off, knd, size = ctypes.c_size_t(), ctypes.c_int(), ctypes.c_size_t()
             rc = self.L.vsc_struct_field(
