@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install clean deps asan valgrind fuzz fuzz-ci fuzz-build
+.PHONY: all configure build test bench paper install docs clean deps asan valgrind fuzz fuzz-ci fuzz-build
 
 all: build
 
@@ -33,6 +33,10 @@ paper: build
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# API reference (Doxygen, warnings are errors): $(BUILD)/docs/api/html/index.html
+docs: configure
+	cmake --build $(BUILD) --target docs
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build and the whole test
 # suite on it, the CLI tests included (the binary they spawn is
