@@ -44,16 +44,25 @@ docs: configure
 # build-asan/sanitizer-logs, so that one from a process whose exit status a
 # test does not look at still fails the target; exitcode=99 makes the
 # others visible as a wrong exit status too.
+# The Python binding loads the instrumented libviscodea.so into an
+# uninstrumented python3: it runs with the ASan runtime preloaded and
+# without leak detection (the interpreter's own allocations at exit are not
+# ours; the C tests cover the library's leaks). `install` builds programs
+# against the installed library with plain flags, which cannot load an ASan
+# library: it runs in `make test` only.
 ASAN_LOGS = $(CURDIR)/build-asan/sanitizer-logs
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$(ASAN_LOGS)/asan \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan
+ASAN_PY_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) \
+  ASAN_OPTIONS=detect_leaks=0:exitcode=99:log_path=$(ASAN_LOGS)/asan-python \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan-python
 asan:
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
 	rm -rf $(ASAN_LOGS) && mkdir -p $(ASAN_LOGS)
-	cd build-asan && \
-	  ASAN_OPTIONS=detect_leaks=1:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$(ASAN_LOGS)/asan \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan \
-	  ctest --output-on-failure -j$(JOBS)
+	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j$(JOBS) -E '^(python_binding|install)$$'
+	cd build-asan && $(ASAN_PY_ENV) ctest --output-on-failure -R '^python_binding$$'
 	@if [ -n "$$(ls -A $(ASAN_LOGS))" ]; then \
 	  echo "sanitizer reports:"; cat $(ASAN_LOGS)/*; exit 1; \
 	else echo "asan: no sanitizer report"; fi
