@@ -15,6 +15,10 @@
 #include "spring.h"
 #include "viscodea/viscodea.h"
 
+/* epsilon_0, F/m (CODATA 2018), and the largest permittivity accepted. */
+#define VSC_VACUUM_PERMITTIVITY_F_PER_M 8.8541878128e-12
+#define VSC_MAX_PERMITTIVITY_F_PER_M 1e-6
+
 #if defined(__GNUC__)
 __attribute__((format(printf, 4, 5)))
 #endif
@@ -544,9 +548,21 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
     return set_error(err, VSC_EINVAL, "elastomer.prestretch",
                      "elastomer.prestretch = %g: must be > 1 (equibiaxial prestretch)", cfg->prestretch);
   }
-  if (!(cfg->permittivity_F_per_m > 0.0)) {
-    return set_error(err, VSC_EINVAL, "elastomer.permittivity", "elastomer.permittivity = %g: must be > 0 (F/m)",
-                     cfg->permittivity_F_per_m);
+  /* No dielectric is below the vacuum (relative permittivity >= 1), and
+   * none far above 1e5 times it: a value outside is a unit slip (most
+   * often the relative permittivity itself, "4.7"), whose results would
+   * look plausible and be wrong by ten orders of magnitude. */
+  if (!(cfg->permittivity_F_per_m >= VSC_VACUUM_PERMITTIVITY_F_PER_M * 0.999)) {
+    return set_error(err, VSC_EINVAL, "elastomer.permittivity",
+                     "elastomer.permittivity = %g: must be > 0 and at least the vacuum permittivity %.4g F/m "
+                     "(absolute permittivity: relative permittivity x 8.854e-12)",
+                     cfg->permittivity_F_per_m, VSC_VACUUM_PERMITTIVITY_F_PER_M);
+  }
+  if (!(cfg->permittivity_F_per_m <= VSC_MAX_PERMITTIVITY_F_PER_M)) {
+    return set_error(err, VSC_EINVAL, "elastomer.permittivity",
+                     "elastomer.permittivity = %g: must be at most %g F/m (relative permittivity 1e5); it is the "
+                     "absolute permittivity, relative permittivity x 8.854e-12 F/m",
+                     cfg->permittivity_F_per_m, VSC_MAX_PERMITTIVITY_F_PER_M);
   }
   if ((rc = check_spring(&cfg->equilibrium, "equilibrium", cfg->prestretch, err)) != VSC_OK) {
     return rc;

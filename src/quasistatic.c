@@ -48,7 +48,12 @@ int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode, double 
   if (f < 0.0) {
     return fail(err, VSC_EINVAL, "no real voltage holds stretch", stretch, " (it needs a compressive load)");
   }
-  *voltage_V = sqrt(f / m.c_F_per_m3);
+  const double v = sqrt(f / m.c_F_per_m3);
+  if (!isfinite(v)) {
+    return fail(err, VSC_EINVAL, "the voltage that holds stretch", stretch,
+                " overflows (permittivity / thickness^2 too small)");
+  }
+  *voltage_V = v;
   return VSC_OK;
 }
 
@@ -92,7 +97,12 @@ int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exist
     return fail(err, VSC_ENOCONV, "fold search failed from stretch", m.lp, "");
   }
   if (*exists) {
-    *voltage_V = sqrt(f_f / m.c_F_per_m3);
+    const double v = sqrt(f_f / m.c_F_per_m3);
+    if (!isfinite(v)) {
+      return fail(err, VSC_EINVAL, "the critical voltage at stretch", lam_f,
+                  " overflows (permittivity / thickness^2 too small)");
+    }
+    *voltage_V = v;
     *stretch = lam_f;
   }
   return VSC_OK;

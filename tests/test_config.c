@@ -91,6 +91,10 @@ int main(void) {
   expect_invalid("elastomer", "thickness", "-1e-3", VSC_EINVAL, "> 0");
   expect_invalid("elastomer", "prestretch", "1", VSC_EINVAL, "> 1");
   expect_invalid("elastomer", "permittivity", "0", VSC_EINVAL, "> 0");
+  /* a unit slip: below the vacuum permittivity, or a relative permittivity */
+  expect_invalid("elastomer", "permittivity", "4.9e-324", VSC_EINVAL, "vacuum permittivity");
+  expect_invalid("elastomer", "permittivity", "8.8e-12", VSC_EINVAL, "vacuum permittivity");
+  expect_invalid("elastomer", "permittivity", "4.7", VSC_EINVAL, "relative permittivity");
   expect_invalid("equilibrium", "mu", "0", VSC_EINVAL, "> 0");
   expect_invalid("branch.beta", "mu", "-5", VSC_EINVAL, "> 0");
   expect_invalid("branch.beta", "tau", "0", VSC_EINVAL, "> 0");

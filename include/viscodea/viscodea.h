@@ -164,7 +164,7 @@ typedef struct vsc_config {
   /* [elastomer] */
   double thickness_m;          /**< H0, unstretched elastomer thickness, m */
   double prestretch;           /**< lambda_p, equibiaxial prestretch (> 1) */
-  double permittivity_F_per_m; /**< epsilon, F/m */
+  double permittivity_F_per_m; /**< epsilon, F/m: absolute, from the vacuum permittivity 8.854e-12 to 1e-6 */
   /* [equilibrium] */
   vsc_spring equilibrium; /**< spring alpha, sees lambda */
   /* [branch.NAME] */

@@ -1,4 +1,6 @@
-/* Fuzz harness: a configuration file that passes validation, simulated.
+/* Fuzz harness: a configuration file that passes validation, simulated,
+ * and its quasi-static curves (critical voltage, equilibrium stretch and
+ * voltage, both limits).
  * Reads the input as cli/config_file.c does, then runs vsc_run() on it with
  * the cost capped (at most 2 cycles, solver.max_steps <= 20000, 16 history
  * samples per piece) so that one input takes milliseconds, not minutes.
@@ -54,6 +56,51 @@ static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
   }
 }
 
+/* The quasi-static functions on a valid configuration: documented status,
+ * finite outputs, and stretch(V), voltage(stretch), stretch(voltage)
+ * returns to the same stretch on the rising branch (at half the critical
+ * voltage, or at 1 V without a fold). */
+static void check_quasistatic(const vsc_config *cfg) {
+  for (int mode = 0; mode < 2; mode++) {
+    vsc_error err;
+    int exists = 0;
+    double vc = NAN;
+    double lc = NAN;
+    int rc = vsc_critical_voltage(cfg, (vsc_quasistatic)mode, &exists, &vc, &lc, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_ENOCONV || rc == VSC_ENOEQUIL || rc == VSC_EINVAL);
+    if (rc != VSC_OK) {
+      FUZZ_ASSERT(err.message[0] != '\0');
+      continue;
+    }
+    if (exists) {
+      FUZZ_ASSERT(isfinite(vc) && vc > 0.0 && isfinite(lc) && lc > 0.0);
+    }
+    const double v = exists ? 0.5 * vc : 1.0;
+    double lam = NAN;
+    rc = vsc_equilibrium_stretch(cfg, (vsc_quasistatic)mode, v, &lam, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_ENOCONV || rc == VSC_ENOEQUIL || rc == VSC_EINVAL);
+    if (rc != VSC_OK) {
+      FUZZ_ASSERT(err.message[0] != '\0');
+      continue;
+    }
+    FUZZ_ASSERT(isfinite(lam) && lam > 0.0);
+    FUZZ_ASSERT(!exists || lam <= lc);
+    double back = NAN;
+    rc = vsc_equilibrium_voltage(cfg, (vsc_quasistatic)mode, lam, &back, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_EINVAL);
+    if (rc == VSC_OK) {
+      /* Back to the stretch: V(lambda) may be below the resolution of
+       * lambda (a tiny permittivity), so compare stretches, which the
+       * solve gets to ~1e-14 relative. */
+      FUZZ_ASSERT(isfinite(back) && back >= 0.0);
+      double lam2 = NAN;
+      rc = vsc_equilibrium_stretch(cfg, (vsc_quasistatic)mode, back, &lam2, &err);
+      FUZZ_ASSERT(rc == VSC_OK);
+      FUZZ_ASSERT(fabs(lam2 - lam) <= 1e-9 * lam);
+    }
+  }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   vsc_config cfg;
   cli_origins org;
@@ -64,6 +111,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (rc != CLI_EXIT_OK || vsc_config_validate(&cfg, &err) != VSC_OK) {
     return 0; /* fuzz_config covers refused inputs */
   }
+  check_quasistatic(&cfg);
   if (cfg.voltage.cycles > 2) {
     cfg.voltage.cycles = 2;
   }

@@ -49,6 +49,8 @@ static int run_file(const char *path) {
   }
   memcpy(exact, buf, len);
   free(buf);
+  /* Named before it runs: a failure aborts, and this says which input. */
+  fprintf(stderr, "replay: %s\n", path);
   LLVMFuzzerTestOneInput(exact, len);
   free(exact);
   return 0;
