@@ -1,0 +1,2 @@
+# placeholder until the CLI lands on main
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)

@@ -1,0 +1,14 @@
+# Sweep engine, stability curves (issue #5): a static library shared by the
+# viscodea executable and the unit tests in tests/cli/. Included from
+# cli/CMakeLists.txt.
+find_package(OpenMP COMPONENTS C)
+add_library(viscodea_cli_sweep STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_spec.c
+  ${CMAKE_CURRENT_LIST_DIR}/sweep_engine.c
+  ${CMAKE_CURRENT_LIST_DIR}/stability.c)
+target_include_directories(viscodea_cli_sweep PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_link_libraries(viscodea_cli_sweep PUBLIC viscodea_static)
+target_compile_options(viscodea_cli_sweep PRIVATE ${VISCODEA_WARNINGS})
+if(OpenMP_C_FOUND)
+  target_link_libraries(viscodea_cli_sweep PUBLIC OpenMP::OpenMP_C)
+endif()

@@ -1,0 +1,350 @@
+/* --vary parsing, case expansion and CSV rows (see sweep_spec.h). */
+#include "sweep_spec.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+void sweep_spec_init(sweep_spec *s) {
+  memset(s, 0, sizeof *s);
+  s->n_cases = 1;
+}
+
+void sweep_spec_free(sweep_spec *s) {
+  for (int a = 0; a < s->n_axes; a++) {
+    free(s->axis[a].values);
+  }
+  sweep_spec_init(s);
+}
+
+static int bad(char *msg, size_t len, const char *fmt, ...) {
+  if (msg && len) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, len, fmt, ap);
+    va_end(ap);
+  }
+  return -1;
+}
+
+/* Split "a.b.c" at the last dot; 0 on success. */
+static int split_dotted(const char *dotted, char *section, size_t ns, char *key, size_t nk) {
+  const char *dot = strrchr(dotted, '.');
+  if (dot == NULL || dot == dotted || dot[1] == '\0' || (size_t)(dot - dotted) >= ns || strlen(dot + 1) >= nk) {
+    return -1;
+  }
+  memcpy(section, dotted, (size_t)(dot - dotted));
+  section[dot - dotted] = '\0';
+  snprintf(key, nk, "%s", dot + 1);
+  return 0;
+}
+
+static int set_text(vsc_config *cfg, const char *dotted, const char *value, vsc_error *err) {
+  char section[SWEEP_KEY_MAX];
+  char key[SWEEP_KEY_MAX];
+  if (split_dotted(dotted, section, sizeof section, key, sizeof key) != 0) {
+    if (err) {
+      err->status = VSC_EINVAL;
+      snprintf(err->key, sizeof err->key, "%.*s", (int)sizeof err->key - 1, dotted);
+      snprintf(err->message, sizeof err->message, "'%s': expected SECTION.KEY", dotted);
+    }
+    return VSC_EINVAL;
+  }
+  return vsc_config_set(cfg, section, key, value, err);
+}
+
+static int parse_number(const char *text, double *v) {
+  char *end = NULL;
+  errno = 0;
+  *v = strtod(text, &end);
+  return (end == text || *end != '\0' || errno == ERANGE || !isfinite(*v)) ? -1 : 0;
+}
+
+static int parse_count(const char *text, long *n) {
+  char *end = NULL;
+  errno = 0;
+  *n = strtol(text, &end, 10);
+  return (end == text || *end != '\0' || errno == ERANGE) ? -1 : 0;
+}
+
+/* Fill values from "start:stop:count". */
+static int expand_range(sweep_axis *ax, const char *list, char *msg, size_t len) {
+  char buf[3][SWEEP_VALUE_MAX];
+  const char *p = list;
+  for (int i = 0; i < 3; i++) {
+    const char *q = (i < 2) ? strchr(p, ':') : p + strlen(p);
+    if (q == NULL || (size_t)(q - p) >= SWEEP_VALUE_MAX) {
+      return bad(msg, len, "--vary %s=%s: expected start:stop:count", ax->key, list);
+    }
+    memcpy(buf[i], p, (size_t)(q - p));
+    buf[i][q - p] = '\0';
+    p = q + 1;
+  }
+  double lo = 0.0;
+  double hi = 0.0;
+  long count = 0;
+  if (parse_number(buf[0], &lo) != 0 || parse_number(buf[1], &hi) != 0) {
+    return bad(msg, len, "--vary %s=%s: start and stop must be finite numbers", ax->key, list);
+  }
+  if (parse_count(buf[2], &count) != 0 || count < 1 || count > SWEEP_MAX_CASES) {
+    return bad(msg, len, "--vary %s=%s: count must be a whole number from 1 to %ld", ax->key, list,
+               SWEEP_MAX_CASES);
+  }
+  if (count == 1 && lo != hi) {
+    return bad(msg, len, "--vary %s=%s: a count of 1 needs start = stop", ax->key, list);
+  }
+  ax->values = calloc((size_t)count, sizeof *ax->values);
+  if (ax->values == NULL) {
+    return bad(msg, len, "--vary %s: out of memory", ax->key);
+  }
+  ax->n = (int)count;
+  for (long i = 0; i < count; i++) {
+    /* start + i (stop - start)/(count - 1), with both ends exact. */
+    double v = lo;
+    if (i == count - 1) {
+      v = hi;
+    } else if (i > 0) {
+      v = lo + (hi - lo) * ((double)i / (double)(count - 1));
+    }
+    sweep_format_double(ax->values[i], SWEEP_VALUE_MAX, v);
+  }
+  return 0;
+}
+
+/* Fill values from "v1,v2,...". */
+static int expand_list(sweep_axis *ax, const char *list, char *msg, size_t len) {
+  long n = 1;
+  for (const char *p = list; *p; p++) {
+    n += (*p == ',');
+  }
+  ax->values = calloc((size_t)n, sizeof *ax->values);
+  if (ax->values == NULL) {
+    return bad(msg, len, "--vary %s: out of memory", ax->key);
+  }
+  ax->n = (int)n;
+  const char *p = list;
+  for (long i = 0; i < n; i++) {
+    const char *q = strchr(p, ',');
+    if (q == NULL) {
+      q = p + strlen(p);
+    }
+    if (q == p) {
+      return bad(msg, len, "--vary %s=%s: empty value (value %ld)", ax->key, list, i + 1);
+    }
+    if ((size_t)(q - p) >= SWEEP_VALUE_MAX) {
+      return bad(msg, len, "--vary %s: value %ld is longer than %d characters", ax->key, i + 1,
+                 SWEEP_VALUE_MAX - 1);
+    }
+    memcpy(ax->values[i], p, (size_t)(q - p));
+    ax->values[i][q - p] = '\0';
+    p = q + 1;
+  }
+  return 0;
+}
+
+int sweep_spec_add(sweep_spec *s, const char *arg, const vsc_config *base, char *msg, size_t msg_len) {
+  if (s->n_axes >= SWEEP_MAX_AXES) {
+    return bad(msg, msg_len, "--vary: at most %d keys can be varied", SWEEP_MAX_AXES);
+  }
+  const char *eq = strchr(arg, '=');
+  if (eq == NULL || eq == arg || eq[1] == '\0') {
+    return bad(msg, msg_len, "--vary '%s': expected KEY=v1,v2,... or KEY=start:stop:count", arg);
+  }
+  sweep_axis ax;
+  memset(&ax, 0, sizeof ax);
+  if ((size_t)(eq - arg) >= sizeof ax.key) {
+    return bad(msg, msg_len, "--vary: key '%.*s' is too long", (int)(eq - arg), arg);
+  }
+  memcpy(ax.key, arg, (size_t)(eq - arg));
+  ax.key[eq - arg] = '\0';
+  for (int a = 0; a < s->n_axes; a++) {
+    if (strcmp(s->axis[a].key, ax.key) == 0) {
+      return bad(msg, msg_len, "--vary %s is given twice: list all its values in one --vary", ax.key);
+    }
+  }
+  /* A key of a [branch.NAME] the configuration does not have would
+   * silently create a half-defined branch: refuse it. */
+  if (strncmp(ax.key, "branch.", 7) == 0) {
+    const char *name = ax.key + 7;
+    const char *dot = strrchr(name, '.');
+    int found = 0;
+    for (int b = 0; dot && b < base->n_branches; b++) {
+      found |= (strlen(base->branch[b].name) == (size_t)(dot - name) &&
+                strncmp(base->branch[b].name, name, (size_t)(dot - name)) == 0);
+    }
+    if (!found) {
+      return bad(msg, msg_len, "--vary %s: the configuration has no [branch.%.*s] section", ax.key,
+                 dot ? (int)(dot - name) : (int)strlen(name), name);
+    }
+  }
+  const char *list = eq + 1;
+  const int colons = (strchr(list, ':') != NULL);
+  const int rc = colons ? expand_range(&ax, list, msg, msg_len) : expand_list(&ax, list, msg, msg_len);
+  if (rc != 0) {
+    free(ax.values);
+    return -1;
+  }
+  /* Try every value now: an unknown key or a value the key cannot take is
+   * the user's typo, better reported before hours of runs. */
+  for (int i = 0; i < ax.n; i++) {
+    vsc_config c = *base;
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    if (set_text(&c, ax.key, ax.values[i], &err) != VSC_OK) {
+      free(ax.values);
+      return bad(msg, msg_len, "--vary %s: %s", ax.key, err.message);
+    }
+  }
+  if (s->n_cases > SWEEP_MAX_CASES / ax.n) {
+    free(ax.values);
+    return bad(msg, msg_len, "--vary: more than %ld cases", SWEEP_MAX_CASES);
+  }
+  s->n_cases *= ax.n;
+  s->axis[s->n_axes++] = ax;
+  return 0;
+}
+
+void sweep_spec_indices(const sweep_spec *s, long case_index, int *idx) {
+  for (int a = s->n_axes - 1; a >= 0; a--) {
+    idx[a] = (int)(case_index % s->axis[a].n);
+    case_index /= s->axis[a].n;
+  }
+}
+
+int sweep_spec_apply(const sweep_spec *s, long case_index, const vsc_config *base, vsc_config *out,
+                     vsc_error *err) {
+  int idx[SWEEP_MAX_AXES];
+  sweep_spec_indices(s, case_index, idx);
+  *out = *base;
+  for (int a = 0; a < s->n_axes; a++) {
+    const int rc = set_text(out, s->axis[a].key, s->axis[a].values[idx[a]], err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
+  }
+  return VSC_OK;
+}
+
+void sweep_row_clear(sweep_row *row) {
+  memset(row, 0, sizeof *row);
+  row->first_max_strain = NAN;
+  row->last_max_strain = NAN;
+  row->steady_max_strain = NAN;
+  row->steady_residual_strain = NAN;
+  row->shift = NAN;
+  row->inst_time_s = NAN;
+  row->inst_voltage_V = NAN;
+}
+
+void sweep_row_from_run(sweep_row *row, int rc, const vsc_result *res, const vsc_error *err) {
+  sweep_row_clear(row);
+  row->status = rc;
+  if (rc < 0 || res == NULL) {
+    if (err && err->key[0] && strstr(err->message, err->key) == NULL) {
+      snprintf(row->error, sizeof row->error, "%s: %s", err->key, err->message);
+    } else if (err && err->message[0]) {
+      snprintf(row->error, sizeof row->error, "%s", err->message);
+    } else {
+      snprintf(row->error, sizeof row->error, "%s", vsc_status_string(rc));
+    }
+    return;
+  }
+  row->n_cycles = vsc_result_n_cycles(res);
+  row->first_max_strain = vsc_result_first_max_strain(res);
+  row->last_max_strain = vsc_result_last_max_strain(res);
+  const vsc_steady *st = vsc_result_steady(res);
+  if (st->found) {
+    row->steady_max_strain = st->max_strain;
+    row->steady_residual_strain = st->residual_strain;
+  }
+  row->shift = vsc_result_shift(res);
+  const vsc_instability *in = vsc_result_instability(res);
+  if (in->occurred) {
+    row->inst_cycle = in->cycle;
+    row->inst_time_s = in->time_s;
+    row->inst_voltage_V = in->voltage_V;
+  }
+}
+
+void sweep_format_double(char *buf, size_t len, double v) {
+  if (isnan(v)) {
+    buf[0] = '\0';
+    return;
+  }
+  for (int p = 15; p <= 17; p++) {
+    snprintf(buf, len, "%.*g", p, v);
+    if (strtod(buf, NULL) == v) {
+      return;
+    }
+  }
+}
+
+static const char *status_word(int status) {
+  if (status == VSC_OK) {
+    return "ok";
+  }
+  return status == VSC_INSTABILITY ? "instability" : "error";
+}
+
+/* A CSV field, quoted when it holds a comma, quote or line break. */
+static int put_field(FILE *f, const char *text) {
+  if (strpbrk(text, ",\"\r\n") == NULL) {
+    return fputs(text, f) < 0 ? -1 : 0;
+  }
+  if (fputc('"', f) == EOF) {
+    return -1;
+  }
+  for (const char *p = text; *p; p++) {
+    if ((*p == '"' && fputc('"', f) == EOF) || fputc(*p, f) == EOF) {
+      return -1;
+    }
+  }
+  return fputc('"', f) == EOF ? -1 : 0;
+}
+
+static const char *const metric_names[] = {
+    "status",           "first_max_strain",   "last_max_strain",       "steady_max_strain",
+    "steady_residual_strain", "shift",        "instability_time_s",    "instability_voltage_V",
+    "instability_cycle", "error"};
+
+int sweep_write_header(FILE *f, const sweep_spec *s) {
+  int bad_io = fputs("case", f) < 0;
+  for (int a = 0; a < s->n_axes; a++) {
+    bad_io |= fputc(',', f) == EOF;
+    bad_io |= put_field(f, s->axis[a].key) != 0;
+  }
+  for (size_t i = 0; i < sizeof metric_names / sizeof metric_names[0]; i++) {
+    bad_io |= fprintf(f, ",%s", metric_names[i]) < 0;
+  }
+  bad_io |= fputc('\n', f) == EOF;
+  return bad_io ? -1 : 0;
+}
+
+int sweep_write_row(FILE *f, const sweep_spec *s, long case_index, const sweep_row *row) {
+  int idx[SWEEP_MAX_AXES];
+  sweep_spec_indices(s, case_index, idx);
+  int bad_io = fprintf(f, "%ld", case_index + 1) < 0;
+  for (int a = 0; a < s->n_axes; a++) {
+    bad_io |= fputc(',', f) == EOF;
+    bad_io |= put_field(f, s->axis[a].values[idx[a]]) != 0;
+  }
+  const double metrics[] = {row->first_max_strain,       row->last_max_strain, row->steady_max_strain,
+                            row->steady_residual_strain, row->shift,           row->inst_time_s,
+                            row->inst_voltage_V};
+  bad_io |= fprintf(f, ",%s", status_word(row->status)) < 0;
+  for (size_t i = 0; i < sizeof metrics / sizeof metrics[0]; i++) {
+    char buf[40];
+    sweep_format_double(buf, sizeof buf, metrics[i]);
+    bad_io |= fprintf(f, ",%s", buf) < 0;
+  }
+  if (row->inst_cycle > 0) {
+    bad_io |= fprintf(f, ",%d,", row->inst_cycle) < 0;
+  } else {
+    bad_io |= fputs(",,", f) < 0;
+  }
+  bad_io |= put_field(f, row->error) != 0;
+  bad_io |= fputc('\n', f) == EOF;
+  return bad_io ? -1 : 0;
+}
