@@ -12,3 +12,17 @@ target_compile_options(viscodea_cli_sweep PRIVATE ${VISCODEA_WARNINGS})
 if(OpenMP_C_FOUND)
   target_link_libraries(viscodea_cli_sweep PUBLIC OpenMP::OpenMP_C)
 endif()
+
+# The executable uses the engine; with -DVISCODEA_MPI=ON the same viscodea
+# executable is built against MPI, and `mpirun -n N viscodea sweep ...`
+# splits the cases over the ranks (cli/cmd_sweep.c).
+if(TARGET viscodea_cli)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+  target_sources(viscodea_cli PRIVATE ${CMAKE_CURRENT_LIST_DIR}/stability_plot.c)
+  target_link_libraries(viscodea_cli PRIVATE viscodea_cli_sweep PkgConfig::PLPLOT)
+  if(VISCODEA_MPI)
+    find_package(MPI REQUIRED COMPONENTS C)
+    target_link_libraries(viscodea_cli PRIVATE MPI::MPI_C)
+    target_compile_definitions(viscodea_cli PRIVATE VISCODEA_HAVE_MPI)
+  endif()
+endif()
