@@ -26,3 +26,14 @@ if(TARGET viscodea_cli)
     target_compile_definitions(viscodea_cli PRIVATE VISCODEA_HAVE_MPI)
   endif()
 endif()
+
+# ---- tests: tests/cli/test_sweep.py; the MPI comparison in an MPI build -------
+if(TARGET viscodea_cli AND VISCODEA_BUILD_TESTS)
+  add_test(NAME cli_sweep
+    COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_sweep.py)
+  set_tests_properties(cli_sweep PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
+  if(VISCODEA_MPI)
+    add_test(NAME cli_sweep_mpi COMMAND bash ${CLI_TEST_DIR}/test_sweep_mpi.sh ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(cli_sweep_mpi PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}" TIMEOUT 120)
+  endif()
+endif()

@@ -1,0 +1,180 @@
+"""`viscodea sweep` and `viscodea stability` from the command line.
+
+The sweep's rows are checked against separate `viscodea run --json` runs
+of the same values (an independent path: --set, one process per case);
+thread counts against each other byte for byte; the stability curves
+against the closed form of the force balance (1') written out here in
+numpy."""
+
+import csv
+import io
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from cli_helpers import CARBON, HYDROGEL, run, sets, strict_json
+
+METRICS = ["first_max_strain", "last_max_strain", "steady_max_strain", "steady_residual_strain", "shift"]
+VARY = ["--vary", "elastomer.prestretch=0.5,2,3", "--vary", "voltage.peak=4000,7000", "--vary",
+        "voltage.ramp=250:1000:2"]
+
+
+def read_csv(text):
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def num(field):
+    return float(field) if field != "" else None
+
+
+@pytest.fixture(scope="module")
+def sweep_j1(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep") / "sweep.csv"
+    proc = run("sweep", CARBON, *VARY, "-j", "1", "-o", out)
+    assert proc.returncode == 0, proc.stderr
+    return out.read_text(), proc.stderr
+
+
+def test_rows_equal_single_runs(sweep_j1):
+    text, _ = sweep_j1
+    rows = read_csv(text)
+    combos = list(itertools.product(["0.5", "2", "3"], ["4000", "7000"], ["250", "1000"]))
+    assert len(rows) == len(combos) == 12
+    for i, (row, (lp, peak, ramp)) in enumerate(zip(rows, combos)):
+        assert row["case"] == str(i + 1)
+        assert (row["elastomer.prestretch"], row["voltage.peak"], row["voltage.ramp"]) == (lp, peak, ramp)
+        proc = run("run", CARBON, "--json", *sets(f"elastomer.prestretch={lp}", f"voltage.peak={peak}",
+                                                  f"voltage.ramp={ramp}"))
+        if lp == "0.5":
+            # an impossible case: run refuses it; the sweep records why and goes on
+            assert proc.returncode == 1
+            assert row["status"] == "error"
+            assert "prestretch" in row["error"] and "> 1" in row["error"]
+            assert all(row[k] == "" for k in METRICS)
+            continue
+        assert proc.returncode in (0, 3), proc.stderr
+        doc = strict_json(proc.stdout)
+        assert row["status"] == doc["status"]
+        assert row["error"] == ""
+        for k in METRICS:
+            assert num(row[k]) == doc[k], (i, k)  # exact: both print round-trip digits
+        inst = doc["instability"]
+        if inst is None:
+            assert row["instability_time_s"] == row["instability_voltage_V"] == row["instability_cycle"] == ""
+        else:
+            assert num(row["instability_time_s"]) == inst["time"]
+            assert num(row["instability_voltage_V"]) == inst["voltage"]
+            assert int(row["instability_cycle"]) == inst["cycle"]
+    # the set covers the three outcomes
+    assert {r["status"] for r in rows} == {"ok", "instability", "error"}
+
+
+def test_summary_on_stderr(sweep_j1):
+    _, err = sweep_j1
+    assert "12 cases" in err and "4 failed" in err
+
+
+def test_thread_count_does_not_change_output(sweep_j1, tmp_path):
+    text, _ = sweep_j1
+    for j in ("2", "3"):
+        out = tmp_path / f"j{j}.csv"
+        proc = run("sweep", CARBON, *VARY, "-j", j, "-o", out)
+        assert proc.returncode == 0, proc.stderr
+        assert out.read_text() == text
+
+
+def test_stdout_when_no_output_file(sweep_j1):
+    text, _ = sweep_j1
+    proc = run("sweep", CARBON, *VARY, "-j", "2")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == text
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--vary", "elastomer.prestretsh=2,3"], ["prestretsh", "did you mean"]),
+    (["--vary", "voltage.peak=1000:2000"], ["start:stop:count"]),
+    (["--vary", "voltage.cycles=1.5"], ["whole number"]),
+    (["--vary", "branch.alpha.tau=1,2"], ["branch.alpha"]),
+    ([], ["nothing to vary"]),
+    (["--vary", "voltage.peak=1,2", "-j", "0"], ["-j 0"]),
+])
+def test_usage_errors(args, words):
+    proc = run("sweep", HYDROGEL, *args)
+    assert proc.returncode == 1
+    assert proc.stdout == ""
+    for w in words:
+        assert w in proc.stderr, proc.stderr
+
+
+def test_bad_fixed_key_is_a_config_error(tmp_path):
+    # a bad value of a key that is not varied would fail every case
+    proc = run("sweep", HYDROGEL, "--set", "elastomer.thickness=-1", "--vary", "voltage.peak=1,2")
+    assert proc.returncode == 1
+    assert "thickness" in proc.stderr
+
+
+# ---- stability ----------------------------------------------------------------
+
+def gent(mu, jlim, a):
+    return mu * (a**2 - a**-4) / (1.0 - (2 * a**2 + a**-4 - 3) / jlim)
+
+
+def closed_form(lam, p, relaxed):
+    """(1') solved for V: carbon-grease preset values, read from the INI."""
+    lp, h0, eps = p["lp"], p["h0"], p["eps"]
+    a = gent(p["mu_a"], p["j_a"], lam) - gent(p["mu_a"], p["j_a"], lp) * lam / lp
+    if not relaxed:
+        a = a + gent(p["mu_b"], p["j_b"], lam / lp)
+    return np.sqrt(a * h0**2 / (eps * lam**4))
+
+
+def carbon_params(lp):
+    import configparser
+    cp = configparser.ConfigParser(inline_comment_prefixes=(";", "#"), comment_prefixes=(";", "#"))
+    cp.read(CARBON)
+    branch = [s for s in cp.sections() if s.startswith("branch.")][0]
+    assert float(cp["electrode"].get("thickness", "0")) == 0.0
+    return dict(lp=lp, h0=float(cp["elastomer"]["thickness"]), eps=float(cp["elastomer"]["permittivity"]),
+                mu_a=float(cp["equilibrium"]["mu"]), j_a=float(cp["equilibrium"]["jlim"]),
+                mu_b=float(cp[branch]["mu"]), j_b=float(cp[branch]["jlim"]))
+
+
+def test_stability_curves_match_closed_form(tmp_path):
+    out = tmp_path / "st.csv"
+    png = tmp_path / "st.png"
+    proc = run("stability", CARBON, "--set", "elastomer.prestretch=2", "-o", out, "--plot", png, "--points", "500")
+    assert proc.returncode == 0, proc.stderr
+    rows = read_csv(out.read_text())
+    assert len(rows) == 500
+    p = carbon_params(2.0)
+    lam = np.array([float(r["stretch"]) for r in rows])
+    assert lam[0] == 2.0 and np.all(np.diff(lam) > 0)
+    for relaxed, col in ((False, "voltage_instantaneous_V"), (True, "voltage_relaxed_V")):
+        v = np.array([float(r[col]) for r in rows])
+        ref = closed_form(lam, p, relaxed)
+        assert np.allclose(v[1:], ref[1:], rtol=1e-11, atol=0)
+        # the printed critical voltage is the first maximum of the closed form
+        fine = np.linspace(2.0, 5.0, 300001)
+        vf = closed_form(fine, p, relaxed)
+        k = np.argmax(np.diff(vf) < 0)
+        word = "relaxed" if relaxed else "instantaneous"
+        line = [s for s in proc.stdout.splitlines() if s.startswith(word) or (relaxed and s.startswith("fully"))][0]
+        vc = float(line.split("critical voltage ")[1].split(" V")[0])
+        assert math.isclose(vc, vf[k], rel_tol=1e-5)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_stability_no_pull_in():
+    proc = run("stability", HYDROGEL)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count("no pull-in") == 2
+    assert "strain-stiffening limit" in proc.stdout
+
+
+def test_stability_bad_plot_name(tmp_path):
+    proc = run("stability", HYDROGEL, "--plot", tmp_path / "x.gif")
+    assert proc.returncode == 1
+    assert ".png, .svg or .pdf" in proc.stderr
+    assert not (tmp_path / "x.gif").exists()
