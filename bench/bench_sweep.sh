@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Sweep throughput and memory: N copies of the 30-cycle seed case (hydrogel
+# preset, 4 kV, 250 V/s, limit cycle on, as `viscodea sweep` runs every
+# case), the peak voltage varied by a few volts so that every case costs
+# the same. Reports cases per second on 1 and 2 threads, on 2 MPI ranks
+# when an MPI build exists, and the peak memory (max RSS) against N.
+#
+# Usage: bench/bench_sweep.sh [BUILD_DIR [MPI_BUILD_DIR [N]]]
+#   defaults: build build-mpi 1000
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+MPI_BUILD=${2:-build-mpi}
+N=${3:-1000}
+BIN=$BUILD/viscodea
+CFG=examples/paper-hydrogel.ini
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+now() { date +%s.%N; }
+rate() { # rate LABEL N COMMAND...: runs it, prints cases/s
+  local label=$1 n=$2
+  shift 2
+  local t0 t1
+  t0=$(now)
+  "$@" >/dev/null 2>"$tmp/err"
+  t1=$(now)
+  awk -v l="$label" -v n="$n" -v a="$t0" -v b="$t1" \
+    'BEGIN { printf "%-28s %6d cases %7.2f s %8.0f cases/s\n", l, n, b - a, n / (b - a) }'
+}
+vary=(--vary "voltage.peak=3999:4001:$N")
+
+echo "viscodea sweep, 30-cycle seed case ($CFG), $(nproc) cores"
+rate "1 thread (-j 1)" "$N" "$BIN" sweep "$CFG" "${vary[@]}" -j 1 -o "$tmp/j1.csv"
+rate "2 threads (-j 2)" "$N" "$BIN" sweep "$CFG" "${vary[@]}" -j 2 -o "$tmp/j2.csv"
+cmp -s "$tmp/j1.csv" "$tmp/j2.csv" && echo "  (-j 1 and -j 2 outputs identical)"
+if [ -x "$MPI_BUILD/viscodea" ]; then
+  mpiflags=(--oversubscribe)
+  if [ "$(id -u)" = 0 ]; then mpiflags+=(--allow-run-as-root); fi
+  rate "MPI 2 ranks x 1 thread" "$N" mpirun "${mpiflags[@]}" -n 2 "$MPI_BUILD/viscodea" sweep "$CFG" "${vary[@]}" \
+    -j 1 -o "$tmp/mpi.csv"
+  cmp -s "$tmp/j1.csv" "$tmp/mpi.csv" && echo "  (MPI output identical to -j 1)"
+else
+  echo "MPI: no $MPI_BUILD/viscodea (cmake -S . -B $MPI_BUILD -DVISCODEA_MPI=ON)"
+fi
+
+# Peak memory against the number of cases: rows are kept until the end.
+echo "memory (max RSS, -j 2):"
+for n in 10 $((N * 4)); do
+  /usr/bin/time -f "%M" -o "$tmp/rss" "$BIN" sweep "$CFG" --vary "voltage.peak=3999:4001:$n" -j 2 \
+    -o "$tmp/m.csv" 2>/dev/null
+  printf "  %6d cases: %6d kB\n" "$n" "$(cat "$tmp/rss")"
+  echo "$n $(cat "$tmp/rss")" >>"$tmp/mem"
+done
+awk 'NR == 1 { n0 = $1; m0 = $2 } NR == 2 { printf "  %.2f kB per case\n", ($2 - m0) / ($1 - n0) }' "$tmp/mem"
