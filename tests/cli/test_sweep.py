@@ -178,3 +178,22 @@ def test_stability_bad_plot_name(tmp_path):
     assert proc.returncode == 1
     assert ".png, .svg or .pdf" in proc.stderr
     assert not (tmp_path / "x.gif").exists()
+
+
+@pytest.mark.parametrize("command, options", [
+    ("sweep", ["--vary", "--set", "-j", "--threads", "-o", "--output", "mpirun"]),
+    ("stability", ["--set", "-o", "--output", "--plot", "--points"]),
+])
+def test_help_and_docs_cover_options(command, options):
+    from cli_helpers import DOCS
+    proc = run("help", command)
+    assert proc.returncode == 0
+    listing = run("--help").stdout
+    assert f"  {command} " in listing
+    man = (DOCS / "viscodea.1").read_text().replace("\\-", "-")
+    md = (DOCS / "cli.md").read_text() + (DOCS / f"{command}.md").read_text()
+    for opt in options:
+        assert opt in proc.stdout, opt
+        assert opt in md, opt
+        if opt != "mpirun":
+            assert opt in man, opt
