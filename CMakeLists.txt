@@ -36,7 +36,8 @@ set(VISCODEA_SOURCES
   src/driver.c
   src/steady.c
   src/quasistatic.c
-  src/run.c)
+  src/run.c
+  src/config_alloc.c)
 
 add_library(viscodea_obj OBJECT ${VISCODEA_SOURCES})
 target_include_directories(viscodea_obj PUBLIC
@@ -61,6 +62,10 @@ target_include_directories(viscodea_static PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
+
+# ---- install: libraries, headers, viscodea.pc, CMake package, Python ----
+include(cmake/viscodeaInstall.cmake)
+include(cmake/viscodeaDocs.cmake)
 
 if(VISCODEA_BUILD_TESTS)
   enable_testing()
