@@ -17,20 +17,19 @@ CFG=examples/paper-hydrogel.ini
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-now() { date +%s.%N; }
-rate() { # rate LABEL N COMMAND...: runs it, prints cases/s
+rate() { # rate LABEL N COMMAND...: runs it; prints wall time, cases/s, and
+  # cases per CPU-second (user + sys of the process and its children: less
+  # sensitive than wall time to other load on a shared machine)
   local label=$1 n=$2
   shift 2
-  local t0 t1
-  t0=$(now)
-  "$@" >/dev/null 2>"$tmp/err"
-  t1=$(now)
-  awk -v l="$label" -v n="$n" -v a="$t0" -v b="$t1" \
-    'BEGIN { printf "%-28s %6d cases %7.2f s %8.0f cases/s\n", l, n, b - a, n / (b - a) }'
+  /usr/bin/time -f "%e %U %S" -o "$tmp/time" "$@" >/dev/null 2>"$tmp/err"
+  read -r wall user sys <"$tmp/time"
+  awk -v l="$label" -v n="$n" -v w="$wall" -v u="$user" -v s="$sys" \
+    'BEGIN { printf "%-24s %6d cases %7.2f s wall %7.0f cases/s %7.0f cases/CPU-s\n", l, n, w, n / w, n / (u + s) }'
 }
 vary=(--vary "voltage.peak=3999:4001:$N")
 
-echo "viscodea sweep, 30-cycle seed case ($CFG), $(nproc) cores"
+echo "viscodea sweep, 30-cycle seed case ($CFG), $(nproc) cores, load average $(cut -d" " -f1-3 /proc/loadavg)"
 rate "1 thread (-j 1)" "$N" "$BIN" sweep "$CFG" "${vary[@]}" -j 1 -o "$tmp/j1.csv"
 rate "2 threads (-j 2)" "$N" "$BIN" sweep "$CFG" "${vary[@]}" -j 2 -o "$tmp/j2.csv"
 cmp -s "$tmp/j1.csv" "$tmp/j2.csv" && echo "  (-j 1 and -j 2 outputs identical)"
