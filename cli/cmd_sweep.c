@@ -29,7 +29,8 @@ CLI_COMMAND(sweep);
 
 void cli_help_sweep(FILE *out) {
   fputs("usage: viscodea sweep CONFIG.ini --vary KEY=VALUES [--vary KEY=VALUES]...\n"
-        "                      [--set SECTION.KEY=VALUE]... [-j THREADS] [-o SWEEP.csv]\n"
+        "                      [--set SECTION.KEY=VALUE]... [-j THREADS] [--chunk N]\n"
+        "                      [-o SWEEP.csv]\n"
         "\n"
         "Run every combination (the Cartesian product) of the --vary values on the\n"
         "configuration CONFIG.ini and write one CSV row per case: the case number,\n"
@@ -51,6 +52,9 @@ void cli_help_sweep(FILE *out) {
         "                           else the number of cores; 1 per MPI rank under\n"
         "                           mpirun). The output does not depend on N.\n"
         "  -o, --output FILE        write the CSV to FILE (default: standard output)\n"
+        "  --chunk N                run and write the cases N at a time (default\n"
+        "                           16384, rounded up to a multiple of the MPI ranks):\n"
+        "                           memory is about 0.6 kB per case of a chunk\n"
         "  -h, --help               show this help\n"
         "\n"
         "A case that cannot run (e.g. a prestretch below 1) is a row with status\n"
@@ -71,6 +75,7 @@ typedef struct sweep_args {
   const char **varies;
   int n_varies;
   int threads; /* 0: default */
+  long chunk;  /* --chunk; 0: default */
   int help;
   const char *output;
 } sweep_args;
@@ -135,6 +140,13 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
     } else if (!missing && ((v = option_value(argc, argv, &i, "-j", &missing)) != NULL ||
                             (!missing && (v = option_value(argc, argv, &i, "--threads", &missing)) != NULL))) {
       if (parse_threads(v, &a->threads) != CLI_EXIT_OK) {
+        return CLI_EXIT_USAGE;
+      }
+    } else if (!missing && (v = option_value(argc, argv, &i, "--chunk", &missing)) != NULL) {
+      char *end = NULL;
+      a->chunk = strtol(v, &end, 10);
+      if (end == v || *end != '\0' || a->chunk < 1 || a->chunk > 100000000L) {
+        cli_errorf("sweep: --chunk %s: expected a whole number of cases from 1 to 100000000", v);
         return CLI_EXIT_USAGE;
       }
     } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
@@ -217,126 +229,205 @@ static double now_s(void) {
 }
 
 typedef struct progress {
-  int on;         /* stderr is a terminal */
-  double start_s; /* monotonic clock at the start */
-  double last_s;  /* last line printed */
-  long scale_num; /* the shown counts are this rank's scaled to the whole */
-  long scale_den;
+  int on;          /* stderr is a terminal (and this is rank 0) */
+  double start_s;  /* monotonic clock at the start */
+  double last_s;   /* last line printed */
+  long done_before; /* this rank's cases finished in earlier chunks */
+  long mine;       /* this rank's cases in all */
+  long total;      /* all cases: shown counts are this rank's scaled to it */
 } progress;
 
-static void show_progress(void *ctx, long done, long total) {
+/* sweep_progress_fn: done and total count the current chunk. */
+static void show_progress(void *ctx, long done_in_chunk, long chunk_total) {
   progress *p = ctx;
+  (void)chunk_total;
+  const long done = p->done_before + done_in_chunk;
   const double t = now_s();
-  if (!p->on || (done < total && t - p->last_s < 0.25)) {
+  if (!p->on || (done < p->mine && t - p->last_s < 0.25)) {
     return;
   }
   p->last_s = t;
   const double elapsed = t - p->start_s;
-  const double eta = done > 0 ? elapsed * (double)(total - done) / (double)done : NAN;
-  const long shown = done * p->scale_num / p->scale_den;
-  const long all = total * p->scale_num / p->scale_den;
-  fprintf(stderr, "\rsweep: %ld/%ld cases (%3.0f%%), %.1f s elapsed, ETA %.1f s   ", shown, all,
-          100.0 * (double)done / (double)total, elapsed, isfinite(eta) ? eta : 0.0);
-  if (done == total) {
+  const double eta = done > 0 ? elapsed * (double)(p->mine - done) / (double)done : NAN;
+  const double frac = (double)done / (double)p->mine;
+  fprintf(stderr, "\rsweep: %ld/%ld cases (%3.0f%%), %.1f s elapsed, ETA %.1f s   ",
+          (long)(frac * (double)p->total + 0.5), p->total, 100.0 * frac, elapsed, isfinite(eta) ? eta : 0.0);
+  if (done == p->mine) {
     fputc('\n', stderr);
   }
-}
-
-/* ---- the CSV ------------------------------------------------------------- */
-
-typedef struct table {
-  const sweep_spec *spec;
-  const sweep_row *rows;
-} table;
-
-static int write_csv(FILE *fp, const void *ctx) {
-  const table *t = ctx;
-  if (sweep_write_header(fp, t->spec) != 0) {
-    return -1;
-  }
-  for (long i = 0; i < t->spec->n_cases; i++) {
-    if (sweep_write_row(fp, t->spec, i, &t->rows[i]) != 0) {
-      return -1;
-    }
-  }
-  return 0;
-}
-
-static int emit(const sweep_args *a, const sweep_spec *spec, const sweep_row *rows, double elapsed_s) {
-  table t = {spec, rows};
-  int rc = CLI_EXIT_OK;
-  if (a->output) {
-    cli_output out = {a->output, write_csv, &t, NULL};
-    char msg[CLI_MSG_MAX];
-    rc = cli_write_outputs(&out, 1, msg, sizeof msg);
-    if (rc != CLI_EXIT_OK) {
-      cli_errorf("%s", msg);
-      return rc;
-    }
-  } else {
-    if (write_csv(stdout, &t) != 0) {
-      cli_errorf("cannot write to standard output");
-      return CLI_EXIT_IO;
-    }
-    rc = cli_finish_stdout();
-  }
-  long n_ok = 0;
-  long n_inst = 0;
-  long n_err = 0;
-  for (long i = 0; i < spec->n_cases; i++) {
-    n_ok += rows[i].status == VSC_OK;
-    n_inst += rows[i].status == VSC_INSTABILITY;
-    n_err += rows[i].status < 0;
-  }
-  fprintf(stderr, "sweep: %ld cases in %.2f s: %ld ok, %ld ended at an instability, %ld failed%s%s\n",
-          spec->n_cases, elapsed_s, n_ok, n_inst, n_err, a->output ? "; wrote " : "", a->output ? a->output : "");
-  return rc;
 }
 
 /* ---- distribution over MPI ranks ----------------------------------------- */
 
 #ifdef VISCODEA_HAVE_MPI
-/* Rows travel as bytes: every rank runs the same executable. Sent in
- * chunks so that a count never exceeds an int. */
-#define ROWS_PER_MESSAGE 65536L
-
-static int gather_rows(sweep_row *all, const sweep_row *mine, long n_cases, int rank, int size) {
+/* One chunk of n cases, case k of it on rank k mod size: rank 0 collects
+ * every rank's rows into all (in case order), through recv (room for one
+ * rank's share). Rows travel as bytes: every rank runs the same
+ * executable. A chunk's share is far below INT_MAX bytes. */
+static int gather_rows(sweep_row *all, const sweep_row *mine, sweep_row *recv, long n, int rank, int size) {
   if (rank != 0) {
-    const long count = (n_cases - rank + size - 1) / size;
-    for (long k = 0; k < count; k += ROWS_PER_MESSAGE) {
-      const long m = (count - k < ROWS_PER_MESSAGE) ? count - k : ROWS_PER_MESSAGE;
-      if (MPI_Send(mine + k, (int)(m * (long)sizeof *mine), MPI_BYTE, 0, 1, MPI_COMM_WORLD) != MPI_SUCCESS) {
-        return -1;
-      }
-    }
-    return 0;
+    const long count = n > rank ? (n - rank + size - 1) / size : 0;
+    return MPI_Send(mine, (int)(count * (long)sizeof *mine), MPI_BYTE, 0, 1, MPI_COMM_WORLD) == MPI_SUCCESS ? 0
+                                                                                                      : -1;
   }
-  const long count0 = (n_cases + size - 1) / size;
+  const long count0 = (n + size - 1) / size;
   for (long k = 0; k < count0; k++) {
     all[k * size] = mine[k];
   }
-  sweep_row *buf = malloc((size_t)ROWS_PER_MESSAGE * sizeof *buf);
-  if (buf == NULL) {
-    return -1;
-  }
   for (int q = 1; q < size; q++) {
-    const long count = (n_cases - q + size - 1) / size;
-    for (long k = 0; k < count; k += ROWS_PER_MESSAGE) {
-      const long m = (count - k < ROWS_PER_MESSAGE) ? count - k : ROWS_PER_MESSAGE;
-      if (MPI_Recv(buf, (int)(m * (long)sizeof *buf), MPI_BYTE, q, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
-          MPI_SUCCESS) {
-        free(buf);
-        return -1;
-      }
-      for (long j = 0; j < m; j++) {
-        all[q + (k + j) * size] = buf[j];
-      }
+    const long count = n > q ? (n - q + size - 1) / size : 0;
+    if (MPI_Recv(recv, (int)(count * (long)sizeof *recv), MPI_BYTE, q, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
+        MPI_SUCCESS) {
+      return -1;
+    }
+    for (long k = 0; k < count; k++) {
+      all[q + k * size] = recv[k];
     }
   }
-  free(buf);
   return 0;
 }
 #endif
+
+/* ---- the sweep, chunk by chunk ------------------------------------------- */
+
+/* The cases run in chunks of CHUNK_CASES (rounded to a multiple of the
+ * number of ranks, at least MIN_CASES_PER_RANK per rank), and each chunk's
+ * rows are written before the next chunk starts: memory stays bounded
+ * (about 0.6 kB a row, 10 MB a chunk) whatever the number of cases, and the
+ * file is still formatted in case order from finished rows only. The cost
+ * is a wait at the end of each chunk for its slowest case: one case in
+ * thousands. */
+#define CHUNK_CASES 16384L
+#define MIN_CASES_PER_RANK 64L
+
+typedef struct sweep_job {
+  const sweep_spec *spec;
+  const vsc_config *base;
+  int rank, size, threads;
+  long chunk;      /* cases per chunk, a multiple of size */
+  sweep_row *rows; /* this rank's rows of one chunk */
+  sweep_row *recv; /* rank 0 with several ranks: another rank's rows */
+  sweep_row *all;  /* rank 0 with several ranks: one chunk's rows in case order */
+  progress prog;
+  long n_ok, n_inst, n_err; /* rank 0 */
+  int ran;         /* run_chunks was called */
+  int comm_failed; /* an MPI call failed */
+} sweep_job;
+
+/* Runs every chunk; rank 0 writes the header and each chunk's rows to fp
+ * (NULL: do not write). Keeps going after a write error, so that every
+ * rank takes part in every chunk; returns -1 after one. */
+static int run_chunks(sweep_job *j, FILE *fp) {
+  j->ran = 1;
+  int bad = 0;
+  if (fp && sweep_write_header(fp, j->spec) != 0) {
+    bad = 1;
+  }
+  const long n = j->spec->n_cases;
+  for (long c0 = 0; c0 < n; c0 += j->chunk) {
+    const long len = (n - c0 < j->chunk) ? n - c0 : j->chunk;
+    const long mine = len > j->rank ? (len - j->rank + j->size - 1) / j->size : 0;
+    sweep_run_cases(j->spec, j->base, c0 + j->rank, j->size, mine, j->rows, j->threads, show_progress, &j->prog);
+    j->prog.done_before += mine;
+    const sweep_row *rows = j->rows;
+#ifdef VISCODEA_HAVE_MPI
+    if (j->size > 1) {
+      if (gather_rows(j->all, j->rows, j->recv, len, j->rank, j->size) != 0) {
+        j->comm_failed = 1;
+      }
+      rows = j->all;
+    }
+#endif
+    if (j->rank != 0) {
+      continue;
+    }
+    for (long k = 0; k < len; k++) {
+      const int st = rows[k].status;
+      j->n_ok += st == VSC_OK;
+      j->n_inst += st == VSC_INSTABILITY;
+      j->n_err += st < 0;
+      if (fp && !bad && sweep_write_row(fp, j->spec, c0 + k, &rows[k]) != 0) {
+        bad = 1;
+      }
+    }
+  }
+  return bad || j->comm_failed ? -1 : 0;
+}
+
+/* cli_write_fn for the atomic writer: runs the sweep into the temporary
+ * file. ctx points to a (const) pointer to the mutable job. */
+static int write_sweep(FILE *fp, const void *ctx) {
+  sweep_job *const *j = ctx;
+  return run_chunks(*j, fp);
+}
+
+/* Tells the other ranks whether rank 0 goes ahead (1) or gave up before
+ * the first chunk (0). A no-op with one rank. */
+static void share_go(const sweep_job *j, int *go) {
+#ifdef VISCODEA_HAVE_MPI
+  if (j->size > 1) {
+    MPI_Bcast(go, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  }
+#else
+  (void)j;
+  (void)go;
+#endif
+}
+
+static int write_sweep_go(FILE *fp, const void *ctx) {
+  sweep_job *const *j = ctx;
+  int go = 1;
+  share_go(*j, &go);
+  return run_chunks(*j, fp);
+}
+
+/* Rank 0: the output (file or stdout) and the summary. */
+static int sweep_rank0(const sweep_args *a, sweep_job *j) {
+  int rc = CLI_EXIT_OK;
+  if (a->output) {
+    sweep_job *const ref = j;
+    cli_output out = {a->output, write_sweep_go, &ref, NULL};
+    char msg[CLI_MSG_MAX];
+    rc = cli_write_outputs(&out, 1, msg, sizeof msg);
+    if (!j->ran) {
+      /* the temporary file could not be made: the other ranks must not
+       * wait for chunks that will never come */
+      int go = 0;
+      share_go(j, &go);
+    }
+    if (rc != CLI_EXIT_OK) {
+      cli_errorf("%s", msg);
+    }
+  } else {
+    sweep_job *const ref = j;
+    int go = 1;
+    share_go(j, &go);
+    if (write_sweep(stdout, &ref) != 0) {
+      cli_errorf("%s", j->comm_failed ? "sweep: MPI: gathering the rows failed" : "cannot write to standard output");
+      rc = CLI_EXIT_IO;
+    } else {
+      rc = cli_finish_stdout();
+    }
+  }
+  if (j->ran) {
+    fprintf(stderr, "sweep: %ld cases in %.2f s: %ld ok, %ld ended at an instability, %ld failed%s%s\n",
+            j->spec->n_cases, now_s() - j->prog.start_s, j->n_ok, j->n_inst, j->n_err,
+            (a->output && rc == CLI_EXIT_OK) ? "; wrote " : "", (a->output && rc == CLI_EXIT_OK) ? a->output : "");
+  }
+  return rc;
+}
+
+/* Buffers for one chunk. Returns 0, or -1 when out of memory. */
+static int job_alloc(sweep_job *j) {
+  const long share = (j->chunk + j->size - 1) / j->size;
+  j->rows = calloc((size_t)share, sizeof *j->rows);
+  if (j->rank == 0 && j->size > 1) {
+    j->recv = calloc((size_t)share, sizeof *j->recv);
+    j->all = calloc((size_t)j->chunk, sizeof *j->all);
+    return (j->rows && j->recv && j->all) ? 0 : -1;
+  }
+  return j->rows ? 0 : -1;
+}
 
 static int sweep_main(int argc, char **argv, int rank, int size) {
   sweep_args a;
@@ -365,41 +456,48 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
       cli_errorf("%s", msg);
     }
   }
-#ifdef VISCODEA_HAVE_MPI
-  if (size > 1) {
-    MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  sweep_job j;
+  memset(&j, 0, sizeof j);
+  j.spec = &spec;
+  j.base = &base;
+  j.rank = rank;
+  j.size = size;
+  j.threads = a.threads > 0 ? a.threads : (size > 1 ? 1 : sweep_max_threads());
+  /* a multiple of size, at most CHUNK_CASES unless that leaves fewer than
+   * MIN_CASES_PER_RANK per rank */
+  long per_rank = CHUNK_CASES / size;
+  if (per_rank < MIN_CASES_PER_RANK) {
+    per_rank = MIN_CASES_PER_RANK;
   }
-#endif
-  const long n = spec.n_cases;
-  const long mine = rc == CLI_EXIT_OK ? (n - rank + size - 1) / size : 0;
-  sweep_row *rows = NULL;
-  sweep_row *all = NULL;
-  if (rc == CLI_EXIT_OK) {
-    rows = calloc((size_t)(mine > 0 ? mine : 1), sizeof *rows);
-    all = (rank == 0 && size > 1) ? calloc((size_t)n, sizeof *all) : rows;
-    if (rows == NULL || all == NULL) {
-      cli_errorf("sweep: out of memory for %ld rows", n);
-      rc = CLI_EXIT_NUMERIC;
-    }
+  if (a.chunk > 0) {
+    per_rank = (a.chunk + size - 1) / size;
   }
-  /* An allocation failure on one rank cannot be hidden from the others. */
+  j.chunk = per_rank * size;
+  if (rc == CLI_EXIT_OK && job_alloc(&j) != 0) {
+    cli_errorf("sweep: out of memory");
+    rc = CLI_EXIT_NUMERIC;
+  }
 #ifdef VISCODEA_HAVE_MPI
+  /* a bad output path on rank 0, or memory on any rank, stops them all */
   if (size > 1) {
     MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   }
 #endif
   if (rc == CLI_EXIT_OK) {
-    const int threads = a.threads > 0 ? a.threads : (size > 1 ? 1 : sweep_max_threads());
-    progress p = {isatty(STDERR_FILENO) && rank == 0, now_s(), 0.0, n, mine > 0 ? mine : 1};
-    sweep_run_cases(&spec, &base, rank, size, mine, rows, threads, show_progress, &p);
-#ifdef VISCODEA_HAVE_MPI
-    if (size > 1 && gather_rows(all, rows, n, rank, size) != 0) {
-      cli_errorf("sweep: MPI: gathering the rows failed");
-      rc = CLI_EXIT_IO;
+    const long n = spec.n_cases;
+    j.prog = (progress){isatty(STDERR_FILENO) && rank == 0, now_s(), 0.0, 0, n > rank ? (n - rank + size - 1) / size : 1,
+                        n};
+    if (j.prog.mine < 1) {
+      j.prog.mine = 1;
     }
-#endif
-    if (rc == CLI_EXIT_OK && rank == 0) {
-      rc = emit(&a, &spec, all, now_s() - p.start_s);
+    if (rank == 0) {
+      rc = sweep_rank0(&a, &j);
+    } else {
+      int go = 0;
+      share_go(&j, &go);
+      if (go) {
+        rc = run_chunks(&j, NULL) == 0 ? CLI_EXIT_OK : CLI_EXIT_IO;
+      }
     }
   }
 #ifdef VISCODEA_HAVE_MPI
@@ -407,10 +505,9 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
     MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
   }
 #endif
-  if (all != rows) {
-    free(all);
-  }
-  free(rows);
+  free(j.rows);
+  free(j.recv);
+  free(j.all);
   sweep_spec_free(&spec);
   cli_origins_free(&org);
   free(a.sets);

@@ -76,13 +76,14 @@ def test_summary_on_stderr(sweep_j1):
     assert "12 cases" in err and "4 failed" in err
 
 
-def test_thread_count_does_not_change_output(sweep_j1, tmp_path):
+@pytest.mark.parametrize("extra", [["-j", "2"], ["-j", "3"], ["-j", "1", "--chunk", "1"],
+                                   ["-j", "2", "--chunk", "5"], ["-j", "3", "--chunk", "7"]])
+def test_threads_and_chunks_do_not_change_output(sweep_j1, tmp_path, extra):
     text, _ = sweep_j1
-    for j in ("2", "3"):
-        out = tmp_path / f"j{j}.csv"
-        proc = run("sweep", CARBON, *VARY, "-j", j, "-o", out)
-        assert proc.returncode == 0, proc.stderr
-        assert out.read_text() == text
+    out = tmp_path / "out.csv"
+    proc = run("sweep", CARBON, *VARY, *extra, "-o", out)
+    assert proc.returncode == 0, proc.stderr
+    assert out.read_text() == text
 
 
 def test_stdout_when_no_output_file(sweep_j1):
@@ -99,6 +100,7 @@ def test_stdout_when_no_output_file(sweep_j1):
     (["--vary", "branch.alpha.tau=1,2"], ["branch.alpha"]),
     ([], ["nothing to vary"]),
     (["--vary", "voltage.peak=1,2", "-j", "0"], ["-j 0"]),
+    (["--vary", "voltage.peak=1,2", "--chunk", "0"], ["--chunk 0"]),
 ])
 def test_usage_errors(args, words):
     proc = run("sweep", HYDROGEL, *args)
@@ -181,7 +183,7 @@ def test_stability_bad_plot_name(tmp_path):
 
 
 @pytest.mark.parametrize("command, options", [
-    ("sweep", ["--vary", "--set", "-j", "--threads", "-o", "--output", "mpirun"]),
+    ("sweep", ["--vary", "--set", "-j", "--threads", "--chunk", "-o", "--output", "mpirun"]),
     ("stability", ["--set", "-o", "--output", "--plot", "--points"]),
 ])
 def test_help_and_docs_cover_options(command, options):

@@ -18,6 +18,9 @@ if [ "$(id -u)" = 0 ]; then mpiflags+=(--allow-run-as-root); fi
 "$BIN" "${args[@]}" -o "$tmp/serial.csv" 2>"$tmp/serial.err"
 "$MPIEXEC" "${mpiflags[@]}" -n 2 "$BIN" "${args[@]}" -o "$tmp/mpi2.csv" 2>"$tmp/mpi2.err"
 "$MPIEXEC" "${mpiflags[@]}" -n 2 "$BIN" "${args[@]}" -j 2 >"$tmp/mpi2_stdout.csv" 2>/dev/null
+# chunks of 4 (the last, of 1 case, leaves rank 1 idle) and of 2
+"$MPIEXEC" "${mpiflags[@]}" -n 2 "$BIN" "${args[@]}" --chunk 4 -o "$tmp/mpi2_c4.csv" 2>/dev/null
+"$MPIEXEC" "${mpiflags[@]}" -n 2 "$BIN" "${args[@]}" --chunk 1 -o "$tmp/mpi2_c1.csv" 2>/dev/null
 
 fail=0
 [ "$(wc -l <"$tmp/serial.csv")" -eq 10 ] || { echo "expected 9 rows:"; cat "$tmp/serial.csv"; fail=1; }
@@ -25,6 +28,8 @@ grep -q ',error,' "$tmp/serial.csv" || { echo "no error row"; fail=1; }
 grep -q ',instability,' "$tmp/serial.csv" || { echo "no instability row"; fail=1; }
 cmp "$tmp/serial.csv" "$tmp/mpi2.csv" || { echo "mpirun -n 2 differs from the serial run"; diff "$tmp/serial.csv" "$tmp/mpi2.csv" || true; fail=1; }
 cmp "$tmp/serial.csv" "$tmp/mpi2_stdout.csv" || { echo "mpirun -n 2 -j 2 (stdout) differs"; fail=1; }
+cmp "$tmp/serial.csv" "$tmp/mpi2_c4.csv" || { echo "mpirun -n 2 --chunk 4 differs"; fail=1; }
+cmp "$tmp/serial.csv" "$tmp/mpi2_c1.csv" || { echo "mpirun -n 2 --chunk 1 differs"; fail=1; }
 # one summary line, from rank 0 only
 [ "$(grep -c '^sweep: 9 cases' "$tmp/mpi2.err")" -eq 1 ] || { echo "summary:"; cat "$tmp/mpi2.err"; fail=1; }
 [ $fail -eq 0 ] && echo "MPI sweep output equals the serial output"
