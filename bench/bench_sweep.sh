@@ -3,7 +3,8 @@
 # preset, 4 kV, 250 V/s, limit cycle on, as `viscodea sweep` runs every
 # case), the peak voltage varied by a few volts so that every case costs
 # the same. Reports cases per second on 1 and 2 threads, on 2 MPI ranks
-# when an MPI build exists, and the peak memory (max RSS) against N.
+# when an MPI build exists, and the peak memory (max RSS) against the number
+# of cases.
 #
 # Usage: bench/bench_sweep.sh [BUILD_DIR [MPI_BUILD_DIR [N]]]
 #   defaults: build build-mpi 1000
@@ -43,12 +44,13 @@ else
   echo "MPI: no $MPI_BUILD/viscodea (cmake -S . -B $MPI_BUILD -DVISCODEA_MPI=ON)"
 fi
 
-# Peak memory against the number of cases: rows are kept until the end.
-echo "memory (max RSS, -j 2):"
-for n in 10 $((N * 4)); do
-  /usr/bin/time -f "%M" -o "$tmp/rss" "$BIN" sweep "$CFG" --vary "voltage.peak=3999:4001:$n" -j 2 \
-    -o "$tmp/m.csv" 2>/dev/null
-  printf "  %6d cases: %6d kB\n" "$n" "$(cat "$tmp/rss")"
-  echo "$n $(cat "$tmp/rss")" >>"$tmp/mem"
+# Peak memory against the number of cases. Rows are held one chunk at a
+# time: memory grows by about 0.6 kB a case up to a chunk, then stays flat.
+# Shown with chunks of 1000 and 1-cycle cases, so that it takes seconds
+# (memory depends on neither).
+echo "memory (max RSS, -j 2, --chunk 1000, 1-cycle cases):"
+for n in 10 1000 6000; do
+  /usr/bin/time -f "%M" -o "$tmp/rss" "$BIN" sweep "$CFG" --set voltage.cycles=1 --chunk 1000 \
+    --vary "voltage.peak=3999:4001:$n" -j 2 -o "$tmp/m.csv" 2>/dev/null
+  printf "  %6d cases: %7d kB\n" "$n" "$(cat "$tmp/rss")"
 done
-awk 'NR == 1 { n0 = $1; m0 = $2 } NR == 2 { printf "  %.2f kB per case\n", ($2 - m0) / ($1 - n0) }' "$tmp/mem"
