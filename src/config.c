@@ -15,6 +15,8 @@
 #include "spring.h"
 #include "viscodea/viscodea.h"
 
+#define M_PI_VALUE 3.14159265358979323846
+
 static int set_error(vsc_error *err, int status, const char *key,
                      const char *fmt, ...) {
   if (err) {
@@ -45,6 +47,14 @@ void vsc_config_init(vsc_config *cfg) {
   cfg->voltage.peak_V = NAN;
   cfg->voltage.ramp_V_per_s = NAN;
   cfg->voltage.cycles = 0;
+  cfg->voltage.frequency_Hz = NAN;
+  cfg->voltage.bipolar = 0;
+  cfg->voltage.hold_high_s = 0.0;
+  cfg->voltage.hold_low_s = 0.0;
+  cfg->voltage.rise_s = NAN;
+  cfg->voltage.hold_s = NAN;
+  cfg->voltage.file[0] = '\0';
+  cfg->voltage.period_s = NAN;
   cfg->solver.rtol = 1e-8;
   cfg->solver.atol = 1e-10;
   cfg->solver.max_steps = 5000000;
@@ -85,7 +95,18 @@ const char *vsc_method_name(vsc_method method) {
 }
 
 const char *vsc_waveform_name(vsc_waveform_kind kind) {
-  (void)kind;
+  switch (kind) {
+  case VSC_WAVE_SINE:
+    return "sine";
+  case VSC_WAVE_TRAPEZOID:
+    return "trapezoid";
+  case VSC_WAVE_STEP:
+    return "step";
+  case VSC_WAVE_CSV:
+    return "csv";
+  case VSC_WAVE_TRIANGLE:
+    break;
+  }
   return "triangle";
 }
 
@@ -94,7 +115,9 @@ const char *vsc_waveform_name(vsc_waveform_kind kind) {
  * [branch.NAME]) and how its text is parsed. set, get and the did-you-mean
  * lists all read this table, so adding a key is adding a row. */
 
-typedef enum key_type { K_DOUBLE, K_INT, K_LONG, K_ENUM } key_type;
+/* K_BOOL: an int 0/1 written true/false, yes/no, on/off or 1/0.
+ * K_STRING: a char array of `max` bytes (the value must fit). */
+typedef enum key_type { K_DOUBLE, K_INT, K_LONG, K_ENUM, K_BOOL, K_STRING } key_type;
 
 typedef struct enum_name {
   const char *name;
@@ -103,7 +126,12 @@ typedef struct enum_name {
 
 static const enum_name spring_models[] = {
     {"gent", VSC_SPRING_GENT}, {"neo-hookean", VSC_SPRING_NEO_HOOKEAN}, {"neohookean", VSC_SPRING_NEO_HOOKEAN}, {NULL, 0}};
-static const enum_name waveforms[] = {{"triangle", VSC_WAVE_TRIANGLE}, {NULL, 0}};
+static const enum_name waveforms[] = {{"triangle", VSC_WAVE_TRIANGLE},
+                                     {"sine", VSC_WAVE_SINE},
+                                     {"trapezoid", VSC_WAVE_TRAPEZOID},
+                                     {"step", VSC_WAVE_STEP},
+                                     {"csv", VSC_WAVE_CSV},
+                                     {NULL, 0}};
 static const enum_name methods[] = {
     {"auto", VSC_METHOD_AUTO}, {"adams", VSC_METHOD_ADAMS}, {"bdf", VSC_METHOD_BDF}, {NULL, 0}};
 static const enum_name shapes[] = {{"homogeneous", VSC_SHAPE_HOMOGENEOUS}, {"circular", VSC_SHAPE_CIRCULAR}, {NULL, 0}};
@@ -138,6 +166,14 @@ static const key_def key_table[] = {
     {"voltage", "peak", K_DOUBLE, CFG(voltage.peak_V), 0, 0, NULL},
     {"voltage", "ramp", K_DOUBLE, CFG(voltage.ramp_V_per_s), 0, 0, NULL},
     {"voltage", "cycles", K_INT, CFG(voltage.cycles), 1, 100000000L, NULL},
+    {"voltage", "frequency", K_DOUBLE, CFG(voltage.frequency_Hz), 0, 0, NULL},
+    {"voltage", "bipolar", K_BOOL, CFG(voltage.bipolar), 0, 1, NULL},
+    {"voltage", "hold_high", K_DOUBLE, CFG(voltage.hold_high_s), 0, 0, NULL},
+    {"voltage", "hold_low", K_DOUBLE, CFG(voltage.hold_low_s), 0, 0, NULL},
+    {"voltage", "rise", K_DOUBLE, CFG(voltage.rise_s), 0, 0, NULL},
+    {"voltage", "hold", K_DOUBLE, CFG(voltage.hold_s), 0, 0, NULL},
+    {"voltage", "file", K_STRING, CFG(voltage.file), 0, VSC_PATH_MAX, NULL},
+    {"voltage", "period", K_DOUBLE, CFG(voltage.period_s), 0, 0, NULL},
     {"solver", "method", K_ENUM, CFG(solver.method), 0, 0, methods},
     {"solver", "rtol", K_DOUBLE, CFG(solver.rtol), 0, 0, NULL},
     {"solver", "atol", K_DOUBLE, CFG(solver.atol), 0, 0, NULL},
@@ -274,6 +310,22 @@ static int parse_enum(const key_def *k, const char *dotted, const char *value, i
   return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected one of %s%s", dotted, value, list, hint);
 }
 
+static int parse_bool(const char *dotted, const char *value, int *out, vsc_error *err) {
+  static const char *const yes[] = {"true", "yes", "on", "1"};
+  static const char *const no[] = {"false", "no", "off", "0"};
+  for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++) {
+    if (strcmp(value, yes[i]) == 0) {
+      *out = 1;
+      return VSC_OK;
+    }
+    if (strcmp(value, no[i]) == 0) {
+      *out = 0;
+      return VSC_OK;
+    }
+  }
+  return set_error(err, VSC_EINVAL, dotted, "%s = '%s': expected true or false", dotted, value);
+}
+
 /* Store text into the field k describes, at base. */
 static int store(const key_def *k, void *base, const char *dotted, const char *value, vsc_error *err) {
   char *field = (char *)base + k->offset;
@@ -303,6 +355,23 @@ static int store(const key_def *k, void *base, const char *dotted, const char *v
     int v = 0;
     if ((rc = parse_enum(k, dotted, value, &v, err)) == VSC_OK) {
       memcpy(field, &v, sizeof v); /* every vsc_* enum is int-sized */
+    }
+    break;
+  }
+  case K_BOOL: {
+    int v = 0;
+    if ((rc = parse_bool(dotted, value, &v, err)) == VSC_OK) {
+      memcpy(field, &v, sizeof v);
+    }
+    break;
+  }
+  case K_STRING: {
+    const size_t len = strlen(value);
+    if (len == 0 || len >= (size_t)k->max) {
+      rc = set_error(err, VSC_EINVAL, dotted, "%s: expected a non-empty text of at most %ld characters", dotted,
+                     k->max - 1);
+    } else {
+      memcpy(field, value, len + 1);
     }
     break;
   }
@@ -427,7 +496,7 @@ static int numeric_field(const vsc_config *cfg, const char *dotted_key, const ke
   if (*k == NULL) {
     return unknown(section, key, table_section, err);
   }
-  if ((*k)->type == K_ENUM) {
+  if ((*k)->type == K_ENUM || (*k)->type == K_STRING) {
     return set_error(err, VSC_EINVAL, dotted_key, "%s is not a numeric key", dotted_key);
   }
   const void *base = cfg;
@@ -450,7 +519,12 @@ int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value,
     return rc;
   }
   char text[40];
-  if (k->type != K_DOUBLE) {
+  if (k->type == K_BOOL) {
+    if (value != 0.0 && value != 1.0) {
+      return set_error(err, VSC_EINVAL, dotted_key, "%s = %.17g: expected 0 or 1", dotted_key, value);
+    }
+    snprintf(text, sizeof text, "%.0f", value);
+  } else if (k->type != K_DOUBLE) {
     if (value != floor(value) || fabs(value) > 1e15) {
       return set_error(err, VSC_EINVAL, dotted_key, "%s = %.17g: expected a whole number", dotted_key, value);
     }
@@ -470,7 +544,7 @@ int vsc_config_get_number(const vsc_config *cfg, const char *dotted_key, double 
   }
   if (k->type == K_DOUBLE) {
     memcpy(value, field, sizeof *value);
-  } else if (k->type == K_INT) {
+  } else if (k->type == K_INT || k->type == K_BOOL) {
     int v = 0;
     memcpy(&v, field, sizeof v);
     *value = v;
@@ -516,6 +590,88 @@ static int check_spring(const vsc_spring *s, const char *section, double stretch
     }
   }
   return VSC_OK;
+}
+
+/* "name = value: must be > 0 (unit)" for a duration, frequency or rate. */
+static int need_positive(double v, const char *key, const char *unit, vsc_error *err) {
+  int rc = need(v, key, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  if (!(v > 0.0)) {
+    return set_error(err, VSC_EINVAL, key, "%s = %g: must be > 0 (%s)", key, v, unit);
+  }
+  return VSC_OK;
+}
+
+static int need_nonnegative(double v, const char *key, const char *unit, vsc_error *err) {
+  int rc = need(v, key, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  if (!(v >= 0.0)) {
+    return set_error(err, VSC_EINVAL, key, "%s = %g: must be >= 0 (%s)", key, v, unit);
+  }
+  return VSC_OK;
+}
+
+static int need_cycles(const vsc_voltage_params *v, vsc_error *err) {
+  if (v->cycles == 0) {
+    return set_error(err, VSC_EMISSING, "voltage.cycles", "missing required key voltage.cycles (waveform %s)",
+                     vsc_waveform_name(v->waveform));
+  }
+  if (v->cycles < 1) {
+    return set_error(err, VSC_EINVAL, "voltage.cycles", "voltage.cycles = %d: must be >= 1", v->cycles);
+  }
+  return VSC_OK;
+}
+
+/* Keys a waveform needs; keys it does not use are ignored, so that
+ * --set voltage.waveform=... works on any preset. The csv trace itself is
+ * read (and checked line by line) by vsc_run(). */
+static int check_voltage(const vsc_voltage_params *v, vsc_error *err) {
+  int rc = VSC_OK;
+  if (v->waveform != VSC_WAVE_CSV) {
+    if ((rc = need_nonnegative(v->peak_V, "voltage.peak", "V", err)) != VSC_OK) {
+      return rc;
+    }
+  }
+  switch (v->waveform) {
+  case VSC_WAVE_TRIANGLE:
+    if ((rc = need_positive(v->ramp_V_per_s, "voltage.ramp", "V/s", err)) != VSC_OK) {
+      return rc;
+    }
+    return need_cycles(v, err);
+  case VSC_WAVE_SINE:
+    if ((rc = need_positive(v->frequency_Hz, "voltage.frequency", "Hz", err)) != VSC_OK) {
+      return rc;
+    }
+    return need_cycles(v, err);
+  case VSC_WAVE_TRAPEZOID:
+    if ((rc = need_positive(v->ramp_V_per_s, "voltage.ramp", "V/s", err)) != VSC_OK ||
+        (rc = need_nonnegative(v->hold_high_s, "voltage.hold_high", "s", err)) != VSC_OK ||
+        (rc = need_nonnegative(v->hold_low_s, "voltage.hold_low", "s", err)) != VSC_OK) {
+      return rc;
+    }
+    return need_cycles(v, err);
+  case VSC_WAVE_STEP:
+    if ((rc = need_positive(v->rise_s, "voltage.rise", "s", err)) != VSC_OK ||
+        (rc = need_nonnegative(v->hold_s, "voltage.hold", "s", err)) != VSC_OK) {
+      return rc;
+    }
+    return VSC_OK;
+  case VSC_WAVE_CSV:
+    if (v->file[0] == '\0') {
+      return set_error(err, VSC_EMISSING, "voltage.file",
+                       "missing required key voltage.file (waveform csv: a CSV trace with columns time, voltage)");
+    }
+    if (!isnan(v->period_s) && !(v->period_s > 0.0)) {
+      return set_error(err, VSC_EINVAL, "voltage.period", "voltage.period = %g: must be > 0 (s)", v->period_s);
+    }
+    return VSC_OK;
+  }
+  return set_error(err, VSC_EINVAL, "voltage.waveform", "voltage.waveform: unknown waveform %d",
+                   (int)v->waveform);
 }
 
 int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
@@ -567,22 +723,8 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
   if (cfg->electrode_thickness_m > 0.0 && (rc = check_spring(&cfg->electrode, "electrode", 1.0, err)) != VSC_OK) {
     return rc;
   }
-  if ((rc = need(cfg->voltage.peak_V, "voltage.peak", err)) != VSC_OK ||
-      (rc = need(cfg->voltage.ramp_V_per_s, "voltage.ramp", err)) != VSC_OK) {
+  if ((rc = check_voltage(&cfg->voltage, err)) != VSC_OK) {
     return rc;
-  }
-  if (cfg->voltage.cycles == 0) {
-    return set_error(err, VSC_EMISSING, "voltage.cycles", "missing required key voltage.cycles");
-  }
-  if (!(cfg->voltage.peak_V >= 0.0)) {
-    return set_error(err, VSC_EINVAL, "voltage.peak", "voltage.peak = %g: must be >= 0 (V)", cfg->voltage.peak_V);
-  }
-  if (!(cfg->voltage.ramp_V_per_s > 0.0)) {
-    return set_error(err, VSC_EINVAL, "voltage.ramp", "voltage.ramp = %g: must be > 0 (V/s)",
-                     cfg->voltage.ramp_V_per_s);
-  }
-  if (cfg->voltage.cycles < 1) {
-    return set_error(err, VSC_EINVAL, "voltage.cycles", "voltage.cycles = %d: must be >= 1", cfg->voltage.cycles);
   }
   if (!(cfg->solver.rtol >= 1e-14 && cfg->solver.rtol <= 1e-2)) {
     return set_error(err, VSC_EINVAL, "solver.rtol", "solver.rtol = %g: must be in [1e-14, 1e-2]", cfg->solver.rtol);
@@ -615,6 +757,19 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
     return set_error(err, VSC_EINVAL, "circuit.resistance", "circuit.resistance = %g: must be >= 0 (ohm)",
                      cfg->circuit.resistance_ohm);
   }
+  if (cfg->circuit.resistance_ohm > 0.0) {
+    /* The capacitance C = eps (electrode area) lambda^4 / H0 needs the area. */
+    if (isnan(cfg->geometry.electrode_radius_m)) {
+      return set_error(err, VSC_EMISSING, "geometry.electrode_radius",
+                       "missing required key geometry.electrode_radius: circuit.resistance > 0 needs the electrode "
+                       "area for the capacitance (m, prestretched state)");
+    }
+    if (!(cfg->geometry.electrode_radius_m > 0.0)) {
+      return set_error(err, VSC_EINVAL, "geometry.electrode_radius",
+                       "geometry.electrode_radius = %g: must be > 0 (m, prestretched state)",
+                       cfg->geometry.electrode_radius_m);
+    }
+  }
   if (cfg->solver.samples_per_segment < 1) {
     return set_error(err, VSC_EINVAL, "solver.samples_per_segment", "solver.samples_per_segment = %d: must be >= 1",
                      cfg->solver.samples_per_segment);
@@ -623,8 +778,27 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
 }
 
 double vsc_config_period_s(const vsc_config *cfg) {
-  const double peak = cfg->voltage.peak_V > 0.0 ? cfg->voltage.peak_V : 1.0;
-  return 2.0 * peak / cfg->voltage.ramp_V_per_s;
+  const vsc_voltage_params *v = &cfg->voltage;
+  /* A zero peak still needs ramps of some duration: as long as 1 V takes. */
+  const double ramp_s = (v->peak_V > 0.0 ? v->peak_V : 1.0) / v->ramp_V_per_s;
+  switch (v->waveform) {
+  case VSC_WAVE_SINE:
+    return 1.0 / v->frequency_Hz;
+  case VSC_WAVE_TRAPEZOID:
+    return 2.0 * ramp_s + v->hold_high_s + v->hold_low_s;
+  case VSC_WAVE_STEP:
+    return v->rise_s + v->hold_s;
+  case VSC_WAVE_CSV:
+    return v->period_s;
+  case VSC_WAVE_TRIANGLE:
+    break;
+  }
+  return 2.0 * ramp_s;
+}
+
+double vsc_config_active_volume_m3(const vsc_config *cfg) {
+  const double r_ref = cfg->geometry.electrode_radius_m / cfg->prestretch;
+  return isnan(r_ref) ? NAN : M_PI_VALUE * r_ref * r_ref * cfg->thickness_m;
 }
 
 double vsc_config_prestress_Pa(const vsc_config *cfg) { return vsc_spring_stress(&cfg->equilibrium, cfg->prestretch); }

@@ -15,6 +15,7 @@ struct vsc_driver {
   SUNContext sun;
   void *mem;
   N_Vector y;
+  N_Vector atol; /* per-state absolute tolerances */
   SUNMatrix jac;
   SUNLinearSolver ls;
   const vsc_system *sys;
@@ -27,7 +28,7 @@ struct vsc_driver {
   char msg[256];     /* last CVODE error message */
   vsc_stats stats;   /* summed over finished CVODE (re)initialisations */
   vsc_stats seen;    /* counters of the current initialisation already summed */
-  double jac_buf[VSC_MAX_BRANCHES * VSC_MAX_BRANCHES];
+  double jac_buf[VSC_MAX_STATES * VSC_MAX_STATES];
 };
 
 static void err_handler(int code, const char *module, const char *function,
@@ -104,7 +105,8 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err) {
   *out = NULL;
-  if (sys->n > VSC_MAX_BRANCHES) {
+  if (sys->n > VSC_MAX_STATES || sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
+      sys->n_events < 2 || sys->n_events > VSC_MAX_EVENTS) {
     return fail(err, VSC_EINVAL, "too many states for the dense solver", "");
   }
   vsc_driver *d = calloc(1, sizeof *d);
@@ -120,10 +122,11 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
     return fail(err, VSC_ENOMEM, "SUNContext_Create failed", "");
   }
   d->y = N_VNew_Serial(d->n, d->sun);
+  d->atol = N_VNew_Serial(d->n, d->sun);
   d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
   d->ls = (d->jac != NULL && d->y != NULL) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
   d->mem = CVodeCreate(sp->method == VSC_METHOD_ADAMS ? CV_ADAMS : CV_BDF, d->sun);
-  if (d->y == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
+  if (d->y == NULL || d->atol == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
     vsc_driver_free(d);
     return fail(err, VSC_ENOMEM, "out of memory allocating CVODE", "");
   }
@@ -147,6 +150,9 @@ void vsc_driver_free(vsc_driver *d) {
   }
   if (d->y) {
     N_VDestroy(d->y);
+  }
+  if (d->atol) {
+    N_VDestroy(d->atol);
   }
   if (d->sun) {
     SUNContext_Free(&d->sun);
@@ -202,12 +208,13 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
       rc = CVodeSetJacFn(d->mem, jac_cb);
     }
     if (rc == CV_SUCCESS) {
-      rc = CVodeRootInit(d->mem, VSC_N_EVENTS, root_cb);
+      rc = CVodeRootInit(d->mem, d->sys->n_events, root_cb);
     }
     if (rc == CV_SUCCESS) {
-      int dir[VSC_N_EVENTS];
+      int dir[VSC_MAX_EVENTS];
       dir[VSC_EVENT_MARGIN] = -1;  /* stable -> past the fold */
       dir[VSC_EVENT_DSTRAIN] = -1; /* rising -> falling: a maximum */
+      dir[VSC_EVENT_DFILM] = -1;   /* a maximum of |V_film| */
       rc = CVodeSetRootDirection(d->mem, dir);
     }
     if (rc == CV_SUCCESS) {
@@ -229,7 +236,15 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     }
 
   }
-  rc = CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
+  double *at = N_VGetArrayPointer(d->atol);
+  for (int i = 0; i < d->n; i++) {
+    at[i] = d->sp.atol * scale * (d->sys->n > 0 ? d->sys->atol_scale[i] : 1.0);
+  }
+  /* The quadratures are in the error test: they are integrals of
+   * integrands that follow V(t) closely, while the dashpots creep slowly,
+   * so the steps the dashpots alone would allow leave the energies
+   * accurate to only ~1e-4 (measured; docs/energy.md). */
+  rc = CVodeSVtolerances(d->mem, d->sp.rtol * scale, d->atol);
   if (rc == CV_SUCCESS) {
     rc = CVodeSetStopTime(d->mem, t1);
   }
@@ -267,8 +282,9 @@ static int push_history(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) 
 static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
                      double *stretch, double *strain, vsc_error *err) {
   double dv = 0.0;
+  double film = 0.0;
   const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
-  if (d->sys->ops->observe(d->sys->ctx, v, N_VGetArrayPointer(d->y), stretch, strain) != 0) {
+  if (d->sys->ops->observe(d->sys->ctx, v, N_VGetArrayPointer(d->y), stretch, strain, &film) != 0) {
     return fail(err, VSC_ENOEQUIL, "equilibrium solve failed", "");
   }
   if (tr != NULL && (reset || *strain > tr->cur_max_strain)) {
@@ -276,10 +292,20 @@ static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
     tr->cur_max_time_s = t;
     tr->cur_max_stretch = *stretch;
   }
+  if (tr != NULL && (reset || fabs(film) > tr->cur_film_max_V)) {
+    tr->cur_film_max_V = fabs(film);
+  }
+  if (tr != NULL && reset) {
+    /* the start of a cycle: what its energy balance starts from */
+    tr->cyc_v0 = v;
+    tr->cyc_lam0 = *stretch;
+    memcpy(tr->cyc_y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
+    memset(tr->quad_acc, 0, sizeof tr->quad_acc);
+  }
   return VSC_OK;
 }
 
-static int push_cycle(vsc_track *tr, int cycle, double t, double stretch,
+static int push_cycle(vsc_driver *d, vsc_track *tr, int cycle, double t, double stretch,
                       double strain, vsc_error *err) {
   if (tr->n_cycles == tr->cap_cycles) {
     const int cap = tr->cap_cycles ? 2 * tr->cap_cycles : 64;
@@ -298,6 +324,20 @@ static int push_cycle(vsc_track *tr, int cycle, double t, double stretch,
   c->residual_strain = strain;
   c->residual_stretch = stretch;
   c->end_time_s = t;
+  c->film_peak_V = tr->cur_film_max_V;
+  c->electrical_work_J_per_m3 = NAN;
+  c->dissipation_J_per_m3 = NAN;
+  c->mechanical_work_J_per_m3 = NAN;
+  c->stored_energy_change_J_per_m3 = NAN;
+  c->resistor_heat_J_per_m3 = NAN;
+  if (d->sys->ops->cycle_energy) {
+    double dv = 0.0;
+    const double v1 = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+    if (d->sys->ops->cycle_energy(d->sys->ctx, tr->cyc_v0, tr->cyc_lam0, tr->cyc_y0, v1, stretch,
+                                  N_VGetArrayPointer(d->y), tr->quad_acc, c) != 0) {
+      return fail(err, VSC_ENOEQUIL, "equilibrium solve failed in the energy balance", "");
+    }
+  }
   return VSC_OK;
 }
 
@@ -320,13 +360,17 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
   } else {
     memcpy(yv, y, (size_t)d->sys->n * sizeof *y);
   }
-  const int per = d->wf->pieces_per_cycle;
+  const int nq = d->sys->n_quad;
+  const int q0 = d->sys->n - nq;
   double stretch = 0.0;
   double strain = 0.0;
   int rc;
   for (int k = k0; k < k1; k++) {
     const vsc_piece pc = vsc_waveform_piece(d->wf, k);
     d->piece = k;
+    for (int i = 0; i < nq; i++) {
+      yv[q0 + i] = 0.0;
+    }
     rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, err);
     if (rc != VSC_OK) {
       return rc;
@@ -334,7 +378,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if (k == k0 && (rc = push_history(d, tr, pc.t0_s, err)) != VSC_OK) {
       return rc;
     }
-    if ((rc = candidate(d, tr, pc.t0_s, k % per == 0, &stretch, &strain, err)) != VSC_OK) {
+    if ((rc = candidate(d, tr, pc.t0_s, pc.starts_cycle, &stretch, &strain, err)) != VSC_OK) {
       return rc;
     }
     const int nout = (tr && tr->record_history && d->sp.samples_per_segment > 1)
@@ -346,7 +390,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
         if (flag == CV_ROOT_RETURN) {
-          int found[VSC_N_EVENTS] = {0, 0};
+          int found[VSC_MAX_EVENTS] = {0, 0, 0};
           CVodeGetRootInfo(d->mem, found);
           if (found[VSC_EVENT_MARGIN]) {
             if ((rc = candidate(d, NULL, tret, 0, &stretch, &strain, err)) != VSC_OK) {
@@ -370,7 +414,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
             collect_stats(d);
             return VSC_INSTABILITY;
           }
-          if (found[VSC_EVENT_DSTRAIN]) {
+          if (found[VSC_EVENT_DSTRAIN] || (d->sys->n_events > VSC_EVENT_DFILM && found[VSC_EVENT_DFILM])) {
             if ((rc = candidate(d, tr, tret, 0, &stretch, &strain, err)) != VSC_OK) {
               return rc;
             }
@@ -392,7 +436,12 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if ((rc = candidate(d, tr, pc.t1_s, 0, &stretch, &strain, err)) != VSC_OK) {
       return rc;
     }
-    if (tr && pc.ends_cycle && (rc = push_cycle(tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
+    if (tr) {
+      for (int i = 0; i < nq; i++) {
+        tr->quad_acc[i] += yv[q0 + i];
+      }
+    }
+    if (tr && pc.ends_cycle && (rc = push_cycle(d, tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
       return rc;
     }
     collect_stats(d);

@@ -17,11 +17,16 @@ typedef struct vsc_track {
   vsc_instability inst;
   /* running maximum of the current cycle */
   double cur_max_strain, cur_max_time_s, cur_max_stretch;
+  double cur_film_max_V; /* largest |film voltage| so far in the cycle */
+  /* the current cycle's start, and its quadratures summed over its pieces */
+  double cyc_v0, cyc_lam0;
+  double cyc_y0[VSC_MAX_STATES];
+  double quad_acc[VSC_MAX_QUAD];
 } vsc_track;
 
 typedef struct vsc_driver vsc_driver;
 
-/* Allocate CVODE for sys. Returns VSC_OK or a negative status (err filled). */
+/* Allocate CVODE for sys (sys and wf must outlive the driver). Returns VSC_OK or a negative status (err filled). */
 int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err);
@@ -31,7 +36,9 @@ void vsc_driver_free(vsc_driver *d);
  * to the state at the end. Times are those of the waveform pieces. Cycle
  * metrics go to track (may be NULL); a fold stops the integration with
  * VSC_INSTABILITY and track->inst filled. rtol_scale multiplies the
- * configured tolerances (1 for the run itself). */
+ * configured tolerances (1 for the run itself). The quadratures of sys
+ * are set to 0 at every piece start; track sums them per cycle. k0 must be
+ * the first piece of a cycle. */
 int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
                       double rtol_scale, vsc_track *track, vsc_error *err);
 

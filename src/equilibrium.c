@@ -16,8 +16,8 @@
 #define EARLY_REL 1e-7
 #define EARLY_MARGIN 1e-2
 
-int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, double *f,
-             double *fp) {
+int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power,
+             double *f, double *fp) {
   double a = 0.0;
   double a1 = 0.0;
   if (vsc_homog_A(m, lam, xi, &a, &a1, NULL) != 0) {
@@ -25,34 +25,50 @@ int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, double *f,
   }
   const double l2 = lam * lam;
   const double l4 = l2 * l2;
-  *f = a / l4;
-  *fp = (lam * a1 - 4.0 * a) / (l4 * lam);
+  if (power == VSC_EQ_VOLTAGE) {
+    *f = a / l4;
+    *fp = (lam * a1 - 4.0 * a) / (l4 * lam);
+  } else {
+    *f = a * l4;
+    *fp = (lam * a1 + 4.0 * a) * l2 * lam;
+  }
   return 0;
 }
 
-/* D = lambda A' - 4 A (sign of f') and D' = lambda A'' - 3 A'. */
-static int eval_d(const vsc_homog *m, double lam, const double *xi, double *d,
-                  double *dd) {
+/* D = lambda A' - p A (sign of f_p') and D' = lambda A'' + (1 - p) A'. */
+static int eval_d(const vsc_homog *m, double lam, const double *xi, int power,
+                  double *d, double *dd) {
   double a = 0.0;
   double a1 = 0.0;
   double a2 = 0.0;
   if (vsc_homog_A(m, lam, xi, &a, &a1, &a2) != 0) {
     return -1;
   }
-  *d = lam * a1 - 4.0 * a;
-  *dd = lam * a2 - 3.0 * a1;
+  *d = lam * a1 - power * a;
+  *dd = lam * a2 + (1 - power) * a1;
   return 0;
+}
+
+/* Scale that makes the margin lambda f_p' comparable between the two
+ * controls near the prestretch (f_p' ~ A' lambda^-p-1): lambda_p^(p-4). */
+static double margin_scale(const vsc_homog *m, int power) {
+  if (power == VSC_EQ_VOLTAGE) {
+    return 1.0;
+  }
+  const double l2 = m->lp * m->lp;
+  const double l4 = l2 * l2;
+  return 1.0 / (l4 * l4);
 }
 
 /* Zero of D in [lo, hi] with D(lo) > 0 >= D(hi): Newton safeguarded by
  * bisection. */
-static int locate_fold(const vsc_homog *m, const double *xi, double lo,
+static int locate_fold(const vsc_homog *m, const double *xi, int power, double lo,
                        double hi, double *lam_fold, int *iters) {
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < 200; it++) {
     double d = 0.0;
     double dd = 0.0;
-    if (eval_d(m, x, xi, &d, &dd) != 0) {
+    if (eval_d(m, x, xi, power, &d, &dd) != 0) {
       return -1;
     }
     (*iters)++;
@@ -74,7 +90,7 @@ static int locate_fold(const vsc_homog *m, const double *xi, double lo,
   return -1;
 }
 
-int vsc_eq_fold(const vsc_homog *m, const double *xi, double lam_lo,
+int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo,
                 int *found, double *lam_fold, double *f_fold) {
   const double lim = vsc_homog_lambda_limit(m, xi);
   double x = lam_lo;
@@ -82,7 +98,7 @@ int vsc_eq_fold(const vsc_homog *m, const double *xi, double lam_lo,
   double fp = 0.0;
   int iters = 0;
   *found = 0;
-  if (vsc_eq_f(m, x, xi, &f, &fp) != 0 || !(fp > 0.0)) {
+  if (vsc_eq_f(m, x, xi, power, &f, &fp) != 0 || !(fp > 0.0)) {
     return -1;
   }
   for (int it = 0; it < 100000; it++) {
@@ -93,15 +109,15 @@ int vsc_eq_fold(const vsc_homog *m, const double *xi, double lam_lo,
         return 0; /* reached the stiffening limit: no fold */
       }
     }
-    if (vsc_eq_f(m, next, xi, &f, &fp) != 0) {
+    if (vsc_eq_f(m, next, xi, power, &f, &fp) != 0) {
       return -1;
     }
     if (!(fp > 0.0)) {
-      if (locate_fold(m, xi, x, next, lam_fold, &iters) != 0) {
+      if (locate_fold(m, xi, power, x, next, lam_fold, &iters) != 0) {
         return -1;
       }
       double fpf = 0.0;
-      if (vsc_eq_f(m, *lam_fold, xi, f_fold, &fpf) != 0) {
+      if (vsc_eq_f(m, *lam_fold, xi, power, f_fold, &fpf) != 0) {
         return -1;
       }
       *found = 1;
@@ -112,9 +128,10 @@ int vsc_eq_fold(const vsc_homog *m, const double *xi, double lam_lo,
   return -1;
 }
 
-int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
+int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power,
                  double hint, vsc_eq *out) {
-  const double target = m->c_F_per_m3 * voltage_V * voltage_V;
+  const double target = m->c_F_per_m3 * drive * drive;
+  const double mscale = margin_scale(m, power);
   const double lim = vsc_homog_lambda_limit(m, xi);
   double lam = hint;
   double f = 0.0;
@@ -126,7 +143,7 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
   }
   /* Step down until the start is on a stable branch (f' > 0) and admissible. */
   for (;;) {
-    if (vsc_eq_f(m, lam, xi, &f, &fp) == 0 && fp > 0.0) {
+    if (vsc_eq_f(m, lam, xi, power, &f, &fp) == 0 && fp > 0.0) {
       break;
     }
     lam /= 1.0 + BRANCH_STEP_REL;
@@ -168,14 +185,14 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
     if (fabs(next - lam) <= REL_TOL * lam) {
       break;
     }
-    if (fabs(next - lam) <= EARLY_REL * lam && lam * fp > EARLY_MARGIN * m->mu_ref_Pa) {
+    if (fabs(next - lam) <= EARLY_REL * lam && lam * fp * mscale > EARLY_MARGIN * m->mu_ref_Pa) {
       /* f and f' are kept from lam: only the derivative outputs use them. */
       lam = next;
       break;
     }
     double fn = 0.0;
     double fpn = 0.0;
-    if (vsc_eq_f(m, next, xi, &fn, &fpn) != 0) {
+    if (vsc_eq_f(m, next, xi, power, &fn, &fpn) != 0) {
       hi = next; /* inadmissible: the limit is closer than thought */
       continue;
     }
@@ -184,18 +201,18 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
       double lam_f = 0.0;
       const double a = (next > lam) ? lam : next;
       const double b = (next > lam) ? next : lam;
-      if (next < lam || locate_fold(m, xi, a, b, &lam_f, &iters) != 0) {
+      if (next < lam || locate_fold(m, xi, power, a, b, &lam_f, &iters) != 0) {
         return -1;
       }
       double ff = 0.0;
       double fpf = 0.0;
-      if (vsc_eq_f(m, lam_f, xi, &ff, &fpf) != 0) {
+      if (vsc_eq_f(m, lam_f, xi, power, &ff, &fpf) != 0) {
         return -1;
       }
       if (target > ff) {
         out->lam = lam_f;
         out->dR_dlam = 0.0;
-        out->margin = -(target - ff) / m->mu_ref_Pa;
+        out->margin = -(target - ff) * mscale / m->mu_ref_Pa;
         out->beyond = 1;
         out->iters = iters;
         return 0;
@@ -203,7 +220,7 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
       hi = lam_f;
       hi_verified = 1;
       next = 0.5 * (lam + lam_f);
-      if (vsc_eq_f(m, next, xi, &fn, &fpn) != 0 || !(fpn > 0.0)) {
+      if (vsc_eq_f(m, next, xi, power, &fn, &fpn) != 0 || !(fpn > 0.0)) {
         return -1;
       }
     }
@@ -213,9 +230,14 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double voltage_V,
   }
   const double l2 = lam * lam;
   out->lam = lam;
-  /* dR/dlambda = lambda^4 f' + 4 lambda^3 (f - target) */
-  out->dR_dlam = l2 * l2 * fp + 4.0 * l2 * lam * (f - target);
-  out->margin = lam * fp / m->mu_ref_Pa;
+  if (power == VSC_EQ_VOLTAGE) {
+    /* dR/dlambda = lambda^4 f' + 4 lambda^3 (f - target) */
+    out->dR_dlam = l2 * l2 * fp + 4.0 * l2 * lam * (f - target);
+  } else {
+    /* dR/dlambda = lambda^-4 f' - 4 lambda^-5 (f - target) */
+    out->dR_dlam = (fp - 4.0 * (f - target) / lam) / (l2 * l2);
+  }
+  out->margin = lam * fp * mscale / m->mu_ref_Pa;
   out->iters = iters;
   return 0;
 }

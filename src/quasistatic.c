@@ -42,7 +42,7 @@ int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode, double 
   }
   double f = 0.0;
   double fp = 0.0;
-  if (!(stretch > 0.0) || vsc_eq_f(&m, stretch, xi, &f, &fp) != 0) {
+  if (!(stretch > 0.0) || vsc_eq_f(&m, stretch, xi, VSC_EQ_VOLTAGE, &f, &fp) != 0) {
     return fail(err, VSC_EINVAL, "stretch", stretch, " is outside the admissible range");
   }
   if (f < 0.0) {
@@ -66,7 +66,7 @@ int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode, double 
   const int steps = 64;
   for (int k = 1; k <= steps; k++) {
     vsc_eq eq;
-    if (vsc_eq_solve(&m, xi, voltage_V * k / steps, lam, &eq) != 0) {
+    if (vsc_eq_solve(&m, xi, voltage_V * k / steps, VSC_EQ_VOLTAGE, lam, &eq) != 0) {
       return fail(err, VSC_ENOCONV, "equilibrium solve failed at", voltage_V * k / steps, " V");
     }
     if (eq.beyond) {
@@ -88,7 +88,7 @@ int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exist
   }
   double lam_f = 0.0;
   double f_f = 0.0;
-  if (vsc_eq_fold(&m, xi, m.lp, exists, &lam_f, &f_f) != 0) {
+  if (vsc_eq_fold(&m, xi, VSC_EQ_VOLTAGE, m.lp, exists, &lam_f, &f_f) != 0) {
     return fail(err, VSC_ENOCONV, "fold search failed from stretch", m.lp, "");
   }
   if (*exists) {

@@ -23,6 +23,7 @@ static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
   opt->compute_steady = 1;
+  opt->compute_energy = 1;
 }
 
 /* Adams takes the fewest steps on the smooth, slow creep of the seed's
@@ -30,9 +31,16 @@ void vsc_run_options_default(vsc_run_options *opt) {
  * stiff, where Adams' small stability region would force tiny steps. */
 #define STIFF_TAU_FRACTION 0.05
 
-static vsc_method choose_method(const vsc_config *cfg, double period_s) {
+static vsc_method choose_method(const vsc_config *cfg, const vsc_homog_sys *hs, double period_s) {
   for (int b = 0; b < cfg->n_branches; b++) {
     if (cfg->branch[b].tau_s < STIFF_TAU_FRACTION * period_s) {
+      return VSC_METHOD_BDF;
+    }
+  }
+  if (hs->rc) {
+    /* The charging time R C (C at the prestretch) is a relaxation time too. */
+    const double l2 = cfg->prestretch * cfg->prestretch;
+    if (cfg->circuit.resistance_ohm * hs->c0_F * l2 * l2 < STIFF_TAU_FRACTION * period_s) {
       return VSC_METHOD_BDF;
     }
   }
@@ -74,52 +82,53 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     snprintf(err->message, sizeof err->message, "geometry.shape = circular is not available in this build yet");
     return VSC_EINVAL;
   }
-  if (cfg->circuit.resistance_ohm != 0.0) {
-    err->status = VSC_EINVAL;
-    snprintf(err->key, sizeof err->key, "circuit.resistance");
-    snprintf(err->message, sizeof err->message, "circuit.resistance > 0 is not available in this build yet");
-    return VSC_EINVAL;
-  }
   vsc_waveform wf;
   if (vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
     return VSC_EINVAL;
   }
   vsc_homog_sys hs;
   vsc_system sys;
-  vsc_homog_system(&hs, cfg, &sys);
+  vsc_homog_system(&hs, cfg, o.compute_energy != 0, &sys);
 
   vsc_result *res = calloc(1, sizeof *res);
   if (res == NULL) {
+    vsc_waveform_free(&wf);
     return fail(err, VSC_ENOMEM, "out of memory");
   }
   res->cfg = *cfg;
   vsc_solver_params sp = cfg->solver;
   if (sp.method == VSC_METHOD_AUTO) {
-    sp.method = choose_method(cfg, wf.period_s);
+    sp.method = choose_method(cfg, &hs, wf.period_s);
   }
   vsc_driver *d = NULL;
   if ((rc = vsc_driver_new(&sys, &wf, &sp, &d, err)) != VSC_OK) {
+    vsc_waveform_free(&wf);
     free(res);
     return rc;
   }
   vsc_track tr;
   vsc_track_init(&tr, o.record_history, (size_t)(2 + sys.n_hist));
-  double y[VSC_MAX_BRANCHES + 1];
+  double y[VSC_MAX_STATES];
   sys.ops->initial(sys.ctx, y);
   const int run_rc = vsc_driver_pieces(d, 0, vsc_waveform_n_pieces(&wf), y, 1.0, &tr, err);
   if (run_rc < 0) {
     vsc_track_free(&tr);
     vsc_driver_free(d);
+    vsc_waveform_free(&wf);
     free(res);
     return run_rc;
   }
   if (run_rc == VSC_INSTABILITY) {
     snprintf(res->steady.note, sizeof res->steady.note, "not computed: the run ended in an instability");
+  } else if (!wf.periodic) {
+    snprintf(res->steady.note, sizeof res->steady.note, "not applicable: waveform %s is not periodic",
+             vsc_waveform_name(cfg->voltage.waveform));
   } else if (o.compute_steady) {
     rc = vsc_steady_solve(d, &sys, &wf, y, STEADY_TOL_SCALE, &res->steady, err);
     if (rc < 0) {
       vsc_track_free(&tr);
       vsc_driver_free(d);
+      vsc_waveform_free(&wf);
       free(res);
       return rc;
     }
@@ -128,6 +137,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   }
   vsc_driver_stats(d, &res->stats);
   vsc_driver_free(d);
+  vsc_waveform_free(&wf);
 
   res->cycles = tr.cycles;
   res->n_cycles = tr.n_cycles;

@@ -27,10 +27,18 @@ typedef struct map_ctx {
   vsc_error err;
 } map_ctx;
 
+/* Model-state part of the system (the quadratures are not part of the
+ * cycle map's state). */
+static int n_model(const vsc_system *sys) { return sys->n - sys->n_quad; }
+
 static int eval_map(map_ctx *mc, const double *y0, double *y1) {
-  const int n = mc->sys->n;
-  memcpy(y1, y0, (size_t)n * sizeof *y0);
-  const int rc = vsc_driver_pieces(mc->d, 0, mc->wf->pieces_per_cycle, y1, mc->tol_scale, NULL, &mc->err);
+  double y[VSC_MAX_STATES] = {0};
+  memcpy(y, y0, (size_t)n_model(mc->sys) * sizeof *y0);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(mc->d, k0, k1, y, mc->tol_scale, NULL, &mc->err);
+  memcpy(y1, y, (size_t)n_model(mc->sys) * sizeof *y1);
   if (rc == VSC_INSTABILITY) {
     mc->unstable = 1;
     return GSL_EDOM;
@@ -44,9 +52,9 @@ static int eval_map(map_ctx *mc, const double *y0, double *y1) {
 
 static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
   map_ctx *mc = params;
-  double y0[VSC_MAX_BRANCHES] = {0};
-  double y1[VSC_MAX_BRANCHES] = {0};
-  const int n = mc->sys->n;
+  double y0[VSC_MAX_STATES] = {0};
+  double y1[VSC_MAX_STATES] = {0};
+  const int n = n_model(mc->sys);
   for (int i = 0; i < n; i++) {
     y0[i] = gsl_vector_get(x, (size_t)i);
   }
@@ -62,13 +70,13 @@ static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
 
 static int fdf_cb(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *jac) {
   map_ctx *mc = params;
-  const int n = mc->sys->n;
+  const int n = n_model(mc->sys);
   int rc = f_cb(x, params, f);
   if (rc != GSL_SUCCESS) {
     return rc;
   }
-  double y0[VSC_MAX_BRANCHES];
-  double y1[VSC_MAX_BRANCHES];
+  double y0[VSC_MAX_STATES];
+  double y1[VSC_MAX_STATES];
   for (int j = 0; j < n; j++) {
     for (int i = 0; i < n; i++) {
       y0[i] = gsl_vector_get(x, (size_t)i);
@@ -88,7 +96,7 @@ static int fdf_cb(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *
 
 static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
   map_ctx *mc = params;
-  gsl_vector *f = gsl_vector_alloc((size_t)mc->sys->n);
+  gsl_vector *f = gsl_vector_alloc((size_t)n_model(mc->sys));
   if (f == NULL) {
     return GSL_ENOMEM;
   }
@@ -100,12 +108,13 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
 int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                      double map_tol_scale, vsc_steady *out, vsc_error *err) {
   memset(out, 0, sizeof *out);
-  const int n = sys->n;
+  const int n = n_model(sys);
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
-  double y[VSC_MAX_BRANCHES];
+  double y[VSC_MAX_STATES] = {0};
   if (n == 0) {
     /* Purely elastic: every cycle is the same; the first one is the limit. */
     out->found = 1;
+    memcpy(y, y_guess, (size_t)sys->n * sizeof *y);
   } else {
     gsl_multiroot_function_fdf fn = {.f = f_cb, .df = df_cb, .fdf = fdf_cb, .n = (size_t)n, .params = &mc};
     gsl_multiroot_fdfsolver *s = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, (size_t)n);
@@ -168,11 +177,21 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
   /* One cycle on the limit cycle, tracked, for its metrics. */
   vsc_track tr;
   vsc_track_init(&tr, 0, 0);
-  const int rc = vsc_driver_pieces(d, 0, wf->pieces_per_cycle, n ? y : (double[1]){0.0}, map_tol_scale, &tr, &mc.err);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
+  for (int i = n; i < sys->n; i++) {
+    y[i] = 0.0;
+  }
+  const int rc = vsc_driver_pieces(d, k0, k1, y, map_tol_scale, &tr, &mc.err);
   if (rc == VSC_OK && tr.n_cycles == 1) {
     out->max_strain = tr.cycles[0].max_strain;
     out->time_of_max_s = tr.cycles[0].time_of_max_s;
     out->residual_strain = tr.cycles[0].residual_strain;
+    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
+    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
+    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
+    out->film_peak_V = tr.cycles[0].film_peak_V;
   } else {
     out->found = 0;
     snprintf(out->note, sizeof out->note, "%s",

@@ -1,24 +1,41 @@
 /* A model as seen by the integrator: an ODE in its internal state y driven
  * by the voltage, plus the observables and events the driver tracks.
  *
- * The homogeneous model is one implementation (system_homog.c); the radial
- * boundary-value problem and the series-resistance circuit plug in the same
- * way, so the driver (pieces, events, cycle metrics, steady state) is shared.
+ * The homogeneous model is one implementation (system_homog.c, with or
+ * without the series-resistance circuit); the radial boundary-value problem
+ * plugs in the same way, so the driver (pieces, events, cycle metrics,
+ * steady state) is shared.
+ *
+ * State layout: y[0 .. n - n_quad) is the model state (what the limit cycle
+ * is a fixed point of); y[n - n_quad .. n) are quadratures: integrals whose
+ * rates depend on the model state but never on the quadratures themselves.
+ * The driver sets the quadratures to 0 at the start of every waveform piece
+ * and sums them per cycle, so each is an integral over one piece (error
+ * control relative to that piece's own integral) and none carries the
+ * whole run's history into the cycle map.
  */
 #ifndef VSC_SYSTEM_H
 #define VSC_SYSTEM_H
 
 #include <stddef.h>
 
-/* Indices of the event functions every system provides. */
+#include "viscodea/viscodea.h"
+
+/* Indices of the event functions. The first two every system provides;
+ * VSC_EVENT_DFILM only a system whose film voltage is not the supply's. */
 enum {
-  VSC_EVENT_MARGIN = 0, /* stability margin: > 0 stable, crosses 0 at a fold */
+  VSC_EVENT_MARGIN = 0,  /* stability margin: > 0 stable, crosses 0 at a fold */
   VSC_EVENT_DSTRAIN = 1, /* has the sign of d(strain)/dt */
-  VSC_N_EVENTS = 2
+  VSC_EVENT_DFILM = 2,   /* has the sign of d|V_film|/dt */
+  VSC_MAX_EVENTS = 3
 };
 
+/* Largest CVODE state: the branches, a charge, and quadratures. */
+#define VSC_MAX_QUAD 4
+#define VSC_MAX_STATES (VSC_MAX_BRANCHES + 1 + VSC_MAX_QUAD)
+
 typedef struct vsc_system_ops {
-  /* Initial state. */
+  /* Initial state (quadratures 0). */
   int (*initial)(void *ctx, double *y);
   /* dy/dt. Returns 0, > 0 for a recoverable failure (CVODE retries with a
    * smaller step), < 0 for a fatal one. */
@@ -27,21 +44,33 @@ typedef struct vsc_system_ops {
   /* Dense Jacobian d(ydot)/dy, column-major n x n. May be NULL. */
   int (*jac)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s,
              const double *y, double *jac);
-  /* Event functions g[VSC_N_EVENTS]. */
+  /* Event functions g[n_events]. */
   int (*events)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s,
                 const double *y, double *g);
-  /* The tracked observable: stretch and areal strain of the actuator. */
+  /* The tracked observables: stretch and areal strain of the actuator and
+   * the voltage across the elastomer (the supply voltage when there is no
+   * circuit), V. */
   int (*observe)(void *ctx, double voltage_V, const double *y,
-                 double *stretch, double *strain);
+                 double *stretch, double *strain, double *film_V);
   /* History columns after time and voltage (n_hist of them). */
   int (*history_row)(void *ctx, double voltage_V, const double *y,
                      double *row);
+  /* Energy of one cycle into c's energy fields, from the supply voltage and
+   * stretch at the cycle's start (v0, lam0, y0) and end (v1, lam1, y1) and
+   * the quadratures summed over the cycle (quad[n_quad]). May be NULL (the
+   * fields are then NaN). */
+  int (*cycle_energy)(void *ctx, double v0, double lam0, const double *y0,
+                      double v1, double lam1, const double *y1,
+                      const double *quad, vsc_cycle *c);
 } vsc_system_ops;
 
 typedef struct vsc_system {
   const vsc_system_ops *ops;
   void *ctx;
-  int n;         /* ODE state size */
+  int n;         /* CVODE state size, quadratures included */
+  int n_quad;    /* the last n_quad states are quadratures */
+  int n_events;  /* 2, or 3 with VSC_EVENT_DFILM */
+  double atol_scale[VSC_MAX_STATES]; /* absolute tolerance of y[i] = solver.atol * atol_scale[i] */
   int n_hist;    /* history columns provided by history_row */
   const char *const *hist_names; /* n_hist names with units */
   long *newton_iters; /* counter the system increments, may be NULL */

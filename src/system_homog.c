@@ -1,16 +1,37 @@
 /* Binding of the homogeneous model (homog.c + equilibrium.c) to the
  * integrator's system interface. lambda is eliminated: at every instant it
  * is the root of (1') on the branch followed so far, so the ODE is in the
- * dashpot stretches only. */
+ * dashpot stretches (and the charge, behind a resistance) only.
+ *
+ * Energy per unit reference volume of elastomer (docs/energy.md): with
+ * dW/dlambda = 2 sigma / lambda for every equibiaxial spring, (1') times
+ * 2/lambda reads dW/dlambda = 2 sigma_p/lambda_p + 2 c V^2 lambda^3, whence
+ *   V dq + (2 sigma_p/lambda_p) dlambda = dF + sum_b (2 sigma_b^2/eta_b) dt,
+ *   F = W_alpha(lambda) + sum_b W_b(lambda/xi_b) + w W_gamma(lambda/lambda_p)
+ *       + c V^2 lambda^4 / 2,   q = c V lambda^4. */
 #include "system_homog.h"
 
+#include <math.h>
 #include <stdio.h>
 
 #include "equilibrium.h"
+#include "spring.h"
 
-static int solve(vsc_homog_sys *hs, const double *xi, double voltage_V,
+#define PI_VALUE 3.14159265358979323846
+
+/* quadrature slots after hs->iq */
+enum { Q_ELEC = 0, Q_DISS = 1, Q_HEAT = 2 };
+
+/* The electrical drive of the equilibrium: V, or u behind a resistance. */
+static double drive(const vsc_homog_sys *hs, double voltage_V, const double *y) {
+  return hs->rc ? y[hs->iu] : voltage_V;
+}
+
+static int power(const vsc_homog_sys *hs) { return hs->rc ? VSC_EQ_CHARGE : VSC_EQ_VOLTAGE; }
+
+static int solve(vsc_homog_sys *hs, const double *y, double voltage_V,
                  vsc_eq *eq) {
-  if (vsc_eq_solve(&hs->m, xi, voltage_V, hs->hint, eq) != 0) {
+  if (vsc_eq_solve(&hs->m, y, drive(hs, voltage_V, y), power(hs), hs->hint, eq) != 0) {
     return -1;
   }
   hs->newton += eq->iters;
@@ -23,14 +44,30 @@ static int h_initial(void *ctx, double *y) {
   for (int b = 0; b < hs->m.nb; b++) {
     y[b] = hs->m.lp;
   }
+  if (hs->rc) {
+    y[hs->iu] = 0.0;
+  }
+  for (int i = 0; i < hs->nq; i++) {
+    y[hs->iq + i] = 0.0;
+  }
   hs->hint = hs->m.lp;
   return 0;
+}
+
+/* Viscous dissipation rate sum_b 2 sigma_b^2 / eta_b (W/m^3) from the rates
+ * xi_b' = xi_b sigma_b / eta_b. */
+static double dissipation(const vsc_homog *m, const double *xi, const double *rate) {
+  double d = 0.0;
+  for (int b = 0; b < m->nb; b++) {
+    const double sigma = rate[b] * m->eta_Pa_s[b] / xi[b];
+    d += 2.0 * sigma * sigma / m->eta_Pa_s[b];
+  }
+  return d;
 }
 
 static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt,
                  const double *y, double *ydot) {
   (void)t_s;
-  (void)dvdt;
   vsc_homog_sys *hs = ctx;
   vsc_eq eq;
   if (solve(hs, y, voltage_V, &eq) != 0) {
@@ -39,29 +76,107 @@ static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt,
   /* Past the fold the rate is continued with lambda held at the fold
    * stretch: the run is stopped at the fold event, this only keeps the
    * right-hand side continuous for the step that brackets it. */
-  return vsc_homog_dashpots(&hs->m, eq.lam, y, ydot, NULL, NULL, NULL) == 0 ? 0 : 1;
+  if (vsc_homog_dashpots(&hs->m, eq.lam, y, ydot, NULL, NULL, NULL) != 0) {
+    return 1;
+  }
+  const double c = hs->m.c_F_per_m3;
+  const double l2 = eq.lam * eq.lam;
+  const double l4 = l2 * l2;
+  if (hs->nq > 0) {
+    ydot[hs->iq + Q_DISS] = dissipation(&hs->m, y, ydot);
+  }
+  if (!hs->rc) {
+    if (hs->nq > 0) {
+      ydot[hs->iq + Q_ELEC] = c * l4 * voltage_V * dvdt; /* q dV/dt: the work follows by parts */
+    }
+    return 0;
+  }
+  const double u = y[hs->iu];
+  const double vf = u / l4;
+  const double e = voltage_V - vf;
+  const double udot = hs->k_per_s * e;
+  ydot[hs->iu] = udot;
+  if (hs->nq > 0) {
+    ydot[hs->iq + Q_ELEC] = c * vf * udot; /* V_f dq/dt, q = c u */
+    ydot[hs->iq + Q_HEAT] = hs->heat_per_ohm_m3 * e * e;
+  }
+  return 0;
 }
 
 static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt,
                  const double *y, double *jac) {
   (void)t_s;
-  (void)dvdt;
   vsc_homog_sys *hs = ctx;
-  const int nb = hs->m.nb;
+  const vsc_homog *m = &hs->m;
+  const int nb = m->nb;
+  const int n = hs->iq + hs->nq;
+  const int nq = hs->nq;
   vsc_eq eq;
   double rate[VSC_MAX_BRANCHES];
   double f_l[VSC_MAX_BRANCHES];
   double f_x[VSC_MAX_BRANCHES];
   double r_x[VSC_MAX_BRANCHES];
-  if (solve(hs, y, voltage_V, &eq) != 0 ||
-      vsc_homog_dashpots(&hs->m, eq.lam, y, rate, f_l, f_x, r_x) != 0) {
+  if (solve(hs, y, voltage_V, &eq) != 0 || vsc_homog_dashpots(m, eq.lam, y, rate, f_l, f_x, r_x) != 0) {
     return 1;
   }
-  for (int c = 0; c < nb; c++) {
-    /* dlambda/dxi_c from the implicit function theorem on R = 0 */
-    const double dl = (eq.dR_dlam > 0.0) ? -r_x[c] / eq.dR_dlam : 0.0;
-    for (int b = 0; b < nb; b++) {
-      jac[c * nb + b] = f_l[b] * dl + (b == c ? f_x[b] : 0.0);
+  const double lam = eq.lam;
+  const double l2 = lam * lam;
+  const double l4 = l2 * l2;
+  const double c = m->c_F_per_m3;
+  /* dlambda/dy_j from the implicit function theorem on R = 0 (0 past the
+   * fold, where lambda is held). */
+  double dl[VSC_MAX_STATES] = {0};
+  double lrow[VSC_MAX_STATES] = {0}; /* d(ydot_i)/dlambda at fixed y */
+  for (int i = 0; i < n * n; i++) {
+    jac[i] = 0.0;
+  }
+  const int ok = eq.dR_dlam > 0.0;
+  for (int b = 0; b < nb; b++) {
+    dl[b] = ok ? -r_x[b] / eq.dR_dlam : 0.0;
+    lrow[b] = f_l[b];
+    jac[b * n + b] = f_x[b];
+  }
+  /* dissipation: sum_b 2 sigma_b^2 / eta_b with sigma_b = sigma(lambda/xi_b) */
+  for (int b = 0; b < nb && nq > 0; b++) {
+    const double eta = m->eta_Pa_s[b];
+    const double sigma = rate[b] * eta / y[b];
+    const double s1 = f_l[b] * eta; /* d sigma_b / d(lambda/xi_b) */
+    lrow[hs->iq + Q_DISS] += 4.0 * sigma * s1 / (y[b] * eta);
+    jac[b * n + hs->iq + Q_DISS] = -4.0 * sigma * s1 * lam / (y[b] * y[b] * eta);
+  }
+  if (!hs->rc) {
+    if (nq > 0) {
+      lrow[hs->iq + Q_ELEC] = 4.0 * c * l2 * lam * voltage_V * dvdt;
+    }
+  } else {
+    const int iu = hs->iu;
+    const double u = y[iu];
+    const double k = hs->k_per_s;
+    const double l5 = l4 * lam;
+    /* R_u = -2 c u / lambda^4 */
+    dl[iu] = ok ? 2.0 * c * u / l4 / eq.dR_dlam : 0.0;
+    jac[iu * n + iu] = -k / l4;
+    lrow[iu] = 4.0 * k * u / l5;
+  }
+  if (hs->rc && nq > 0) {
+    const int iu = hs->iu;
+    const double u = y[iu];
+    const double k = hs->k_per_s;
+    const double l5 = l4 * lam;
+    const double e = voltage_V - u / l4;
+    /* c k (u V / lambda^4 - u^2 / lambda^8) */
+    jac[iu * n + hs->iq + Q_ELEC] = c * k * (voltage_V / l4 - 2.0 * u / (l4 * l4));
+    lrow[hs->iq + Q_ELEC] = c * k * (-4.0 * u * voltage_V / l5 + 8.0 * u * u / (l5 * l4));
+    /* heat (V - u / lambda^4)^2 / (R V_ref) */
+    jac[iu * n + hs->iq + Q_HEAT] = -2.0 * hs->heat_per_ohm_m3 * e / l4;
+    lrow[hs->iq + Q_HEAT] = 8.0 * hs->heat_per_ohm_m3 * e * u / l5;
+  }
+  for (int j = 0; j < n; j++) {
+    if (dl[j] == 0.0) {
+      continue;
+    }
+    for (int i = 0; i < n; i++) {
+      jac[j * n + i] += lrow[i] * dl[j];
     }
   }
   return 0;
@@ -81,16 +196,37 @@ static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
   g[VSC_EVENT_MARGIN] = eq.margin;
   if (eq.beyond) {
     g[VSC_EVENT_DSTRAIN] = 1.0;
+    if (hs->rc) {
+      g[VSC_EVENT_DFILM] = 1.0;
+    }
     return 0;
   }
-  /* dlambda/dt = -(sum_b R_xi_b xi_b' + R_V V') / R_lambda with
-   * R_lambda > 0 on the branch: keep the numerator, scaled to Pa/s per mu. */
+  /* dlambda/dt = -(sum_b R_xi_b xi_b' + R_X X') / R_lambda with
+   * R_X = -2 c X lambda^p and R_lambda > 0 on the branch: keep the
+   * numerator, scaled to Pa/s per mu. */
   const double l2 = eq.lam * eq.lam;
-  double num = 2.0 * hs->m.c_F_per_m3 * voltage_V * l2 * l2 * dvdt;
+  const double l4 = l2 * l2;
+  double num;
+  double udot = 0.0;
+  if (!hs->rc) {
+    num = 2.0 * hs->m.c_F_per_m3 * voltage_V * l4 * dvdt;
+  } else {
+    const double u = y[hs->iu];
+    udot = hs->k_per_s * (voltage_V - u / l4);
+    num = 2.0 * hs->m.c_F_per_m3 * u / l4 * udot;
+  }
   for (int b = 0; b < hs->m.nb; b++) {
     num -= r_x[b] * rate[b];
   }
   g[VSC_EVENT_DSTRAIN] = num / hs->m.mu_ref_Pa;
+  if (hs->rc) {
+    /* V_f = u / lambda^4: V_f' = u' / lambda^4 - 4 u lambda' / lambda^5 */
+    const double u = y[hs->iu];
+    const double ldot = num / eq.dR_dlam;
+    const double dvf = udot / l4 - 4.0 * u * ldot / (l4 * eq.lam);
+    /* d|V_f|/dt, scaled to V per RC time */
+    g[VSC_EVENT_DFILM] = (u >= 0.0 ? dvf : -dvf) / hs->k_per_s;
+  }
   return 0;
 }
 
@@ -105,14 +241,23 @@ int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V,
   return 0;
 }
 
+static double film_voltage(const vsc_homog_sys *hs, double voltage_V, double lam, const double *y) {
+  if (!hs->rc) {
+    return voltage_V;
+  }
+  const double l2 = lam * lam;
+  return y[hs->iu] / (l2 * l2);
+}
+
 static int h_observe(void *ctx, double voltage_V, const double *y,
-                     double *stretch, double *strain) {
+                     double *stretch, double *strain, double *film_V) {
   vsc_homog_sys *hs = ctx;
   int beyond = 0;
   if (vsc_homog_sys_stretch(hs, voltage_V, y, stretch, &beyond) != 0) {
     return -1;
   }
   *strain = vsc_homog_strain(&hs->m, *stretch);
+  *film_V = film_voltage(hs, voltage_V, *stretch, y);
   return 0;
 }
 
@@ -121,7 +266,8 @@ static int h_history_row(void *ctx, double voltage_V, const double *y,
   vsc_homog_sys *hs = ctx;
   double lam = 0.0;
   double strain = 0.0;
-  if (h_observe(ctx, voltage_V, y, &lam, &strain) != 0) {
+  double film = 0.0;
+  if (h_observe(ctx, voltage_V, y, &lam, &strain, &film) != 0) {
     return -1;
   }
   row[0] = lam;
@@ -129,6 +275,47 @@ static int h_history_row(void *ctx, double voltage_V, const double *y,
     row[1 + b] = y[b];
   }
   row[1 + hs->m.nb] = strain;
+  if (hs->rc) {
+    row[2 + hs->m.nb] = film;
+    row[3 + hs->m.nb] = hs->c0_F * y[hs->iu];
+  }
+  return 0;
+}
+
+/* Stored free energy per unit reference volume, J/m^3: the springs, the
+ * hydrogel weighted by w = H2 lambda_p^2 / H0, and the electrostatic
+ * energy q V_f / 2 = c V_f^2 lambda^4 / 2. */
+static double free_energy(const vsc_homog_sys *hs, double voltage_V, double lam, const double *y) {
+  const vsc_homog *m = &hs->m;
+  double f = vsc_spring_energy(&m->alpha, lam);
+  for (int b = 0; b < m->nb; b++) {
+    f += vsc_spring_energy(&m->beta[b], lam / y[b]);
+  }
+  if (m->w > 0.0) {
+    f += m->w * vsc_spring_energy(&m->gamma, lam / m->lp);
+  }
+  const double vf = film_voltage(hs, voltage_V, lam, y);
+  const double l2 = lam * lam;
+  return f + 0.5 * m->c_F_per_m3 * vf * vf * l2 * l2;
+}
+
+static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
+                          const double *y1, const double *quad, vsc_cycle *cy) {
+  vsc_homog_sys *hs = ctx;
+  const double c = hs->m.c_F_per_m3;
+  cy->stored_energy_change_J_per_m3 = free_energy(hs, v1, lam1, y1) - free_energy(hs, v0, lam0, y0);
+  cy->mechanical_work_J_per_m3 = 2.0 * hs->m.load_Pa * (lam1 - lam0);
+  cy->dissipation_J_per_m3 = quad[Q_DISS];
+  if (!hs->rc) {
+    /* integral of V dq = [V q] - integral of q dV */
+    const double q0 = c * v0 * lam0 * lam0 * lam0 * lam0;
+    const double q1 = c * v1 * lam1 * lam1 * lam1 * lam1;
+    cy->electrical_work_J_per_m3 = v1 * q1 - v0 * q0 - quad[Q_ELEC];
+    cy->resistor_heat_J_per_m3 = 0.0;
+  } else {
+    cy->electrical_work_J_per_m3 = quad[Q_ELEC];
+    cy->resistor_heat_J_per_m3 = quad[Q_HEAT];
+  }
   return 0;
 }
 
@@ -139,26 +326,64 @@ static const vsc_system_ops homog_ops = {
     .events = h_events,
     .observe = h_observe,
     .history_row = h_history_row,
+    .cycle_energy = h_cycle_energy,
 };
 
-void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg,
+static const vsc_system_ops homog_ops_no_energy = {
+    .initial = h_initial,
+    .rhs = h_rhs,
+    .jac = h_jac,
+    .events = h_events,
+    .observe = h_observe,
+    .history_row = h_history_row,
+    .cycle_energy = NULL,
+};
+
+void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy,
                       vsc_system *sys) {
   vsc_homog_init(&hs->m, cfg);
   hs->hint = hs->m.lp;
   hs->newton = 0;
   const int nb = hs->m.nb;
-  snprintf(hs->names[0], sizeof hs->names[0], "stretch");
+  hs->rc = cfg->circuit.resistance_ohm > 0.0;
+  hs->iu = nb;
+  hs->iq = hs->rc ? nb + 1 : nb;
+  hs->nq = energy ? (hs->rc ? 3 : 2) : 0;
+  if (hs->rc) {
+    const double r_ref = cfg->geometry.electrode_radius_m / cfg->prestretch;
+    const double area_ref = PI_VALUE * r_ref * r_ref;
+    hs->c0_F = cfg->permittivity_F_per_m * area_ref / cfg->thickness_m;
+    hs->k_per_s = 1.0 / (cfg->circuit.resistance_ohm * hs->c0_F);
+    hs->heat_per_ohm_m3 = 1.0 / (cfg->circuit.resistance_ohm * area_ref * cfg->thickness_m);
+  } else {
+    hs->c0_F = 0.0;
+    hs->k_per_s = 0.0;
+    hs->heat_per_ohm_m3 = 0.0;
+  }
+  int j = 0;
+  snprintf(hs->names[j++], sizeof hs->names[0], "stretch");
   for (int b = 0; b < nb; b++) {
-    snprintf(hs->names[1 + b], sizeof hs->names[1 + b], "xi_%s", cfg->branch[b].name);
+    snprintf(hs->names[j++], sizeof hs->names[0], "xi_%s", cfg->branch[b].name);
   }
-  snprintf(hs->names[1 + nb], sizeof hs->names[1 + nb], "areal_strain");
-  for (int j = 0; j < nb + 2; j++) {
-    hs->name_ptr[j] = hs->names[j];
+  snprintf(hs->names[j++], sizeof hs->names[0], "areal_strain");
+  if (hs->rc) {
+    snprintf(hs->names[j++], sizeof hs->names[0], "film_voltage_V");
+    snprintf(hs->names[j++], sizeof hs->names[0], "charge_C");
   }
-  sys->ops = &homog_ops;
+  for (int i = 0; i < j; i++) {
+    hs->name_ptr[i] = hs->names[i];
+  }
+  sys->ops = energy ? &homog_ops : &homog_ops_no_energy;
   sys->ctx = hs;
-  sys->n = nb;
-  sys->n_hist = nb + 2;
+  sys->n_quad = hs->nq;
+  sys->n = hs->iq + sys->n_quad;
+  sys->n_events = hs->rc ? 3 : 2;
+  const double l2 = hs->m.lp * hs->m.lp;
+  for (int i = 0; i < sys->n; i++) {
+    /* stretches: 1; u ~ V lambda^4 (V); energies in units of the modulus */
+    sys->atol_scale[i] = (i < nb) ? 1.0 : (hs->rc && i == hs->iu) ? l2 * l2 : hs->m.mu_ref_Pa;
+  }
+  sys->n_hist = j;
   sys->hist_names = hs->name_ptr;
   sys->newton_iters = &hs->newton;
 }

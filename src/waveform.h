@@ -1,35 +1,72 @@
 /* Voltage waveforms as sequences of smooth pieces.
  *
  * A waveform is cut into pieces on which V(t) is smooth; every kink is a
- * piece boundary, hence an integration boundary. Pieces are numbered
+ * piece boundary, hence an integration boundary. The extrema of the supply
+ * voltage are piece boundaries too (the peak of a sine), so that the peak
+ * supply voltage of a cycle is seen without sampling. Pieces are numbered
  * 0..n_pieces-1 in time order; each belongs to one cycle. Evaluation takes
  * the piece index, so that V'(t) at a kink is the one of the piece being
  * integrated. New waveforms add a case to waveform.c without touching the
- * integrator. */
+ * integrator.
+ *
+ * Periodic waveforms (triangle, sine, trapezoid) store the pieces of one
+ * cycle and repeat them; the others (step, csv) store every piece. */
 #ifndef VSC_WAVEFORM_H
 #define VSC_WAVEFORM_H
 
 #include "viscodea/viscodea.h"
 
+typedef enum vsc_seg_kind {
+  VSC_SEG_LINEAR = 0, /* V = v0 + slope (tau - t0) */
+  VSC_SEG_COSINE = 1, /* V = amp (1 - cos(omega tau)) / 2 */
+  VSC_SEG_SINE = 2    /* V = amp sin(omega tau) */
+} vsc_seg_kind;
+
+/* A stored piece. For a periodic waveform tau and the times are relative to
+ * the start of the cycle; otherwise they are the run's times. */
+typedef struct vsc_seg {
+  double t0_s, t1_s;
+  vsc_seg_kind kind;
+  double v0_V;          /* linear: V at t0 */
+  double slope_V_per_s; /* linear: dV/dt */
+  int cycle;            /* non-periodic: 0-based cycle */
+  int ends_cycle;       /* 1 when t1 ends its cycle */
+} vsc_seg;
+
 typedef struct vsc_waveform {
   vsc_voltage_params p;
-  double period_s;  /* duration of one cycle, s */
-  int pieces_per_cycle;
+  int periodic;     /* 1: every cycle is the same (a limit cycle can exist) */
+  double period_s;  /* duration of one cycle, s (periodic); of the run otherwise */
+  int n_cycles;
+  int n_seg;        /* stored pieces: one cycle's (periodic) or all */
+  vsc_seg *seg;     /* fixed[] for the periodic shapes, allocated for csv */
+  vsc_seg fixed[4];
+  int *cycle_first; /* non-periodic: first piece of cycle c, n_cycles + 1 entries */
+  int fixed_first[2];
+  double amp_V;            /* sine amplitude */
+  double omega_rad_per_s;  /* sine angular frequency */
 } vsc_waveform;
 
 typedef struct vsc_piece {
   double t0_s;   /* start, s */
   double t1_s;   /* end, s */
   int cycle;     /* 0-based cycle it belongs to */
+  int starts_cycle; /* 1 when t0 is the start of its cycle */
   int ends_cycle; /* 1 when t1 is the end of its cycle */
 } vsc_piece;
 
-/* Returns 0, or -1 with a message in err for unusable parameters. */
+/* Returns 0, or -1 with a message in err for unusable parameters or an
+ * unreadable or malformed csv trace (err->key "voltage.file", the message
+ * names the file and line). Free with vsc_waveform_free(). */
 int vsc_waveform_init(vsc_waveform *w, const vsc_voltage_params *p,
                       vsc_error *err);
+void vsc_waveform_free(vsc_waveform *w);
 
 int vsc_waveform_n_pieces(const vsc_waveform *w);
 int vsc_waveform_n_cycles(const vsc_waveform *w);
+
+/* Pieces [*k0, *k1) of cycle c (0-based). */
+void vsc_waveform_cycle_pieces(const vsc_waveform *w, int c, int *k0, int *k1);
 
 /* Piece k (0 <= k < n_pieces). */
 vsc_piece vsc_waveform_piece(const vsc_waveform *w, int k);

@@ -100,16 +100,37 @@ typedef struct vsc_branch {
   double tau_s; /**< relaxation time, s (> 0) */
 } vsc_branch;
 
-/** Voltage waveforms. Only triangle today; the enum grows. */
+/** Voltage waveforms of [voltage] waveform = NAME. */
 typedef enum vsc_waveform_kind {
-  VSC_WAVE_TRIANGLE = 0 /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
+  VSC_WAVE_TRIANGLE = 0,  /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
+  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar */
+  VSC_WAVE_TRAPEZOID = 2, /**< ramp up, hold high, ramp down, hold low at 0 V, repeated */
+  VSC_WAVE_STEP = 3,      /**< creep test: ramp to peak in rise_s, hold for hold_s (one cycle) */
+  VSC_WAVE_CSV = 4        /**< measured trace from a CSV file, piecewise linear */
 } vsc_waveform_kind;
 
+#define VSC_PATH_MAX 512
+
+/** The supply voltage. Which keys a waveform uses (others are ignored):
+ *  triangle: peak_V, ramp_V_per_s, cycles;
+ *  sine: peak_V, frequency_Hz, cycles, bipolar;
+ *  trapezoid: peak_V, ramp_V_per_s, hold_high_s, hold_low_s, cycles;
+ *  step: peak_V, rise_s, hold_s;
+ *  csv: file, period_s. */
 typedef struct vsc_voltage_params {
   vsc_waveform_kind waveform;
   double peak_V;       /**< peak voltage, V (>= 0) */
   double ramp_V_per_s; /**< ramp rate, V/s (> 0) */
   int cycles;          /**< number of cycles (>= 1) */
+  double frequency_Hz; /**< sine: frequency, Hz (> 0) */
+  int bipolar;         /**< sine: 0 raised cosine 0..peak (default), 1 peak sin(2 pi f t) */
+  double hold_high_s;  /**< trapezoid: hold at peak, s (>= 0, default 0) */
+  double hold_low_s;   /**< trapezoid: hold at 0 V after the ramp down, s (>= 0, default 0) */
+  double rise_s;       /**< step: duration of the linear rise to peak, s (> 0) */
+  double hold_s;       /**< step: hold at peak after the rise, s (>= 0) */
+  char file[VSC_PATH_MAX]; /**< csv: trace with a header naming columns time (s) and voltage (V);
+                                opened by vsc_run() as given (relative to the working directory) */
+  double period_s;     /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
 } vsc_voltage_params;
 
 /** Linear multistep family used by CVODE. */
@@ -214,11 +235,19 @@ VSC_API const char *vsc_spring_model_name(vsc_spring_model model);
 VSC_API const char *vsc_shape_name(vsc_shape shape);
 /** Name of a solver method as used in config files ("auto", "adams", "bdf"). */
 VSC_API const char *vsc_method_name(vsc_method method);
-/** Name of a waveform as used in config files ("triangle"). */
+/** Name of a waveform as used in config files ("triangle", "sine",
+ *  "trapezoid", "step", "csv"). */
 VSC_API const char *vsc_waveform_name(vsc_waveform_kind kind);
 
-/** Duration of one voltage cycle, s. */
+/** Duration of one voltage cycle, s (csv: period_s, NaN without it since
+ *  the trace file is only read by vsc_run()). */
 VSC_API double vsc_config_period_s(const vsc_config *cfg);
+
+/** Reference (unstretched) volume of the electroded elastomer,
+ *  pi (electrode_radius / lambda_p)^2 H0, m^3: multiply a J/m^3 energy by it
+ *  for joules of the whole actuator. NaN when geometry.electrode_radius is
+ *  unset. */
+VSC_API double vsc_config_active_volume_m3(const vsc_config *cfg);
 
 /** Cauchy stress of the prestretch, sigma_p = sigma_alpha(lambda_p), Pa. */
 VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
@@ -230,6 +259,10 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
   int compute_steady; /**< compute the periodic steady state (default 1) */
+  int compute_energy; /**< energy accounting per cycle (default 1). It integrates the electrical
+                           work, dissipation and resistor heat under error control, which takes
+                           about 1.8x the steps of the seed case; 0 leaves the energy fields NaN
+                           and runs exactly as without it (fits, sweeps). */
 } vsc_run_options;
 
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
@@ -243,6 +276,18 @@ typedef struct vsc_cycle {
   double residual_strain; /**< areal strain at the end of the cycle (V back to 0) */
   double residual_stretch;/**< lambda at the end of the cycle */
   double end_time_s;      /**< time at the end of the cycle, s */
+  /* Energy over the cycle per unit reference (unstretched) volume of
+   * elastomer, J/m^3. They balance:
+   *   electrical_work + mechanical_work = stored_energy_change + dissipation
+   * (docs/energy.md). NaN when the model does not account energy. */
+  double electrical_work_J_per_m3;  /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
+  double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt */
+  double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda */
+  double stored_energy_change_J_per_m3; /**< change of springs + hydrogel + electrostatic energy */
+  double resistor_heat_J_per_m3;    /**< heat in the series resistance, integral of (V - V_film)^2 / R dt,
+                                         per unit reference volume of the electroded elastomer; 0 for R = 0 */
+  double film_peak_V;               /**< largest |voltage across the elastomer| over the cycle, V
+                                         (the supply's for R = 0) */
 } vsc_cycle;
 
 /** Where the run stopped at a fold of the equilibrium branch. */
@@ -263,6 +308,10 @@ typedef struct vsc_steady {
   double residual_strain; /**< areal strain at the end of the limit cycle */
   int iterations;         /**< root-finder iterations */
   double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution */
+  double dissipation_J_per_m3;     /**< viscous heat per limit cycle, J/m^3 of reference elastomer */
+  double electrical_work_J_per_m3; /**< electrical work per limit cycle, J/m^3 (equals the heat there) */
+  double resistor_heat_J_per_m3;   /**< series-resistance heat per limit cycle, J/m^3 */
+  double film_peak_V;              /**< largest |film voltage| over the limit cycle, V */
   char note[160];         /**< why it was not found, when found == 0 */
 } vsc_steady;
 
@@ -300,7 +349,9 @@ VSC_API double vsc_result_last_max_strain(const vsc_result *res);
 VSC_API double vsc_result_shift(const vsc_result *res);
 
 /** Time history, row-major: rows x cols doubles, owned by res. Columns:
- *  time_s, voltage_V, stretch, one xi per branch, areal_strain.
+ *  time_s, voltage_V (the supply), stretch, one xi per branch,
+ *  areal_strain; with circuit.resistance > 0 also film_voltage_V (across
+ *  the elastomer) and charge_C (on the electrodes).
  *  Empty (rows = 0) when record_history was 0. */
 VSC_API size_t vsc_result_history_rows(const vsc_result *res);
 VSC_API size_t vsc_result_history_cols(const vsc_result *res);
