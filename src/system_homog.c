@@ -11,6 +11,7 @@
  *       + c V^2 lambda^4 / 2,   q = c V lambda^4. */
 #include "system_homog.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -182,6 +183,11 @@ static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt,
   return 0;
 }
 
+/* A rate that is exactly 0 (a creep relaxed to rounding, a hold with no
+ * dashpot) counts as rising: CVODE refuses two exact zeros of an event
+ * function close together, and a flat stretch is no maximum. */
+static double nonzero(double g) { return g == 0.0 ? DBL_MIN : g; }
+
 static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
                     const double *y, double *g) {
   (void)t_s;
@@ -218,14 +224,14 @@ static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
   for (int b = 0; b < hs->m.nb; b++) {
     num -= r_x[b] * rate[b];
   }
-  g[VSC_EVENT_DSTRAIN] = num / hs->m.mu_ref_Pa;
+  g[VSC_EVENT_DSTRAIN] = nonzero(num / hs->m.mu_ref_Pa);
   if (hs->rc) {
     /* V_f = u / lambda^4: V_f' = u' / lambda^4 - 4 u lambda' / lambda^5 */
     const double u = y[hs->iu];
     const double ldot = num / eq.dR_dlam;
     const double dvf = udot / l4 - 4.0 * u * ldot / (l4 * eq.lam);
     /* d|V_f|/dt, scaled to V per RC time */
-    g[VSC_EVENT_DFILM] = (u >= 0.0 ? dvf : -dvf) / hs->k_per_s;
+    g[VSC_EVENT_DFILM] = nonzero((u >= 0.0 ? dvf : -dvf) / hs->k_per_s);
   }
   return 0;
 }
