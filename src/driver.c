@@ -193,7 +193,7 @@ void vsc_driver_stats(vsc_driver *d, vsc_stats *st) {
 
 /* (Re)initialise CVODE at the start of a piece: the waveform's kink makes
  * the right-hand side non-smooth there, so the multistep history restarts. */
-static int start_piece(vsc_driver *d, double t0, double t1, double scale,
+static int start_piece(vsc_driver *d, double t0, double t1, double scale, int continuing,
                        vsc_error *err) {
   int rc;
   if (!d->cvode_ready) {
@@ -223,11 +223,12 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     if (rc == CV_SUCCESS) {
       rc = CVodeSetMaxNumSteps(d->mem, d->sp.max_steps);
     }
+
     if (rc != CV_SUCCESS) {
       return fail(err, VSC_ESOLVER, "CVODE set-up failed", d->msg);
     }
     d->cvode_ready = 1;
-  } else {
+  } else if (!continuing) {
     collect_stats(d);
     memset(&d->seen, 0, sizeof d->seen);
     rc = CVodeReInit(d->mem, t0, d->y);
@@ -244,7 +245,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
    * integrands that follow V(t) closely, while the dashpots creep slowly,
    * so the steps the dashpots alone would allow leave the energies
    * accurate to only ~1e-4 (measured; docs/energy.md). */
-  rc = CVodeSVtolerances(d->mem, d->sp.rtol * scale, d->atol);
+  rc = continuing ? CV_SUCCESS : CVodeSVtolerances(d->mem, d->sp.rtol * scale, d->atol);
   if (rc == CV_SUCCESS) {
     rc = CVodeSetStopTime(d->mem, t1);
   }
@@ -368,10 +369,11 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
   for (int k = k0; k < k1; k++) {
     const vsc_piece pc = vsc_waveform_piece(d->wf, k);
     d->piece = k;
+    /* the quadratures restart from 0 with CVODE (continuing = 0) */
     for (int i = 0; i < nq; i++) {
       yv[q0 + i] = 0.0;
     }
-    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, err);
+    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, 0, err);
     if (rc != VSC_OK) {
       return rc;
     }
