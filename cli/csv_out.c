@@ -24,10 +24,15 @@ int cli_csv_history(FILE *fp, const void *result) {
 
 int cli_csv_cycles(FILE *fp, const void *result) {
   const vsc_result *res = result;
-  fputs("cycle,max_strain,time_of_max_s,residual_strain\n", fp);
+  fputs("cycle,max_strain,time_of_max_s,residual_strain,electrical_work_J_per_m3,dissipation_J_per_m3,"
+        "mechanical_work_J_per_m3,stored_energy_change_J_per_m3,resistor_heat_J_per_m3,film_peak_V\n",
+        fp);
   for (int i = 0; i < vsc_result_n_cycles(res); i++) {
     const vsc_cycle *c = vsc_result_cycle(res, i);
-    fprintf(fp, "%d,%.17g,%.17g,%.17g\n", c->cycle, c->max_strain, c->time_of_max_s, c->residual_strain);
+    fprintf(fp, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", c->cycle, c->max_strain,
+            c->time_of_max_s, c->residual_strain, c->electrical_work_J_per_m3, c->dissipation_J_per_m3,
+            c->mechanical_work_J_per_m3, c->stored_energy_change_J_per_m3, c->resistor_heat_J_per_m3,
+            c->film_peak_V);
   }
   return ferror(fp) ? -1 : 0;
 }

@@ -54,6 +54,41 @@ static void spring(cJSON *o, const vsc_spring *s, int *ok) {
   num(o, "jlim", s->jlim, ok);
 }
 
+/* The keys the waveform uses (the others are ignored by the library). */
+static void voltage_keys(cJSON *o, const vsc_voltage_params *v, int *ok) {
+  switch (v->waveform) {
+  case VSC_WAVE_TRIANGLE:
+    num(o, "peak", v->peak_V, ok);
+    num(o, "ramp", v->ramp_V_per_s, ok);
+    integer(o, "cycles", v->cycles, ok);
+    break;
+  case VSC_WAVE_SINE:
+    num(o, "peak", v->peak_V, ok);
+    num(o, "frequency", v->frequency_Hz, ok);
+    if (cJSON_AddBoolToObject(o, "bipolar", v->bipolar != 0) == NULL) {
+      *ok = 0;
+    }
+    integer(o, "cycles", v->cycles, ok);
+    break;
+  case VSC_WAVE_TRAPEZOID:
+    num(o, "peak", v->peak_V, ok);
+    num(o, "ramp", v->ramp_V_per_s, ok);
+    num(o, "hold_high", v->hold_high_s, ok);
+    num(o, "hold_low", v->hold_low_s, ok);
+    integer(o, "cycles", v->cycles, ok);
+    break;
+  case VSC_WAVE_STEP:
+    num(o, "peak", v->peak_V, ok);
+    num(o, "rise", v->rise_s, ok);
+    num(o, "hold", v->hold_s, ok);
+    break;
+  case VSC_WAVE_CSV:
+    str(o, "file", v->file, ok);
+    num(o, "period", v->period_s, ok);
+    break;
+  }
+}
+
 cJSON *cli_json_parameters(const vsc_config *cfg) {
   int ok = 1;
   cJSON *p = cJSON_CreateObject();
@@ -74,9 +109,7 @@ cJSON *cli_json_parameters(const vsc_config *cfg) {
   spring(o, &cfg->electrode, &ok);
   o = child(p, "voltage", &ok);
   str(o, "waveform", vsc_waveform_name(cfg->voltage.waveform), &ok);
-  num(o, "peak", cfg->voltage.peak_V, &ok);
-  num(o, "ramp", cfg->voltage.ramp_V_per_s, &ok);
-  integer(o, "cycles", cfg->voltage.cycles, &ok);
+  voltage_keys(o, &cfg->voltage, &ok);
   o = child(p, "solver", &ok);
   str(o, "method", vsc_method_name(cfg->solver.method), &ok);
   num(o, "rtol", cfg->solver.rtol, &ok);
@@ -115,6 +148,13 @@ static void cycles(cJSON *root, const vsc_result *res, int *ok) {
     num(o, "max_strain", c->max_strain, ok);
     num(o, "time_of_max", c->time_of_max_s, ok);
     num(o, "residual_strain", c->residual_strain, ok);
+    /* energies per cycle, J per m^3 of reference elastomer */
+    num(o, "electrical_work", c->electrical_work_J_per_m3, ok);
+    num(o, "dissipation", c->dissipation_J_per_m3, ok);
+    num(o, "mechanical_work", c->mechanical_work_J_per_m3, ok);
+    num(o, "stored_energy_change", c->stored_energy_change_J_per_m3, ok);
+    num(o, "resistor_heat", c->resistor_heat_J_per_m3, ok);
+    num(o, "film_peak_voltage", c->film_peak_V, ok);
   }
 }
 
@@ -162,6 +202,11 @@ cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res, int status) {
   num(o, "map_residual", (st->found || st->iterations > 0) ? st->map_residual : NAN, &ok);
   num(o, "time_of_max", st->found ? st->time_of_max_s : NAN, &ok);
   str(o, "note", st->note, &ok);
+  /* heat per limit cycle, J per m^3 of reference elastomer */
+  num(o, "dissipation", st->found ? st->dissipation_J_per_m3 : NAN, &ok);
+  num(o, "electrical_work", st->found ? st->electrical_work_J_per_m3 : NAN, &ok);
+  num(o, "resistor_heat", st->found ? st->resistor_heat_J_per_m3 : NAN, &ok);
+  num(o, "film_peak_voltage", st->found ? st->film_peak_V : NAN, &ok);
   const vsc_stats *s = vsc_result_stats(res);
   o = child(root, "stats", &ok);
   integer(o, "steps", (double)s->steps, &ok);
@@ -172,6 +217,9 @@ cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res, int status) {
   str(root, "version", vsc_version(), &ok);
   str(root, "status", status == VSC_INSTABILITY ? "instability" : "ok", &ok);
   num(root, "period_s", vsc_config_period_s(cfg), &ok);
+  /* multiply the J/m^3 energies by it for joules (null without
+   * geometry.electrode_radius) */
+  num(root, "active_volume_m3", vsc_config_active_volume_m3(cfg), &ok);
   if (!ok) {
     cJSON_Delete(root);
     return NULL;

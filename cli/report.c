@@ -5,6 +5,36 @@
 
 #include <math.h>
 
+static void voltage(FILE *out, const vsc_voltage_params *v, double period_s) {
+  const char *plural = v->cycles == 1 ? "" : "s";
+  switch (v->waveform) {
+  case VSC_WAVE_TRIANGLE:
+    fprintf(out, "  voltage     triangle, peak %g V, ramp %g V/s, period %g s, %d cycle%s\n", v->peak_V,
+            v->ramp_V_per_s, period_s, v->cycles, plural);
+    break;
+  case VSC_WAVE_SINE:
+    fprintf(out, "  voltage     sine (%s), peak %g V, frequency %g Hz, period %g s, %d cycle%s\n",
+            v->bipolar ? "bipolar" : "raised cosine", v->peak_V, v->frequency_Hz, period_s, v->cycles, plural);
+    break;
+  case VSC_WAVE_TRAPEZOID:
+    fprintf(out, "  voltage     trapezoid, peak %g V, ramp %g V/s, hold high %g s, hold low %g s, period %g s, "
+            "%d cycle%s\n", v->peak_V, v->ramp_V_per_s, v->hold_high_s, v->hold_low_s, period_s, v->cycles,
+            plural);
+    break;
+  case VSC_WAVE_STEP:
+    fprintf(out, "  voltage     step (creep test), peak %g V, rise %g s, hold %g s\n", v->peak_V, v->rise_s,
+            v->hold_s);
+    break;
+  case VSC_WAVE_CSV:
+    if (isnan(v->period_s)) {
+      fprintf(out, "  voltage     csv trace %s (one cycle)\n", v->file);
+    } else {
+      fprintf(out, "  voltage     csv trace %s, cut into cycles of %g s\n", v->file, v->period_s);
+    }
+    break;
+  }
+}
+
 static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
   fprintf(out, "viscodea run %s\n", config_path);
   fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, permittivity = %g F/m\n", cfg->thickness_m,
@@ -22,9 +52,7 @@ static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
   } else {
     fputs("  electrode   compliant (thickness 0)\n", out);
   }
-  fprintf(out, "  voltage     %s, peak %g V, ramp %g V/s, period %g s, %d cycle%s\n",
-          vsc_waveform_name(cfg->voltage.waveform), cfg->voltage.peak_V, cfg->voltage.ramp_V_per_s,
-          vsc_config_period_s(cfg), cfg->voltage.cycles, cfg->voltage.cycles == 1 ? "" : "s");
+  voltage(out, &cfg->voltage, vsc_config_period_s(cfg));
   if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS) {
     fprintf(out, "  geometry    %s, electrode radius %g m, ring radius %g m\n",
             vsc_shape_name(cfg->geometry.shape), cfg->geometry.electrode_radius_m,
@@ -56,6 +84,38 @@ static void strain_line(FILE *out, const char *label, double v, const char *note
   }
 }
 
+/* "123.456 J/m^3 (1.23e-03 J)" with the joules when the volume is known. */
+static void energy_line(FILE *out, const char *label, double v, double volume_m3) {
+  if (!isfinite(v)) {
+    fprintf(out, "  %-26s %10s\n", label, "n/a");
+  } else if (isfinite(volume_m3)) {
+    fprintf(out, "  %-26s %10.4f J/m^3 (%.4e J for the electroded elastomer)\n", label, v, v * volume_m3);
+  } else {
+    fprintf(out, "  %-26s %10.4f J/m^3\n", label, v);
+  }
+}
+
+/* Heat per cycle: the limit cycle's when there is one, else the last cycle's. */
+static void energy(FILE *out, const vsc_config *cfg, const vsc_result *res) {
+  const vsc_steady *st = vsc_result_steady(res);
+  const int n = vsc_result_n_cycles(res);
+  const double vol = vsc_config_active_volume_m3(cfg);
+  if (st->found) {
+    energy_line(out, "heat per cycle (steady)", st->dissipation_J_per_m3, vol);
+    if (cfg->circuit.resistance_ohm > 0.0) {
+      energy_line(out, "resistor heat (steady)", st->resistor_heat_J_per_m3, vol);
+      fprintf(out, "  %-26s %10.3f V\n", "film peak voltage (steady)", st->film_peak_V);
+    }
+  } else if (n > 0) {
+    const vsc_cycle *c = vsc_result_cycle(res, n - 1);
+    energy_line(out, "heat in the last cycle", c->dissipation_J_per_m3, vol);
+    if (cfg->circuit.resistance_ohm > 0.0) {
+      energy_line(out, "resistor heat, last cycle", c->resistor_heat_J_per_m3, vol);
+      fprintf(out, "  %-26s %10.3f V\n", "film peak, last cycle", c->film_peak_V);
+    }
+  }
+}
+
 static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   const vsc_steady *st = vsc_result_steady(res);
   const int n = vsc_result_n_cycles(res);
@@ -75,6 +135,7 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   strain_line(out, "steady max strain", st->found ? st->max_strain : NAN, note);
   strain_line(out, "steady residual strain", st->found ? st->residual_strain : NAN, NULL);
   strain_line(out, "shift (steady - first)", vsc_result_shift(res), NULL);
+  energy(out, cfg, res);
   const vsc_instability *in = vsc_result_instability(res);
   if (in->occurred) {
     fprintf(out,

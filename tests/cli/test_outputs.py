@@ -107,14 +107,17 @@ def test_cycles_csv_equals_json_exactly(outputs):
     JSON: the two must agree bit for bit."""
     doc, _, cycles = outputs
     lines = cycles.read_text().splitlines()
-    assert lines[0] == "cycle,max_strain,time_of_max_s,residual_strain"
+    assert lines[0] == "cycle,max_strain,time_of_max_s,residual_strain,electrical_work_J_per_m3,dissipation_J_per_m3,mechanical_work_J_per_m3,stored_energy_change_J_per_m3,resistor_heat_J_per_m3,film_peak_V"
     assert len(lines) == 1 + len(doc["cycles"])
     for line, c in zip(lines[1:], doc["cycles"]):
-        k, mx, tmax, res = line.split(",")
+        k, mx, tmax, res, we, d, wm, df, rh, vf = line.split(",")
         assert int(k) == c["cycle"]
         assert float(mx) == c["max_strain"]
         assert float(tmax) == c["time_of_max"]
         assert float(res) == c["residual_strain"]
+        assert float(we) == c["electrical_work"] and float(d) == c["dissipation"]
+        assert float(wm) == c["mechanical_work"] and float(df) == c["stored_energy_change"]
+        assert float(rh) == c["resistor_heat"] == 0.0 and float(vf) == c["film_peak_voltage"]
 
 
 def test_text_report(outputs):

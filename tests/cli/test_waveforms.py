@@ -1,0 +1,88 @@
+"""viscodea run with every waveform, a series resistance and the energy
+outputs (issue 9): waveform keys from the INI, a csv trace found beside the
+configuration file, errors with file and line, the JSON energy fields."""
+
+import math
+
+from cli_helpers import HYDROGEL, preset, run, sets, strict_json
+
+
+def write_config(tmp_path, voltage, extra=""):
+    """The hydrogel preset with its [voltage] section replaced."""
+    text = preset(HYDROGEL)
+    head, _, rest = text.partition("[voltage]")
+    tail = rest[rest.find("\n["):] if "\n[" in rest else ""
+    cfg = tmp_path / "sub" / "case.ini"
+    cfg.parent.mkdir(exist_ok=True)
+    cfg.write_text(head + "[voltage]\n" + voltage + "\n" + tail + extra)
+    return cfg
+
+
+def test_sine_json_energy(tmp_path):
+    cfg = write_config(tmp_path, "waveform = sine\npeak = 3000\nfrequency = 0.05\ncycles = 3\n")
+    proc = run("run", cfg, "--json")
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    assert doc["parameters"]["voltage"] == {"waveform": "sine", "peak": 3000, "frequency": 0.05,
+                                            "bipolar": False, "cycles": 3}
+    assert len(doc["cycles"]) == 3
+    for c in doc["cycles"]:
+        bal = c["electrical_work"] + c["mechanical_work"] - c["stored_energy_change"] - c["dissipation"]
+        scale = max(abs(c["electrical_work"]), abs(c["mechanical_work"]), abs(c["stored_energy_change"]))
+        assert abs(bal) < 1e-4 * scale
+        assert c["dissipation"] > 0 and c["film_peak_voltage"] == 3000
+    assert doc["steady"]["found"] and doc["steady"]["dissipation"] > 0
+    assert doc["period_s"] == 20
+
+
+def test_csv_beside_the_config(tmp_path):
+    cfg = write_config(tmp_path, "waveform = csv\nfile = trace.csv\nperiod = 10\n")
+    (cfg.parent / "trace.csv").write_text("time,voltage\n0,0\n5,2000\n10,0\n15,2000\n20,0\n")
+    proc = run("run", cfg, "--json", cwd=tmp_path)  # not the config's directory
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    assert len(doc["cycles"]) == 2
+    assert doc["cycles"][0]["time_of_max"] == 5
+    assert doc["steady"]["found"] is False and "not periodic" in doc["steady"]["note"]
+    # a --set path is relative to the working directory
+    proc = run("run", cfg, *sets("voltage.file=sub/trace.csv"), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_bad_trace_line(tmp_path):
+    cfg = write_config(tmp_path, "waveform = csv\nfile = trace.csv\n")
+    (cfg.parent / "trace.csv").write_text("time,voltage\n0,0\n5,2000\n4,0\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 1
+    assert "trace.csv:4:" in proc.stderr and "does not increase" in proc.stderr
+
+
+def test_bad_waveform_input(tmp_path):
+    cfg = write_config(tmp_path, "waveform = square\npeak = 1000\nramp = 10\ncycles = 1\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 1 and "square" in proc.stderr and "sine" in proc.stderr
+    cfg = write_config(tmp_path, "waveform = sine\npeak = 1000\ncycles = 1\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 1 and "frequency" in proc.stderr
+    cfg = write_config(tmp_path, "waveform = trapezoid\npeak = 1000\nramp = 100\nhold_high = -1\ncycles = 1\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 1 and "hold_high" in proc.stderr and ">= 0" in proc.stderr
+
+
+def test_step_and_resistance(tmp_path):
+    cfg = write_config(tmp_path, "waveform = step\npeak = 3000\nrise = 5\nhold = 100\n",
+                       "\n[geometry]\nelectrode_radius = 0.02\n\n[circuit]\nresistance = 1e9\n")
+    hist = tmp_path / "h.csv"
+    proc = run("run", cfg, "--json", "-o", hist)
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    c = doc["cycles"][0]
+    assert c["resistor_heat"] > 0 and 0 < c["film_peak_voltage"] < 3000
+    assert math.isclose(doc["active_volume_m3"], math.pi * (0.02 / 3) ** 2 * 1e-3, rel_tol=1e-12)
+    header = hist.read_text().splitlines()[0].split(",")
+    assert header[-2:] == ["film_voltage_V", "charge_C"]
+    # resistance without the electrode radius: exit 1 naming the key
+    cfg = write_config(tmp_path, "waveform = step\npeak = 3000\nrise = 5\nhold = 100\n",
+                       "\n[circuit]\nresistance = 1e9\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 1 and "electrode_radius" in proc.stderr
