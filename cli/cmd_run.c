@@ -276,6 +276,7 @@ int cli_cmd_run(int argc, char **argv) {
     vsc_run_options opt;
     vsc_run_options_default(&opt);
     opt.record_history = a.history != NULL;
+    opt.compute_energy = 1; /* the report, the JSON and the cycles CSV show the energy per cycle */
     vsc_error err;
     memset(&err, 0, sizeof err);
     status = vsc_run(&cfg, &opt, &res, &err);

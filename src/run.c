@@ -23,7 +23,7 @@ static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
   opt->compute_steady = 1;
-  opt->compute_energy = 1;
+  opt->compute_energy = 0;
 }
 
 /* Adams takes the fewest steps on the smooth, slow creep of the seed's

@@ -8,8 +8,8 @@
  *  - an elastic membrane stores and returns everything: zero electrical
  *    work and zero dissipation over a closed cycle;
  *  - in the limit cycle the dissipation equals the electrical work (the
- *    heat per cycle); energy accounting off leaves NaN and the same
- *    strains. */
+ *    heat per cycle); energy accounting off (the default) leaves NaN and
+ *    the same strains. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -32,6 +32,7 @@ static double worst_balance(const vsc_config *cfg, const char *what, int *n_cycl
   vsc_run_options_default(&o);
   o.record_history = 0;
   o.compute_steady = 0;
+  o.compute_energy = 1;
   vsc_result *r = NULL;
   vsc_error err;
   if (vsc_run(cfg, &o, &r, &err) != VSC_OK) {
@@ -129,6 +130,9 @@ static void test_convergence(void) {
 }
 
 static void test_elastic_and_limit_cycle(void) {
+  vsc_run_options on;
+  vsc_run_options_default(&on);
+  on.compute_energy = 1;
   vsc_config cfg;
   vsc_config_init_seed(&cfg, VSC_SEED_HYDROGEL);
   tight(&cfg);
@@ -136,7 +140,7 @@ static void test_elastic_and_limit_cycle(void) {
   cfg.voltage.cycles = 2;
   vsc_result *r = NULL;
   vsc_error err;
-  CHECK(vsc_run(&cfg, NULL, &r, &err) == VSC_OK);
+  CHECK(vsc_run(&cfg, &on, &r, &err) == VSC_OK);
   if (r) {
     const vsc_cycle *c = vsc_result_cycle(r, 1);
     /* the charging work is ~ c V^2 lambda^4 ~ 1e4 J/m^3; a closed elastic
@@ -149,7 +153,7 @@ static void test_elastic_and_limit_cycle(void) {
   }
 
   vsc_config_init_seed(&cfg, VSC_SEED_CARBON_GREASE);
-  CHECK(vsc_run(&cfg, NULL, &r, &err) == VSC_OK);
+  CHECK(vsc_run(&cfg, &on, &r, &err) == VSC_OK);
   if (r) {
     const vsc_steady *s = vsc_result_steady(r);
     CHECK(s->found == 1);
@@ -164,8 +168,7 @@ static void test_elastic_and_limit_cycle(void) {
   }
   vsc_run_options o;
   vsc_run_options_default(&o);
-  o.compute_energy = 0;
-  vsc_result *r0 = NULL;
+  vsc_result *r0 = NULL; /* the default: no energy accounting */
   CHECK(vsc_run(&cfg, &o, &r0, &err) == VSC_OK);
   if (r && r0) {
     CHECK(isnan(vsc_result_cycle(r0, 0)->dissipation_J_per_m3));

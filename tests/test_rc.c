@@ -60,7 +60,10 @@ static void test_ramp_response(void) {
   cfg.voltage.hold_s = hold;
   vsc_result *r = NULL;
   vsc_error err;
-  const int rc = vsc_run(&cfg, NULL, &r, &err);
+  vsc_run_options on;
+  vsc_run_options_default(&on);
+  on.compute_energy = 1;
+  const int rc = vsc_run(&cfg, &on, &r, &err);
   CHECK(rc == VSC_OK);
   if (rc != VSC_OK) {
     fprintf(stderr, "%s\n", err.message);
@@ -128,7 +131,10 @@ static void test_sine_amplitude(void) {
   cfg.voltage.cycles = 12;
   vsc_result *r = NULL;
   vsc_error err;
-  CHECK(vsc_run(&cfg, NULL, &r, &err) == VSC_OK);
+  vsc_run_options on;
+  vsc_run_options_default(&on);
+  on.compute_energy = 1;
+  CHECK(vsc_run(&cfg, &on, &r, &err) == VSC_OK);
   if (r == NULL) {
     return;
   }

@@ -253,6 +253,7 @@ static void test_csv_matches_triangle(void) {
   vsc_run_options o;
   vsc_run_options_default(&o);
   o.record_history = 0;
+  o.compute_energy = 1;
   vsc_result *a = NULL;
   vsc_result *b = NULL;
   vsc_error err;

@@ -259,10 +259,11 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
   int compute_steady; /**< compute the periodic steady state (default 1) */
-  int compute_energy; /**< energy accounting per cycle (default 1). It integrates the electrical
-                           work, dissipation and resistor heat under error control, which takes
-                           about 1.8x the steps of the seed case; 0 leaves the energy fields NaN
-                           and runs exactly as without it (fits, sweeps). */
+  int compute_energy; /**< energy accounting per cycle (default 0): electrical work, dissipation,
+                           mechanical work, stored-energy change, resistor heat (docs/energy.md).
+                           It integrates them under error control, which takes ~1.75x the CVODE
+                           steps of the seed case; with 0 those fields are NaN and the run is
+                           exactly the one without them (what fits and sweeps want). */
 } vsc_run_options;
 
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
