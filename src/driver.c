@@ -31,6 +31,8 @@ struct vsc_driver {
   double jac_buf[VSC_MAX_STATES * VSC_MAX_STATES];
 };
 
+static int n_events(const vsc_system *sys) { return sys->n_events ? sys->n_events : 2; }
+
 static void err_handler(int code, const char *module, const char *function,
                         char *msg, void *user_data) {
   vsc_driver *d = user_data;
@@ -106,7 +108,7 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    vsc_error *err) {
   *out = NULL;
   if (sys->n > VSC_MAX_STATES || sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
-      sys->n_events < 2 || sys->n_events > VSC_MAX_EVENTS) {
+      sys->n_quad < 0 || (sys->n_events != 0 && sys->n_events < 2) || sys->n_events > VSC_MAX_EVENTS) {
     return fail(err, VSC_EINVAL, "too many states for the dense solver", "");
   }
   vsc_driver *d = calloc(1, sizeof *d);
@@ -208,7 +210,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
       rc = CVodeSetJacFn(d->mem, jac_cb);
     }
     if (rc == CV_SUCCESS) {
-      rc = CVodeRootInit(d->mem, d->sys->n_events, root_cb);
+      rc = CVodeRootInit(d->mem, n_events(d->sys), root_cb);
     }
     if (rc == CV_SUCCESS) {
       int dir[VSC_MAX_EVENTS];
@@ -239,7 +241,8 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
   }
   double *at = N_VGetArrayPointer(d->atol);
   for (int i = 0; i < d->n; i++) {
-    at[i] = d->sp.atol * scale * (d->sys->n > 0 ? d->sys->atol_scale[i] : 1.0);
+    const double sc = (d->sys->n > 0 && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
+    at[i] = d->sp.atol * scale * sc;
   }
   /* The quadratures are in the error test: they are integrals of
    * integrands that follow V(t) closely, while the dashpots creep slowly,
@@ -416,7 +419,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
             collect_stats(d);
             return VSC_INSTABILITY;
           }
-          if (found[VSC_EVENT_DSTRAIN] || (d->sys->n_events > VSC_EVENT_DFILM && found[VSC_EVENT_DFILM])) {
+          if (found[VSC_EVENT_DSTRAIN] || (n_events(d->sys) > VSC_EVENT_DFILM && found[VSC_EVENT_DFILM])) {
             if ((rc = candidate(d, tr, tret, 0, &stretch, &strain, err)) != VSC_OK) {
               return rc;
             }

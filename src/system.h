@@ -64,6 +64,9 @@ typedef struct vsc_system_ops {
                       const double *quad, vsc_cycle *c);
 } vsc_system_ops;
 
+/* A zero-initialised field means its default: n_quad 0 (no quadratures),
+ * n_events 0 (the two every system provides), atol_scale[i] 0 (1: a
+ * stretch-like state), ops->cycle_energy NULL (energies NaN). */
 typedef struct vsc_system {
   const vsc_system_ops *ops;
   void *ctx;

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "equilibrium.h"
 #include "system_homog.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
@@ -260,6 +261,46 @@ static void test_jacobian(void) {
   }
 }
 
+/* Charge control and voltage control are the same equilibrium: at u =
+ * V lambda^4 both give lambda. Past the voltage-controlled fold (pull-in)
+ * the charge-controlled branch goes on, continuous and rising in u. */
+static void test_charge_control(void) {
+  vsc_config cfg;
+  vsc_config_init_seed(&cfg, VSC_SEED_CARBON_GREASE);
+  cfg.prestretch = 2.0; /* the preset's instability case: a pull-in exists */
+  vsc_homog m;
+  vsc_homog_init(&m, &cfg);
+  double xi[1] = {cfg.prestretch};
+  int found = 0;
+  double lam_c = 0.0;
+  double f_c = 0.0;
+  CHECK(vsc_eq_fold(&m, xi, VSC_EQ_VOLTAGE, m.lp, &found, &lam_c, &f_c) == 0 && found == 1);
+  const double v_c = sqrt(f_c / m.c_F_per_m3);
+  const double u_c = v_c * pow(lam_c, 4.0);
+  printf("voltage-controlled pull-in at %.3f V, stretch %.6f (u = %.6g V)\n", v_c, lam_c, u_c);
+  vsc_eq ev;
+  vsc_eq eq;
+  CHECK(vsc_eq_solve(&m, xi, 0.9 * v_c, VSC_EQ_VOLTAGE, m.lp, &ev) == 0 && ev.beyond == 0);
+  CHECK(vsc_eq_solve(&m, xi, 0.9 * v_c * pow(ev.lam, 4.0), VSC_EQ_CHARGE, m.lp, &eq) == 0 && eq.beyond == 0);
+  CHECK_CLOSE(eq.lam, ev.lam, 1e-12, 0.0);
+  CHECK(vsc_eq_solve(&m, xi, 1.05 * v_c, VSC_EQ_VOLTAGE, lam_c, &ev) == 0 && ev.beyond == 1);
+  /* follow u from 0 to 3 u_c: no fold, lambda rising through lam_c */
+  double lam = m.lp;
+  int rising = 1;
+  for (int k = 1; k <= 300; k++) {
+    const double u = 3.0 * u_c * k / 300.0;
+    if (vsc_eq_solve(&m, xi, u, VSC_EQ_CHARGE, lam, &eq) != 0 || eq.beyond || !(eq.margin > 0.0)) {
+      rising = 0;
+      break;
+    }
+    rising = rising && eq.lam > lam;
+    lam = eq.lam;
+  }
+  CHECK(rising);
+  CHECK(lam > lam_c);
+  CHECK(vsc_eq_fold(&m, xi, VSC_EQ_CHARGE, m.lp, &found, &lam_c, &f_c) == 0 && found == 0);
+}
+
 static void test_config(void) {
   vsc_config cfg;
   vsc_error err;
@@ -280,6 +321,7 @@ int main(void) {
   test_sine_amplitude();
   test_small_resistance();
   test_jacobian();
+  test_charge_control();
   test_config();
   VTEST_DONE();
 }

@@ -86,3 +86,31 @@ def test_step_and_resistance(tmp_path):
                        "\n[circuit]\nresistance = 1e9\n")
     proc = run("run", cfg)
     assert proc.returncode == 1 and "electrode_radius" in proc.stderr
+
+
+def test_energy_from_the_history(tmp_path):
+    """The reported electrical work and dissipation against quadratures of
+    the printed history (numpy, the Gent stress written out here): -loop
+    integral of q dV with q = eps V lambda^4 / H0^2, and the integral of
+    2 sigma_beta^2 / eta dt."""
+    import numpy as np
+    hist = tmp_path / "h.csv"
+    proc = run("run", HYDROGEL, "--json", "-o", hist,
+               *sets("voltage.cycles=2", "solver.samples_per_segment=4000"))
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    p = doc["parameters"]
+    eps, h0 = p["elastomer"]["permittivity"], p["elastomer"]["thickness"]
+    mu, jl, tau = p["branch.beta"]["mu"], p["branch.beta"]["jlim"], p["branch.beta"]["tau"]
+    t, v, lam, xi, _ = np.loadtxt(hist, delimiter=",", skiprows=1).T
+    q = eps * v * lam ** 4 / h0 ** 2
+    a = lam / xi
+    sigma = mu * (a ** 2 - a ** -4) / (1 - (2 * a ** 2 + a ** -4 - 3) / jl)
+    rate = 2 * sigma ** 2 / (tau * mu)
+    per = doc["period_s"]
+    for k, c in enumerate(doc["cycles"]):
+        m = (t >= k * per - 1e-9) & (t <= (k + 1) * per + 1e-9)
+        we = -np.trapz(q[m], v[m])  # [V q] = 0: V = 0 at both ends
+        d = np.trapz(rate[m], t[m])
+        assert abs(we - c["electrical_work"]) < 1e-4 * c["electrical_work"], (we, c["electrical_work"])
+        assert abs(d - c["dissipation"]) < 1e-5 * c["dissipation"], (d, c["dissipation"])
