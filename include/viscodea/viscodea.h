@@ -120,6 +120,7 @@ typedef enum vsc_waveform_kind {
   VSC_WAVE_CSV = 4        /**< measured trace from a CSV file, piecewise linear */
 } vsc_waveform_kind;
 
+/** Size of vsc_voltage_params.file, bytes (the path's length + 1 at most). */
 #define VSC_PATH_MAX 512
 
 /** The supply voltage. Which keys a waveform uses (others are ignored):

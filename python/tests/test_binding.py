@@ -53,7 +53,9 @@ def test_result_fields(hydrogel_ini):
     res = viscodea.run(hydrogel_ini)
     assert res.status == "ok" and res.instability is None
     assert [c["cycle"] for c in res.cycles] == [1, 2, 3]
-    assert set(res.cycles[0]) == {"cycle", "max_strain", "time_of_max", "residual_strain"}
+    assert set(res.cycles[0]) == {"cycle", "max_strain", "time_of_max", "residual_strain", "electrical_work",
+                                  "dissipation", "mechanical_work", "stored_energy_change", "resistor_heat",
+                                  "film_peak_voltage"}
     assert res.first_max_strain == res.cycles[0]["max_strain"]
     assert res.last_max_strain == res.cycles[-1]["max_strain"]
     assert res.last_residual_strain == res.cycles[-1]["residual_strain"]
