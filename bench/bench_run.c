@@ -14,11 +14,12 @@ static double now_s(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void bench(const char *name, const vsc_config *cfg, int steady, int reps) {
+static void bench(const char *name, const vsc_config *cfg, int steady, int energy, int reps) {
   vsc_run_options o;
   vsc_run_options_default(&o);
   o.record_history = 0;
   o.compute_steady = steady;
+  o.compute_energy = energy;
   double best = 1e30;
   vsc_stats st;
   memset(&st, 0, sizeof st);
@@ -37,9 +38,9 @@ static void bench(const char *name, const vsc_config *cfg, int steady, int reps)
     const double dt = (now_s() - t0) / reps;
     best = dt < best ? dt : best;
   }
-  printf("{\"impl\":\"c\",\"case\":\"%s\",\"steady\":%s,\"seconds\":%.6g,\"steps\":%ld,\"rhs_evals\":%ld,"
+  printf("{\"impl\":\"c\",\"case\":\"%s\",\"steady\":%s,\"energy\":%s,\"seconds\":%.6g,\"steps\":%ld,\"rhs_evals\":%ld,"
          "\"root_evals\":%ld,\"newton_iters\":%ld}\n",
-         name, steady ? "true" : "false", best, st.steps, st.rhs_evals, st.root_evals, st.newton_iters);
+         name, steady ? "true" : "false", energy ? "true" : "false", best, st.steps, st.rhs_evals, st.root_evals, st.newton_iters);
 }
 
 int main(void) {
@@ -48,8 +49,11 @@ int main(void) {
   vsc_config_init_seed(&hy, VSC_SEED_HYDROGEL);
   vsc_config_init_seed(&cg, VSC_SEED_CARBON_GREASE);
   for (int steady = 0; steady < 2; steady++) {
-    bench("paper-hydrogel", &hy, steady, 100);
-    bench("paper-carbon-grease", &cg, steady, 100);
+    bench("paper-hydrogel", &hy, steady, 0, 100);
+    bench("paper-carbon-grease", &cg, steady, 0, 100);
   }
+  /* the cost of the energy accounting (docs/energy.md) */
+  bench("paper-hydrogel", &hy, 0, 1, 100);
+  bench("paper-carbon-grease", &cg, 0, 1, 100);
   return 0;
 }
