@@ -46,6 +46,12 @@ static const field_def field_table[] = {
     F(vsc_cycle, residual_strain, VSC_FIELD_DOUBLE),
     F(vsc_cycle, residual_stretch, VSC_FIELD_DOUBLE),
     F(vsc_cycle, end_time_s, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, electrical_work_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, dissipation_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, mechanical_work_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, stored_energy_change_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, resistor_heat_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_cycle, film_peak_V, VSC_FIELD_DOUBLE),
     F(vsc_instability, occurred, VSC_FIELD_INT),
     F(vsc_instability, time_s, VSC_FIELD_DOUBLE),
     F(vsc_instability, voltage_V, VSC_FIELD_DOUBLE),
@@ -59,6 +65,10 @@ static const field_def field_table[] = {
     F(vsc_steady, iterations, VSC_FIELD_INT),
     F(vsc_steady, map_residual, VSC_FIELD_DOUBLE),
     F(vsc_steady, note, VSC_FIELD_CHARS),
+    F(vsc_steady, dissipation_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_steady, electrical_work_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_steady, resistor_heat_J_per_m3, VSC_FIELD_DOUBLE),
+    F(vsc_steady, film_peak_V, VSC_FIELD_DOUBLE),
     F(vsc_stats, steps, VSC_FIELD_LONG),
     F(vsc_stats, rhs_evals, VSC_FIELD_LONG),
     F(vsc_stats, jac_evals, VSC_FIELD_LONG),
@@ -66,6 +76,7 @@ static const field_def field_table[] = {
     F(vsc_stats, newton_iters, VSC_FIELD_LONG),
     F(vsc_run_options, record_history, VSC_FIELD_INT),
     F(vsc_run_options, compute_steady, VSC_FIELD_INT),
+    F(vsc_run_options, compute_energy, VSC_FIELD_INT),
 };
 #undef F
 #define N_FIELDS (sizeof field_table / sizeof field_table[0])
