@@ -147,31 +147,6 @@ static void print_diagnostic(const char *path, const char *msg) {
   }
 }
 
-/* A relative [voltage] file written in the configuration file names a
- * file beside it (as an #include does); one given by --set is relative to
- * the working directory, like every other command-line path. */
-static int resolve_trace_path(const char *config_path, vsc_config *cfg, const cli_origins *org, char *msg,
-                              size_t n) {
-  const cli_key_origin *k = cli_origins_find_key(org, "voltage", "file");
-  if (cfg->voltage.file[0] == '\0' || cfg->voltage.file[0] == '/' || k == NULL || k->line <= 0) {
-    return CLI_EXIT_OK;
-  }
-  const char *slash = strrchr(config_path, '/');
-  if (slash == NULL) {
-    return CLI_EXIT_OK;
-  }
-  char joined[VSC_PATH_MAX];
-  const int len = snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - config_path), config_path,
-                           cfg->voltage.file);
-  if (len < 0 || (size_t)len >= sizeof joined) {
-    cli_msgf(msg, n, "%s:%d: [voltage] file: the path beside the configuration is longer than %d characters",
-             config_path, k->line, VSC_PATH_MAX - 1);
-    return CLI_EXIT_USAGE;
-  }
-  memcpy(cfg->voltage.file, joined, (size_t)len + 1);
-  return CLI_EXIT_OK;
-}
-
 /* Reads the file, applies the overrides, validates. */
 static int load_config(const run_args *a, vsc_config *cfg, cli_origins *org) {
   char msg[CLI_MSG_MAX];
@@ -180,7 +155,7 @@ static int load_config(const run_args *a, vsc_config *cfg, cli_origins *org) {
     rc = cli_override_apply(cfg, org, a->sets[i], msg, sizeof msg);
   }
   if (rc == CLI_EXIT_OK) {
-    rc = resolve_trace_path(a->config, cfg, org, msg, sizeof msg);
+    rc = cli_config_resolve_paths(a->config, cfg, org, msg, sizeof msg);
   }
   vsc_error err;
   memset(&err, 0, sizeof err);

@@ -154,6 +154,9 @@ static int load_config(const stab_args *a, vsc_config *cfg, cli_origins *org) {
   for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
     rc = cli_override_apply(cfg, org, a->sets[i], msg, sizeof msg);
   }
+  if (rc == CLI_EXIT_OK) {
+    rc = cli_config_resolve_paths(a->config, cfg, org, msg, sizeof msg);
+  }
   vsc_error err;
   memset(&err, 0, sizeof err);
   if (rc == CLI_EXIT_OK && vsc_config_validate(cfg, &err) != VSC_OK) {

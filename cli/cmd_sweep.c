@@ -29,8 +29,8 @@ CLI_COMMAND(sweep);
 
 void cli_help_sweep(FILE *out) {
   fputs("usage: viscodea sweep CONFIG.ini --vary KEY=VALUES [--vary KEY=VALUES]...\n"
-        "                      [--set SECTION.KEY=VALUE]... [-j THREADS] [--chunk N]\n"
-        "                      [-o SWEEP.csv]\n"
+        "                      [--set SECTION.KEY=VALUE]... [-j THREADS] [--energy]\n"
+        "                      [--chunk N] [-o SWEEP.csv]\n"
         "\n"
         "Run every combination (the Cartesian product) of the --vary values on the\n"
         "configuration CONFIG.ini and write one CSV row per case: the case number,\n"
@@ -52,6 +52,14 @@ void cli_help_sweep(FILE *out) {
         "                           else the number of cores; 1 per MPI rank under\n"
         "                           mpirun). The output does not depend on N.\n"
         "  -o, --output FILE        write the CSV to FILE (default: standard output)\n"
+        "  --energy                 account energy as 'viscodea run' does (about 1.75x\n"
+        "                           the cost) and add the last cycle's energies, J/m^3:\n"
+        "                           last_electrical_work_J_per_m3, last_dissipation_J_per_m3,\n"
+        "                           last_mechanical_work_J_per_m3,\n"
+        "                           last_stored_energy_change_J_per_m3,\n"
+        "                           last_resistor_heat_J_per_m3 (before error). Without\n"
+        "                           it a row's numbers equal 'viscodea run --json' to\n"
+        "                           the solver's accuracy, with it to the last bit.\n"
         "  --chunk N                run and write the cases N at a time (default\n"
         "                           16384, rounded up to a multiple of the MPI ranks):\n"
         "                           memory is about 0.6 kB per case of a chunk\n"
@@ -76,6 +84,7 @@ typedef struct sweep_args {
   int n_varies;
   int threads; /* 0: default */
   long chunk;  /* --chunk; 0: default */
+  int energy;  /* --energy */
   int help;
   const char *output;
 } sweep_args;
@@ -142,6 +151,8 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
       if (parse_threads(v, &a->threads) != CLI_EXIT_OK) {
         return CLI_EXIT_USAGE;
       }
+    } else if (strcmp(arg, "--energy") == 0) {
+      a->energy = 1;
     } else if (!missing && (v = option_value(argc, argv, &i, "--chunk", &missing)) != NULL) {
       char *end = NULL;
       a->chunk = strtol(v, &end, 10);
@@ -193,6 +204,9 @@ static int load(const sweep_args *a, vsc_config *base, cli_origins *org, sweep_s
   int rc = cli_config_load(a->config, base, org, msg, sizeof msg);
   for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
     rc = cli_override_apply(base, org, a->sets[i], msg, sizeof msg);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = cli_config_resolve_paths(a->config, base, org, msg, sizeof msg);
   }
   if (rc != CLI_EXIT_OK) {
     print_diagnostic(a->config, msg);
@@ -445,6 +459,7 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   cli_origins org;
   sweep_spec spec;
   sweep_spec_init(&spec);
+  spec.energy = a.energy;
   rc = load(&a, &base, &org, &spec);
   /* Every rank reads the same inputs and reaches the same verdict; only
    * the output path is checked on rank 0 alone, and shared. */

@@ -346,3 +346,28 @@ int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *m
   free(text);
   return rc;
 }
+
+/* A relative [voltage] file written in the configuration file names a
+ * file beside it (as an #include does); one given by --set is relative to
+ * the working directory, like every other command-line path. */
+int cli_config_resolve_paths(const char *config_path, vsc_config *cfg, const cli_origins *org, char *msg,
+                             size_t n) {
+  const cli_key_origin *k = cli_origins_find_key(org, "voltage", "file");
+  if (cfg->voltage.file[0] == '\0' || cfg->voltage.file[0] == '/' || k == NULL || k->line <= 0) {
+    return CLI_EXIT_OK;
+  }
+  const char *slash = strrchr(config_path, '/');
+  if (slash == NULL) {
+    return CLI_EXIT_OK;
+  }
+  char joined[VSC_PATH_MAX];
+  const int len = snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - config_path), config_path,
+                           cfg->voltage.file);
+  if (len < 0 || (size_t)len >= sizeof joined) {
+    cli_msgf(msg, n, "%s:%d: [voltage] file: the path beside the configuration is longer than %d characters",
+             config_path, k->line, VSC_PATH_MAX - 1);
+    return CLI_EXIT_USAGE;
+  }
+  memcpy(cfg->voltage.file, joined, (size_t)len + 1);
+  return CLI_EXIT_OK;
+}

@@ -20,4 +20,13 @@
  * a trailing newline. */
 int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n);
 
+/* After the file and the --set overrides: a relative [voltage] file written
+ * in the configuration file (config_path) is made to name the file beside
+ * it; one given by --set stays relative to the working directory. Every
+ * command that runs a configuration calls it. Returns CLI_EXIT_OK, or
+ * CLI_EXIT_USAGE with msg ("FILE:LINE: ...") when the joined path is too
+ * long. */
+int cli_config_resolve_paths(const char *config_path, vsc_config *cfg, const cli_origins *org, char *msg,
+                             size_t n);
+
 #endif /* VISCODEA_CLI_CONFIG_FILE_H */

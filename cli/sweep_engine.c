@@ -20,6 +20,9 @@ void sweep_run_one(const sweep_spec *s, const vsc_config *base, long case_index,
   vsc_run_options_default(&opt);
   opt.record_history = 0;
   opt.compute_steady = 1;
+  /* what `viscodea run` computes when asked; off, the run is exactly the
+   * one without energy accounting, at about 1/1.75 of the cost */
+  opt.compute_energy = s->energy;
   vsc_result *res = NULL;
   rc = vsc_run(&cfg, &opt, &res, &err);
   sweep_row_from_run(row, rc, res, &err);

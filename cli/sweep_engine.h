@@ -18,8 +18,8 @@ void sweep_run_cases(const sweep_spec *s, const vsc_config *base, long first,
                      long stride, long count, sweep_row *rows, int threads,
                      sweep_progress_fn progress, void *progress_ctx);
 
-/* One case: apply its values to base, run it (no history, limit cycle on),
- * and fill row. */
+/* One case: apply its values to base, run it (no history, limit cycle on,
+ * energy accounting when s->energy), and fill row. */
 void sweep_run_one(const sweep_spec *s, const vsc_config *base,
                    long case_index, sweep_row *row);
 

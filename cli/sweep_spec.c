@@ -12,11 +12,33 @@ void sweep_spec_init(sweep_spec *s) {
   s->n_cases = 1;
 }
 
+static void axis_free(sweep_axis *ax) {
+  for (int i = 0; ax->values && i < ax->n; i++) {
+    free(ax->values[i]);
+  }
+  free(ax->values);
+  ax->values = NULL;
+}
+
 void sweep_spec_free(sweep_spec *s) {
   for (int a = 0; a < s->n_axes; a++) {
-    free(s->axis[a].values);
+    axis_free(&s->axis[a]);
   }
   sweep_spec_init(s);
+}
+
+const char *sweep_axis_value(const sweep_axis *ax, int i, char buf[SWEEP_NUMBER_MAX]) {
+  if (!ax->is_range) {
+    return ax->values[i];
+  }
+  double v = ax->start;
+  if (i == ax->n - 1) {
+    v = ax->stop;
+  } else if (i > 0) {
+    v = ax->start + (ax->stop - ax->start) * ((double)i / (double)(ax->n - 1));
+  }
+  sweep_format_double(buf, SWEEP_NUMBER_MAX, v);
+  return buf;
 }
 
 static int bad(char *msg, size_t len, const char *fmt, ...) {
@@ -69,51 +91,36 @@ static int parse_count(const char *text, long *n) {
   return (end == text || *end != '\0' || errno == ERANGE) ? -1 : 0;
 }
 
-/* Fill values from "start:stop:count". */
+/* A range from "start:stop:count". */
 static int expand_range(sweep_axis *ax, const char *list, char *msg, size_t len) {
-  char buf[3][SWEEP_VALUE_MAX];
+  char buf[3][SWEEP_NUMBER_MAX];
   const char *p = list;
   for (int i = 0; i < 3; i++) {
     const char *q = (i < 2) ? strchr(p, ':') : p + strlen(p);
-    if (q == NULL || (size_t)(q - p) >= SWEEP_VALUE_MAX) {
+    if (q == NULL || (size_t)(q - p) >= SWEEP_NUMBER_MAX) {
       return bad(msg, len, "--vary %s=%s: expected start:stop:count", ax->key, list);
     }
     memcpy(buf[i], p, (size_t)(q - p));
     buf[i][q - p] = '\0';
     p = q + 1;
   }
-  double lo = 0.0;
-  double hi = 0.0;
   long count = 0;
-  if (parse_number(buf[0], &lo) != 0 || parse_number(buf[1], &hi) != 0) {
+  if (parse_number(buf[0], &ax->start) != 0 || parse_number(buf[1], &ax->stop) != 0) {
     return bad(msg, len, "--vary %s=%s: start and stop must be finite numbers", ax->key, list);
   }
   if (parse_count(buf[2], &count) != 0 || count < 1 || count > SWEEP_MAX_CASES) {
     return bad(msg, len, "--vary %s=%s: count must be a whole number from 1 to %ld", ax->key, list,
                SWEEP_MAX_CASES);
   }
-  if (count == 1 && lo != hi) {
+  if (count == 1 && ax->start != ax->stop) {
     return bad(msg, len, "--vary %s=%s: a count of 1 needs start = stop", ax->key, list);
   }
-  ax->values = calloc((size_t)count, sizeof *ax->values);
-  if (ax->values == NULL) {
-    return bad(msg, len, "--vary %s: out of memory", ax->key);
-  }
+  ax->is_range = 1;
   ax->n = (int)count;
-  for (long i = 0; i < count; i++) {
-    /* start + i (stop - start)/(count - 1), with both ends exact. */
-    double v = lo;
-    if (i == count - 1) {
-      v = hi;
-    } else if (i > 0) {
-      v = lo + (hi - lo) * ((double)i / (double)(count - 1));
-    }
-    sweep_format_double(ax->values[i], SWEEP_VALUE_MAX, v);
-  }
   return 0;
 }
 
-/* Fill values from "v1,v2,...". */
+/* A list from "v1,v2,...". */
 static int expand_list(sweep_axis *ax, const char *list, char *msg, size_t len) {
   long n = 1;
   for (const char *p = list; *p; p++) {
@@ -133,9 +140,9 @@ static int expand_list(sweep_axis *ax, const char *list, char *msg, size_t len) 
     if (q == p) {
       return bad(msg, len, "--vary %s=%s: empty value (value %ld)", ax->key, list, i + 1);
     }
-    if ((size_t)(q - p) >= SWEEP_VALUE_MAX) {
-      return bad(msg, len, "--vary %s: value %ld is longer than %d characters", ax->key, i + 1,
-                 SWEEP_VALUE_MAX - 1);
+    ax->values[i] = malloc((size_t)(q - p) + 1);
+    if (ax->values[i] == NULL) {
+      return bad(msg, len, "--vary %s: out of memory", ax->key);
     }
     memcpy(ax->values[i], p, (size_t)(q - p));
     ax->values[i][q - p] = '\0';
@@ -183,23 +190,25 @@ int sweep_spec_add(sweep_spec *s, const char *arg, const vsc_config *base, char 
   const int colons = (strchr(list, ':') != NULL);
   const int rc = colons ? expand_range(&ax, list, msg, msg_len) : expand_list(&ax, list, msg, msg_len);
   if (rc != 0) {
-    free(ax.values);
+    axis_free(&ax);
     return -1;
   }
   /* Try every value now: an unknown key or a value the key cannot take is
    * the user's typo, better reported before hours of runs. */
+  if (s->n_cases > SWEEP_MAX_CASES / ax.n) {
+    axis_free(&ax);
+    return bad(msg, msg_len, "--vary: more than %ld cases", SWEEP_MAX_CASES);
+  }
+  /* one copy: each value overwrites the previous one */
+  vsc_config c = *base;
   for (int i = 0; i < ax.n; i++) {
-    vsc_config c = *base;
     vsc_error err;
     memset(&err, 0, sizeof err);
-    if (set_text(&c, ax.key, ax.values[i], &err) != VSC_OK) {
-      free(ax.values);
+    char buf[SWEEP_NUMBER_MAX];
+    if (set_text(&c, ax.key, sweep_axis_value(&ax, i, buf), &err) != VSC_OK) {
+      axis_free(&ax);
       return bad(msg, msg_len, "--vary %s: %s", ax.key, err.message);
     }
-  }
-  if (s->n_cases > SWEEP_MAX_CASES / ax.n) {
-    free(ax.values);
-    return bad(msg, msg_len, "--vary: more than %ld cases", SWEEP_MAX_CASES);
   }
   s->n_cases *= ax.n;
   s->axis[s->n_axes++] = ax;
@@ -219,7 +228,8 @@ int sweep_spec_apply(const sweep_spec *s, long case_index, const vsc_config *bas
   sweep_spec_indices(s, case_index, idx);
   *out = *base;
   for (int a = 0; a < s->n_axes; a++) {
-    const int rc = set_text(out, s->axis[a].key, s->axis[a].values[idx[a]], err);
+    char buf[SWEEP_NUMBER_MAX];
+    const int rc = set_text(out, s->axis[a].key, sweep_axis_value(&s->axis[a], idx[a], buf), err);
     if (rc != VSC_OK) {
       return rc;
     }
@@ -236,6 +246,9 @@ void sweep_row_clear(sweep_row *row) {
   row->shift = NAN;
   row->inst_time_s = NAN;
   row->inst_voltage_V = NAN;
+  for (int k = 0; k < 5; k++) {
+    row->energy_J_per_m3[k] = NAN;
+  }
 }
 
 void sweep_row_from_run(sweep_row *row, int rc, const vsc_result *res, const vsc_error *err) {
@@ -260,6 +273,14 @@ void sweep_row_from_run(sweep_row *row, int rc, const vsc_result *res, const vsc
     row->steady_residual_strain = st->residual_strain;
   }
   row->shift = vsc_result_shift(res);
+  if (row->n_cycles > 0) {
+    const vsc_cycle *c = vsc_result_cycle(res, row->n_cycles - 1);
+    row->energy_J_per_m3[0] = c->electrical_work_J_per_m3;
+    row->energy_J_per_m3[1] = c->dissipation_J_per_m3;
+    row->energy_J_per_m3[2] = c->mechanical_work_J_per_m3;
+    row->energy_J_per_m3[3] = c->stored_energy_change_J_per_m3;
+    row->energy_J_per_m3[4] = c->resistor_heat_J_per_m3;
+  }
   const vsc_instability *in = vsc_result_instability(res);
   if (in->occurred) {
     row->inst_cycle = in->cycle;
@@ -307,7 +328,11 @@ static int put_field(FILE *f, const char *text) {
 static const char *const metric_names[] = {
     "status",           "first_max_strain",   "last_max_strain",       "steady_max_strain",
     "steady_residual_strain", "shift",        "instability_time_s",    "instability_voltage_V",
-    "instability_cycle", "error"};
+    "instability_cycle"};
+
+static const char *const energy_names[5] = {
+    "last_electrical_work_J_per_m3", "last_dissipation_J_per_m3", "last_mechanical_work_J_per_m3",
+    "last_stored_energy_change_J_per_m3", "last_resistor_heat_J_per_m3"};
 
 int sweep_write_header(FILE *f, const sweep_spec *s) {
   int bad_io = fputs("case", f) < 0;
@@ -318,7 +343,10 @@ int sweep_write_header(FILE *f, const sweep_spec *s) {
   for (size_t i = 0; i < sizeof metric_names / sizeof metric_names[0]; i++) {
     bad_io |= fprintf(f, ",%s", metric_names[i]) < 0;
   }
-  bad_io |= fputc('\n', f) == EOF;
+  for (int k = 0; s->energy && k < 5; k++) {
+    bad_io |= fprintf(f, ",%s", energy_names[k]) < 0;
+  }
+  bad_io |= fputs(",error\n", f) < 0;
   return bad_io ? -1 : 0;
 }
 
@@ -328,7 +356,8 @@ int sweep_write_row(FILE *f, const sweep_spec *s, long case_index, const sweep_r
   int bad_io = fprintf(f, "%ld", case_index + 1) < 0;
   for (int a = 0; a < s->n_axes; a++) {
     bad_io |= fputc(',', f) == EOF;
-    bad_io |= put_field(f, s->axis[a].values[idx[a]]) != 0;
+    char buf[SWEEP_NUMBER_MAX];
+    bad_io |= put_field(f, sweep_axis_value(&s->axis[a], idx[a], buf)) != 0;
   }
   const double metrics[] = {row->first_max_strain,       row->last_max_strain, row->steady_max_strain,
                             row->steady_residual_strain, row->shift,           row->inst_time_s,
@@ -340,10 +369,16 @@ int sweep_write_row(FILE *f, const sweep_spec *s, long case_index, const sweep_r
     bad_io |= fprintf(f, ",%s", buf) < 0;
   }
   if (row->inst_cycle > 0) {
-    bad_io |= fprintf(f, ",%d,", row->inst_cycle) < 0;
+    bad_io |= fprintf(f, ",%d", row->inst_cycle) < 0;
   } else {
-    bad_io |= fputs(",,", f) < 0;
+    bad_io |= fputc(',', f) == EOF;
   }
+  for (int k = 0; s->energy && k < 5; k++) {
+    char buf[40];
+    sweep_format_double(buf, sizeof buf, row->energy_J_per_m3[k]);
+    bad_io |= fprintf(f, ",%s", buf) < 0;
+  }
+  bad_io |= fputc(',', f) == EOF;
   bad_io |= put_field(f, row->error) != 0;
   bad_io |= fputc('\n', f) == EOF;
   return bad_io ? -1 : 0;

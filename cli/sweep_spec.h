@@ -14,20 +14,31 @@
 
 #define SWEEP_MAX_AXES 16
 #define SWEEP_KEY_MAX 96
-#define SWEEP_VALUE_MAX 48
-/* Cap on the number of cases: rows are held in memory (about 0.6 kB each). */
+/* Room for a formatted number (a value of a start:stop:count axis). */
+#define SWEEP_NUMBER_MAX 32
+/* Cap on the number of cases (rows are streamed out chunk by chunk, so
+ * this is about run time, not memory). */
 #define SWEEP_MAX_CASES 100000000L
 #define SWEEP_ERROR_MAX 512 /* vsc_error key + ": " + message */
 
-/* One varied key and its values, kept as text: a value is applied exactly
- * as `--set KEY=VALUE` would apply it, and printed back verbatim. */
+/* One varied key and its values. A value is applied as text, exactly as
+ * `--set KEY=VALUE` would apply it, and printed back verbatim. */
 typedef struct sweep_axis {
-  char key[SWEEP_KEY_MAX];   /* dotted "section.key", e.g. "elastomer.prestretch" */
-  int n;                     /* number of values (>= 1) */
-  char (*values)[SWEEP_VALUE_MAX]; /* n values, owned */
+  char key[SWEEP_KEY_MAX]; /* dotted "section.key", e.g. "elastomer.prestretch" */
+  int n;                   /* number of values (>= 1) */
+  int is_range;            /* 1: start:stop:count (numbers made on demand); 0: a list */
+  double start, stop;      /* a range's ends */
+  char **values;           /* a list's n values, owned; NULL for a range */
 } sweep_axis;
 
+/* Value i (0 .. n-1) of an axis as text: a list's string, or a range's
+ * number start + i (stop - start)/(n - 1) (the last exactly stop) in the
+ * fewest digits that read back exactly, written into buf. */
+const char *sweep_axis_value(const sweep_axis *ax, int i, char buf[SWEEP_NUMBER_MAX]);
+
 typedef struct sweep_spec {
+  int energy; /* 1: run with energy accounting, as `viscodea run` does, and
+                 write the last cycle's energies (5 more columns) */
   int n_axes;
   sweep_axis axis[SWEEP_MAX_AXES];
   long n_cases; /* product of the axes' sizes; 1 with no axis */
@@ -69,6 +80,9 @@ typedef struct sweep_row {
   double shift;                  /* steady max - first max; NaN without both */
   double inst_time_s;            /* NaN when none */
   double inst_voltage_V;         /* NaN when none */
+  double energy_J_per_m3[5]; /* last completed cycle: electrical work, dissipation,
+                                mechanical work, stored-energy change, resistor heat;
+                                NaN without energy accounting */
   char error[SWEEP_ERROR_MAX];   /* "key: message" when status < 0 */
 } sweep_row;
 
@@ -87,8 +101,9 @@ void sweep_format_double(char *buf, size_t len, double v);
 int sweep_write_header(FILE *f, const sweep_spec *s);
 
 /* One CSV line (with '\n') for case_index: the case number, the varied
- * values, status (ok / instability / error), the metrics, the error text
- * (quoted as RFC 4180 requires). Returns 0, or -1 on a write error. */
+ * values, status (ok / instability / error), the metrics, with s->energy
+ * the last cycle's energies, and the error text (quoted as RFC 4180
+ * requires). Returns 0, or -1 on a write error. */
 int sweep_write_row(FILE *f, const sweep_spec *s, long case_index,
                     const sweep_row *row);
 

@@ -18,7 +18,8 @@ from cli_helpers import CARBON, HYDROGEL, run, sets, strict_json
 
 METRICS = ["first_max_strain", "last_max_strain", "steady_max_strain", "steady_residual_strain", "shift"]
 VARY = ["--vary", "elastomer.prestretch=0.5,2,3", "--vary", "voltage.peak=4000,7000", "--vary",
-        "voltage.ramp=250:1000:2"]
+        "voltage.ramp=250:1000:2", "--energy"]  # --energy: the runs `viscodea run` makes, to the last bit
+ENERGY = ["electrical_work", "dissipation", "mechanical_work", "stored_energy_change", "resistor_heat"]
 
 
 def read_csv(text):
@@ -60,6 +61,9 @@ def test_rows_equal_single_runs(sweep_j1):
         assert row["error"] == ""
         for k in METRICS:
             assert num(row[k]) == doc[k], (i, k)  # exact: both print round-trip digits
+        last = doc["cycles"][-1]
+        for k in ENERGY:
+            assert num(row[f"last_{k}_J_per_m3"]) == last[k], (i, k)
         inst = doc["instability"]
         if inst is None:
             assert row["instability_time_s"] == row["instability_voltage_V"] == row["instability_cycle"] == ""
@@ -69,6 +73,33 @@ def test_rows_equal_single_runs(sweep_j1):
             assert int(row["instability_cycle"]) == inst["cycle"]
     # the set covers the three outcomes
     assert {r["status"] for r in rows} == {"ok", "instability", "error"}
+
+
+def test_without_energy_accounting(sweep_j1):
+    """Without --energy the cases run without the energy integrals (faster):
+    no energy columns, the same outcomes, and, for the runs without an
+    instability, strains that agree with the energy-accounting runs to the
+    accuracy verified at the default tolerances (1e-6 in strain,
+    tests/test_convergence.c), not bit for bit. (The maximum strain of the
+    cycle that ends at a fold is ill-conditioned, the stretch having an
+    infinite slope in the voltage there: it is not compared.) Bit-for-bit
+    equality with the library's runs without energy accounting is in
+    tests/cli/test_sweep_spec.c."""
+    text, _ = sweep_j1
+    proc = run("sweep", CARBON, *[a for a in VARY if a != "--energy"], "-j", "2")
+    assert proc.returncode == 0, proc.stderr
+    plain, full = read_csv(proc.stdout), read_csv(text)
+    assert not any(k.startswith("last_") and k.endswith("J_per_m3") for k in plain[0])
+    assert [r["status"] for r in plain] == [r["status"] for r in full]
+    assert [r["instability_cycle"] for r in plain] == [r["instability_cycle"] for r in full]
+    n_ok = 0
+    for a, b in zip(plain, full):
+        if b["status"] != "ok":
+            continue
+        n_ok += 1
+        for k in METRICS:
+            assert abs(num(a[k]) - num(b[k])) <= 1e-6, k
+    assert n_ok == 6
 
 
 def test_summary_on_stderr(sweep_j1):
@@ -183,7 +214,7 @@ def test_stability_bad_plot_name(tmp_path):
 
 
 @pytest.mark.parametrize("command, options", [
-    ("sweep", ["--vary", "--set", "-j", "--threads", "--chunk", "-o", "--output", "mpirun"]),
+    ("sweep", ["--vary", "--set", "-j", "--threads", "--energy", "--chunk", "-o", "--output", "mpirun"]),
     ("stability", ["--set", "-o", "--output", "--plot", "--points"]),
 ])
 def test_help_and_docs_cover_options(command, options):

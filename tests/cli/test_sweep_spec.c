@@ -33,10 +33,13 @@ static void test_lists_and_ranges(void) {
   CHECK(s.n_axes == 3);
   CHECK(s.n_cases == 3 * 4 * 2);
   /* linspace 250:1000:4 = 250, 500, 750, 1000 */
-  CHECK(strcmp(s.axis[1].values[0], "250") == 0);
-  CHECK(strcmp(s.axis[1].values[1], "500") == 0);
-  CHECK(strcmp(s.axis[1].values[2], "750") == 0);
-  CHECK(strcmp(s.axis[1].values[3], "1000") == 0);
+  char buf[SWEEP_NUMBER_MAX];
+  CHECK(strcmp(sweep_axis_value(&s.axis[1], 0, buf), "250") == 0);
+  CHECK(strcmp(sweep_axis_value(&s.axis[1], 1, buf), "500") == 0);
+  CHECK(strcmp(sweep_axis_value(&s.axis[1], 2, buf), "750") == 0);
+  CHECK(strcmp(sweep_axis_value(&s.axis[1], 3, buf), "1000") == 0);
+  CHECK(strcmp(sweep_axis_value(&s.axis[0], 1, buf), "2.5") == 0);
+  CHECK(strcmp(sweep_axis_value(&s.axis[2], 1, buf), "neo-hookean") == 0);
   /* the last axis varies fastest: case 11 = (1, 1, 1) in a 3x4x2 product */
   int idx[SWEEP_MAX_AXES];
   sweep_spec_indices(&s, 11, idx);
@@ -57,7 +60,7 @@ static void test_lists_and_ranges(void) {
   CHECK(add(&s, "elastomer.thickness=1e-4:1e-3:7", &base, msg) == 0);
   for (int i = 0; i < 7; i++) {
     const double want = (i == 6) ? 1e-3 : 1e-4 + (1e-3 - 1e-4) * ((double)i / 6.0);
-    CHECK(strtod(s.axis[0].values[i], NULL) == want);
+    CHECK(strtod(sweep_axis_value(&s.axis[0], i, buf), NULL) == want);
   }
   sweep_spec_free(&s);
   sweep_spec_init(&s);
