@@ -230,3 +230,22 @@ def test_help_and_docs_cover_options(command, options):
         assert opt in md, opt
         if opt != "mpirun":
             assert opt in man, opt
+
+
+def test_trace_file_beside_the_ini(tmp_path):
+    """A relative [voltage] file in the INI names the file beside it, for
+    sweep as for run, whatever the working directory."""
+    d = tmp_path / "study"
+    d.mkdir()
+    (d / "trace.csv").write_text("time,voltage\n0,0\n8,2000\n16,0\n24,3000\n32,0\n")
+    text = CARBON.read_text().replace("waveform = triangle", "waveform = csv\nfile = trace.csv\nperiod = 16")
+    ini = d / "traced.ini"
+    ini.write_text(text)
+    proc = run("sweep", ini, "--vary", "branch.beta.tau=100,400", "--energy", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    rows = read_csv(proc.stdout)
+    assert [r["status"] for r in rows] == ["ok", "ok"]
+    for row, tau in zip(rows, ["100", "400"]):
+        doc = strict_json(run("run", ini, "--json", *sets(f"branch.beta.tau={tau}"), cwd=tmp_path).stdout)
+        for k in METRICS:
+            assert num(row[k]) == doc[k], k
