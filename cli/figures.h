@@ -1,0 +1,53 @@
+/* Figures built from run results (plot.h draws them), and measured data
+ * to overlay on them. Shared by `viscodea run --plot` and `viscodea paper`. */
+#ifndef VISCODEA_CLI_FIGURES_H
+#define VISCODEA_CLI_FIGURES_H
+
+#include <stddef.h>
+
+#include "plot.h"
+#include "viscodea/viscodea.h"
+
+/* Column of the areal strain in a result's history (the last one). */
+size_t cli_history_strain_col(const vsc_result *res);
+
+/* Rows [*first, *last] of the history that belong to cycle c (1-based):
+ * time within [(c-1) T, c T]. 0, or -1 when the history does not reach
+ * that cycle. */
+int cli_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first, size_t *last);
+
+/* Adds to a panel the areal strain against time (flags: CLI_PLOT_LINE...).
+ * Returns the series index, or -1 when out of memory. */
+int cli_fig_strain_history(cli_figure *fig, int panel, const vsc_result *res, const char *label, int flags);
+
+/* Adds the strain against voltage over cycle c. -1 when out of memory or
+ * the cycle is not in the history. */
+int cli_fig_strain_voltage(cli_figure *fig, int panel, const vsc_result *res, double period_s, int c,
+                           const char *label, int flags);
+
+/* Adds the per-cycle maximum strain against the cycle number (line and
+ * markers). With mark_steady and a steady state, adds a dashed line at the
+ * steady maximum in the same colour, labelled steady_label (NULL: no
+ * legend entry). Returns the series index, or -1. */
+int cli_fig_maxima(cli_figure *fig, int panel, const vsc_result *res, const char *label, int mark_steady,
+                   const char *steady_label);
+
+/* Measured points: two columns, time (s) and areal strain. */
+typedef struct cli_measured {
+  double *time_s;
+  double *strain;
+  size_t n;
+} cli_measured;
+
+/* Reads a CSV file of measured data. The first non-blank line is a header
+ * naming the columns; the time is the column whose name starts with
+ * "time" and the strain the one whose name contains "strain" (with two
+ * columns and other names: first and second). Blank lines and lines
+ * starting with '#' are skipped; every other line must hold a number in
+ * each of those columns (comma-separated; spaces around are fine).
+ * Returns CLI_EXIT_OK, CLI_EXIT_IO (cannot read) or CLI_EXIT_USAGE with msg
+ * "FILE:LINE: what is wrong". The caller frees with cli_measured_free(). */
+int cli_measured_load(const char *path, cli_measured *m, char *msg, size_t n);
+void cli_measured_free(cli_measured *m);
+
+#endif /* VISCODEA_CLI_FIGURES_H */
