@@ -250,7 +250,7 @@ static void set_param(vsc_config *cfg, bisect_param which, double v) {
 /* The value of the parameter (which increases the stiffness, so lowers the
  * steady max strain) at which the hydrogel case's steady max strain equals
  * target: a geometric bracket from the seed's value upward, then bisection
- * in log space to a relative width of 1e-4. */
+ * in log space to a relative width of 1e-3. */
 static void bisect(paper *p, bisect_param which, double target, bisection *b) {
   vsc_config cfg;
   vsc_config_init_seed(&cfg, VSC_SEED_HYDROGEL);
@@ -281,7 +281,7 @@ static void bisect(paper *p, bisect_param which, double target, bisection *b) {
     }
   }
   double achieved = at_hi.steady;
-  while (hi / lo > 1.0 + 1e-4) {
+  while (hi / lo > 1.0 + 1e-3) {
     const double mid = sqrt(lo * hi);
     set_param(&cfg, which, mid);
     const sweep_point sp = study_point(p, &cfg);
@@ -662,7 +662,7 @@ static void report_claims(FILE *fp, const paper *p) {
 static void report_bisection(FILE *fp, const char *what, const bisection *b, double seed_value, double scale,
                              const char *unit) {
   if (isfinite(b->value)) {
-    fprintf(fp, " %.4g %s (%.1f× the seed's; steady max %.4f, %d runs) |", b->value * scale, unit,
+    fprintf(fp, " %.3g %s (%.1f× the seed's; steady max %.4f, %d runs) |", b->value * scale, unit,
             b->value / seed_value, b->achieved, b->runs);
   } else {
     fprintf(fp, " not found: %s |", b->note);
@@ -697,10 +697,13 @@ static void report_studies(FILE *fp, const paper *p) {
   fprintf(fp, "\n| %.4f: carbon grease at 3.5 kV (claim 3) |", p->target_35);
   report_bisection(fp, "mu", &p->mu_35, hg.electrode.mu_Pa, 1e-3, "kPa");
   report_bisection(fp, "h2", &p->h2_35, hg.electrode_thickness_m, 1e3, "mm");
-  fprintf(fp, "\n\nA hydrogel of a few tens of kPa (PAAm hydrogels span roughly 1–100 kPa with the crosslinker "
-              "content), or a much thicker layer, would give the seed's Fig. 3(a) in this model; the seed's "
-              "μγ = %g Pa with H2 = %g mm cannot.\n\n",
-          hg.electrode.mu_Pa, hg.electrode_thickness_m * 1e3);
+  fprintf(fp, "\n\nFor small strains only the product H2 μγ matters (the electrode's weight above), so both routes "
+              "need the same factor: an electrode about %.0f times stiffer or thicker than the seed's (μγ = %g Pa, "
+              "H2 = %g mm) would give the seed's Fig. 3(a) in this model (claim 2); about %.0f times for claim 3. "
+              "Whether the seed's hydrogel is stiffer than the quoted 0.6 kPa, or constrains the membrane by some "
+              "other means (adhesion, its own viscoelasticity), cannot be told from here.\n\n",
+          p->mu_half.value / hg.electrode.mu_Pa, hg.electrode.mu_Pa, hg.electrode_thickness_m * 1e3,
+          p->mu_35.value / hg.electrode.mu_Pa);
   fprintf(fp, "### Claim 4: the carbon-grease shift and the ramp rate\n\n"
               "The seed measured %.2f, %.2f, %.2f at 250, 500, 1000 V/s. Shift (steady − first max) of carbon "
               "grease at 4 kV with the relaxation time τ changed (all else the seed's):\n\n"
@@ -726,19 +729,62 @@ static void report_studies(FILE *fp, const paper *p) {
     }
     any_dec |= strcmp(trend_of(p->lp[i]), "decreasing") == 0;
   }
-  fprintf(fp, "\n\"instability\": the run ends at an electromechanical instability (a fold of the equilibrium "
-              "branch) before a steady state exists.\n\n");
-  fprintf(fp, "The largest shift at 250 V/s in these sweeps is %.3f (the seed: %.2f). %s\n\n", best, seed_cg_shift[0],
-          any_dec ? "Some of the sweeps do make the shift decrease with the ramp rate (rows marked \"decreasing\"); "
-                    "a single Maxwell branch with the seed's moduli still does not reach the measured magnitude "
-                    "where it does."
-                  : "No value in either sweep makes the shift decrease with the ramp rate: with one Maxwell branch "
-                    "the model's steady state is set by the time spent at high voltage per cycle, which shrinks "
-                    "with the ramp rate as the first cycle's creep does, and their difference grows. A decreasing, "
-                    "larger shift points to what this model leaves out: relaxation on several time scales (more "
-                    "Maxwell branches), the inhomogeneous deformation of the real circular membrane near 4 kV, "
-                    "which the seed itself names (constant σp), or the hydrogel-free membrane approaching its "
-                    "instability.");
+  int any_instability = 0;
+  for (int i = 0; i < N_LP; i++) {
+    for (int r = 0; r < 3; r++) {
+      any_instability |= p->lp[i][r].instability_cycle != 0;
+    }
+  }
+  if (any_instability) {
+    fprintf(fp, "\n\"instability\": the run ends at an electromechanical instability (a fold of the equilibrium "
+                "branch) before a steady state exists.\n");
+  }
+  /* The model's only time scales are tau and the period T = 2 peak / ramp,
+   * so the shift can depend on them only through tau / T: check it on the
+   * sweep (tau at 500 V/s against 2 tau at 250 V/s) before saying so. */
+  double scaling_err = 0.0;
+  int monotone = 1;
+  double ceiling = -INFINITY;
+  for (int i = 0; i < N_TAU; i++) {
+    if (i + 1 < N_TAU && sweep_tau_s[i + 1] == 2.0 * sweep_tau_s[i]) {
+      scaling_err = fmax(scaling_err, fabs(p->tau[i][1].shift - p->tau[i + 1][0].shift));
+    }
+    for (int r = 0; r < 3; r++) {
+      ceiling = fmax(ceiling, p->tau[i][r].shift);
+    }
+  }
+  /* ordered by tau * ramp: rows double tau, columns double the ramp */
+  for (int i = 0; i < N_TAU; i++) {
+    if (i > 0 && !(p->tau[i][0].shift > p->tau[i - 1][0].shift)) {
+      monotone = 0;
+    }
+    for (int r = 1; r < 3; r++) {
+      monotone = monotone && p->tau[i][r].shift > p->tau[i][r - 1].shift;
+    }
+  }
+  fprintf(fp, "\n");
+  if (isfinite(scaling_err) && scaling_err < 1e-6) {
+    fprintf(fp, "The τ table shows the model's scaling: its only time scales are τ and the period T = 2 × peak / "
+                "ramp, so the shift depends on them only through τ/T (the entry at τ and 500 V/s equals the one at "
+                "2τ and 250 V/s, %s). ",
+            scaling_err > 0.0 ? "to within 1e-6" : "to the last digit");
+  }
+  if (monotone) {
+    fprintf(fp, "Over the whole sweep the shift grows monotonically with τ/T, up to %.3f at the largest τ/T swept; ", ceiling);
+  }
+  fprintf(fp, "the largest shift at 250 V/s in either sweep is %.3f, against the seed's %.2f. ", best,
+          seed_cg_shift[0]);
+  if (!any_dec) {
+    fprintf(fp, "No value in either sweep makes the shift fall with the ramp rate. With the seed's moduli, a single "
+                "Maxwell branch reproduces neither the magnitude nor the trend of Fig. 3(b) for any τ or λp swept. "
+                "The explanation has to lie outside this model: the seed itself blames its carbon-grease 4 kV "
+                "discrepancy on the constant-σp approximation, which only the circular boundary-value problem "
+                "removes; other candidates are relaxation that does not follow the single linear dashpot (a "
+                "stress-dependent viscosity, several branches with other moduli). This report cannot tell which.\n\n");
+  } else {
+    fprintf(fp, "Some rows make the shift fall with the ramp rate (marked \"decreasing\"); none reaches the "
+                "measured magnitude.\n\n");
+  }
 }
 
 static void report_figures(FILE *fp) {
