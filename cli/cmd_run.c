@@ -1,5 +1,6 @@
 /* viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]
  *                         [-o history.csv] [--cycles-csv cycles.csv]
+ *                         [--plot FILE.{png,svg,pdf} [--data MEASURED.csv]]
  *
  * Order of work, so that a failure leaves nothing behind: read and check
  * every input, check the output paths, run, build every output in memory,
@@ -11,8 +12,10 @@
 #include "cli.h"
 #include "config_file.h"
 #include "csv_out.h"
+#include "figures.h"
 #include "json_out.h"
 #include "overrides.h"
+#include "plot.h"
 #include "report.h"
 #include "viscodea/viscodea.h"
 
@@ -26,11 +29,14 @@ typedef struct run_args {
   int help;
   const char *history;    /* -o */
   const char *cycles_csv; /* --cycles-csv */
+  const char *plot;       /* --plot */
+  const char *data;       /* --data: measured points overlaid on the plot */
 } run_args;
 
 void cli_help_run(FILE *out) {
   fputs("usage: viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]\n"
         "                    [-o HISTORY.csv] [--cycles-csv CYCLES.csv]\n"
+        "                    [--plot FILE.png|FILE.svg|FILE.pdf [--data MEASURED.csv]]\n"
         "\n"
         "Simulate the actuator described by CONFIG.ini (see examples/*.ini) under\n"
         "its cyclic voltage; print each cycle's maximum and residual areal strain,\n"
@@ -47,6 +53,12 @@ void cli_help_run(FILE *out) {
         "                           voltage_V, stretch, xi_BRANCH..., areal_strain)\n"
         "  --cycles-csv FILE        write one CSV row per cycle (cycle, max_strain,\n"
         "                           time_of_max_s, residual_strain)\n"
+        "  --plot FILE              draw the strain history and the per-cycle maximum\n"
+        "                           strain (with the steady state) into FILE: .png,\n"
+        "                           .svg or .pdf\n"
+        "  --data MEASURED.csv      overlay measured points on the history plot: a CSV\n"
+        "                           with a header naming a time column (time..., s)\n"
+        "                           and an areal strain column (...strain...)\n"
         "  -h, --help               show this help\n"
         "\n"
         "Output files are written only when the run succeeds (or ends at an\n"
@@ -114,6 +126,10 @@ static int parse_args(int argc, char **argv, run_args *a) {
       a->history = v;
     } else if (!missing && (v = option_value(argc, argv, &i, "--cycles-csv", &missing)) != NULL) {
       a->cycles_csv = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+      a->plot = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--data", &missing)) != NULL) {
+      a->data = v;
     } else if (missing) {
       cli_errorf("run: option '%s' needs a value; see 'viscodea run --help'", arg);
       return CLI_EXIT_USAGE;
@@ -124,6 +140,10 @@ static int parse_args(int argc, char **argv, run_args *a) {
   }
   if (a->help) {
     return CLI_EXIT_OK;
+  }
+  if (a->data != NULL && a->plot == NULL) {
+    cli_errorf("run: --data overlays measured points on a plot: give --plot FILE.png as well");
+    return CLI_EXIT_USAGE;
   }
   if (a->config == NULL) {
     cli_errorf("run: no configuration file; usage: viscodea run CONFIG.ini [options], "
@@ -165,20 +185,76 @@ static int load_config(const run_args *a, vsc_config *cfg, cli_origins *org) {
 
 static int check_outputs(const run_args *a) {
   char msg[CLI_MSG_MAX];
-  const char *inputs[] = {a->config};
-  const char *outs[] = {a->history, a->cycles_csv};
-  for (size_t i = 0; i < 2; i++) {
-    const int rc = outs[i] ? cli_output_check(outs[i], inputs, 1, msg, sizeof msg) : CLI_EXIT_OK;
+  const char *inputs[] = {a->config, a->data};
+  const size_t n_inputs = a->data ? 2 : 1;
+  const char *outs[] = {a->history, a->cycles_csv, a->plot};
+  const char *names[] = {"-o", "--cycles-csv", "--plot"};
+  if (a->plot) {
+    const int rc = cli_plot_check_format(a->plot, msg, sizeof msg);
+    if (rc != CLI_EXIT_OK) {
+      cli_errorf("--plot %s", msg);
+      return rc;
+    }
+  }
+  for (size_t i = 0; i < 3; i++) {
+    const int rc = outs[i] ? cli_output_check(outs[i], inputs, n_inputs, msg, sizeof msg) : CLI_EXIT_OK;
     if (rc != CLI_EXIT_OK) {
       cli_errorf("%s", msg);
       return rc;
     }
   }
-  if (a->history && a->cycles_csv && cli_same_file(a->history, a->cycles_csv)) {
-    cli_errorf("-o and --cycles-csv name the same file '%s'", a->history);
-    return CLI_EXIT_USAGE;
+  for (size_t i = 0; i < 3; i++) {
+    for (size_t j = i + 1; j < 3; j++) {
+      if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
+        cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
+        return CLI_EXIT_USAGE;
+      }
+    }
   }
   return CLI_EXIT_OK;
+}
+
+/* The last component of a path, for titles and legends. */
+static const char *base_name(const char *path) {
+  const char *slash = strrchr(path, '/');
+  return slash ? slash + 1 : path;
+}
+
+/* Two panels: the strain history (with the measured points) and the
+ * per-cycle maximum strain with the steady state. NULL when out of memory. */
+static cli_figure *run_figure(const run_args *a, const vsc_result *res, const cli_measured *measured) {
+  cli_figure *fig = cli_figure_new(2);
+  if (fig == NULL) {
+    return NULL;
+  }
+  char title[512];
+  const vsc_instability *in = vsc_result_instability(res);
+  if (in->occurred) {
+    snprintf(title, sizeof title, "%s: instability at t = %.3g s (cycle %d)", base_name(a->config), in->time_s,
+             in->cycle);
+  } else {
+    snprintf(title, sizeof title, "%s", base_name(a->config));
+  }
+  int ok = cli_panel_labels(fig, 0, title, "Time [s]", "Areal strain [-]") == 0 &&
+           cli_fig_strain_history(fig, 0, res, "simulation", CLI_PLOT_LINE) >= 0;
+  if (ok && measured != NULL) {
+    char label[320];
+    snprintf(label, sizeof label, "measured (%s)", base_name(a->data));
+    ok = cli_panel_series(fig, 0, label, measured->time_s, measured->strain, measured->n, CLI_PLOT_MARKERS) >= 0;
+  }
+  if (measured == NULL) {
+    cli_panel_legend(fig, 0, CLI_LEGEND_NONE);
+  }
+  ok = ok && cli_panel_labels(fig, 1, NULL, "Cycle number [-]", "Maximum areal strain [-]") == 0 &&
+       cli_fig_maxima(fig, 1, res, "maximum of each cycle", 1, "periodic steady state") >= 0;
+  if (ok && vsc_result_n_cycles(res) > 0) {
+    cli_panel_xrange(fig, 1, 0.0, vsc_result_n_cycles(res) + 1.0);
+  }
+  if (!ok) {
+    cli_figure_free(fig);
+    return NULL;
+  }
+  return fig;
 }
 
 static int exit_for_run_failure(int status) {
@@ -189,19 +265,30 @@ static int exit_for_run_failure(int status) {
 }
 
 /* Everything after a successful vsc_run(): files, then stdout. */
-static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res, int status) {
+static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res, int status,
+                const cli_measured *measured) {
   cJSON *json = NULL;
   if (a->json && (json = cli_json_run(cfg, res, status)) == NULL) {
     cli_errorf("out of memory building the JSON output");
     return CLI_EXIT_NUMERIC;
   }
-  cli_output outs[2];
+  cli_figure *fig = NULL;
+  if (a->plot && (fig = run_figure(a, res, measured)) == NULL) {
+    cJSON_Delete(json);
+    cli_errorf("out of memory building the plot");
+    return CLI_EXIT_NUMERIC;
+  }
+  cli_plot_file pf = {fig, a->plot};
+  cli_output outs[3];
   size_t n_outs = 0;
   if (a->history) {
     outs[n_outs++] = (cli_output){a->history, cli_csv_history, res, NULL};
   }
   if (a->cycles_csv) {
     outs[n_outs++] = (cli_output){a->cycles_csv, cli_csv_cycles, res, NULL};
+  }
+  if (a->plot) {
+    outs[n_outs++] = (cli_output){a->plot, cli_plot_write, &pf, NULL};
   }
   char msg[CLI_MSG_MAX];
   int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
@@ -216,6 +303,7 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
     cli_report_run(stdout, a->config, cfg, res);
   }
   cJSON_Delete(json);
+  cli_figure_free(fig);
   if (rc == CLI_EXIT_OK) {
     rc = cli_finish_stdout();
   }
@@ -239,12 +327,20 @@ int cli_cmd_run(int argc, char **argv) {
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);
   }
+  cli_measured measured = {NULL, NULL, 0};
+  if (rc == CLI_EXIT_OK && a.data) {
+    char msg[CLI_MSG_MAX];
+    rc = cli_measured_load(a.data, &measured, msg, sizeof msg);
+    if (rc != CLI_EXIT_OK) {
+      print_diagnostic(a.data, msg);
+    }
+  }
   vsc_result *res = NULL;
   int status = VSC_OK;
   if (rc == CLI_EXIT_OK) {
     vsc_run_options opt;
     vsc_run_options_default(&opt);
-    opt.record_history = a.history != NULL;
+    opt.record_history = a.history != NULL || a.plot != NULL;
     vsc_error err;
     memset(&err, 0, sizeof err);
     status = vsc_run(&cfg, &opt, &res, &err);
@@ -254,7 +350,7 @@ int cli_cmd_run(int argc, char **argv) {
     }
   }
   if (rc == CLI_EXIT_OK) {
-    rc = emit(&a, &cfg, res, status);
+    rc = emit(&a, &cfg, res, status, a.data ? &measured : NULL);
   }
   if (rc == CLI_EXIT_OK && status == VSC_INSTABILITY) {
     const vsc_instability *in = vsc_result_instability(res);
@@ -263,6 +359,7 @@ int cli_cmd_run(int argc, char **argv) {
     rc = CLI_EXIT_INSTABILITY;
   }
   vsc_result_free(res);
+  cli_measured_free(&measured);
   cli_origins_free(&org);
   free(a.sets);
   return rc;

@@ -545,8 +545,8 @@ static void draw_legend(const panel *p, const double xr[2], const double yr[2], 
 }
 
 /* aspect: page height / page width. */
-static void draw_panel(const panel *p, double vx0, double vx1, double vy0, double vy1, double chr, double aspect,
-                       double page_h_frac) {
+static void draw_panel(const panel *p, double vx0, double vx1, double vy0, double vy1, double def_mm, double chr,
+                       double aspect, double page_h_frac) {
   double xr[2], yr[2];
   data_range(p, xr, yr);
   pad(xr, 0.02);
@@ -559,7 +559,7 @@ static void draw_panel(const panel *p, double vx0, double vx1, double vy0, doubl
     yr[0] = p->yr[0];
     yr[1] = p->yr[1];
   }
-  plschr(0.0, chr);
+  plschr(def_mm, chr);
   plvpor(vx0, vx1, vy0, vy1);
   plwind(xr[0], xr[1], yr[0], yr[1]);
   pllsty(1);
@@ -628,16 +628,23 @@ static void render(const cli_figure *fig, const format *f, const char *file) {
   pladv(0);
   /* panels share the width; the left margin holds the y label, the
    * bottom one the x label */
-  const double top = 0.95, bottom = 0.03;
+  /* Margins and text keep the sizes of a one-panel figure: k converts a
+   * fraction of a one-panel page into a fraction of this page's height. */
+  const double k = (double)h1 / (double)page_h;
+  const double top = 1.0 - 0.05 * k, bottom = 0.03 * k;
   const double h = (top - bottom) / fig->n_panels;
+  /* PLplot's default character height grows with the page's area; tie
+   * it to the width instead, so that text has one size in every figure */
+  PLFLT sx0, sx1, sy0, sy1;
+  plgspa(&sx0, &sx1, &sy0, &sy1);
+  const double def_mm = 0.0175 * (sx1 - sx0);
   const double chr = 1.1;
   const double aspect = (double)page_h / (double)page_w;
   for (int i = 0; i < fig->n_panels; i++) {
     const double y1 = top - i * h;
     const double y0 = y1 - h;
     const int titled = fig->p[i].title && fig->p[i].title[0];
-    draw_panel(&fig->p[i], 0.13, 0.97, y0 + 0.12 * h, y1 - (titled ? 0.07 : 0.02) * h, chr, aspect,
-               (double)h1 / (double)page_h);
+    draw_panel(&fig->p[i], 0.13, 0.97, y0 + 0.11 * k, y1 - (titled ? 0.065 : 0.02) * k, def_mm, chr, aspect, k);
   }
   plend1();
 }
