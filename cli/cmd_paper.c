@@ -130,7 +130,8 @@ typedef struct paper {
   sweep_point tau[N_TAU][3];
   sweep_point lp[N_LP][3];
   int n_runs;          /* every vsc_run of the command */
-  double compute_s;    /* wall time of the runs */
+  double cases_s;      /* wall time of the seed's cases */
+  double compute_s;    /* wall time of every run (cases and studies) */
   double plot_s;       /* wall time of building and writing the outputs */
   int progress;        /* stderr is a terminal */
   int progress_k, progress_n;
@@ -972,6 +973,7 @@ int cli_cmd_paper(int argc, char **argv) {
   if (rc == CLI_EXIT_OK) {
     const double t0 = now_s();
     rc = run_cases(p, msg, sizeof msg);
+    p->cases_s = now_s() - t0;
     if (rc == CLI_EXIT_OK) {
       run_studies(p);
     }
@@ -987,9 +989,9 @@ int cli_cmd_paper(int argc, char **argv) {
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
   } else {
-    printf("viscodea paper: %d simulations in %.3f s, %d figures (PNG, SVG, CSV) and report.md in %.3f s; "
-           "wrote %s/report.md\n",
-           p->n_runs, p->compute_s, N_FIGURES, p->plot_s, dir);
+    printf("viscodea paper: %d cases in %.3f s and %d what-it-would-take runs in %.3f s (wall time); "
+           "%d figures (PNG, SVG, CSV) and report.md written in %.3f s; see %s/report.md\n",
+           N_CASES, p->cases_s, p->n_runs - N_CASES, p->compute_s - p->cases_s, N_FIGURES, p->plot_s, dir);
     rc = cli_finish_stdout();
   }
   for (int i = 0; i < N_CASES; i++) {

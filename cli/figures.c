@@ -266,7 +266,8 @@ int cli_measured_load(const char *path, cli_measured *m, char *msg, size_t n) {
     rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK && tcol < 0) {
-    cli_msgf(msg, n, "%s:%ld: no header and no data", path, lineno);
+    cli_msgf(msg, n, "%s:%ld: %s: expected a header naming the columns (e.g. time_s,areal_strain) and data rows",
+             path, lineno > 0 ? lineno : 1L, lineno > 0 ? "no header" : "empty file");
     rc = CLI_EXIT_USAGE;
   } else if (rc == CLI_EXIT_OK && m->n == 0) {
     cli_msgf(msg, n, "%s:%ld: a header but no data row", path, lineno);

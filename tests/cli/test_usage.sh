@@ -20,6 +20,7 @@ trap 'rm -rf "$tmp"' EXIT
 check "no arguments exits 1" test $? -eq 1
 check "no arguments prints nothing on stdout" test ! -s "$tmp/out"
 check "usage names the run command" grep -q "viscodea run" "$tmp/err"
+check "usage points to viscodea paper" grep -q "viscodea paper" "$tmp/err"
 
 "$VISCODEA" --help >"$tmp/help" 2>"$tmp/err"
 check "--help exits 0" test $? -eq 0
@@ -39,7 +40,7 @@ for form in "help run" "run --help" "run -h"; do
   # shellcheck disable=SC2086  # the words of $form are separate arguments
   "$VISCODEA" $form >"$tmp/run-help" 2>/dev/null
   check "'$form' exits 0" test $? -eq 0
-  for opt in --set --json -o --output --cycles-csv; do
+  for opt in --set --json -o --output --cycles-csv --plot --data; do
     check "'$form' documents $opt" grep -q -- "$opt" "$tmp/run-help"
   done
   for code in 0 1 2 3 4; do
@@ -47,10 +48,14 @@ for form in "help run" "run --help" "run -h"; do
   done
 done
 
+"$VISCODEA" help paper >"$tmp/paper-help" 2>/dev/null
+check "'help paper' exits 0" test $? -eq 0
+check "'help paper' documents -d" grep -q -- "-d" "$tmp/paper-help"
+
 # The documentation covers the same options and statuses.
 for doc in "$VISCODEA_DOCS/cli.md" "$VISCODEA_DOCS/viscodea.1"; do
   check "$doc exists" test -s "$doc"
-  for opt in --set --json --output --cycles-csv --help --version; do
+  for opt in --set --json --output --cycles-csv --plot --data --help --version; do
     # troff writes a dash as \-; accept both spellings.
     pat=${opt//-/(-|\\\\-)}
     check "$doc documents $opt" grep -qE -- "$pat" "$doc"
