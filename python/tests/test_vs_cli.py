@@ -1,0 +1,89 @@
+"""The binding against `viscodea run --json`: the same numbers to the last
+digit (the CLI prints every double in a form that reads back exactly, and
+its CSV history with %.17g), the same library messages."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import viscodea
+
+CLI = os.environ.get("VISCODEA_BIN", "")
+EXAMPLES = os.environ.get("VISCODEA_EXAMPLES", "")
+
+pytestmark = pytest.mark.skipif(
+    not CLI or not os.path.exists(CLI), reason="the CLI is not built (VISCODEA_BUILD_CLI=OFF)"
+)
+
+
+def example(name):
+    path = os.path.join(EXAMPLES, name)
+    assert os.path.exists(path), "VISCODEA_EXAMPLES must point at the source tree's examples/"
+    return path
+
+
+def cli_run(path, sets=(), history=None, expect_rc=(0,)):
+    cmd = [CLI, "run", path, "--json"]
+    for dotted, value in sets:
+        cmd += ["--set", "%s=%s" % (dotted, value)]
+    if history:
+        cmd += ["-o", history]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    assert out.returncode in expect_rc, out.stderr
+    return json.loads(out.stdout)
+
+
+def without_parameters(d):
+    return {k: v for k, v in d.items() if k != "parameters"}
+
+
+def test_hydrogel_with_override_equals_cli():
+    path = example("paper-hydrogel.ini")
+    cli = cli_run(path, [("branch.beta.tau", "150.0")])
+    # The CLI records a history only with -o: so does this run.
+    py = viscodea.run(path, set={"branch.beta.tau": 150.0}, history=False)
+    assert py.to_dict() == without_parameters(cli)
+    # Key by key, so that a difference would be named.
+    assert py.cycles == cli["cycles"]
+    for key in ("first_max_strain", "steady_max_strain", "shift", "instability"):
+        assert getattr(py, key) == cli[key], key
+    assert len(py.cycles) == cli["parameters"]["voltage"]["cycles"] == 30
+
+
+def test_carbon_grease_with_history_equals_cli(tmp_path):
+    path = example("paper-carbon-grease.ini")
+    csv = tmp_path / "history.csv"
+    cli = cli_run(path, history=str(csv))
+    py = viscodea.run(path, history=True)
+    assert py.to_dict() == without_parameters(cli)
+    with open(csv) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    h = py.history()
+    rename = {"time_s": "time", "voltage_V": "voltage"}
+    assert sorted(rename.get(n, n) for n in names) == sorted(h)
+    for j, n in enumerate(names):
+        assert np.array_equal(h[rename.get(n, n)], data[:, j]), n
+
+
+def test_instability_equals_cli():
+    path = example("paper-hydrogel.ini")
+    sets = [("elastomer.prestretch", "1.5"), ("equilibrium.model", "neo-hookean"),
+            ("branch.beta.model", "neo-hookean"), ("electrode.thickness", "0"), ("voltage.peak", "12000")]
+    cli = cli_run(path, sets, expect_rc=(3,))
+    py = viscodea.run(path, set=dict(sets), history=False)
+    assert cli["status"] == "instability" and cli["instability"] is not None
+    assert py.to_dict() == without_parameters(cli)
+
+
+def test_bad_key_same_message_as_cli():
+    path = example("paper-hydrogel.ini")
+    out = subprocess.run([CLI, "run", path, "--set", "branch.beta.taux=150"], capture_output=True, text=True)
+    assert out.returncode == 1
+    with pytest.raises(viscodea.ViscodeaError) as e:
+        viscodea.run(path, set={"branch.beta.taux": 150})
+    library_message = e.value.message.split(": ", 1)[1]  # after "set branch.beta.taux"
+    assert "did you mean 'tau'" in library_message
+    assert library_message in out.stderr
