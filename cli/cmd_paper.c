@@ -133,6 +133,7 @@ typedef struct paper {
   double cases_s;      /* wall time of the seed's cases */
   double compute_s;    /* wall time of every run (cases and studies) */
   double plot_s;       /* wall time of building and writing the outputs */
+  double cases_cpu_s, compute_cpu_s, plot_cpu_s; /* the same in processor time */
   int progress;        /* stderr is a terminal */
   int progress_k, progress_n;
 } paper;
@@ -142,6 +143,10 @@ static double now_s(void) {
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
+
+/* Processor time of the process, s: on a shared machine the wall time
+ * measures the other users as well. */
+static double cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
 static void progress(paper *p, const char *what) {
   p->progress_k++;
@@ -971,27 +976,31 @@ int cli_cmd_paper(int argc, char **argv) {
     rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK) {
-    const double t0 = now_s();
+    const double t0 = now_s(), c0 = cpu_s();
     rc = run_cases(p, msg, sizeof msg);
     p->cases_s = now_s() - t0;
+    p->cases_cpu_s = cpu_s() - c0;
     if (rc == CLI_EXIT_OK) {
       run_studies(p);
     }
     p->compute_s = now_s() - t0;
+    p->compute_cpu_s = cpu_s() - c0;
   }
   if (rc == CLI_EXIT_OK) {
     progress(p, "figures and report");
-    const double t1 = now_s();
+    const double t1 = now_s(), c1 = cpu_s();
     rc = write_all(p, msg, sizeof msg);
     p->plot_s = now_s() - t1;
+    p->plot_cpu_s = cpu_s() - c1;
   }
   progress_done(p);
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
   } else {
-    printf("viscodea paper: %d cases in %.3f s and %d what-it-would-take runs in %.3f s (wall time); "
-           "%d figures (PNG, SVG, CSV) and report.md written in %.3f s; see %s/report.md\n",
-           N_CASES, p->cases_s, p->n_runs - N_CASES, p->compute_s - p->cases_s, N_FIGURES, p->plot_s, dir);
+    printf("viscodea paper: %d cases in %.3f s (CPU %.3f s), %d what-it-would-take runs in %.3f s (CPU %.3f s), "
+           "%d figures (PNG, SVG, CSV) and report.md in %.3f s (CPU %.3f s); see %s/report.md\n",
+           N_CASES, p->cases_s, p->cases_cpu_s, p->n_runs - N_CASES, p->compute_s - p->cases_s,
+           p->compute_cpu_s - p->cases_cpu_s, N_FIGURES, p->plot_s, p->plot_cpu_s, dir);
     rc = cli_finish_stdout();
   }
   for (int i = 0; i < N_CASES; i++) {
