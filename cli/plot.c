@@ -44,9 +44,10 @@ struct cli_figure {
   panel p[CLI_PLOT_MAX_PANELS];
 };
 
-/* Okabe-Ito colours, ordered so that neighbours differ in luminance too
- * (they stay apart in grey): blue, vermillion, bluish green, black-ish
- * purple, orange, sky blue, yellow-brown. */
+/* Okabe-Ito colours (colour-blind safe) in the order series use them:
+ * blue, vermillion, bluish green, reddish purple, orange, sky blue, then
+ * a brown and a dark grey. The markers and line styles below, not the
+ * colours alone, keep series apart in grey. */
 static const unsigned char palette[][3] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115}, {204, 121, 167},
                                            {230, 159, 0},  {86, 180, 233}, {120, 90, 20}, {60, 60, 60}};
 #define N_PALETTE ((int)(sizeof palette / sizeof palette[0]))

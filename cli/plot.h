@@ -15,14 +15,17 @@
  * background, black axes with a light grey grid, DejaVu Sans (cairo's
  * default sans font), a colour-blind-safe palette (Okabe-Ito) of
  * distinct luminance, and for series k a marker shape and a line style of
- * its own, so that the series stay distinct when printed in grey. Lines
- * drawn with markers carry a marker every few points (about a dozen per
- * series), offset from series to series.
+ * its own, so that the series stay distinct when printed in grey. A line
+ * drawn with markers carries one at every point up to 40 points, else
+ * about a dozen along it, offset from series to series.
  *
- * Output format by the file's extension: .png (pngcairo,
- * CLI_PLOT_PNG_WIDTH x CLI_PLOT_PNG_HEIGHT pixels), .svg (svgcairo) and
- * .pdf (pdfcairo), both CLI_PLOT_VECTOR_WIDTH x CLI_PLOT_VECTOR_HEIGHT
- * points. Files are written atomically (atomic_file.h).
+ * Output format by the file's extension (case-insensitive): .png
+ * (pngcairo, CLI_PLOT_PNG_WIDTH x CLI_PLOT_PNG_HEIGHT pixels), .svg
+ * (svgcairo) and .pdf (pdfcairo), both CLI_PLOT_VECTOR_WIDTH x
+ * CLI_PLOT_VECTOR_HEIGHT points. Text has the same size relative to the
+ * width in every format. Files are written atomically (atomic_file.h):
+ * cli_figure_save() for one file, or cli_plot_write() as one of several
+ * cli_output of a command.
  *
  * Text: PLplot treats '#' as an escape character; labels given here are
  * drawn literally ('#' is escaped for you). UTF-8 is fine (e.g. "λ").
@@ -40,7 +43,9 @@
 #define CLI_PLOT_PNG_WIDTH 1200
 #define CLI_PLOT_PNG_HEIGHT 900
 #define CLI_PLOT_VECTOR_WIDTH 640  /* points, 1/72 in */
-#define CLI_PLOT_VECTOR_HEIGHT 480 /* points; multiplied by the number of panels beyond 1 */
+#define CLI_PLOT_VECTOR_HEIGHT 480 /* points */
+/* Each panel beyond the first adds half the one-panel height (PNG and
+ * vector alike): a two-panel PNG is 1200 x 1350. */
 
 /* Series flags (or them). */
 enum cli_plot_flags {
