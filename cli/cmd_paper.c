@@ -87,7 +87,7 @@ static const paper_figure figures[] = {
 };
 #define N_FIGURES ((int)(sizeof figures / sizeof figures[0]))
 
-/* The seed's measured shifts (MODEL.md; Fig. 3(b), 3(c)), by ramp rate. */
+/* The seed's measured shifts (its Fig. 3(b), 3(c)), by ramp rate. */
 static const double ramps_V_per_s[3] = {250.0, 500.0, 1000.0};
 static const double seed_cg_shift[3] = {0.26, 0.17, 0.15};
 static const double seed_hg_shift_band[2] = {0.06, 0.07};
@@ -518,7 +518,7 @@ static void report_parameters(FILE *fp, const vsc_config *hg) {
               "electrode thickness). SI units.\n\n"
               "| symbol | meaning | value | source |\n|---|---|---|---|\n");
   fprintf(fp, "| H0 | elastomer thickness, unstretched | %g m | seed |\n", hg->thickness_m);
-  fprintf(fp, "| λp | equibiaxial prestretch | %g | **assumption**: the seed does not state it (MODEL.md) |\n",
+  fprintf(fp, "| λp | equibiaxial prestretch | %g | **assumption**: the seed does not state it (docs/model.md) |\n",
           hg->prestretch);
   fprintf(fp, "| ε | permittivity | %g F/m | seed |\n", hg->permittivity_F_per_m);
   fprintf(fp, "| μα, Jα | equilibrium spring (%s) | %g Pa, %g | seed |\n",
@@ -613,7 +613,7 @@ static void report_claims(FILE *fp, const paper *p) {
   }
   char detail[512];
   fprintf(fp, "## The seed's claims against the model\n\n"
-              "Each claim as MODEL.md lists it, the model's numbers from this run, and a verdict. Nothing was "
+              "Each claim the seed makes about its Fig. 2 and Fig. 3, the model's numbers from this run, and a verdict. Nothing was "
               "tuned.\n\n"
               "| # | the seed claims | the model computes | verdict |\n|---|---|---|---|\n");
   const int c1 = claim_growth(hg, detail, sizeof detail);
@@ -661,7 +661,7 @@ static void report_claims(FILE *fp, const paper *p) {
           in_band ? "agrees" : "does not", flat ? "agrees" : "does not");
   fprintf(fp, "| 6 | good model–experiment agreement for hydrogel and for carbon grease up to 3.5 kV; the carbon "
               "grease 4 kV discrepancy is due to the constant-σp approximation | the seed's measured curves are "
-              "not available to this program (only the values quoted in MODEL.md); the circular boundary-value "
+              "not available to this program (only the values quoted in its text); the circular boundary-value "
               "problem that would test the σp explanation is not part of this comparison | **not checked** |\n\n");
 }
 
@@ -966,6 +966,19 @@ int cli_cmd_paper(int argc, char **argv) {
     cli_errorf("paper: out of memory");
     return CLI_EXIT_NUMERIC;
   }
+  /* "out/" and "out" name the same directory; paths are built as DIR/NAME */
+  char dirbuf[4096];
+  size_t dlen = strlen(dir);
+  if (dlen >= sizeof dirbuf) {
+    cli_errorf("paper: output directory name too long");
+    free(p);
+    return CLI_EXIT_USAGE;
+  }
+  memcpy(dirbuf, dir, dlen + 1);
+  while (dlen > 1 && dirbuf[dlen - 1] == '/') {
+    dirbuf[--dlen] = '\0';
+  }
+  dir = dirbuf;
   p->dir = dir;
   p->progress = isatty(STDERR_FILENO);
   p->progress_n = N_CASES + 4;
