@@ -74,15 +74,15 @@ static const paper_figure figures[] = {
      {"hydrogel-4kV-250", NULL}, {0}},
     {"fig3a", "Fig. 3(a): maximum strain per cycle, 250 V/s",
      "per-cycle maximum strain: hydrogel 4 kV, carbon grease 3.5 kV and 4 kV, all at 250 V/s; dashed: the "
-     "periodic steady state",
+     "periodic steady state; bracket left of cycle 1: the shift",
      FIG_MAXIMA, {"hydrogel-4kV-250", "carbon-grease-3.5kV-250", "carbon-grease-4kV-250", NULL}, {0}},
     {"fig3b", "Fig. 3(b): carbon grease, 4 kV",
-     "per-cycle maximum strain at 250, 500 and 1000 V/s (carbon grease, 4 kV); dashed: the steady state, "
-     "whose distance to cycle 1 is the shift",
+     "per-cycle maximum strain at 250, 500 and 1000 V/s (carbon grease, 4 kV); dashed: the steady state; "
+     "bracket left of cycle 1: the shift, from the first-cycle maximum to the steady state",
      FIG_MAXIMA, {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000", NULL}, {0}},
     {"fig3c", "Fig. 3(c): hydrogel electrodes, 4 kV",
-     "per-cycle maximum strain at 250, 500 and 1000 V/s (hydrogel, 4 kV); dashed: the steady state, whose "
-     "distance to cycle 1 is the shift",
+     "per-cycle maximum strain at 250, 500 and 1000 V/s (hydrogel, 4 kV); dashed: the steady state; bracket "
+     "left of cycle 1: the shift, from the first-cycle maximum to the steady state",
      FIG_MAXIMA, {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000", NULL}, {0}},
 };
 #define N_FIGURES ((int)(sizeof figures / sizeof figures[0]))
@@ -396,7 +396,10 @@ static cli_figure *build_figure(const paper *p, const paper_figure *f) {
       char what[80], label[128];
       series_label(f, c, what, sizeof what);
       snprintf(label, sizeof label, "%s: shift %.3f", what, vsc_result_shift(r));
-      ok = cli_fig_maxima(fig, 0, r, label, 1, NULL) >= 0;
+      const int si = cli_fig_maxima(fig, 0, r, label, 1, NULL);
+      ok = si >= 0;
+      /* the shift, drawn as a bracket left of cycle 1: first max to steady */
+      ok = ok && cli_panel_bracket(fig, 0, 0.25 * (k + 1), vsc_result_first_max_strain(r), steady_max(r), si) == 0;
       cli_panel_xrange(fig, 0, 0.0, vsc_result_n_cycles(r) + 1.0);
     }
     /* one legend entry for the dashed steady-state lines */

@@ -195,6 +195,32 @@ int cli_panel_hline(cli_figure *fig, int i, double y, const char *label, int lik
   return 0;
 }
 
+/* Internal flag: a series of two points drawn as a vertical bracket. */
+#define BRACKET_FLAG 0x100
+
+int cli_panel_bracket(cli_figure *fig, int i, double x, double y0, double y1, int like_series) {
+  panel *p = get_panel(fig, i);
+  series *s = p ? new_series(p) : NULL;
+  if (s == NULL) {
+    return -1;
+  }
+  s->x = malloc(2 * sizeof *s->x);
+  s->y = malloc(2 * sizeof *s->y);
+  if (!s->x || !s->y) {
+    free(s->x);
+    free(s->y);
+    return -1;
+  }
+  s->x[0] = s->x[1] = x;
+  s->y[0] = y0;
+  s->y[1] = y1;
+  s->n = 2;
+  s->flags = BRACKET_FLAG;
+  s->style = like_series;
+  p->n_s++;
+  return 0;
+}
+
 void cli_panel_xrange(cli_figure *fig, int i, double lo, double hi) {
   panel *p = get_panel(fig, i);
   if (p != NULL && lo < hi) {
@@ -579,6 +605,21 @@ static void draw_panel(const panel *p, double vx0, double vx1, double vy0, doubl
       const double x[2] = {xr[0], xr[1]}, y[2] = {s->yline, s->yline};
       plline(2, x, y);
       pllsty(1);
+      continue;
+    }
+    if (s->flags & BRACKET_FLAG) {
+      if (isfinite(s->x[0]) && isfinite(s->y[0]) && isfinite(s->y[1])) {
+        /* caps as wide as a marker, in page terms */
+        const double cap = 0.0075 * page_h_frac * aspect / (vx1 - vx0) * (xr[1] - xr[0]);
+        const double vx[2] = {s->x[0], s->x[0]};
+        const double cx[2] = {s->x[0] - cap, s->x[0] + cap};
+        const double c0[2] = {s->y[0], s->y[0]}, c1[2] = {s->y[1], s->y[1]};
+        plwidth(2.5);
+        pllsty(1);
+        plline(2, vx, s->y);
+        plline(2, cx, c0);
+        plline(2, cx, c1);
+      }
       continue;
     }
     if (s->flags & CLI_PLOT_LINE) {

@@ -87,6 +87,11 @@ int cli_panel_series(cli_figure *fig, int panel, const char *label, const double
  * state" entry for several lines). 0, or -1 when out of memory. */
 int cli_panel_hline(cli_figure *fig, int panel, double y, const char *label, int like_series);
 
+/* A vertical bracket at x from y0 to y1 (e.g. a shift between two levels),
+ * in the colour of series like_series (-1: black); no legend entry.
+ * 0, or -1 when out of memory. */
+int cli_panel_bracket(cli_figure *fig, int panel, double x, double y0, double y1, int like_series);
+
 /* Fixes an axis range (default: the data's range plus a margin). */
 void cli_panel_xrange(cli_figure *fig, int panel, double lo, double hi);
 void cli_panel_yrange(cli_figure *fig, int panel, double lo, double hi);
