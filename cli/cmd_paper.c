@@ -7,10 +7,14 @@
  * the seed against what the model computes, and "what it would take"
  * studies for the claims the model does not reproduce.
  *
- * Everything is table-driven: a case is a row of `cases`, a figure a row
- * of `figures`, a claim a row of `claims`. Adding a comparison (e.g. the
- * circular actuator) is adding rows and, for a new kind of figure, one
- * case in build_figure() and write_figure_csv(). */
+ * Cases and figures are tables: a case is a row of `cases` (a seed preset,
+ * peak and ramp, and an optional function that changes anything else of
+ * its configuration, e.g. the shape), a figure a row of `figures`. Adding
+ * a comparison (e.g. homogeneous against circular) is adding rows and, for
+ * a new kind of figure, one case in build_figure() and write_figure_csv();
+ * the per-case table of the report lists every case by itself. Each claim
+ * of the seed is a few lines of report_claims(), each study a function
+ * called from run_studies() and reported by report_studies(). */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -35,17 +39,18 @@ typedef struct paper_case {
   vsc_seed_case seed;
   double peak_V;
   double ramp_V_per_s;
+  void (*adjust)(vsc_config *cfg); /* anything else that differs from the seed preset; NULL: nothing */
 } paper_case;
 
 /* The seed's seven cases: Fig. 2 is the first, Fig. 3 all of them. */
 static const paper_case cases[] = {
-    {"hydrogel-4kV-250", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 250.0},
-    {"hydrogel-4kV-500", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 500.0},
-    {"hydrogel-4kV-1000", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 1000.0},
-    {"carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0},
-    {"carbon-grease-4kV-500", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 500.0},
-    {"carbon-grease-4kV-1000", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 1000.0},
-    {"carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0},
+    {"hydrogel-4kV-250", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 250.0, NULL},
+    {"hydrogel-4kV-500", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 500.0, NULL},
+    {"hydrogel-4kV-1000", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 1000.0, NULL},
+    {"carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0, NULL},
+    {"carbon-grease-4kV-500", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 500.0, NULL},
+    {"carbon-grease-4kV-1000", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 1000.0, NULL},
+    {"carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, NULL},
 };
 #define N_CASES ((int)(sizeof cases / sizeof cases[0]))
 
@@ -184,6 +189,9 @@ static void case_config(const paper_case *c, vsc_config *cfg) {
   vsc_config_init_seed(cfg, c->seed);
   cfg->voltage.peak_V = c->peak_V;
   cfg->voltage.ramp_V_per_s = c->ramp_V_per_s;
+  if (c->adjust != NULL) {
+    c->adjust(cfg);
+  }
 }
 
 static double steady_max(const vsc_result *r) {
