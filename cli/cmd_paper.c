@@ -407,7 +407,7 @@ static cli_figure *build_figure(const paper *p, const paper_figure *f) {
       const int si = cli_fig_maxima(fig, 0, r, label, 1, NULL);
       ok = si >= 0;
       /* the shift, drawn as a bracket left of cycle 1: first max to steady */
-      ok = ok && cli_panel_bracket(fig, 0, 0.25 * (k + 1), vsc_result_first_max_strain(r), steady_max(r), si) == 0;
+      ok = ok && cli_panel_bracket(fig, 0, 0.3 + 0.25 * k, vsc_result_first_max_strain(r), steady_max(r), si) == 0;
       cli_panel_xrange(fig, 0, 0.0, vsc_result_n_cycles(r) + 1.0);
     }
     /* one legend entry for the dashed steady-state lines */

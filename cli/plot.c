@@ -609,8 +609,8 @@ static void draw_panel(const panel *p, double vx0, double vx1, double vy0, doubl
     }
     if (s->flags & BRACKET_FLAG) {
       if (isfinite(s->x[0]) && isfinite(s->y[0]) && isfinite(s->y[1])) {
-        /* caps as wide as a marker, in page terms */
-        const double cap = 0.0075 * page_h_frac * aspect / (vx1 - vx0) * (xr[1] - xr[0]);
+        /* caps about half a marker wide, in page terms */
+        const double cap = 0.004 * page_h_frac * aspect / (vx1 - vx0) * (xr[1] - xr[0]);
         const double vx[2] = {s->x[0], s->x[0]};
         const double cx[2] = {s->x[0] - cap, s->x[0] + cap};
         const double c0[2] = {s->y[0], s->y[0]}, c1[2] = {s->y[1], s->y[1]};
