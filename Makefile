@@ -26,6 +26,7 @@ test: build
 bench: build
 	$(BUILD)/bench/bench_run
 	/usr/bin/python3 bench/bench_scipy.py
+	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
 paper: build

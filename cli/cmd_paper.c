@@ -585,6 +585,9 @@ static void report_cases(FILE *fp, const paper *p) {
   fputc('\n', fp);
 }
 
+/* v rounded to two decimals, the precision of the seed's quoted shifts. */
+static double round2(double v) { return round(100.0 * v) / 100.0; }
+
 /* Claim 1: max and residual strain grow with the cycle number and settle. */
 static int claim_growth(const vsc_result *r, char *detail, size_t n) {
   const int nc = vsc_result_n_cycles(r);
@@ -638,14 +641,15 @@ static void report_claims(FILE *fp, const paper *p) {
               "3.5 kV %.4f | %s |\n",
           hg_st, cg35_st, verdict(hg_st < cg35_st));
   int dec = cg_shift[0] > cg_shift[1] && cg_shift[1] > cg_shift[2];
-  /* magnitude: within 25% of each measured value */
+  /* magnitude: the seed gives two decimals, so the model agrees when it
+   * rounds to the same two decimals */
   int mag = 1;
   for (int r = 0; r < 3; r++) {
-    mag = mag && fabs(cg_shift[r] - seed_cg_shift[r]) <= 0.25 * seed_cg_shift[r];
+    mag = mag && round2(cg_shift[r]) == round2(seed_cg_shift[r]);
   }
   fprintf(fp, "| 4 | Fig. 3(b): carbon grease, 4 kV: shifts %.2f, %.2f, %.2f at 250, 500, 1000 V/s (decreasing) | "
               "shifts %.3f, %.3f, %.3f (cycle 30 − first: %.3f, %.3f, %.3f): %s; %.0f%%, %.0f%%, %.0f%% of the "
-              "measured values | %s: magnitude %s (criterion: within 25%%), trend %s |\n",
+              "measured values | %s: magnitude %s (criterion: equal at the seed's two decimals), trend %s |\n",
           seed_cg_shift[0], seed_cg_shift[1], seed_cg_shift[2], cg_shift[0], cg_shift[1], cg_shift[2], cg30[0],
           cg30[1], cg30[2], trend_of((sweep_point[3]){{0, 0, 0, cg_shift[0], 0}, {0, 0, 0, cg_shift[1], 0},
                                                       {0, 0, 0, cg_shift[2], 0}}),
@@ -657,19 +661,22 @@ static void report_claims(FILE *fp, const paper *p) {
   int in_band = 1;
   double lo = INFINITY, hi = -INFINITY;
   for (int r = 0; r < 3; r++) {
-    in_band = in_band && hg_shift[r] >= seed_hg_shift_band[0] - 0.005 && hg_shift[r] <= seed_hg_shift_band[1] + 0.005;
+    in_band = in_band && round2(hg_shift[r]) >= round2(seed_hg_shift_band[0]) &&
+              round2(hg_shift[r]) <= round2(seed_hg_shift_band[1]);
     lo = fmin(lo, hg_shift[r]);
     hi = fmax(hi, hg_shift[r]);
   }
-  const int flat = (hi - lo) < 0.2 * lo;
+  /* "roughly independent": a spread no wider than the seed's own band */
+  const double band_spread = (seed_hg_shift_band[1] - seed_hg_shift_band[0]) / seed_hg_shift_band[0];
+  const int flat = (hi - lo) / lo <= band_spread;
   const char *v5 = (in_band && flat) ? "**agrees**" : (in_band || flat) ? "**partly**" : "**does not agree**";
   fprintf(fp, "| 5 | Fig. 3(c): hydrogel, 4 kV: shifts about %.2f–%.2f, roughly independent of the ramp rate | "
               "shifts %.3f, %.3f, %.3f at 250, 500, 1000 V/s (cycle 30 − first: %.3f, %.3f, %.3f): %s by %.0f%% "
-              "from 250 to 1000 V/s | %s: magnitude %s (criterion: within the band ± 0.005), independence %s "
-              "(criterion: spread below 20%%) |\n",
+              "from 250 to 1000 V/s | %s: magnitude %s (criterion: within the band at the seed's two decimals), "
+              "independence %s (criterion: a spread (max − min)/min no wider than the seed's band, %.0f%%) |\n",
           seed_hg_shift_band[0], seed_hg_shift_band[1], hg_shift[0], hg_shift[1], hg_shift[2], hg30[0], hg30[1],
           hg30[2], hg_shift[2] > hg_shift[0] ? "rising" : "falling", 100 * fabs(hg_shift[2] - hg_shift[0]) / lo, v5,
-          in_band ? "agrees" : "does not", flat ? "agrees" : "does not");
+          in_band ? "agrees" : "does not", flat ? "agrees" : "does not", 100.0 * band_spread);
   fprintf(fp, "| 6 | good model–experiment agreement for hydrogel and for carbon grease up to 3.5 kV; the carbon "
               "grease 4 kV discrepancy is due to the constant-σp approximation | the seed's measured curves are "
               "not available to this program (only the values quoted in its text); the circular boundary-value "
