@@ -105,9 +105,16 @@ static const double sweep_prestretch[] = {2.5, 3.0, 3.5, 4.0, 5.0};
 
 /* ---- state ---------------------------------------------------------------- */
 
+/* Each case runs twice, as `viscodea run` would: res exactly as
+ * `viscodea run PRESET --json` (no history), for the report's numbers;
+ * hist exactly as `viscodea run PRESET --json -o FILE`, for the figures
+ * and their CSVs. Recording a history stops the integrator at every sample
+ * time, which moves the results within the solver's tolerance (~1e-9), so
+ * one run cannot match both bit for bit. */
 typedef struct case_run {
   vsc_config cfg;
   vsc_result *res;
+  vsc_result *hist;
   int status;
 } case_run;
 
@@ -185,6 +192,11 @@ static const vsc_result *result_of(const paper *p, const char *id) {
   return find_case(id, &i) ? p->run[i].res : NULL;
 }
 
+static const vsc_result *history_of(const paper *p, const char *id) {
+  int i = -1;
+  return find_case(id, &i) ? p->run[i].hist : NULL;
+}
+
 static void case_config(const paper_case *c, vsc_config *cfg) {
   vsc_config_init_seed(cfg, c->seed);
   cfg->voltage.peak_V = c->peak_V;
@@ -207,15 +219,23 @@ static double steady_residual(const vsc_result *r) {
 /* ---- running --------------------------------------------------------------- */
 
 static int run_cases(paper *p, char *msg, size_t n) {
+  /* the options of `viscodea run` (cmd_run.c): energy accounted */
   vsc_run_options opt;
   vsc_run_options_default(&opt);
+  opt.compute_energy = 1;
   for (int i = 0; i < N_CASES; i++) {
     progress(p, cases[i].id);
     case_config(&cases[i], &p->run[i].cfg);
     vsc_error err;
     memset(&err, 0, sizeof err);
+    opt.record_history = 0;
     p->run[i].status = vsc_run(&p->run[i].cfg, &opt, &p->run[i].res, &err);
     p->n_runs++;
+    if (p->run[i].status >= 0) {
+      opt.record_history = 1;
+      p->run[i].status = vsc_run(&p->run[i].cfg, &opt, &p->run[i].hist, &err);
+      p->n_runs++;
+    }
     if (p->run[i].status < 0) {
       cli_msgf(msg, n, "paper: case %s failed: %s: %s", cases[i].id, vsc_status_string(p->run[i].status),
                err.message);
@@ -379,7 +399,7 @@ static cli_figure *build_figure(const paper *p, const paper_figure *f) {
   }
   int ok = 1;
   const paper_case *c0 = find_case(f->case_ids[0], NULL);
-  const vsc_result *r0 = result_of(p, f->case_ids[0]);
+  const vsc_result *r0 = history_of(p, f->case_ids[0]);
   const double period = vsc_config_period_s(&p->run[c0 - cases].cfg);
   switch (f->kind) {
   case FIG_STRAIN_VOLTAGE:
@@ -400,7 +420,7 @@ static cli_figure *build_figure(const paper *p, const paper_figure *f) {
     ok = cli_panel_labels(fig, 0, f->title, "Cycle number [-]", "Maximum areal strain [-]") == 0;
     for (int k = 0; ok && k < FIG_MAX_CASES && f->case_ids[k]; k++) {
       const paper_case *c = find_case(f->case_ids[k], NULL);
-      const vsc_result *r = result_of(p, c->id);
+      const vsc_result *r = history_of(p, c->id);
       char what[80], label[128];
       series_label(f, c, what, sizeof what);
       snprintf(label, sizeof label, "%s: shift %.3f", what, vsc_result_shift(r));
@@ -432,7 +452,7 @@ static int write_figure_csv(FILE *fp, const void *ctx) {
   const fig_csv *fc = ctx;
   const paper_figure *f = fc->f;
   const paper *p = fc->p;
-  const vsc_result *r0 = result_of(p, f->case_ids[0]);
+  const vsc_result *r0 = history_of(p, f->case_ids[0]);
   const double *d = vsc_result_history_data(r0);
   const size_t cols = vsc_result_history_cols(r0);
   const size_t ecol = cli_history_strain_col(r0);
@@ -465,7 +485,7 @@ static int write_figure_csv(FILE *fp, const void *ctx) {
                 "steady_residual_strain\n");
     for (int k = 0; k < FIG_MAX_CASES && f->case_ids[k]; k++) {
       const paper_case *c = find_case(f->case_ids[k], NULL);
-      const vsc_result *r = result_of(p, c->id);
+      const vsc_result *r = history_of(p, c->id);
       for (int i = 0; i < vsc_result_n_cycles(r); i++) {
         const vsc_cycle *cy = vsc_result_cycle(r, i);
         fprintf(fp, "%s,%s,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", c->id, c->electrode, c->peak_V,
@@ -1028,14 +1048,15 @@ int cli_cmd_paper(int argc, char **argv) {
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
   } else {
-    printf("viscodea paper: %d cases in %.3f s (CPU %.3f s), %d what-it-would-take runs in %.3f s (CPU %.3f s), "
+    printf("viscodea paper: %d cases (x2: without and with history) in %.3f s (CPU %.3f s), %d what-it-would-take runs in %.3f s (CPU %.3f s), "
            "%d figures (PNG, SVG, CSV) and report.md in %.3f s (CPU %.3f s); see %s/report.md\n",
-           N_CASES, p->cases_s, p->cases_cpu_s, p->n_runs - N_CASES, p->compute_s - p->cases_s,
+           N_CASES, p->cases_s, p->cases_cpu_s, p->n_runs - 2 * N_CASES, p->compute_s - p->cases_s,
            p->compute_cpu_s - p->cases_cpu_s, N_FIGURES, p->plot_s, p->plot_cpu_s, dir);
     rc = cli_finish_stdout();
   }
   for (int i = 0; i < N_CASES; i++) {
     vsc_result_free(p->run[i].res);
+    vsc_result_free(p->run[i].hist);
   }
   free(p);
   return rc;

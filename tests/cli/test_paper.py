@@ -213,7 +213,8 @@ def test_maxima_csv_equal_run_json(paper, runs_with_history):
             assert {float(r["steady_max_strain"]) for r in mine} == {doc["steady_max_strain"]}
 
 
-def test_history_csvs(paper, runs):
+def test_history_csvs(paper, runs_with_history):
+    runs = runs_with_history
     with open(paper[0] / "fig2b.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     assert list(rows[0]) == ["case", "time_s", "voltage_V", "areal_strain"]
