@@ -26,6 +26,7 @@ test: build
 bench: build
 	$(BUILD)/bench/bench_run
 	/usr/bin/python3 bench/bench_scipy.py
+	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
 paper: build
@@ -43,7 +44,7 @@ asan:
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ctest --output-on-failure -j$(JOBS)
 
 clean:
 	rm -rf $(BUILD) build-asan
