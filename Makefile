@@ -27,6 +27,7 @@ bench: build
 	$(BUILD)/bench/bench_run
 	/usr/bin/python3 bench/bench_scipy.py
 	bench/bench_sweep.sh $(BUILD) build-mpi
+	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
 paper: build
@@ -44,7 +45,7 @@ asan:
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp ctest --output-on-failure -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ctest --output-on-failure -j$(JOBS)
 
 # ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
 # OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its
