@@ -132,9 +132,13 @@ static int parse_args(int argc, char **argv, stab_args *a) {
                "e.g. viscodea stability examples/paper-carbon-grease.ini --plot stability.png");
     return CLI_EXIT_USAGE;
   }
-  if (a->plot && stab_plot_device(a->plot) == NULL) {
-    cli_errorf("stability: --plot %s: the file name must end in .png, .svg or .pdf", a->plot);
-    return CLI_EXIT_USAGE;
+  if (a->plot) {
+    char msg[CLI_MSG_MAX];
+    const int rc = cli_plot_check_format(a->plot, msg, sizeof msg);
+    if (rc != CLI_EXIT_OK) {
+      cli_errorf("stability: --plot: %s", msg);
+      return rc;
+    }
   }
   return CLI_EXIT_OK;
 }
@@ -218,23 +222,27 @@ int cli_cmd_stability(int argc, char **argv) {
     }
   }
   if (rc == CLI_EXIT_OK) {
-    stab_plot_ctx pc = {&d, &cfg, a.plot ? stab_plot_device(a.plot) : NULL};
+    cli_figure *fig = a.plot ? stab_plot_figure(&d, &cfg) : NULL;
+    cli_plot_file pf = {fig, a.plot};
     cli_output outs[2];
     size_t n_outs = 0;
     if (a.csv) {
       outs[n_outs++] = (cli_output){a.csv, write_csv, &d, NULL};
     }
     if (a.plot) {
-      outs[n_outs++] = (cli_output){a.plot, stab_plot_draw, &pc, NULL};
+      outs[n_outs++] = (cli_output){a.plot, cli_plot_write, &pf, NULL};
     }
     char msg[CLI_MSG_MAX];
-    rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
-    if (rc != CLI_EXIT_OK) {
+    if (a.plot && fig == NULL) {
+      cli_errorf("stability: out of memory building the plot");
+      rc = CLI_EXIT_NUMERIC;
+    } else if ((rc = cli_write_outputs(outs, n_outs, msg, sizeof msg)) != CLI_EXIT_OK) {
       cli_errorf("%s", msg);
     } else {
       stab_write_summary(stdout, &d, &cfg);
       rc = cli_finish_stdout();
     }
+    cli_figure_free(fig);
   }
   stab_free(&d);
   if (a.config) {

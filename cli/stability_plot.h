@@ -1,23 +1,14 @@
-/* The plot of `viscodea stability` (PLplot, cairo drivers). */
+/* The plot of `viscodea stability`, built with the shared plot helper
+ * (plot.h): both quasi-static curves against the areal strain, their
+ * critical points, and the configured peak voltage. */
 #ifndef VISCODEA_CLI_STABILITY_PLOT_H
 #define VISCODEA_CLI_STABILITY_PLOT_H
 
-#include <stdio.h>
-
+#include "plot.h"
 #include "stability.h"
 
-typedef struct stab_plot_ctx {
-  const stab_data *d;
-  const vsc_config *cfg; /* for the peak voltage line */
-  const char *device;    /* from stab_plot_device() */
-} stab_plot_ctx;
-
-/* PLplot device for a file name: "pngcairo" (.png), "svgcairo" (.svg),
- * "pdfcairo" (.pdf), or NULL for any other extension. */
-const char *stab_plot_device(const char *path);
-
-/* Draws the plot into fp: a cli_write_fn (atomic_file.h) with ctx a
- * stab_plot_ctx. Returns 0, or -1 on a write error. */
-int stab_plot_draw(FILE *fp, const void *ctx);
+/* The figure (the caller frees it with cli_figure_free()), or NULL when
+ * out of memory. */
+cli_figure *stab_plot_figure(const stab_data *d, const vsc_config *cfg);
 
 #endif

@@ -17,9 +17,9 @@ endif()
 # executable is built against MPI, and `mpirun -n N viscodea sweep ...`
 # splits the cases over the ranks (cli/cmd_sweep.c).
 if(TARGET viscodea_cli)
-  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+  # the stability figure, drawn with the shared plot helper (plot.c)
   target_sources(viscodea_cli PRIVATE ${CMAKE_CURRENT_LIST_DIR}/stability_plot.c)
-  target_link_libraries(viscodea_cli PRIVATE viscodea_cli_sweep PkgConfig::PLPLOT)
+  target_link_libraries(viscodea_cli PRIVATE viscodea_cli_sweep)
   if(VISCODEA_MPI)
     find_package(MPI REQUIRED COMPONENTS C)
     target_link_libraries(viscodea_cli PRIVATE MPI::MPI_C)
