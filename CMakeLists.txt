@@ -36,7 +36,8 @@ set(VISCODEA_SOURCES
   src/driver.c
   src/steady.c
   src/quasistatic.c
-  src/run.c)
+  src/run.c
+  src/fit.c)
 
 add_library(viscodea_obj OBJECT ${VISCODEA_SOURCES})
 target_include_directories(viscodea_obj PUBLIC

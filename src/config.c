@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "spring.h"
+#include "internal.h"
 #include "viscodea/viscodea.h"
 
 static int set_error(vsc_error *err, int status, const char *key,
@@ -631,3 +632,16 @@ double vsc_config_period_s(const vsc_config *cfg) {
 }
 
 double vsc_config_prestress_Pa(const vsc_config *cfg) { return vsc_spring_stress(&cfg->equilibrium, cfg->prestretch); }
+
+/* ---- for the fit engine ----------------------------------------------- */
+
+int vsc_config_key_is_real(const char *dotted_key) {
+  char section[96];
+  char key[48];
+  if (split_key(dotted_key, section, sizeof section, key, sizeof key, NULL) != VSC_OK) {
+    return 0;
+  }
+  const char *table_section = NULL;
+  const key_def *k = lookup(section, key, &table_section);
+  return k != NULL && k->type == K_DOUBLE;
+}

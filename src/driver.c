@@ -240,6 +240,17 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
   return VSC_OK;
 }
 
+/* One history-shaped row at t from the state in d->y. */
+static int fill_row(vsc_driver *d, double t, double *row, vsc_error *err) {
+  double dv = 0.0;
+  row[0] = t;
+  row[1] = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->history_row(d->sys->ctx, row[1], N_VGetArrayPointer(d->y), row + 2) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording the history", "");
+  }
+  return VSC_OK;
+}
+
 static int push_history(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) {
   if (tr == NULL || !tr->record_history) {
     return VSC_OK;
@@ -253,14 +264,27 @@ static int push_history(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) 
     tr->hist = h;
     tr->cap = cap;
   }
-  double dv = 0.0;
-  double *row = tr->hist + tr->rows * tr->cols;
-  row[0] = t;
-  row[1] = vsc_waveform_eval(d->wf, d->piece, t, &dv);
-  if (d->sys->ops->history_row(d->sys->ctx, row[1], N_VGetArrayPointer(d->y), row + 2) != 0) {
-    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording the history", "");
+  const int rc = fill_row(d, t, tr->hist + tr->rows * tr->cols, err);
+  if (rc == VSC_OK) {
+    tr->rows++;
   }
-  tr->rows++;
+  return rc;
+}
+
+/* Take every requested sample at or before t (the state in d->y is the
+ * one at t, so only samples exactly at t are due; earlier ones were taken
+ * when the integrator stopped at them). */
+static int take_samples(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) {
+  if (tr == NULL) {
+    return VSC_OK;
+  }
+  while (tr->i_samp < tr->n_samp && tr->samp_t[tr->i_samp] <= t) {
+    const int rc = fill_row(d, tr->samp_t[tr->i_samp], tr->samp + tr->i_samp * tr->cols, err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
+    tr->i_samp++;
+  }
   return VSC_OK;
 }
 
@@ -338,11 +362,24 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if ((rc = candidate(d, tr, pc.t0_s, k % per == 0, &stretch, &strain, err)) != VSC_OK) {
       return rc;
     }
+    if (k == k0 && (rc = take_samples(d, tr, pc.t0_s, err)) != VSC_OK) {
+      return rc;
+    }
     const int nout = (tr && tr->record_history && d->sp.samples_per_segment > 1)
                          ? d->sp.samples_per_segment : 1;
-    for (int i = 1; i <= nout; i++) {
-      const double tout = (i == nout) ? pc.t1_s
-                                      : pc.t0_s + (pc.t1_s - pc.t0_s) * i / nout;
+    int i = 1;
+    while (i <= nout) {
+      const double tgrid = (i == nout) ? pc.t1_s
+                                       : pc.t0_s + (pc.t1_s - pc.t0_s) * i / nout;
+      /* Stop at the next history time or the next requested sample,
+       * whichever comes first; a sample at a piece boundary is taken at the
+       * end of the earlier piece (the state and V are continuous there). */
+      double tout = tgrid;
+      int is_grid = 1;
+      if (tr && tr->i_samp < tr->n_samp && tr->samp_t[tr->i_samp] < tgrid) {
+        tout = tr->samp_t[tr->i_samp];
+        is_grid = 0;
+      }
       for (;;) {
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
@@ -386,8 +423,14 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
         }
         break;
       }
-      if ((rc = push_history(d, tr, tout, err)) != VSC_OK) {
+      if ((rc = take_samples(d, tr, tout, err)) != VSC_OK) {
         return rc;
+      }
+      if (is_grid) {
+        if ((rc = push_history(d, tr, tout, err)) != VSC_OK) {
+          return rc;
+        }
+        i++;
       }
     }
     if ((rc = candidate(d, tr, pc.t1_s, 0, &stretch, &strain, err)) != VSC_OK) {
@@ -413,7 +456,24 @@ void vsc_track_init(vsc_track *t, int record_history, size_t cols) {
   t->cols = cols;
 }
 
+int vsc_track_sample_at(vsc_track *t, const double *t_s, size_t n, vsc_error *err) {
+  t->samp_t = t_s;
+  t->n_samp = n;
+  t->i_samp = 0;
+  free(t->samp);
+  t->samp = NULL;
+  if (n > 0) {
+    t->samp = malloc(n * (t->cols ? t->cols : 1) * sizeof *t->samp);
+    if (t->samp == NULL) {
+      t->n_samp = 0;
+      return fail(err, VSC_ENOMEM, "out of memory for the requested samples", "");
+    }
+  }
+  return VSC_OK;
+}
+
 void vsc_track_free(vsc_track *t) {
+  free(t->samp);
   free(t->hist);
   free(t->cycles);
   memset(t, 0, sizeof *t);

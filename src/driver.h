@@ -17,6 +17,12 @@ typedef struct vsc_track {
   vsc_instability inst;
   /* running maximum of the current cycle */
   double cur_max_strain, cur_max_time_s, cur_max_stretch;
+  /* Requested output times (ascending, borrowed from the caller): the
+   * integrator stops at each one exactly (CVODE's dense output, within the
+   * run's tolerance) and stores a history-shaped row in samp. */
+  const double *samp_t;
+  size_t n_samp, i_samp; /* i_samp: next one to take */
+  double *samp;          /* n_samp x cols, row-major; rows 0..i_samp-1 filled */
 } vsc_track;
 
 typedef struct vsc_driver vsc_driver;
@@ -39,6 +45,10 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
 void vsc_driver_stats(vsc_driver *d, vsc_stats *st);
 
 void vsc_track_init(vsc_track *t, int record_history, size_t cols);
+/* Ask for rows at times t_s[0..n-1] (ascending, inside the run; t_s stays
+ * owned by the caller and must outlive the integration). VSC_ENOMEM or
+ * VSC_OK. */
+int vsc_track_sample_at(vsc_track *t, const double *t_s, size_t n, vsc_error *err);
 void vsc_track_free(vsc_track *t);
 
 #endif

@@ -13,6 +13,8 @@ struct vsc_result {
   vsc_stats stats;
   double *hist;
   size_t rows, cols;
+  double *samp; /* sample rows x cols */
+  size_t samp_rows;
   char (*names)[VSC_NAME_MAX + 8];
 };
 

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "driver.h"
+#include "internal.h"
 #include "result.h"
 #include "steady.h"
 #include "system_homog.h"
@@ -20,9 +21,48 @@
 static pthread_once_t gsl_once = PTHREAD_ONCE_INIT;
 static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 
+void vsc_gsl_quiet_once(void) { pthread_once(&gsl_once, gsl_quiet); }
+
+static int fail(vsc_error *err, int status, const char *msg) {
+  if (err) {
+    err->status = status;
+    err->key[0] = '\0';
+    snprintf(err->message, sizeof err->message, "%s", msg);
+  }
+  return status;
+}
+
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
   opt->compute_steady = 1;
+  opt->sample_times_s = NULL;
+  opt->n_sample_times = 0;
+}
+
+/* The requested output times: finite, strictly increasing, inside the run. */
+static int check_samples(const vsc_run_options *o, double t_end_s, vsc_error *err) {
+  if (o->n_sample_times > 0 && o->sample_times_s == NULL) {
+    return fail(err, VSC_EINVAL, "vsc_run: n_sample_times > 0 but sample_times_s is NULL");
+  }
+  for (size_t i = 0; i < o->n_sample_times; i++) {
+    const double t = o->sample_times_s[i];
+    if (!isfinite(t) || t < 0.0 || t > t_end_s) {
+      err->status = VSC_EINVAL;
+      err->key[0] = '\0';
+      snprintf(err->message, sizeof err->message,
+               "sample time %zu = %.17g s is outside the run [0, %.17g] s", i, t, t_end_s);
+      return VSC_EINVAL;
+    }
+    if (i > 0 && !(t > o->sample_times_s[i - 1])) {
+      err->status = VSC_EINVAL;
+      err->key[0] = '\0';
+      snprintf(err->message, sizeof err->message,
+               "sample times must increase strictly: time %zu = %.17g s after %.17g s", i, t,
+               o->sample_times_s[i - 1]);
+      return VSC_EINVAL;
+    }
+  }
+  return VSC_OK;
 }
 
 /* Adams takes the fewest steps on the smooth, slow creep of the seed's
@@ -39,14 +79,6 @@ static vsc_method choose_method(const vsc_config *cfg, double period_s) {
   return VSC_METHOD_ADAMS;
 }
 
-static int fail(vsc_error *err, int status, const char *msg) {
-  if (err) {
-    err->status = status;
-    err->key[0] = '\0';
-    snprintf(err->message, sizeof err->message, "%s", msg);
-  }
-  return status;
-}
 
 int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err) {
   vsc_error local;
@@ -58,7 +90,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     return fail(err, VSC_EINVAL, "vsc_run: NULL result pointer");
   }
   *out = NULL;
-  pthread_once(&gsl_once, gsl_quiet);
+  vsc_gsl_quiet_once();
   vsc_run_options o;
   vsc_run_options_default(&o);
   if (opt) {
@@ -84,6 +116,9 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   if (vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
     return VSC_EINVAL;
   }
+  if ((rc = check_samples(&o, wf.period_s * wf.p.cycles, err)) != VSC_OK) {
+    return rc;
+  }
   vsc_homog_sys hs;
   vsc_system sys;
   vsc_homog_system(&hs, cfg, &sys);
@@ -104,6 +139,11 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   }
   vsc_track tr;
   vsc_track_init(&tr, o.record_history, (size_t)(2 + sys.n_hist));
+  if ((rc = vsc_track_sample_at(&tr, o.sample_times_s, o.n_sample_times, err)) != VSC_OK) {
+    vsc_driver_free(d);
+    free(res);
+    return rc;
+  }
   double y[VSC_MAX_BRANCHES + 1];
   sys.ops->initial(sys.ctx, y);
   const int run_rc = vsc_driver_pieces(d, 0, vsc_waveform_n_pieces(&wf), y, 1.0, &tr, err);
@@ -135,6 +175,8 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   res->hist = tr.hist;
   res->rows = tr.rows;
   res->cols = tr.cols;
+  res->samp = tr.samp;
+  res->samp_rows = tr.i_samp;
   res->names = calloc(res->cols ? res->cols : 1, sizeof *res->names);
   if (res->names == NULL) {
     vsc_track_free(&tr);
@@ -156,6 +198,7 @@ void vsc_result_free(vsc_result *res) {
   }
   free(res->cycles);
   free(res->hist);
+  free(res->samp);
   free(res->names);
   free(res);
 }
@@ -191,6 +234,9 @@ double vsc_result_shift(const vsc_result *res) {
 size_t vsc_result_history_rows(const vsc_result *res) { return res ? res->rows : 0; }
 size_t vsc_result_history_cols(const vsc_result *res) { return res ? res->cols : 0; }
 const double *vsc_result_history_data(const vsc_result *res) { return res ? res->hist : NULL; }
+
+size_t vsc_result_sample_rows(const vsc_result *res) { return res ? res->samp_rows : 0; }
+const double *vsc_result_sample_data(const vsc_result *res) { return res ? res->samp : NULL; }
 
 const char *vsc_result_history_name(const vsc_result *res, size_t col) {
   if (res == NULL || col >= res->cols) {

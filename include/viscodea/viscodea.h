@@ -230,6 +230,12 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
   int compute_steady; /**< compute the periodic steady state (default 1) */
+  /** Optional output times, s (default NULL): strictly increasing, within
+   *  [0, cycles * period]. The integrator stops at each one (the solution
+   *  there is CVODE's, not an interpolation of the history), and the rows
+   *  are read with vsc_result_sample_data(). Borrowed for the call only. */
+  const double *sample_times_s;
+  size_t n_sample_times; /**< length of sample_times_s (default 0) */
 } vsc_run_options;
 
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
@@ -308,6 +314,13 @@ VSC_API const double *vsc_result_history_data(const vsc_result *res);
 /** Column name with its unit, e.g. "time_s", "xi_beta"; NULL out of range. */
 VSC_API const char *vsc_result_history_name(const vsc_result *res, size_t col);
 
+/** The solution at the requested vsc_run_options.sample_times_s, row-major
+ *  rows x vsc_result_history_cols() doubles with the history's columns,
+ *  owned by res. rows equals n_sample_times, or fewer when the run ended in
+ *  an instability before the later times (those rows are absent). */
+VSC_API size_t vsc_result_sample_rows(const vsc_result *res);
+VSC_API const double *vsc_result_sample_data(const vsc_result *res);
+
 /* ------------------------------------------------------------------------
  * Quasi-static equilibrium (no time integration).
  * ------------------------------------------------------------------------ */
@@ -337,6 +350,168 @@ VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
 VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
                                  int *exists, double *voltage_V,
                                  double *stretch, vsc_error *err);
+
+/* ------------------------------------------------------------------------
+ * Parameter identification: fit config keys to measured areal strain.
+ *
+ * A vsc_fit holds one or more datasets, each a complete configuration (a
+ * base configuration with that experiment's overrides already applied)
+ * plus measured points, and the free parameters: numeric configuration
+ * keys by dotted name ("equilibrium.mu", "branch.beta.tau"), shared by all
+ * datasets. vsc_fit_run() minimises the sum over all points of
+ * (simulated - measured areal strain)^2 with GSL's trust-region
+ * Levenberg-Marquardt (gsl_multifit_nlinear), each residual evaluation
+ * being one vsc_run() per dataset. Typical use:
+ *
+ *   vsc_fit *f; vsc_fit_new(&f, &err);
+ *   vsc_fit_add_dataset(f, "grease", &cfg, VSC_FIT_HISTORY, t_s, strain, n, &err);
+ *   vsc_fit_add_parameter(f, "equilibrium.mu", VSC_FIT_AUTO, NAN, NAN, &err);
+ *   rc = vsc_fit_run(f, &err);   // VSC_OK converged, VSC_ENOCONV not
+ *   const vsc_fit_report *r = vsc_fit_get_report(f);
+ *   vsc_fit_free(f);
+ *
+ * A vsc_fit is used by one thread at a time; distinct ones are independent.
+ * ------------------------------------------------------------------------ */
+
+#define VSC_FIT_MAX_PARAMS 16
+
+/** What a dataset's points are. */
+typedef enum vsc_fit_data_kind {
+  VSC_FIT_HISTORY = 0,  /**< x = time, s from the start of the run (strictly increasing); y = areal strain then */
+  VSC_FIT_CYCLE_MAX = 1 /**< x = cycle number, 1-based whole numbers (strictly increasing); y = that cycle's maximum areal strain */
+} vsc_fit_data_kind;
+
+/** The space a parameter is fitted in (before its bounds transform). */
+typedef enum vsc_fit_space {
+  VSC_FIT_AUTO = 0,  /**< log when the starting value is > 0, else linear */
+  VSC_FIT_LOG = 1,   /**< g = ln p: p stays positive, steps are relative */
+  VSC_FIT_LINEAR = 2 /**< g = p / |p0| (p0 the starting value, 1 when it is 0) */
+} vsc_fit_space;
+
+/** Why an iteration stopped. */
+#define VSC_FIT_REASON_TABLE(X)                                                       \
+  X(VSC_FIT_NOT_RUN, "not run")                                                       \
+  X(VSC_FIT_SMALL_STEP, "converged: the step became smaller than xtol")               \
+  X(VSC_FIT_SMALL_GRADIENT, "converged: the gradient became smaller than gtol")       \
+  X(VSC_FIT_MAX_ITERATIONS, "not converged: max_iterations reached")                  \
+  X(VSC_FIT_NO_PROGRESS, "not converged: no step reduces the residual (trust region collapsed)") \
+  X(VSC_FIT_STOPPED, "stopped by the progress callback")                              \
+  X(VSC_FIT_FAILED, "failed: the simulation cannot be evaluated")
+
+#define VSC_FIT_REASON_ENUM_(name, text) name,
+typedef enum vsc_fit_reason { VSC_FIT_REASON_TABLE(VSC_FIT_REASON_ENUM_) } vsc_fit_reason;
+#undef VSC_FIT_REASON_ENUM_
+
+/** Static text for a reason; never NULL. */
+VSC_API const char *vsc_fit_reason_string(vsc_fit_reason reason);
+
+/** Options of the minimiser, by value; fill with vsc_fit_params_default(). */
+typedef struct vsc_fit_params {
+  int max_iterations;  /**< accepted LM iterations per start (default 100) */
+  double xtol;         /**< small-step test of gsl_multifit_nlinear_test on the transformed parameters (default 1e-8) */
+  double gtol;         /**< small-gradient test, ditto (default 1e-10; the residuals are strains, O(0.01-1)) */
+  double fd_step;      /**< central-difference step of the Jacobian in the transformed parameter u, times max(1, |u|) (default 1e-4) */
+  int starts;          /**< number of starts (default 1): start 0 is the configured values, the others random (see start_spread) */
+  double start_spread; /**< random starts: the transformed value g plus start_spread * N(0,1) (default 0.5: a factor e^0.5 in log space), or uniform inside two bounds */
+  unsigned long seed;  /**< seed of the random starts (default 1): the fit is deterministic */
+} vsc_fit_params;
+
+VSC_API void vsc_fit_params_default(vsc_fit_params *p);
+
+/** Passed to the progress callback once per iteration of every start. */
+typedef struct vsc_fit_progress {
+  int start;            /**< 0-based start */
+  int iteration;        /**< 0 for the starting point */
+  double rms;           /**< residual RMS at the current point (areal strain) */
+  int n_params;
+  const double *values; /**< current parameter values, physical units, n_params */
+  const char *const *keys; /**< their dotted keys */
+} vsc_fit_progress;
+
+/** Return 0 to continue, non-zero to stop the fit (reason VSC_FIT_STOPPED). */
+typedef int (*vsc_fit_callback)(const vsc_fit_progress *progress, void *user);
+
+/** Outcome of vsc_fit_run(), for the best start (lowest residual). */
+typedef struct vsc_fit_report {
+  int converged;          /**< 1 when the best start passed a convergence test */
+  vsc_fit_reason reason;  /**< why the best start stopped */
+  char note[384];         /**< details: a failed simulation's message, a rank-deficient Jacobian, ... ("" if none) */
+  int iterations;         /**< LM iterations of the best start */
+  long evaluations;       /**< residual evaluations over all starts (each one vsc_run per dataset) */
+  long failed_evaluations;/**< evaluations where a simulation failed or ended in an instability (penalised) */
+  int starts;             /**< starts run */
+  int starts_converged;   /**< of which converged */
+  int best_start;         /**< 0-based */
+  size_t n_points;        /**< data points, all datasets */
+  int n_params;
+  int dof;                /**< n_points - n_params */
+  double ssr;             /**< sum of squared residuals at the best point (strain^2) */
+  double rms;             /**< sqrt(ssr / n_points), areal strain */
+  double sigma;           /**< sqrt(ssr / dof): the noise level the errors are scaled by */
+  double t_quantile;      /**< Student t quantile 0.975 at dof: half-width = t * standard error in g */
+  double value[VSC_FIT_MAX_PARAMS];     /**< fitted values, physical units of each key */
+  double std_error[VSC_FIT_MAX_PARAMS]; /**< linearised standard errors, physical units (delta method); NaN when not identifiable */
+  double ci_low[VSC_FIT_MAX_PARAMS];    /**< 95 % interval: g +- t sigma_g mapped back (asymmetric in log space) */
+  double ci_high[VSC_FIT_MAX_PARAMS];
+  int identifiable[VSC_FIT_MAX_PARAMS]; /**< 0: the data do not determine it (Jacobian column dependent, or at a bound) */
+  vsc_fit_space space[VSC_FIT_MAX_PARAMS]; /**< resolved space (never AUTO) */
+  double correlation[VSC_FIT_MAX_PARAMS * VSC_FIT_MAX_PARAMS]; /**< row-major n_params x n_params, in g space; NaN rows for non-identifiable ones */
+} vsc_fit_report;
+
+typedef struct vsc_fit vsc_fit;
+
+/** A new, empty fit; free with vsc_fit_free(). VSC_OK or VSC_ENOMEM. */
+VSC_API int vsc_fit_new(vsc_fit **out, vsc_error *err);
+VSC_API void vsc_fit_free(vsc_fit *fit);
+
+/** Add a dataset: cfg (copied; validated here) with its overrides already
+ *  applied, and n points (x[i], y[i]) as described by kind (both arrays
+ *  copied). name (1 .. VSC_NAME_MAX-1 characters) appears in messages.
+ *  Points must be finite; history times strictly increasing inside
+ *  [0, cycles * period]; cycle numbers whole, strictly increasing, in
+ *  1 .. voltage.cycles. VSC_EINVAL with the index of the offending point. */
+VSC_API int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config *cfg,
+                                vsc_fit_data_kind kind, const double *x, const double *y,
+                                size_t n, vsc_error *err);
+
+/** Free a parameter: a real-valued numeric key (not an enum, not an
+ *  integer such as voltage.cycles) present in every dataset's
+ *  configuration; its starting value is the first dataset's. lower/upper
+ *  are optional bounds (NaN or +-inf for none), strictly around the start.
+ *  VSC_FIT_LOG needs a positive start. Datasets added later are checked by
+ *  vsc_fit_run(). */
+VSC_API int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space,
+                                  double lower, double upper, vsc_error *err);
+
+/** Replace the minimiser's options (checked: VSC_EINVAL naming the field). */
+VSC_API int vsc_fit_set_params(vsc_fit *fit, const vsc_fit_params *params, vsc_error *err);
+
+/** Called after every iteration (cb NULL: none). */
+VSC_API void vsc_fit_set_callback(vsc_fit *fit, vsc_fit_callback cb, void *user);
+
+/** Run the fit. VSC_OK when the best start converged; VSC_ENOCONV when it
+ *  did not (the report and the best point so far are still available);
+ *  VSC_EINVAL for an unusable set-up (no dataset, no parameter, fewer points
+ *  than parameters + 1, a key missing from a dataset, a starting value at
+ *  which the simulation fails); other negative codes on failure. */
+VSC_API int vsc_fit_run(vsc_fit *fit, vsc_error *err);
+
+/** The report of the last vsc_fit_run(); reason VSC_FIT_NOT_RUN before. */
+VSC_API const vsc_fit_report *vsc_fit_get_report(const vsc_fit *fit);
+
+VSC_API int vsc_fit_n_params(const vsc_fit *fit);
+/** Dotted key of parameter i (0-based); NULL out of range. */
+VSC_API const char *vsc_fit_param_key(const vsc_fit *fit, int i);
+VSC_API int vsc_fit_n_datasets(const vsc_fit *fit);
+VSC_API const char *vsc_fit_dataset_name(const vsc_fit *fit, int d);
+
+/** Set the fitted values into cfg (any configuration having the keys). */
+VSC_API int vsc_fit_apply(const vsc_fit *fit, vsc_config *cfg, vsc_error *err);
+
+/** Simulated values at dataset d's points at the fitted values (n points,
+ *  owned by fit; NaN where the simulation ended early); NULL before a run
+ *  or out of range. */
+VSC_API const double *vsc_fit_dataset_model(const vsc_fit *fit, int d, size_t *n);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,15 @@
+/* Library-internal helpers shared between source files (not installed). */
+#ifndef VSC_INTERNAL_H
+#define VSC_INTERNAL_H
+
+#include "viscodea/viscodea.h"
+
+/* Turns GSL's aborting error handler off, once per process (pthread_once):
+ * every entry point that calls GSL calls this first. Defined in run.c. */
+void vsc_gsl_quiet_once(void);
+
+/* 1 when dotted_key names a real-valued key of the key table (not an enum,
+ * not an integer), whether or not a configuration holds it. config.c. */
+int vsc_config_key_is_real(const char *dotted_key);
+
+#endif
