@@ -96,8 +96,10 @@ static int fit_error(vsc_error *err, int status, const char *key, const char *fm
 
 static int fit_error(vsc_error *err, int status, const char *key, const char *fmt, ...) {
   if (err) {
+    char k[sizeof err->key];
+    snprintf(k, sizeof k, "%s", key ? key : ""); /* key may be err->key itself */
     err->status = status;
-    snprintf(err->key, sizeof err->key, "%s", key ? key : "");
+    memcpy(err->key, k, sizeof k);
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(err->message, sizeof err->message, fmt, ap);
