@@ -4,6 +4,7 @@
 # COMMAND_TABLE (cli/main.c).
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 file(GLOB VISCODEA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.c)
 
@@ -12,6 +13,9 @@ add_executable(viscodea_cli
   atomic_file.c
   config_file.c
   csv_out.c
+  csv_table.c
+  fit_ini.c
+  fit_plot.c
   json_out.c
   origins.c
   overrides.c
@@ -31,7 +35,7 @@ if(DEFINED VISCODEA_WARNINGS)
 else()
   target_compile_options(viscodea_cli PRIVATE -Wall -Wextra -Wpedantic)
 endif()
-target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::INIH PkgConfig::CJSON)
+target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::INIH PkgConfig::CJSON PkgConfig::PLPLOT)
 install(TARGETS viscodea_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/viscodea.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 

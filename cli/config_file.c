@@ -28,6 +28,7 @@ typedef struct ini_ctx {
   int line;         /* number of the line last handed to inih */
   vsc_config *cfg;
   cli_origins *org;
+  const cli_config_extra *extra; /* or NULL */
   int err_line; /* line of the first error found here, 0: none */
   int oom;
   char err[CLI_MSG_MAX];
@@ -68,6 +69,26 @@ static int probe_section(ini_ctx *c, const char *name, int line) {
   return -1;
 }
 
+/* Whether a section belongs to the command (cli_config_extra). */
+static int is_extra(const ini_ctx *c, const char *section) {
+  if (c->extra == NULL) {
+    return 0;
+  }
+  const size_t len = strlen(c->extra->prefix);
+  return strncmp(section, c->extra->prefix, len) == 0 && section[len] != '\0';
+}
+
+/* Hands an entry of an extra section to the command. */
+static int extra_entry(ini_ctx *c, const char *section, const char *key, const char *value, int line) {
+  char why[CLI_MSG_MAX];
+  why[0] = '\0';
+  if (c->extra->on_entry(c->extra->user, section, key, value, line, why, sizeof why) != 0) {
+    record_error(c, line, "%s:%d: [%s]%s%s: %s", c->path, line, section, key ? " " : "", key ? key : "", why);
+    return -1;
+  }
+  return 0;
+}
+
 /* A "[name]" line, blanks and comment already removed: normal form into
  * out (room for n bytes), or "" after recording an error. */
 static void lex_section(ini_ctx *c, const char *p, size_t len, char *out, size_t n) {
@@ -106,7 +127,11 @@ static void lex_section(ini_ctx *c, const char *p, size_t len, char *out, size_t
   }
   memcpy(sec, name, nlen);
   sec[nlen] = '\0';
-  if (probe_section(c, sec, c->line) != 0) {
+  if (is_extra(c, sec)) {
+    if (extra_entry(c, sec, NULL, NULL, c->line) != 0) {
+      return;
+    }
+  } else if (probe_section(c, sec, c->line) != 0) {
     return;
   }
   if (cli_origins_add_section(c->org, sec, c->line) != 0) {
@@ -193,7 +218,11 @@ static int on_key(void *user, const char *section, const char *name, const char 
   }
   vsc_error err;
   memset(&err, 0, sizeof err);
-  if (vsc_config_set(c->cfg, section, name, value, &err) != VSC_OK) {
+  if (is_extra(c, section)) {
+    if (extra_entry(c, section, name, value, line) != 0) {
+      return 0;
+    }
+  } else if (vsc_config_set(c->cfg, section, name, value, &err) != VSC_OK) {
     record_error(c, line, "%s:%d: [%s] %s: %s", c->path, line, section, name, err.message);
     return 0;
   }
@@ -303,6 +332,11 @@ static int create_empty_branches(ini_ctx *c) {
 }
 
 int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n) {
+  return cli_config_load_ex(path, cfg, org, NULL, msg, n);
+}
+
+int cli_config_load_ex(const char *path, vsc_config *cfg, cli_origins *org, const cli_config_extra *extra,
+                       char *msg, size_t n) {
   vsc_config_init(cfg);
   cli_origins_init(org, path);
   char *text = NULL;
@@ -318,6 +352,7 @@ int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *m
   c.len = len;
   c.cfg = cfg;
   c.org = org;
+  c.extra = extra;
   if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) {
     c.pos = 3; /* a UTF-8 byte-order mark, as some editors write */
   }

@@ -20,4 +20,22 @@
  * a trailing newline. */
 int cli_config_load(const char *path, vsc_config *cfg, cli_origins *org, char *msg, size_t n);
 
+/* Sections a command reads itself instead of the library, e.g.
+ * [dataset.NAME] for `viscodea fit`: every section whose name starts with
+ * prefix (and is longer) goes to on_entry, once for its header (key and
+ * value NULL) and once per "key = value" line, with the line number; the
+ * library never sees them. on_entry returns 0, or -1 with a message for
+ * msg (the "FILE:LINE: " prefix is added). The sections are recorded in
+ * org like any other. */
+typedef struct cli_config_extra {
+  const char *prefix; /* "dataset." */
+  int (*on_entry)(void *user, const char *section, const char *key, const char *value, int line, char *msg,
+                  size_t n);
+  void *user;
+} cli_config_extra;
+
+/* cli_config_load() with extra sections (extra may be NULL). */
+int cli_config_load_ex(const char *path, vsc_config *cfg, cli_origins *org, const cli_config_extra *extra,
+                       char *msg, size_t n);
+
 #endif /* VISCODEA_CLI_CONFIG_FILE_H */

@@ -18,7 +18,8 @@ typedef struct cli_command {
 /* The commands, in the order --help lists them: X(NAME, summary), one line
  * each (cli/cmd_NAME.c implements NAME). */
 #define COMMAND_TABLE(X)                                                                                     \
-  X(run, "simulate one configuration and report per-cycle strains")
+  X(run, "simulate one configuration and report per-cycle strains")                                          \
+  X(fit, "fit configuration parameters to measured areal strain")
 
 #define DECLARE_(name, summary) CLI_COMMAND(name);
 COMMAND_TABLE(DECLARE_)

@@ -1,0 +1,1341 @@
+/* viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...] [options]
+ *
+ * Identifies configuration parameters from measured areal strain with the
+ * library's fit engine (vsc_fit, src/fit.c). Datasets come from the command
+ * line (the base configuration as is) and from [dataset.NAME] sections of
+ * the configuration, each naming its file and its overrides:
+ *
+ *   [dataset.hydrogel]
+ *   file = hydrogel.csv            ; relative to the configuration's folder
+ *   electrode.thickness = 0.5e-3   ; any SECTION.KEY = VALUE: this experiment only
+ *
+ * Order of work, as in `run`: read and check every input (configuration,
+ * overrides, data files, options), check the output paths, fit, build the
+ * outputs in memory, write the files atomically, then print. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "atomic_file.h"
+#include "cli.h"
+#include "config_file.h"
+#include "csv_table.h"
+#include "fit_ini.h"
+#include "fit_plot.h"
+#include "json_out.h"
+#include "overrides.h"
+#include "viscodea/viscodea.h"
+
+CLI_COMMAND(fit);
+
+/* Largest data file read (a 30-cycle history sampled at 1 kHz is ~1 MB). */
+#define CLI_DATA_MAX_BYTES (256L * 1024 * 1024)
+/* A voltage column must follow the configured waveform to this fraction
+ * of the peak voltage (a measured ramp is not perfectly linear). */
+#define VOLTAGE_TOLERANCE 0.02
+#define DATASET_PREFIX "dataset."
+
+typedef struct override {
+  char section[96];
+  char key[96];
+  char value[256];
+  int line;
+} override;
+
+typedef struct dataset {
+  char name[VSC_NAME_MAX];
+  int line;        /* of its [dataset.NAME] header; 0: from the command line */
+  char *file;      /* as given; resolved against the config's folder in path */
+  char *path;      /* the file to read */
+  int file_line;   /* line of "file = ...", 0 from the command line */
+  override *ovs;
+  int n_ovs, cap_ovs;
+  vsc_config cfg;
+  cli_csv_table *table;
+  vsc_fit_data_kind kind;
+  double *x, *y;
+  const int *lines; /* file line of each point (owned by table) */
+  size_t n;
+  int vcol; /* voltage column, -1: none */
+} dataset;
+
+typedef struct fit_args {
+  const char *config;
+  const char **data; /* positional data files */
+  int n_data;
+  const char **sets;
+  int n_sets;
+  const char **frees; /* --free arguments (comma lists) */
+  int n_frees;
+  const char **bounds; /* --bound KEY=LO:HI */
+  int n_bounds;
+  const char **linears; /* --linear KEY[,KEY] */
+  int n_linears;
+  int json, help, quiet;
+  const char *output; /* -o fitted.ini */
+  const char *plot;   /* --plot FILE.png|svg|pdf */
+  vsc_fit_params prm;
+} fit_args;
+
+typedef struct free_param {
+  char key[96];
+  double lower, upper;
+  vsc_fit_space space;
+  double start;
+} free_param;
+
+typedef struct fit_state {
+  fit_args a;
+  vsc_config base;
+  cli_origins org;
+  dataset *ds;
+  int n_ds, cap_ds;
+  free_param fp[VSC_FIT_MAX_PARAMS];
+  int n_fp;
+  vsc_fit *fit;
+  char *config_text; /* the configuration file, for -o */
+  size_t config_len;
+  int progress; /* print progress on stderr */
+} fit_state;
+
+void cli_help_fit(FILE *out) {
+  fputs("usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...] [options]\n"
+        "\n"
+        "Fit configuration parameters (any real-valued key: equilibrium.mu,\n"
+        "branch.beta.mu, branch.beta.tau, electrode.mu, ...) so that the simulated\n"
+        "areal strain matches measured areal strain, by nonlinear least squares\n"
+        "(GSL trust-region Levenberg-Marquardt). Report the fitted values, standard\n"
+        "errors, 95 % intervals, the correlation matrix and the residual RMS.\n"
+        "\n"
+        "Data (CSV with a header line; '#' lines are skipped):\n"
+        "  time,areal_strain[,voltage]  a time history (time in s from the start of\n"
+        "                               the run; voltage, if given, is checked\n"
+        "                               against the configured waveform)\n"
+        "  cycle,max_strain             per-cycle maxima (cycle numbers from 1)\n"
+        "A history written by 'viscodea run -o' (time_s, ..., areal_strain) is read\n"
+        "as is. Several experiments are fitted jointly: each DATA.csv on the command\n"
+        "line uses CONFIG.ini as is; each [dataset.NAME] section of CONFIG.ini names\n"
+        "a file and the keys that differ for that experiment:\n"
+        "  [dataset.hydrogel]\n"
+        "  file = hydrogel.csv            ; relative to CONFIG.ini's folder\n"
+        "  electrode.thickness = 0.5e-3   ; SECTION.KEY = VALUE\n"
+        "\n"
+        "Options:\n"
+        "  --free KEY[,KEY...]      the parameters to fit (repeatable); shared by\n"
+        "                           every dataset, started from CONFIG.ini's values\n"
+        "  --bound KEY=LO:HI        keep KEY inside (LO, HI); either side may be\n"
+        "                           empty: --bound branch.beta.tau=10:\n"
+        "  --linear KEY[,KEY...]    fit KEY in linear space (default: log space for\n"
+        "                           a positive start, which keeps it positive)\n"
+        "  --set SECTION.KEY=VALUE  override a key of CONFIG.ini (all datasets)\n"
+        "  --starts N               N starts: the configured values, then N-1 random\n"
+        "                           ones (factor e^0.5 spread, or uniform within\n"
+        "                           bounds); the best is reported (default 1)\n"
+        "  --seed N                 seed of the random starts (default 1)\n"
+        "  --max-iter N             iterations per start (default 100)\n"
+        "  --xtol X, --gtol X       convergence tests (defaults 1e-8, 1e-10)\n"
+        "  -o, --output FILE        write the fitted configuration: CONFIG.ini with\n"
+        "                           the fitted values (and --set values) in place,\n"
+        "                           without its [dataset.*] sections; only when the\n"
+        "                           fit converged\n"
+        "  --plot FILE              data against fit, one panel per dataset (.png,\n"
+        "                           .svg or .pdf)\n"
+        "  --json                   print one JSON object instead of the report\n"
+        "  -q, --quiet              no progress lines (they go to stderr, and only\n"
+        "                           when it is a terminal)\n"
+        "  -h, --help               show this help\n"
+        "\n"
+        "Exit status:\n"
+        "  0  the fit converged\n"
+        "  1  bad usage, configuration or data (the message names file and line),\n"
+        "     or the simulation fails at the starting values\n"
+        "  2  I/O error: cannot read an input or write an output\n"
+        "  4  the fit did not converge (the report says why; -o is not written),\n"
+        "     or out of memory\n",
+        out);
+}
+
+/* ---- arguments ------------------------------------------------------------- */
+
+static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
+  const char *arg = argv[*i];
+  const size_t len = strlen(name);
+  if (strncmp(arg, name, len) != 0) {
+    return NULL;
+  }
+  if (arg[len] == '=' && name[1] == '-') {
+    return arg + len + 1;
+  }
+  if (arg[len] != '\0') {
+    return NULL;
+  }
+  if (*i + 1 >= argc) {
+    *missing = 1;
+    return NULL;
+  }
+  return argv[++*i];
+}
+
+static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
+  errno = 0;
+  char *end = NULL;
+  const long x = strtol(v, &end, 10);
+  if (end == v || *end != '\0' || errno == ERANGE || x < lo || x > hi) {
+    cli_errorf("fit: %s %s: expected a whole number in %ld .. %ld", opt, v, lo, hi);
+    return CLI_EXIT_USAGE;
+  }
+  *out = x;
+  return CLI_EXIT_OK;
+}
+
+static int parse_real(const char *opt, const char *v, double *out) {
+  errno = 0;
+  char *end = NULL;
+  const double x = strtod(v, &end);
+  if (end == v || *end != '\0' || !isfinite(x)) {
+    cli_errorf("fit: %s %s: expected a number", opt, v);
+    return CLI_EXIT_USAGE;
+  }
+  *out = x;
+  return CLI_EXIT_OK;
+}
+
+static int parse_args(int argc, char **argv, fit_args *a) {
+  memset(a, 0, sizeof *a);
+  vsc_fit_params_default(&a->prm);
+  const size_t n = (size_t)argc;
+  a->data = malloc(n * sizeof *a->data);
+  a->sets = malloc(n * sizeof *a->sets);
+  a->frees = malloc(n * sizeof *a->frees);
+  a->bounds = malloc(n * sizeof *a->bounds);
+  a->linears = malloc(n * sizeof *a->linears);
+  if (!a->data || !a->sets || !a->frees || !a->bounds || !a->linears) {
+    cli_errorf("fit: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  int options_done = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i];
+    int missing = 0;
+    const char *v = NULL;
+    long l = 0;
+    int rc = CLI_EXIT_OK;
+    if (options_done || arg[0] != '-' || arg[1] == '\0') {
+      if (a->config == NULL) {
+        a->config = arg;
+      } else {
+        a->data[a->n_data++] = arg;
+      }
+    } else if (strcmp(arg, "--") == 0) {
+      options_done = 1;
+    } else if (strcmp(arg, "--json") == 0) {
+      a->json = 1;
+    } else if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) {
+      a->quiet = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      a->help = 1;
+    } else if ((v = option_value(argc, argv, &i, "--free", &missing)) != NULL) {
+      a->frees[a->n_frees++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--bound", &missing)) != NULL) {
+      a->bounds[a->n_bounds++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--linear", &missing)) != NULL) {
+      a->linears[a->n_linears++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+      a->sets[a->n_sets++] = v;
+    } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+                            (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
+      a->output = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+      a->plot = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--starts", &missing)) != NULL) {
+      rc = parse_long("--starts", v, 1, 10000, &l);
+      a->prm.starts = (int)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--seed", &missing)) != NULL) {
+      rc = parse_long("--seed", v, 0, 2147483647L, &l);
+      a->prm.seed = (unsigned long)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--max-iter", &missing)) != NULL) {
+      rc = parse_long("--max-iter", v, 1, 100000, &l);
+      a->prm.max_iterations = (int)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--xtol", &missing)) != NULL) {
+      rc = parse_real("--xtol", v, &a->prm.xtol);
+    } else if (!missing && (v = option_value(argc, argv, &i, "--gtol", &missing)) != NULL) {
+      rc = parse_real("--gtol", v, &a->prm.gtol);
+    } else if (missing) {
+      cli_errorf("fit: option '%s' needs a value; see 'viscodea fit --help'", arg);
+      return CLI_EXIT_USAGE;
+    } else {
+      cli_errorf("fit: unknown option '%s'; see 'viscodea fit --help'", arg);
+      return CLI_EXIT_USAGE;
+    }
+    if (rc != CLI_EXIT_OK) {
+      return rc;
+    }
+  }
+  if (a->help) {
+    return CLI_EXIT_OK;
+  }
+  if (a->config == NULL) {
+    cli_errorf("fit: no configuration file; usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...]");
+    return CLI_EXIT_USAGE;
+  }
+  if (a->n_frees == 0) {
+    cli_errorf("fit: no --free KEY: name the parameters to fit, e.g. --free equilibrium.mu,branch.beta.tau");
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- free parameters ------------------------------------------------------- */
+
+static free_param *find_free(fit_state *s, const char *key) {
+  for (int j = 0; j < s->n_fp; j++) {
+    if (strcmp(s->fp[j].key, key) == 0) {
+      return &s->fp[j];
+    }
+  }
+  return NULL;
+}
+
+/* Calls fn on every trimmed item of a comma-separated list. */
+static int each_item(const char *list, const char *opt, int (*fn)(fit_state *, const char *, const char *),
+                     fit_state *s) {
+  const char *p = list;
+  for (;;) {
+    const char *comma = strchr(p, ',');
+    size_t len = comma ? (size_t)(comma - p) : strlen(p);
+    while (len > 0 && (*p == ' ' || *p == '\t')) {
+      p++;
+      len--;
+    }
+    while (len > 0 && (p[len - 1] == ' ' || p[len - 1] == '\t')) {
+      len--;
+    }
+    char item[96];
+    if (len == 0 || len >= sizeof item) {
+      cli_errorf("fit: %s %s: expected KEY[,KEY...], e.g. %s equilibrium.mu,branch.beta.tau", opt, list, opt);
+      return CLI_EXIT_USAGE;
+    }
+    memcpy(item, p, len);
+    item[len] = '\0';
+    const int rc = fn(s, item, opt);
+    if (rc != CLI_EXIT_OK) {
+      return rc;
+    }
+    if (comma == NULL) {
+      return CLI_EXIT_OK;
+    }
+    p = comma + 1;
+  }
+}
+
+static int add_free(fit_state *s, const char *key, const char *opt) {
+  (void)opt;
+  if (find_free(s, key)) {
+    cli_errorf("fit: --free %s given twice", key);
+    return CLI_EXIT_USAGE;
+  }
+  if (s->n_fp >= VSC_FIT_MAX_PARAMS) {
+    cli_errorf("fit: at most %d free parameters", VSC_FIT_MAX_PARAMS);
+    return CLI_EXIT_USAGE;
+  }
+  free_param *f = &s->fp[s->n_fp++];
+  memset(f, 0, sizeof *f);
+  snprintf(f->key, sizeof f->key, "%s", key);
+  f->lower = f->upper = NAN;
+  f->space = VSC_FIT_AUTO;
+  /* The key must be one the base configuration holds, as a number. */
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_config_get_number(&s->base, key, &f->start, &err) != VSC_OK) {
+    cli_errorf("fit: --free %s: %s", key, err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (isnan(f->start)) {
+    cli_errorf("fit: --free %s: the configuration gives it no starting value", key);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int set_linear(fit_state *s, const char *key, const char *opt) {
+  free_param *f = find_free(s, key);
+  if (f == NULL) {
+    cli_errorf("fit: %s %s: not a --free parameter", opt, key);
+    return CLI_EXIT_USAGE;
+  }
+  f->space = VSC_FIT_LINEAR;
+  return CLI_EXIT_OK;
+}
+
+static int parse_bound(fit_state *s, const char *arg) {
+  const char *eq = strchr(arg, '=');
+  const char *colon = eq ? strchr(eq + 1, ':') : NULL;
+  if (eq == NULL || colon == NULL || eq == arg || (size_t)(eq - arg) >= 96) {
+    cli_errorf("fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
+               arg);
+    return CLI_EXIT_USAGE;
+  }
+  char key[96];
+  memcpy(key, arg, (size_t)(eq - arg));
+  key[eq - arg] = '\0';
+  free_param *f = find_free(s, key);
+  if (f == NULL) {
+    cli_errorf("fit: --bound %s: %s is not a --free parameter", arg, key);
+    return CLI_EXIT_USAGE;
+  }
+  double b[2] = {NAN, NAN};
+  const char *part[2] = {eq + 1, colon + 1};
+  const size_t plen[2] = {(size_t)(colon - eq - 1), strlen(colon + 1)};
+  for (int k = 0; k < 2; k++) {
+    if (plen[k] == 0) {
+      continue;
+    }
+    char text[64];
+    if (plen[k] >= sizeof text) {
+      cli_errorf("fit: --bound %s: bound too long", arg);
+      return CLI_EXIT_USAGE;
+    }
+    memcpy(text, part[k], plen[k]);
+    text[plen[k]] = '\0';
+    char *end = NULL;
+    b[k] = strtod(text, &end);
+    if (end == text || *end != '\0' || isnan(b[k])) {
+      cli_errorf("fit: --bound %s: '%s' is not a number", arg, text);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  f->lower = b[0];
+  f->upper = b[1];
+  return CLI_EXIT_OK;
+}
+
+/* ---- configuration and [dataset.NAME] ------------------------------------- */
+
+static dataset *new_dataset(fit_state *s) {
+  if (s->n_ds == s->cap_ds) {
+    const int cap = s->cap_ds ? 2 * s->cap_ds : 4;
+    dataset *p = realloc(s->ds, (size_t)cap * sizeof *p);
+    if (p == NULL) {
+      return NULL;
+    }
+    s->ds = p;
+    s->cap_ds = cap;
+  }
+  dataset *d = &s->ds[s->n_ds++];
+  memset(d, 0, sizeof *d);
+  d->vcol = -1;
+  return d;
+}
+
+static dataset *find_dataset(fit_state *s, const char *name) {
+  for (int i = 0; i < s->n_ds; i++) {
+    if (strcmp(s->ds[i].name, name) == 0) {
+      return &s->ds[i];
+    }
+  }
+  return NULL;
+}
+
+static int valid_name(const char *name) {
+  const size_t len = strlen(name);
+  if (len == 0 || len >= VSC_NAME_MAX) {
+    return 0;
+  }
+  for (const char *p = name; *p; p++) {
+    const char c = *p;
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+/* cli_config_extra handler for [dataset.NAME]. */
+static int on_dataset_entry(void *user, const char *section, const char *key, const char *value, int line, char *msg,
+                            size_t n) {
+  fit_state *s = user;
+  const char *name = section + strlen(DATASET_PREFIX);
+  dataset *d = find_dataset(s, name);
+  if (key == NULL) {
+    if (!valid_name(name)) {
+      cli_msgf(msg, n, "a dataset name is 1 to %d letters, digits, '_' or '-'", VSC_NAME_MAX - 1);
+      return -1;
+    }
+    if (d == NULL && (d = new_dataset(s)) != NULL) {
+      snprintf(d->name, sizeof d->name, "%s", name);
+      d->line = line;
+    }
+    if (d == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    return 0;
+  }
+  if (d == NULL) {
+    cli_msgf(msg, n, "internal error: key before its section");
+    return -1;
+  }
+  if (strcmp(key, "file") == 0) {
+    free(d->file);
+    d->file = strdup(value);
+    d->file_line = line;
+    if (d->file == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    return 0;
+  }
+  const char *dot = strrchr(key, '.');
+  if (dot == NULL || dot == key || dot[1] == '\0' || (size_t)(dot - key) >= 96 || strlen(dot + 1) >= 96 ||
+      strlen(value) >= 256) {
+    cli_msgf(msg, n, "expected 'file = DATA.csv' or an override 'SECTION.KEY = VALUE' (e.g. electrode.thickness = 0)");
+    return -1;
+  }
+  override o;
+  memset(&o, 0, sizeof o);
+  memcpy(o.section, key, (size_t)(dot - key));
+  snprintf(o.key, sizeof o.key, "%s", dot + 1);
+  snprintf(o.value, sizeof o.value, "%s", value);
+  o.line = line;
+  /* Check the key and the value's syntax now, for a message at this line;
+   * the value is applied later, on top of the finished base. */
+  vsc_config scratch;
+  vsc_config_init(&scratch);
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_config_set(&scratch, o.section, o.key, o.value, &err) != VSC_OK) {
+    cli_msgf(msg, n, "%s", err.message);
+    return -1;
+  }
+  if (d->n_ovs == d->cap_ovs) {
+    const int cap = d->cap_ovs ? 2 * d->cap_ovs : 8;
+    override *p = realloc(d->ovs, (size_t)cap * sizeof *p);
+    if (p == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    d->ovs = p;
+    d->cap_ovs = cap;
+  }
+  d->ovs[d->n_ovs++] = o;
+  return 0;
+}
+
+static void print_diagnostic(const char *path, const char *msg) {
+  const size_t len = strlen(path);
+  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
+    fprintf(stderr, "%s\n", msg);
+  } else {
+    cli_errorf("%s", msg);
+  }
+}
+
+/* Whole file into memory, at most max bytes. */
+static int slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+    return CLI_EXIT_IO;
+  }
+  struct stat st;
+  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(fp);
+    cli_msgf(msg, n, "cannot read '%s': it is a directory", path);
+    return CLI_EXIT_IO;
+  }
+  size_t cap = 0, used = 0;
+  char *buf = NULL;
+  int rc = CLI_EXIT_OK;
+  for (;;) {
+    if (used == cap) {
+      if (cap > (size_t)max) {
+        cli_msgf(msg, n, "%s: larger than %ld bytes", path, max);
+        rc = CLI_EXIT_USAGE;
+        break;
+      }
+      char *bigger = realloc(buf, cap ? 2 * cap : 65536);
+      if (bigger == NULL) {
+        cli_msgf(msg, n, "%s: out of memory reading the file", path);
+        rc = CLI_EXIT_NUMERIC;
+        break;
+      }
+      buf = bigger;
+      cap = cap ? 2 * cap : 65536;
+    }
+    const size_t got = fread(buf + used, 1, cap - used, fp);
+    used += got;
+    if (got == 0) {
+      if (ferror(fp)) {
+        cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+        rc = CLI_EXIT_IO;
+      }
+      break;
+    }
+  }
+  fclose(fp);
+  if (rc != CLI_EXIT_OK) {
+    free(buf);
+    return rc;
+  }
+  *text = buf;
+  *len = used;
+  return CLI_EXIT_OK;
+}
+
+/* path relative to the configuration's folder unless absolute. */
+static char *resolve(const char *config, const char *file) {
+  const char *slash = strrchr(config, '/');
+  if (file[0] == '/' || slash == NULL) {
+    return strdup(file);
+  }
+  const size_t dl = (size_t)(slash - config) + 1;
+  char *p = malloc(dl + strlen(file) + 1);
+  if (p) {
+    memcpy(p, config, dl);
+    strcpy(p + dl, file);
+  }
+  return p;
+}
+
+static int load_config(fit_state *s) {
+  char msg[CLI_MSG_MAX];
+  const cli_config_extra extra = {DATASET_PREFIX, on_dataset_entry, s};
+  int rc = cli_config_load_ex(s->a.config, &s->base, &s->org, &extra, msg, sizeof msg);
+  for (int i = 0; i < s->a.n_sets && rc == CLI_EXIT_OK; i++) {
+    rc = cli_override_apply(&s->base, &s->org, s->a.sets[i], msg, sizeof msg);
+  }
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (rc == CLI_EXIT_OK && vsc_config_validate(&s->base, &err) != VSC_OK) {
+    cli_origins_explain(&s->org, &err, msg, sizeof msg);
+    rc = CLI_EXIT_USAGE;
+  }
+  if (rc != CLI_EXIT_OK) {
+    print_diagnostic(s->a.config, msg);
+    return rc;
+  }
+  if ((rc = slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg, sizeof msg)) != 0) {
+    print_diagnostic(s->a.config, msg);
+    return rc;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* Every dataset's configuration: the base plus its overrides, validated. */
+static int build_datasets(fit_state *s) {
+  for (int i = 0; i < s->n_ds; i++) {
+    dataset *d = &s->ds[i];
+    if (d->line > 0 && d->file == NULL) {
+      fprintf(stderr, "%s:%d: [dataset.%s]: no 'file = DATA.csv'\n", s->a.config, d->line, d->name);
+      return CLI_EXIT_USAGE;
+    }
+    d->path = d->line > 0 ? resolve(s->a.config, d->file) : strdup(d->file);
+    if (d->path == NULL) {
+      cli_errorf("fit: out of memory");
+      return CLI_EXIT_NUMERIC;
+    }
+    d->cfg = s->base;
+    for (int k = 0; k < d->n_ovs; k++) {
+      const override *o = &d->ovs[k];
+      char dotted[200];
+      snprintf(dotted, sizeof dotted, "%s.%s", o->section, o->key);
+      if (find_free(s, dotted)) {
+        fprintf(stderr, "%s:%d: [dataset.%s] %s: is a --free parameter, shared by every dataset; a dataset "
+                "cannot override it\n", s->a.config, o->line, d->name, dotted);
+        return CLI_EXIT_USAGE;
+      }
+      vsc_error err;
+      memset(&err, 0, sizeof err);
+      if (vsc_config_set(&d->cfg, o->section, o->key, o->value, &err) != VSC_OK) {
+        fprintf(stderr, "%s:%d: [dataset.%s] %s: %s\n", s->a.config, o->line, d->name, dotted, err.message);
+        return CLI_EXIT_USAGE;
+      }
+    }
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    if (vsc_config_validate(&d->cfg, &err) != VSC_OK) {
+      /* Point at the override that set the key, or else at the base. */
+      for (int k = 0; k < d->n_ovs; k++) {
+        char dotted[200];
+        snprintf(dotted, sizeof dotted, "%s.%s", d->ovs[k].section, d->ovs[k].key);
+        if (strcmp(dotted, err.key) == 0) {
+          fprintf(stderr, "%s:%d: [dataset.%s] %s: %s\n", s->a.config, d->ovs[k].line, d->name, dotted,
+                  err.message);
+          return CLI_EXIT_USAGE;
+        }
+      }
+      fprintf(stderr, "%s:%d: [dataset.%s]: %s\n", s->a.config, d->line, d->name, err.message);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- data files ------------------------------------------------------------- */
+
+static const char *kind_name(vsc_fit_data_kind k) { return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima"; }
+
+static int col_any(const cli_csv_table *t, const char *a, const char *b) {
+  const int i = cli_csv_column(t, a);
+  return i >= 0 ? i : cli_csv_column(t, b);
+}
+
+static void list_columns(const cli_csv_table *t, char *out, size_t n) {
+  size_t used = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < t->n_cols && used + 4 < n; i++) {
+    const int w = snprintf(out + used, n - used, "%s%s", i ? ", " : "", t->names[i]);
+    if (w < 0) {
+      break;
+    }
+    used += (size_t)w;
+  }
+}
+
+static int read_data(fit_state *s, dataset *d) {
+  char msg[CLI_MSG_MAX];
+  char *text = NULL;
+  size_t len = 0;
+  int rc = slurp(d->path, CLI_DATA_MAX_BYTES, &text, &len, msg, sizeof msg);
+  if (rc != CLI_EXIT_OK) {
+    cli_errorf("%s", msg);
+    return rc;
+  }
+  const int prc = cli_csv_parse(text, len, d->path, &d->table, msg, sizeof msg);
+  free(text);
+  if (prc != 0) {
+    fprintf(stderr, "%s\n", msg);
+    return prc == -2 ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+  }
+  const cli_csv_table *t = d->table;
+  const int tcol = col_any(t, "time", "time_s");
+  const int scol = cli_csv_column(t, "areal_strain");
+  const int ccol = cli_csv_column(t, "cycle");
+  const int mcol = cli_csv_column(t, "max_strain");
+  int xcol, ycol;
+  char cols[256];
+  list_columns(t, cols, sizeof cols);
+  if (ccol >= 0 && tcol >= 0) {
+    fprintf(stderr, "%s:%d: both 'time' and 'cycle' columns: a file is either a time history (time, "
+            "areal_strain) or per-cycle maxima (cycle, max_strain)\n", d->path, t->header_line);
+    return CLI_EXIT_USAGE;
+  }
+  if (ccol >= 0 || mcol >= 0) {
+    if (ccol < 0 || mcol < 0) {
+      fprintf(stderr, "%s:%d: per-cycle maxima need the columns 'cycle' and 'max_strain'; found: %s\n", d->path,
+              t->header_line, cols);
+      return CLI_EXIT_USAGE;
+    }
+    d->kind = VSC_FIT_CYCLE_MAX;
+    xcol = ccol;
+    ycol = mcol;
+  } else if (tcol >= 0 || scol >= 0) {
+    if (tcol < 0 || scol < 0) {
+      fprintf(stderr, "%s:%d: a time history needs the columns 'time' (or 'time_s') and 'areal_strain'; found: %s\n",
+              d->path, t->header_line, cols);
+      return CLI_EXIT_USAGE;
+    }
+    d->kind = VSC_FIT_HISTORY;
+    xcol = tcol;
+    ycol = scol;
+    d->vcol = col_any(t, "voltage", "voltage_V");
+  } else {
+    fprintf(stderr, "%s:%d: expected the columns 'time,areal_strain' (a time history) or 'cycle,max_strain' "
+            "(per-cycle maxima); found: %s\n", d->path, t->header_line, cols);
+    return CLI_EXIT_USAGE;
+  }
+  d->n = t->n_rows;
+  d->lines = t->lines;
+  d->x = malloc(d->n * sizeof *d->x);
+  d->y = malloc(d->n * sizeof *d->y);
+  if (d->x == NULL || d->y == NULL) {
+    cli_errorf("fit: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  const double period = vsc_config_period_s(&d->cfg);
+  const int cycles = d->cfg.voltage.cycles;
+  for (size_t i = 0; i < d->n; i++) {
+    d->x[i] = t->values[i * t->n_cols + (size_t)xcol];
+    d->y[i] = t->values[i * t->n_cols + (size_t)ycol];
+    const int line = t->lines[i];
+    if (i > 0 && !(d->x[i] > d->x[i - 1])) {
+      fprintf(stderr, "%s:%d: %s %.10g after %.10g on line %d: must increase strictly\n", d->path, line,
+              t->names[xcol], d->x[i], d->x[i - 1], t->lines[i - 1]);
+      return CLI_EXIT_USAGE;
+    }
+    if (d->kind == VSC_FIT_HISTORY && (d->x[i] < 0.0 || d->x[i] > period * cycles)) {
+      fprintf(stderr, "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycles of %.10g s)\n",
+              d->path, line, d->x[i], period * cycles, cycles, period);
+      return CLI_EXIT_USAGE;
+    }
+    if (d->kind == VSC_FIT_CYCLE_MAX && (d->x[i] != floor(d->x[i]) || d->x[i] < 1.0 || d->x[i] > cycles)) {
+      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (voltage.cycles)\n", d->path, line,
+              d->x[i], cycles);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  (void)s;
+  return CLI_EXIT_OK;
+}
+
+/* The voltage column against the configured waveform, at the data times. */
+static int check_voltage(const dataset *d) {
+  if (d->vcol < 0) {
+    return CLI_EXIT_OK;
+  }
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  o.record_history = 0;
+  o.compute_steady = 0;
+  o.sample_times_s = d->x;
+  o.n_sample_times = d->n;
+  vsc_result *res = NULL;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  const int rc = vsc_run(&d->cfg, &o, &res, &err);
+  if (rc < 0) {
+    cli_errorf("dataset '%s': the simulation fails at the starting values: %s", d->name, err.message);
+    return CLI_EXIT_USAGE;
+  }
+  const size_t cols = vsc_result_history_cols(res);
+  const double *rows = vsc_result_sample_data(res);
+  const double tol = VOLTAGE_TOLERANCE * d->cfg.voltage.peak_V;
+  int out = CLI_EXIT_OK;
+  for (size_t i = 0; i < vsc_result_sample_rows(res); i++) {
+    const double vd = d->table->values[i * d->table->n_cols + (size_t)d->vcol];
+    const double vm = rows[i * cols + 1];
+    if (fabs(vd - vm) > tol) {
+      fprintf(stderr, "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V, ramp %g V/s) "
+              "gives %.6g V there (tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
+              d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform), d->cfg.voltage.peak_V,
+              d->cfg.voltage.ramp_V_per_s, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
+      out = CLI_EXIT_USAGE;
+      break;
+    }
+  }
+  vsc_result_free(res);
+  return out;
+}
+
+/* ---- the fit ---------------------------------------------------------------------- */
+
+static int on_progress(const vsc_fit_progress *p, void *user) {
+  const fit_state *s = user;
+  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, s->a.prm.starts, p->iteration, p->rms);
+  for (int j = 0; j < p->n_params; j++) {
+    fprintf(stderr, " %s=%.6g", p->keys[j], p->values[j]);
+  }
+  fputc('\n', stderr);
+  return 0;
+}
+
+static int exit_for(int status) {
+  if (status == VSC_ENOMEM) {
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_USAGE;
+}
+
+static int setup_fit(fit_state *s) {
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_fit_new(&s->fit, &err) != VSC_OK) {
+    cli_errorf("fit: %s", err.message);
+    return CLI_EXIT_NUMERIC;
+  }
+  size_t total = 0;
+  for (int i = 0; i < s->n_ds; i++) {
+    dataset *d = &s->ds[i];
+    total += d->n;
+    const int rc = vsc_fit_add_dataset(s->fit, d->name, &d->cfg, d->kind, d->x, d->y, d->n, &err);
+    if (rc != VSC_OK) {
+      cli_errorf("%s: %s", d->path, err.message);
+      return exit_for(rc);
+    }
+  }
+  if (total <= (size_t)s->n_fp) {
+    if (s->n_ds == 1) {
+      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path, total,
+              total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
+    } else {
+      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds, s->n_fp,
+                 s->n_fp + 1);
+    }
+    return CLI_EXIT_USAGE;
+  }
+  for (int j = 0; j < s->n_fp; j++) {
+    const free_param *f = &s->fp[j];
+    const int rc = vsc_fit_add_parameter(s->fit, f->key, f->space, f->lower, f->upper, &err);
+    if (rc != VSC_OK) {
+      cli_errorf("--free %s: %s", f->key, err.message);
+      return exit_for(rc);
+    }
+  }
+  const int rc = vsc_fit_set_params(s->fit, &s->a.prm, &err);
+  if (rc != VSC_OK) {
+    cli_errorf("fit: %s", err.message);
+    return exit_for(rc);
+  }
+  if (s->progress) {
+    vsc_fit_set_callback(s->fit, on_progress, s);
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- outputs ------------------------------------------------------------------------ */
+
+static const char *space_name(vsc_fit_space sp) { return sp == VSC_FIT_LOG ? "log" : "linear"; }
+
+static double dataset_rms(const fit_state *s, int i) {
+  size_t n = 0;
+  const double *m = vsc_fit_dataset_model(s->fit, i, &n);
+  if (m == NULL || n == 0) {
+    return NAN;
+  }
+  double ss = 0.0;
+  for (size_t k = 0; k < n; k++) {
+    const double r = m[k] - s->ds[i].y[k];
+    ss += r * r;
+  }
+  return sqrt(ss / (double)n);
+}
+
+static void report_text(FILE *out, const fit_state *s) {
+  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
+  fprintf(out, "viscodea fit %s: %d dataset%s, %zu points, %d free parameter%s\n", s->a.config, s->n_ds,
+          s->n_ds == 1 ? "" : "s", r->n_points, r->n_params, r->n_params == 1 ? "" : "s");
+  fprintf(out, "  %-16s %7s  %-13s %12s  %s\n", "dataset", "points", "kind", "rms", "file");
+  for (int i = 0; i < s->n_ds; i++) {
+    const dataset *d = &s->ds[i];
+    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, kind_name(d->kind), dataset_rms(s, i), d->path);
+    for (int k = 0; k < d->n_ovs; k++) {
+      fprintf(out, "%s%s.%s=%s", k ? ", " : "  (", d->ovs[k].section, d->ovs[k].key, d->ovs[k].value);
+    }
+    fputs(d->n_ovs ? ")\n" : "\n", out);
+  }
+  fprintf(out, "\n%s\n", r->converged ? vsc_fit_reason_string(r->reason) : vsc_fit_reason_string(r->reason));
+  fprintf(out, "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
+          "%ld failed\n", r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts,
+          r->starts_converged, r->evaluations, r->failed_evaluations);
+  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms, r->sigma,
+          r->dof);
+  fprintf(out, "\n  %-3s %-22s %-6s %13s %13s %12s   %s\n", "", "parameter", "space", "start", "fitted", "std error",
+          "95 % interval");
+  for (int j = 0; j < r->n_params; j++) {
+    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j), space_name(r->space[j]),
+            s->fp[j].start, r->value[j]);
+    if (r->identifiable[j]) {
+      fprintf(out, "%12.4g   [%.6g, %.6g]\n", r->std_error[j], r->ci_low[j], r->ci_high[j]);
+    } else {
+      fprintf(out, "%12s   not determined by the data\n", "n/a");
+    }
+  }
+  if (r->n_params > 1) {
+    fputs("\n  correlation\n      ", out);
+    for (int j = 0; j < r->n_params; j++) {
+      char head[16];
+      snprintf(head, sizeof head, "[%d]", j + 1);
+      fprintf(out, " %7s", head);
+    }
+    fputc('\n', out);
+    for (int i = 0; i < r->n_params; i++) {
+      fprintf(out, "  [%d] ", i + 1);
+      for (int j = 0; j < r->n_params; j++) {
+        const double c = r->correlation[i * r->n_params + j];
+        if (isfinite(c)) {
+          fprintf(out, " %7.4f", c);
+        } else {
+          fprintf(out, " %7s", "n/a");
+        }
+      }
+      fputc('\n', out);
+    }
+  }
+  if (r->note[0]) {
+    fprintf(out, "\n  note: %s\n", r->note);
+  }
+}
+
+static cJSON *report_json(const fit_state *s) {
+  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
+  int ok = 1;
+  cJSON *o = cJSON_CreateObject();
+  ok = ok && cJSON_AddStringToObject(o, "config", s->a.config) != NULL;
+  ok = ok && cJSON_AddBoolToObject(o, "converged", r->converged) != NULL;
+  ok = ok && cJSON_AddStringToObject(o, "reason", vsc_fit_reason_string(r->reason)) != NULL;
+  ok = ok && cJSON_AddStringToObject(o, "note", r->note) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "iterations", r->iterations) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "evaluations", (double)r->evaluations) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "failed_evaluations", (double)r->failed_evaluations) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "starts", r->starts) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "starts_converged", r->starts_converged) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "best_start", r->best_start + 1) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "points", (double)r->n_points) != NULL;
+  ok = ok && cJSON_AddNumberToObject(o, "dof", r->dof) != NULL;
+  ok = ok && cli_json_add_number(o, "rms", r->rms) == 0;
+  ok = ok && cli_json_add_number(o, "sigma", r->sigma) == 0;
+  ok = ok && cli_json_add_number(o, "t_quantile", r->t_quantile) == 0;
+  cJSON *ps = cJSON_AddArrayToObject(o, "parameters");
+  ok = ok && ps != NULL;
+  for (int j = 0; ok && j < r->n_params; j++) {
+    cJSON *p = cJSON_CreateObject();
+    ok = p != NULL && cJSON_AddItemToArray(ps, p);
+    ok = ok && cJSON_AddStringToObject(p, "key", vsc_fit_param_key(s->fit, j)) != NULL;
+    ok = ok && cJSON_AddStringToObject(p, "space", space_name(r->space[j])) != NULL;
+    ok = ok && cli_json_add_number(p, "start", s->fp[j].start) == 0;
+    ok = ok && cli_json_add_number(p, "value", r->value[j]) == 0;
+    ok = ok && cli_json_add_number(p, "std_error", r->std_error[j]) == 0;
+    cJSON *ci = cJSON_AddObjectToObject(p, "ci95");
+    ok = ok && ci != NULL && cli_json_add_number(ci, "low", r->ci_low[j]) == 0 &&
+         cli_json_add_number(ci, "high", r->ci_high[j]) == 0;
+    ok = ok && cJSON_AddBoolToObject(p, "identifiable", r->identifiable[j]) != NULL;
+    ok = ok && cli_json_add_number(p, "lower_bound", s->fp[j].lower) == 0 &&
+         cli_json_add_number(p, "upper_bound", s->fp[j].upper) == 0;
+  }
+  cJSON *cm = cJSON_AddArrayToObject(o, "correlation");
+  ok = ok && cm != NULL;
+  for (int i = 0; ok && i < r->n_params; i++) {
+    cJSON *row = cJSON_CreateArray();
+    ok = row != NULL && cJSON_AddItemToArray(cm, row);
+    for (int j = 0; ok && j < r->n_params; j++) {
+      const double c = r->correlation[i * r->n_params + j];
+      cJSON *v = isfinite(c) ? cJSON_CreateNumber(c) : cJSON_CreateNull();
+      ok = v != NULL && cJSON_AddItemToArray(row, v);
+    }
+  }
+  cJSON *ds = cJSON_AddArrayToObject(o, "datasets");
+  ok = ok && ds != NULL;
+  for (int i = 0; ok && i < s->n_ds; i++) {
+    const dataset *d = &s->ds[i];
+    cJSON *dj = cJSON_CreateObject();
+    ok = dj != NULL && cJSON_AddItemToArray(ds, dj);
+    ok = ok && cJSON_AddStringToObject(dj, "name", d->name) != NULL;
+    ok = ok && cJSON_AddStringToObject(dj, "file", d->path) != NULL;
+    ok = ok && cJSON_AddStringToObject(dj, "kind", d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max") != NULL;
+    ok = ok && cJSON_AddNumberToObject(dj, "points", (double)d->n) != NULL;
+    ok = ok && cli_json_add_number(dj, "rms", dataset_rms(s, i)) == 0;
+    cJSON *ov = cJSON_AddObjectToObject(dj, "overrides");
+    ok = ok && ov != NULL;
+    for (int k = 0; ok && k < d->n_ovs; k++) {
+      char dotted[200];
+      snprintf(dotted, sizeof dotted, "%s.%s", d->ovs[k].section, d->ovs[k].key);
+      ok = cJSON_AddStringToObject(ov, dotted, d->ovs[k].value) != NULL;
+    }
+  }
+  if (!ok) {
+    cJSON_Delete(o);
+    return NULL;
+  }
+  return o;
+}
+
+/* The fitted configuration as text (see fit_ini.h). */
+typedef struct text_out {
+  const char *text;
+} text_out;
+
+static int write_text(FILE *fp, const void *ctx) {
+  const text_out *t = ctx;
+  return fputs(t->text, fp) < 0 ? -1 : 0;
+}
+
+static char *fitted_ini(const fit_state *s) {
+  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
+  const int nv = r->n_params + s->a.n_sets;
+  cli_ini_value *vals = calloc((size_t)nv + 1, sizeof *vals);
+  char (*secs)[96] = calloc((size_t)nv + 1, sizeof *secs);
+  char (*keys)[96] = calloc((size_t)nv + 1, sizeof *keys);
+  char (*texts)[40] = calloc((size_t)nv + 1, sizeof *texts);
+  char (*notes)[200] = calloc((size_t)nv + 1, sizeof *notes);
+  char *out = NULL;
+  char preamble[1024];
+  if (!vals || !secs || !keys || !texts || !notes) {
+    goto done;
+  }
+  int k = 0;
+  /* --set values first, so that a fitted key set by --set takes the fitted value */
+  for (int i = 0; i < s->a.n_sets; i++) {
+    const char *arg = s->a.sets[i];
+    const char *eq = strchr(arg, '=');
+    const char *dot = NULL;
+    for (const char *p = arg; p < eq; p++) {
+      dot = *p == '.' ? p : dot;
+    }
+    if (eq == NULL || dot == NULL || (size_t)(dot - arg) >= 96 || (size_t)(eq - dot - 1) >= 96) {
+      continue; /* it was applied, so it is well formed; be safe anyway */
+    }
+    memcpy(secs[k], arg, (size_t)(dot - arg));
+    memcpy(keys[k], dot + 1, (size_t)(eq - dot - 1));
+    char dotted[200];
+    snprintf(dotted, sizeof dotted, "%s.%s", secs[k], keys[k]);
+    if (find_free((fit_state *)s, dotted)) {
+      continue;
+    }
+    snprintf(texts[k], sizeof texts[k], "%.39s", eq + 1);
+    snprintf(notes[k], sizeof notes[k], "from --set %.150s", arg);
+    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
+    k++;
+  }
+  for (int j = 0; j < r->n_params; j++) {
+    const char *key = vsc_fit_param_key(s->fit, j);
+    const char *dot = strrchr(key, '.');
+    memcpy(secs[k], key, (size_t)(dot - key));
+    snprintf(keys[k], sizeof keys[k], "%s", dot + 1);
+    snprintf(texts[k], sizeof texts[k], "%.10g", r->value[j]);
+    if (r->identifiable[j]) {
+      snprintf(notes[k], sizeof notes[k], "fitted: std error %.3g, 95 %% interval [%.6g, %.6g]; start %.6g",
+               r->std_error[j], r->ci_low[j], r->ci_high[j], s->fp[j].start);
+    } else {
+      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g", s->fp[j].start);
+    }
+    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
+    k++;
+  }
+  size_t used = (size_t)snprintf(preamble, sizeof preamble,
+                                 "Fitted by viscodea %s: viscodea fit %s (%s, %d iterations)\n"
+                                 "residual rms %.4e over %zu points of %d dataset(s):",
+                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations, r->rms,
+                                 r->n_points, s->n_ds);
+  for (int i = 0; i < s->n_ds && used < sizeof preamble; i++) {
+    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "", s->ds[i].name,
+                             s->ds[i].path);
+  }
+  if (used < sizeof preamble) {
+    snprintf(preamble + used, sizeof preamble - used,
+             "\nThe [dataset.*] sections are left out: this is the shared base configuration;\n"
+             "a dataset's own keys are given with --set (viscodea run FILE --set KEY=VALUE).");
+  }
+  if (cli_ini_rewrite(s->config_text, s->config_len, DATASET_PREFIX, vals, (size_t)k, preamble, &out) != 0) {
+    out = NULL;
+  }
+done:
+  free(vals);
+  free(secs);
+  free(keys);
+  free(texts);
+  free(notes);
+  return out;
+}
+
+static int check_outputs(const fit_state *s) {
+  char msg[CLI_MSG_MAX];
+  const size_t n_in = 1 + (size_t)s->n_ds;
+  const char **inputs = malloc(n_in * sizeof *inputs);
+  if (inputs == NULL) {
+    cli_errorf("fit: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  inputs[0] = s->a.config;
+  for (int i = 0; i < s->n_ds; i++) {
+    inputs[1 + i] = s->ds[i].path;
+  }
+  const char *outs[] = {s->a.output, s->a.plot};
+  int rc = CLI_EXIT_OK;
+  for (size_t i = 0; i < 2 && rc == CLI_EXIT_OK; i++) {
+    if (outs[i] && (rc = cli_output_check(outs[i], inputs, n_in, msg, sizeof msg)) != CLI_EXIT_OK) {
+      cli_errorf("%s", msg);
+    }
+  }
+  free(inputs);
+  if (rc == CLI_EXIT_OK && s->a.output && s->a.plot && cli_same_file(s->a.output, s->a.plot)) {
+    cli_errorf("-o and --plot name the same file '%s'", s->a.output);
+    rc = CLI_EXIT_USAGE;
+  }
+  if (rc == CLI_EXIT_OK && s->a.plot && cli_fit_plot_device(s->a.plot) == NULL) {
+    cli_errorf("--plot %s: the name must end in .png, .svg or .pdf", s->a.plot);
+    rc = CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
+static int emit(fit_state *s, int converged) {
+  cJSON *json = NULL;
+  if (s->a.json && (json = report_json(s)) == NULL) {
+    cli_errorf("out of memory building the JSON output");
+    return CLI_EXIT_NUMERIC;
+  }
+  cli_output outs[2];
+  size_t n_outs = 0;
+  char *ini = NULL;
+  text_out ini_out = {NULL};
+  if (s->a.output && converged) {
+    if ((ini = fitted_ini(s)) == NULL) {
+      cJSON_Delete(json);
+      cli_errorf("out of memory building the fitted configuration");
+      return CLI_EXIT_NUMERIC;
+    }
+    ini_out.text = ini;
+    outs[n_outs++] = (cli_output){s->a.output, write_text, &ini_out, NULL};
+  }
+  cli_fit_panel *panels = NULL;
+  cli_fit_plot plot = {NULL, 0, NULL};
+  char (*titles)[160] = NULL;
+  if (s->a.plot && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+    panels = calloc((size_t)s->n_ds, sizeof *panels);
+    titles = calloc((size_t)s->n_ds, sizeof *titles);
+    if (panels == NULL || titles == NULL) {
+      free(panels);
+      free(titles);
+      free(ini);
+      cJSON_Delete(json);
+      cli_errorf("out of memory building the plot");
+      return CLI_EXIT_NUMERIC;
+    }
+    for (int i = 0; i < s->n_ds; i++) {
+      size_t n = 0;
+      const double *m = vsc_fit_dataset_model(s->fit, i, &n);
+      snprintf(titles[i], sizeof titles[i], "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path, dataset_rms(s, i));
+      panels[i] = (cli_fit_panel){titles[i], s->ds[i].kind == VSC_FIT_HISTORY ? "time [s]" : "cycle", s->ds[i].x,
+                                  s->ds[i].y, m, n};
+    }
+    plot = (cli_fit_plot){panels, (size_t)s->n_ds, cli_fit_plot_device(s->a.plot)};
+    outs[n_outs++] = (cli_output){s->a.plot, cli_fit_plot_write, &plot, NULL};
+  }
+  char msg[CLI_MSG_MAX];
+  int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
+  if (rc != CLI_EXIT_OK) {
+    cli_errorf("%s", msg);
+  } else if (json != NULL) {
+    if (cli_json_print(stdout, json) != 0) {
+      cli_errorf("out of memory printing the JSON output");
+      rc = CLI_EXIT_NUMERIC;
+    }
+  } else {
+    report_text(stdout, s);
+    if (s->a.output && converged) {
+      printf("\nfitted configuration written to %s\n", s->a.output);
+    }
+    if (plot.n_panels) {
+      printf("%splot written to %s\n", s->a.output && converged ? "" : "\n", s->a.plot);
+    }
+  }
+  if (s->a.plot && plot.n_panels == 0) {
+    cli_errorf("no plot: the model could not be evaluated at the fitted values");
+  }
+  cJSON_Delete(json);
+  free(ini);
+  free(panels);
+  free(titles);
+  if (rc == CLI_EXIT_OK) {
+    rc = cli_finish_stdout();
+  }
+  return rc;
+}
+
+/* ---- main ------------------------------------------------------------------------------ */
+
+static void free_state(fit_state *s) {
+  for (int i = 0; i < s->n_ds; i++) {
+    free(s->ds[i].file);
+    free(s->ds[i].path);
+    free(s->ds[i].ovs);
+    free(s->ds[i].x);
+    free(s->ds[i].y);
+    cli_csv_free(s->ds[i].table);
+  }
+  free(s->ds);
+  vsc_fit_free(s->fit);
+  free(s->config_text);
+  cli_origins_free(&s->org);
+  free(s->a.data);
+  free(s->a.sets);
+  free(s->a.frees);
+  free(s->a.bounds);
+  free(s->a.linears);
+}
+
+/* A dataset for each DATA.csv on the command line, named after the file. */
+static int add_positional(fit_state *s) {
+  for (int i = 0; i < s->a.n_data; i++) {
+    const char *file = s->a.data[i];
+    const char *base = strrchr(file, '/');
+    base = base ? base + 1 : file;
+    char name[VSC_NAME_MAX];
+    snprintf(name, sizeof name, "%s", base);
+    char *dot = strrchr(name, '.');
+    if (dot && dot != name) {
+      *dot = '\0';
+    }
+    char unique[VSC_NAME_MAX];
+    snprintf(unique, sizeof unique, "%s", name);
+    for (int k = 2; find_dataset(s, unique) != NULL; k++) {
+      snprintf(unique, sizeof unique, "%.36s-%d", name, k);
+    }
+    dataset *d = new_dataset(s);
+    if (d == NULL || (d->file = strdup(file)) == NULL) {
+      cli_errorf("fit: out of memory");
+      return CLI_EXIT_NUMERIC;
+    }
+    snprintf(d->name, sizeof d->name, "%s", unique);
+  }
+  if (s->n_ds == 0) {
+    cli_errorf("fit: no data: give DATA.csv files after %s, or [dataset.NAME] sections in it", s->a.config);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_cmd_fit(int argc, char **argv) {
+  fit_state s;
+  memset(&s, 0, sizeof s);
+  cli_origins_init(&s.org, "");
+  int rc = parse_args(argc, argv, &s.a);
+  if (rc != CLI_EXIT_OK || s.a.help) {
+    if (s.a.help && rc == CLI_EXIT_OK) {
+      cli_help_fit(stdout);
+      rc = cli_finish_stdout();
+    }
+    free_state(&s);
+    return rc;
+  }
+  s.progress = !s.a.quiet && !s.a.json && isatty(STDERR_FILENO);
+  cli_origins_free(&s.org);
+  rc = load_config(&s);
+  for (int i = 0; i < s.a.n_frees && rc == CLI_EXIT_OK; i++) {
+    rc = each_item(s.a.frees[i], "--free", add_free, &s);
+  }
+  for (int i = 0; i < s.a.n_linears && rc == CLI_EXIT_OK; i++) {
+    rc = each_item(s.a.linears[i], "--linear", set_linear, &s);
+  }
+  for (int i = 0; i < s.a.n_bounds && rc == CLI_EXIT_OK; i++) {
+    rc = parse_bound(&s, s.a.bounds[i]);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = add_positional(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = build_datasets(&s);
+  }
+  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
+    rc = read_data(&s, &s.ds[i]);
+  }
+  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
+    rc = check_voltage(&s.ds[i]);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = check_outputs(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = setup_fit(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    const int status = vsc_fit_run(s.fit, &err);
+    if (status == VSC_OK || status == VSC_ENOCONV) {
+      rc = emit(&s, status == VSC_OK);
+      if (rc == CLI_EXIT_OK && status == VSC_ENOCONV) {
+        cli_errorf("%s%s", err.message, s.a.output ? "; the fitted configuration was not written" : "");
+        rc = CLI_EXIT_NUMERIC;
+      }
+    } else {
+      cli_errorf("fit: %s", err.message);
+      rc = exit_for(status);
+    }
+  }
+  free_state(&s);
+  return rc;
+}
