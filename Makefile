@@ -25,6 +25,7 @@ test: build
 
 bench: build
 	$(BUILD)/bench/bench_run
+	$(BUILD)/bench/bench_fit
 	/usr/bin/python3 bench/bench_scipy.py
 
 # The main job: reproduce the seed paper's study.

@@ -53,11 +53,17 @@ if(VISCODEA_BUILD_TESTS)
     VISCODEA_DOCS=${PROJECT_SOURCE_DIR}/docs
     PYTHONDONTWRITEBYTECODE=1)
 
+  # The pure text functions of `fit` (CSV reader, INI rewriter), in C.
+  add_executable(test_fit_units ${CLI_TEST_DIR}/test_fit_units.c csv_table.c fit_ini.c)
+  target_include_directories(test_fit_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(test_fit_units PRIVATE -Wall -Wextra)
+  add_test(NAME cli_fit_units COMMAND test_fit_units)
+
   add_test(NAME cli_usage COMMAND bash ${CLI_TEST_DIR}/test_usage.sh)
   set_tests_properties(cli_usage PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
 
   # One ctest per pytest file; pytest reports each case inside it.
-  foreach(name errors outputs atomic presets)
+  foreach(name errors outputs atomic presets fit)
     add_test(NAME cli_${name}
       COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_${name}.py)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")

@@ -1,0 +1,101 @@
+#define _POSIX_C_SOURCE 200809L
+/* Time of a three-parameter fit (equilibrium.mu, branch.beta.mu,
+ * branch.beta.tau) to a 30-cycle carbon-grease history: 300 points, noise
+ * 1e-3 in strain, started 30 %, -30 % and x2 away from the truth. Best of
+ * five repetitions, with the iterations and residual evaluations (each one
+ * 30-cycle vsc_run). Output: one JSON line, like bench_run. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "viscodea/viscodea.h"
+
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Deterministic Gaussian noise (64-bit LCG, Box-Muller). */
+static double gaussian(unsigned long long *s) {
+  double u[2];
+  for (int k = 0; k < 2; k++) {
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    u[k] = ((double)(*s >> 11) + 0.5) / 9007199254740992.0;
+  }
+  return sqrt(-2.0 * log(u[0])) * cos(6.283185307179586 * u[1]);
+}
+
+int main(void) {
+  enum { N = 300 };
+  static double t[N], y[N];
+  vsc_config truth;
+  vsc_config_init_seed(&truth, VSC_SEED_CARBON_GREASE);
+  const double t_end = vsc_config_period_s(&truth) * truth.voltage.cycles;
+  for (int i = 0; i < N; i++) {
+    t[i] = t_end * (i + 1) / N;
+  }
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  o.record_history = 0;
+  o.compute_steady = 0;
+  o.sample_times_s = t;
+  o.n_sample_times = N;
+  vsc_result *r = NULL;
+  vsc_error err;
+  if (vsc_run(&truth, &o, &r, &err) != VSC_OK) {
+    fprintf(stderr, "bench_fit: %s\n", err.message);
+    return 1;
+  }
+  const size_t cols = vsc_result_history_cols(r);
+  unsigned long long seed = 12345;
+  for (int i = 0; i < N; i++) {
+    y[i] = vsc_result_sample_data(r)[i * cols + cols - 1] + 1e-3 * gaussian(&seed);
+  }
+  vsc_result_free(r);
+  vsc_config start = truth;
+  start.equilibrium.mu_Pa *= 1.3;
+  start.branch[0].spring.mu_Pa *= 0.7;
+  start.branch[0].tau_s *= 2.0;
+  const char *keys[] = {"equilibrium.mu", "branch.beta.mu", "branch.beta.tau"};
+  double best = 1e30;
+  vsc_fit_report rep;
+  for (int k = 0; k < 5; k++) {
+    vsc_fit *f = NULL;
+    if (vsc_fit_new(&f, &err) != VSC_OK ||
+        vsc_fit_add_dataset(f, "grease", &start, VSC_FIT_HISTORY, t, y, N, &err) != VSC_OK) {
+      fprintf(stderr, "bench_fit: %s\n", err.message);
+      return 1;
+    }
+    for (int j = 0; j < 3; j++) {
+      vsc_fit_add_parameter(f, keys[j], VSC_FIT_AUTO, NAN, NAN, &err);
+    }
+    const double t0 = now_s();
+    const int rc = vsc_fit_run(f, &err);
+    const double dt = now_s() - t0;
+    if (rc != VSC_OK) {
+      fprintf(stderr, "bench_fit: %s\n", err.message);
+      vsc_fit_free(f);
+      return 1;
+    }
+    rep = *vsc_fit_get_report(f);
+    vsc_fit_free(f);
+    best = dt < best ? dt : best;
+  }
+  /* one residual evaluation alone, for scale */
+  double one = 1e30;
+  for (int k = 0; k < 20; k++) {
+    const double t0 = now_s();
+    vsc_run(&truth, &o, &r, &err);
+    const double dt = now_s() - t0;
+    vsc_result_free(r);
+    one = dt < one ? dt : one;
+  }
+  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"iterations\":%d,"
+         "\"evaluations\":%ld,\"seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,\"rms\":%.4g,"
+         "\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
+         N, best, rep.iterations, rep.evaluations, best / (double)rep.evaluations, one, rep.rms, rep.value[2],
+         rep.ci_low[2], rep.ci_high[2]);
+  return 0;
+}
