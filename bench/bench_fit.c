@@ -3,7 +3,8 @@
  * branch.beta.tau) to a 30-cycle carbon-grease history: 300 points, noise
  * 1e-3 in strain, started 30 %, -30 % and x2 away from the truth. Best of
  * five repetitions, with the iterations and residual evaluations (each one
- * 30-cycle vsc_run). Output: one JSON line, like bench_run. */
+ * 30-cycle vsc_run), wall and CPU time. Output: one JSON line, like
+ * bench_run. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,11 +12,16 @@
 
 #include "viscodea/viscodea.h"
 
-static double now_s(void) {
+static double clock_s(clockid_t id) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(id, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+
+/* Wall time, and the process's CPU time: on a shared machine the second is
+ * the one that does not depend on the other jobs. */
+static double now_s(void) { return clock_s(CLOCK_MONOTONIC); }
+static double cpu_s(void) { return clock_s(CLOCK_PROCESS_CPUTIME_ID); }
 
 /* Deterministic Gaussian noise (64-bit LCG, Box-Muller). */
 static double gaussian(unsigned long long *s) {
@@ -59,7 +65,7 @@ int main(void) {
   start.branch[0].spring.mu_Pa *= 0.7;
   start.branch[0].tau_s *= 2.0;
   const char *keys[] = {"equilibrium.mu", "branch.beta.mu", "branch.beta.tau"};
-  double best = 1e30;
+  double best = 1e30, best_cpu = 1e30;
   vsc_fit_report rep;
   for (int k = 0; k < 5; k++) {
     vsc_fit *f = NULL;
@@ -72,8 +78,11 @@ int main(void) {
       vsc_fit_add_parameter(f, keys[j], VSC_FIT_AUTO, NAN, NAN, &err);
     }
     const double t0 = now_s();
+    const double c0 = cpu_s();
     const int rc = vsc_fit_run(f, &err);
     const double dt = now_s() - t0;
+    const double dc = cpu_s() - c0;
+    best_cpu = dc < best_cpu ? dc : best_cpu;
     if (rc != VSC_OK) {
       fprintf(stderr, "bench_fit: %s\n", err.message);
       vsc_fit_free(f);
@@ -85,6 +94,7 @@ int main(void) {
   }
   /* one residual evaluation alone, for scale */
   double one = 1e30;
+  const double c0 = cpu_s();
   for (int k = 0; k < 20; k++) {
     const double t0 = now_s();
     vsc_run(&truth, &o, &r, &err);
@@ -92,10 +102,11 @@ int main(void) {
     vsc_result_free(r);
     one = dt < one ? dt : one;
   }
-  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"iterations\":%d,"
-         "\"evaluations\":%ld,\"seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,\"rms\":%.4g,"
-         "\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
-         N, best, rep.iterations, rep.evaluations, best / (double)rep.evaluations, one, rep.rms, rep.value[2],
-         rep.ci_low[2], rep.ci_high[2]);
+  const double one_cpu = (cpu_s() - c0) / 20;
+  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"cpu_seconds\":%.6g,"
+         "\"iterations\":%d,\"evaluations\":%ld,\"cpu_seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,"
+         "\"one_run_cpu_seconds\":%.6g,\"rms\":%.4g,\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
+         N, best, best_cpu, rep.iterations, rep.evaluations, best_cpu / (double)rep.evaluations, one, one_cpu,
+         rep.rms, rep.value[2], rep.ci_low[2], rep.ci_high[2]);
   return 0;
 }
