@@ -269,18 +269,31 @@ int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space sp
       return fit_error(err, VSC_EINVAL, dotted_key, "free parameter %s given twice", dotted_key);
     }
   }
-  /* Syntax and existence in the key table first, for the library's own
-   * message (did-you-mean, "not a numeric key"). */
-  vsc_config probe;
-  vsc_config_init_seed(&probe, VSC_SEED_HYDROGEL);
-  double dummy = 0.0;
-  int rc = vsc_config_get_number(fit->n_ds > 0 ? &fit->ds[0].cfg : &probe, dotted_key, &dummy, err);
-  if (rc != VSC_OK && !(rc == VSC_EUNKNOWN_KEY && fit->n_ds == 0 && strncmp(dotted_key, "branch.", 7) == 0)) {
-    return rc;
-  }
+  /* The key table decides what can be fitted: explain a refusal with the
+   * library's own message (unknown key with a did-you-mean, "not a numeric
+   * key"), probing an empty configuration (which has the tables' keys but
+   * no branch, so only the key, not the branch, is checked). Whether every
+   * dataset's configuration holds the key is checked here for the first
+   * dataset, and by vsc_fit_run() for all. */
   if (!vsc_config_key_is_real(dotted_key)) {
+    vsc_config probe;
+    vsc_config_init(&probe);
+    double dummy = 0.0;
+    const int rc = vsc_config_get_number(&probe, dotted_key, &dummy, err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
     return fit_error(err, VSC_EINVAL, dotted_key, "%s is not a real-valued key (integers and choices cannot be fitted)",
                      dotted_key);
+  }
+  if (fit->n_ds > 0) {
+    fit_param tmp;
+    snprintf(tmp.key, sizeof tmp.key, "%s", dotted_key);
+    double dummy = 0.0;
+    const int rc = check_key_in(&tmp, &fit->ds[0], &dummy, err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
   }
   if (space != VSC_FIT_AUTO && space != VSC_FIT_LOG && space != VSC_FIT_LINEAR) {
     return fit_error(err, VSC_EINVAL, dotted_key, "%s: unknown fit space %d", dotted_key, (int)space);
