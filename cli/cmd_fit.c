@@ -922,8 +922,12 @@ static void report_text(FILE *out, const fit_state *s) {
           r->starts_converged, r->evaluations, r->failed_evaluations);
   fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms, r->sigma,
           r->dof);
-  fprintf(out, "\n  %-3s %-22s %-6s %13s %13s %12s   %s\n", "", "parameter", "space", "start", "fitted", "std error",
-          "95 % interval");
+  if (!r->converged) {
+    fputs("  NOT CONVERGED: the values below are the last iterate, not a fit; their errors are not meaningful\n",
+          out);
+  }
+  fprintf(out, "\n  %-3s %-22s %-6s %13s %13s %12s   %s\n", "", "parameter", "space", "start",
+          r->converged ? "fitted" : "last", "std error", "95 % interval");
   for (int j = 0; j < r->n_params; j++) {
     fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j), space_name(r->space[j]),
             s->fp[j].start, r->value[j]);

@@ -912,8 +912,11 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
     rc = VSC_OK;
     memset(err, 0, sizeof *err);
   } else {
-    rc = fit_error(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", vsc_fit_reason_string(best.reason),
-                   r->note[0] ? ": " : "", r->note);
+    const char *why = vsc_fit_reason_string(best.reason);
+    if (strncmp(why, "not converged: ", 15) == 0) {
+      why += 15;
+    }
+    rc = fit_error(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", why, r->note[0] ? "; " : "", r->note);
   }
 done:
   gsl_matrix_free(covar);
