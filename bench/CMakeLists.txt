@@ -5,3 +5,9 @@ target_compile_options(bench_run PRIVATE -Wall -Wextra)
 add_executable(bench_fit bench_fit.c)
 target_link_libraries(bench_fit PRIVATE viscodea_static)
 target_compile_options(bench_fit PRIVATE -Wall -Wextra)
+
+# Not a timing: the statistical check of the fit's standard errors and
+# intervals over many noise realisations (docs/fit.md), too slow for ctest.
+add_executable(fit_calibration fit_calibration.c)
+target_link_libraries(fit_calibration PRIVATE viscodea_static)
+target_compile_options(fit_calibration PRIVATE -Wall -Wextra)
