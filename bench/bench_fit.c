@@ -20,8 +20,12 @@ static double clock_s(clockid_t id) {
 
 /* Wall time, and the process's CPU time: on a shared machine the second is
  * the one that does not depend on the other jobs. */
-static double now_s(void) { return clock_s(CLOCK_MONOTONIC); }
-static double cpu_s(void) { return clock_s(CLOCK_PROCESS_CPUTIME_ID); }
+static double now_s(void) {
+  return clock_s(CLOCK_MONOTONIC);
+}
+static double cpu_s(void) {
+  return clock_s(CLOCK_PROCESS_CPUTIME_ID);
+}
 
 /* Deterministic Gaussian noise (64-bit LCG, Box-Muller). */
 static double gaussian(unsigned long long *s) {
@@ -103,7 +107,8 @@ int main(void) {
     one = dt < one ? dt : one;
   }
   const double one_cpu = (cpu_s() - c0) / 20;
-  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"cpu_seconds\":%.6g,"
+  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"cpu_seconds\":"
+         "%.6g,"
          "\"iterations\":%d,\"evaluations\":%ld,\"cpu_seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,"
          "\"one_run_cpu_seconds\":%.6g,\"rms\":%.4g,\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
          N, best, best_cpu, rep.iterations, rep.evaluations, best_cpu / (double)rep.evaluations, one, one_cpu,

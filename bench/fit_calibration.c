@@ -80,7 +80,8 @@ int main(int argc, char **argv) {
   printf("%d of %d fits converged\n", ok, R);
   for (int j = 0; j < 2 && ok > 1; j++) {
     const double mean = sum[j] / ok;
-    printf("%-15s truth %g  mean %.6g  spread (sd) %.4g  mean reported std error %.4g  95 %% intervals covering the "
+    printf("%-15s truth %g  mean %.6g  spread (sd) %.4g  mean reported std error %.4g  95 %% intervals "
+           "covering the "
            "truth %d/%d\n",
            keys[j], truth[j], mean, sqrt((sum2[j] - ok * mean * mean) / (ok - 1)), se[j] / ok, cover[j], ok);
   }

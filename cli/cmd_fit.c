@@ -47,10 +47,10 @@ typedef struct override {
 
 typedef struct dataset {
   char name[VSC_NAME_MAX];
-  int line;        /* of its [dataset.NAME] header; 0: from the command line */
-  char *file;      /* as given; resolved against the config's folder in path */
-  char *path;      /* the file to read */
-  int file_line;   /* line of "file = ...", 0 from the command line */
+  int line;      /* of its [dataset.NAME] header; 0: from the command line */
+  char *file;    /* as given; resolved against the config's folder in path */
+  char *path;    /* the file to read */
+  int file_line; /* line of "file = ...", 0 from the command line */
   override *ovs;
   int n_ovs, cap_ovs;
   vsc_config cfg;
@@ -278,7 +278,8 @@ static int parse_args(int argc, char **argv, fit_args *a) {
     return CLI_EXIT_OK;
   }
   if (a->config == NULL) {
-    cli_errorf("fit: no configuration file; usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...]");
+    cli_errorf(
+        "fit: no configuration file; usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...]");
     return CLI_EXIT_USAGE;
   }
   if (a->n_frees == 0) {
@@ -374,8 +375,9 @@ static int parse_bound(fit_state *s, const char *arg) {
   const char *eq = strchr(arg, '=');
   const char *colon = eq ? strchr(eq + 1, ':') : NULL;
   if (eq == NULL || colon == NULL || eq == arg || (size_t)(eq - arg) >= 96) {
-    cli_errorf("fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
-               arg);
+    cli_errorf(
+        "fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
+        arg);
     return CLI_EXIT_USAGE;
   }
   char key[96];
@@ -446,7 +448,8 @@ static int valid_name(const char *name) {
   }
   for (const char *p = name; *p; p++) {
     const char c = *p;
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) {
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+          c == '-')) {
       return 0;
     }
   }
@@ -454,8 +457,8 @@ static int valid_name(const char *name) {
 }
 
 /* cli_config_extra handler for [dataset.NAME]. */
-static int on_dataset_entry(void *user, const char *section, const char *key, const char *value, int line, char *msg,
-                            size_t n) {
+static int on_dataset_entry(void *user, const char *section, const char *key, const char *value, int line,
+                            char *msg, size_t n) {
   fit_state *s = user;
   const char *name = section + strlen(DATASET_PREFIX);
   dataset *d = find_dataset(s, name);
@@ -491,7 +494,9 @@ static int on_dataset_entry(void *user, const char *section, const char *key, co
   const char *dot = strrchr(key, '.');
   if (dot == NULL || dot == key || dot[1] == '\0' || (size_t)(dot - key) >= 96 || strlen(dot + 1) >= 96 ||
       strlen(value) >= 256) {
-    cli_msgf(msg, n, "expected 'file = DATA.csv' or an override 'SECTION.KEY = VALUE' (e.g. electrode.thickness = 0)");
+    cli_msgf(
+        msg, n,
+        "expected 'file = DATA.csv' or an override 'SECTION.KEY = VALUE' (e.g. electrode.thickness = 0)");
     return -1;
   }
   override o;
@@ -617,7 +622,8 @@ static int load_config(fit_state *s) {
     print_diagnostic(s->a.config, msg);
     return rc;
   }
-  if ((rc = slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg, sizeof msg)) != 0) {
+  if ((rc = slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg, sizeof msg)) !=
+      0) {
     print_diagnostic(s->a.config, msg);
     return rc;
   }
@@ -643,8 +649,10 @@ static int build_datasets(fit_state *s) {
       char dotted[200];
       snprintf(dotted, sizeof dotted, "%s.%s", o->section, o->key);
       if (find_free(s, dotted)) {
-        fprintf(stderr, "%s:%d: [dataset.%s] %s: is a --free parameter, shared by every dataset; a dataset "
-                "cannot override it\n", s->a.config, o->line, d->name, dotted);
+        fprintf(stderr,
+                "%s:%d: [dataset.%s] %s: is a --free parameter, shared by every dataset; a dataset "
+                "cannot override it\n",
+                s->a.config, o->line, d->name, dotted);
         return CLI_EXIT_USAGE;
       }
       vsc_error err;
@@ -676,7 +684,9 @@ static int build_datasets(fit_state *s) {
 
 /* ---- data files ------------------------------------------------------------- */
 
-static const char *kind_name(vsc_fit_data_kind k) { return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima"; }
+static const char *kind_name(vsc_fit_data_kind k) {
+  return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima";
+}
 
 static int col_any(const cli_csv_table *t, const char *a, const char *b) {
   const int i = cli_csv_column(t, a);
@@ -719,14 +729,16 @@ static int read_data(fit_state *s, dataset *d) {
   char cols[256];
   list_columns(t, cols, sizeof cols);
   if (ccol >= 0 && tcol >= 0) {
-    fprintf(stderr, "%s:%d: both 'time' and 'cycle' columns: a file is either a time history (time, "
-            "areal_strain) or per-cycle maxima (cycle, max_strain)\n", d->path, t->header_line);
+    fprintf(stderr,
+            "%s:%d: both 'time' and 'cycle' columns: a file is either a time history (time, "
+            "areal_strain) or per-cycle maxima (cycle, max_strain)\n",
+            d->path, t->header_line);
     return CLI_EXIT_USAGE;
   }
   if (ccol >= 0 || mcol >= 0) {
     if (ccol < 0 || mcol < 0) {
-      fprintf(stderr, "%s:%d: per-cycle maxima need the columns 'cycle' and 'max_strain'; found: %s\n", d->path,
-              t->header_line, cols);
+      fprintf(stderr, "%s:%d: per-cycle maxima need the columns 'cycle' and 'max_strain'; found: %s\n",
+              d->path, t->header_line, cols);
       return CLI_EXIT_USAGE;
     }
     d->kind = VSC_FIT_CYCLE_MAX;
@@ -734,7 +746,8 @@ static int read_data(fit_state *s, dataset *d) {
     ycol = mcol;
   } else if (tcol >= 0 || scol >= 0) {
     if (tcol < 0 || scol < 0) {
-      fprintf(stderr, "%s:%d: a time history needs the columns 'time' (or 'time_s') and 'areal_strain'; found: %s\n",
+      fprintf(stderr,
+              "%s:%d: a time history needs the columns 'time' (or 'time_s') and 'areal_strain'; found: %s\n",
               d->path, t->header_line, cols);
       return CLI_EXIT_USAGE;
     }
@@ -743,8 +756,10 @@ static int read_data(fit_state *s, dataset *d) {
     ycol = scol;
     d->vcol = col_any(t, "voltage", "voltage_V");
   } else {
-    fprintf(stderr, "%s:%d: expected the columns 'time,areal_strain' (a time history) or 'cycle,max_strain' "
-            "(per-cycle maxima); found: %s\n", d->path, t->header_line, cols);
+    fprintf(stderr,
+            "%s:%d: expected the columns 'time,areal_strain' (a time history) or 'cycle,max_strain' "
+            "(per-cycle maxima); found: %s\n",
+            d->path, t->header_line, cols);
     return CLI_EXIT_USAGE;
   }
   d->n = t->n_rows;
@@ -767,13 +782,14 @@ static int read_data(fit_state *s, dataset *d) {
       return CLI_EXIT_USAGE;
     }
     if (d->kind == VSC_FIT_HISTORY && (d->x[i] < 0.0 || d->x[i] > period * cycles)) {
-      fprintf(stderr, "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycles of %.10g s)\n",
+      fprintf(stderr,
+              "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycles of %.10g s)\n",
               d->path, line, d->x[i], period * cycles, cycles, period);
       return CLI_EXIT_USAGE;
     }
     if (d->kind == VSC_FIT_CYCLE_MAX && (d->x[i] != floor(d->x[i]) || d->x[i] < 1.0 || d->x[i] > cycles)) {
-      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (voltage.cycles)\n", d->path, line,
-              d->x[i], cycles);
+      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (voltage.cycles)\n", d->path,
+              line, d->x[i], cycles);
       return CLI_EXIT_USAGE;
     }
   }
@@ -808,10 +824,12 @@ static int check_voltage(const dataset *d) {
     const double vd = d->table->values[i * d->table->n_cols + (size_t)d->vcol];
     const double vm = rows[i * cols + 1];
     if (fabs(vd - vm) > tol) {
-      fprintf(stderr, "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V, ramp %g V/s) "
-              "gives %.6g V there (tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
-              d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform), d->cfg.voltage.peak_V,
-              d->cfg.voltage.ramp_V_per_s, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
+      fprintf(
+          stderr,
+          "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V, ramp %g V/s) "
+          "gives %.6g V there (tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
+          d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform),
+          d->cfg.voltage.peak_V, d->cfg.voltage.ramp_V_per_s, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
       out = CLI_EXIT_USAGE;
       break;
     }
@@ -824,7 +842,8 @@ static int check_voltage(const dataset *d) {
 
 static int on_progress(const vsc_fit_progress *p, void *user) {
   const fit_state *s = user;
-  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, s->a.prm.starts, p->iteration, p->rms);
+  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, s->a.prm.starts, p->iteration,
+          p->rms);
   for (int j = 0; j < p->n_params; j++) {
     fprintf(stderr, " %s=%.6g", p->keys[j], p->values[j]);
   }
@@ -858,11 +877,11 @@ static int setup_fit(fit_state *s) {
   }
   if (total <= (size_t)s->n_fp) {
     if (s->n_ds == 1) {
-      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path, total,
-              total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
+      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path,
+              total, total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
     } else {
-      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds, s->n_fp,
-                 s->n_fp + 1);
+      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds,
+                 s->n_fp, s->n_fp + 1);
     }
     return CLI_EXIT_USAGE;
   }
@@ -887,7 +906,9 @@ static int setup_fit(fit_state *s) {
 
 /* ---- outputs ------------------------------------------------------------------------ */
 
-static const char *space_name(vsc_fit_space sp) { return sp == VSC_FIT_LOG ? "log" : "linear"; }
+static const char *space_name(vsc_fit_space sp) {
+  return sp == VSC_FIT_LOG ? "log" : "linear";
+}
 
 static double dataset_rms(const fit_state *s, int i) {
   size_t n = 0;
@@ -910,27 +931,32 @@ static void report_text(FILE *out, const fit_state *s) {
   fprintf(out, "  %-16s %7s  %-13s %12s  %s\n", "dataset", "points", "kind", "rms", "file");
   for (int i = 0; i < s->n_ds; i++) {
     const dataset *d = &s->ds[i];
-    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, kind_name(d->kind), dataset_rms(s, i), d->path);
+    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, kind_name(d->kind), dataset_rms(s, i),
+            d->path);
     for (int k = 0; k < d->n_ovs; k++) {
       fprintf(out, "%s%s.%s=%s", k ? ", " : "  (", d->ovs[k].section, d->ovs[k].key, d->ovs[k].value);
     }
     fputs(d->n_ovs ? ")\n" : "\n", out);
   }
   fprintf(out, "\n%s\n", r->converged ? vsc_fit_reason_string(r->reason) : vsc_fit_reason_string(r->reason));
-  fprintf(out, "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
-          "%ld failed\n", r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts,
-          r->starts_converged, r->evaluations, r->failed_evaluations);
-  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms, r->sigma,
-          r->dof);
+  fprintf(
+      out,
+      "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
+      "%ld failed\n",
+      r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts, r->starts_converged,
+      r->evaluations, r->failed_evaluations);
+  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms,
+          r->sigma, r->dof);
   if (!r->converged) {
-    fputs("  NOT CONVERGED: the values below are the last iterate, not a fit; their errors are not meaningful\n",
+    fputs("  NOT CONVERGED: the values below are the last iterate, not a fit; their errors are not "
+          "meaningful\n",
           out);
   }
   fprintf(out, "\n  %-3s %-22s %-6s %13s %13s %12s   %s\n", "", "parameter", "space", "start",
           r->converged ? "fitted" : "last", "std error", "95 % interval");
   for (int j = 0; j < r->n_params; j++) {
-    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j), space_name(r->space[j]),
-            s->fp[j].start, r->value[j]);
+    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j),
+            space_name(r->space[j]), s->fp[j].start, r->value[j]);
     if (r->identifiable[j]) {
       fprintf(out, "%12.4g   [%.6g, %.6g]\n", r->std_error[j], r->ci_low[j], r->ci_high[j]);
     } else {
@@ -1018,7 +1044,8 @@ static cJSON *report_json(const fit_state *s) {
     ok = dj != NULL && cJSON_AddItemToArray(ds, dj);
     ok = ok && cJSON_AddStringToObject(dj, "name", d->name) != NULL;
     ok = ok && cJSON_AddStringToObject(dj, "file", d->path) != NULL;
-    ok = ok && cJSON_AddStringToObject(dj, "kind", d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max") != NULL;
+    ok = ok &&
+         cJSON_AddStringToObject(dj, "kind", d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max") != NULL;
     ok = ok && cJSON_AddNumberToObject(dj, "points", (double)d->n) != NULL;
     ok = ok && cli_json_add_number(dj, "rms", dataset_rms(s, i)) == 0;
     cJSON *ov = cJSON_AddObjectToObject(dj, "overrides");
@@ -1050,10 +1077,10 @@ static char *fitted_ini(const fit_state *s) {
   const vsc_fit_report *r = vsc_fit_get_report(s->fit);
   const int nv = r->n_params + s->a.n_sets;
   cli_ini_value *vals = calloc((size_t)nv + 1, sizeof *vals);
-  char (*secs)[96] = calloc((size_t)nv + 1, sizeof *secs);
-  char (*keys)[96] = calloc((size_t)nv + 1, sizeof *keys);
-  char (*texts)[40] = calloc((size_t)nv + 1, sizeof *texts);
-  char (*notes)[200] = calloc((size_t)nv + 1, sizeof *notes);
+  char(*secs)[96] = calloc((size_t)nv + 1, sizeof *secs);
+  char(*keys)[96] = calloc((size_t)nv + 1, sizeof *keys);
+  char(*texts)[40] = calloc((size_t)nv + 1, sizeof *texts);
+  char(*notes)[200] = calloc((size_t)nv + 1, sizeof *notes);
   char *out = NULL;
   char preamble[1024];
   if (!vals || !secs || !keys || !texts || !notes) {
@@ -1093,7 +1120,8 @@ static char *fitted_ini(const fit_state *s) {
       snprintf(notes[k], sizeof notes[k], "fitted: std error %.3g, 95 %% interval [%.6g, %.6g]; start %.6g",
                r->std_error[j], r->ci_low[j], r->ci_high[j], s->fp[j].start);
     } else {
-      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g", s->fp[j].start);
+      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g",
+               s->fp[j].start);
     }
     vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
     k++;
@@ -1101,11 +1129,11 @@ static char *fitted_ini(const fit_state *s) {
   size_t used = (size_t)snprintf(preamble, sizeof preamble,
                                  "Fitted by viscodea %s: viscodea fit %s (%s, %d iterations)\n"
                                  "residual rms %.4e over %zu points of %d dataset(s):",
-                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations, r->rms,
-                                 r->n_points, s->n_ds);
+                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations,
+                                 r->rms, r->n_points, s->n_ds);
   for (int i = 0; i < s->n_ds && used < sizeof preamble; i++) {
-    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "", s->ds[i].name,
-                             s->ds[i].path);
+    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "",
+                             s->ds[i].name, s->ds[i].path);
   }
   if (used < sizeof preamble) {
     snprintf(preamble + used, sizeof preamble - used,
@@ -1176,7 +1204,7 @@ static int emit(fit_state *s, int converged) {
   }
   cli_fit_panel *panels = NULL;
   cli_fit_plot plot = {NULL, 0, NULL};
-  char (*titles)[160] = NULL;
+  char(*titles)[160] = NULL;
   if (s->a.plot && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
     panels = calloc((size_t)s->n_ds, sizeof *panels);
     titles = calloc((size_t)s->n_ds, sizeof *titles);
@@ -1191,9 +1219,10 @@ static int emit(fit_state *s, int converged) {
     for (int i = 0; i < s->n_ds; i++) {
       size_t n = 0;
       const double *m = vsc_fit_dataset_model(s->fit, i, &n);
-      snprintf(titles[i], sizeof titles[i], "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path, dataset_rms(s, i));
-      panels[i] = (cli_fit_panel){titles[i], s->ds[i].kind == VSC_FIT_HISTORY ? "time [s]" : "cycle", s->ds[i].x,
-                                  s->ds[i].y, m, n};
+      snprintf(titles[i], sizeof titles[i], "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path,
+               dataset_rms(s, i));
+      panels[i] = (cli_fit_panel){
+          titles[i], s->ds[i].kind == VSC_FIT_HISTORY ? "time [s]" : "cycle", s->ds[i].x, s->ds[i].y, m, n};
     }
     plot = (cli_fit_plot){panels, (size_t)s->n_ds, cli_fit_plot_device(s->a.plot)};
     outs[n_outs++] = (cli_output){s->a.plot, cli_fit_plot_write, &plot, NULL};

@@ -15,7 +15,9 @@
 /* Longest column name kept. */
 #define NAME_MAX_LEN 256
 
-static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+static int is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 static int failf(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static int failf(char *msg, size_t n, const char *fmt, ...) {
@@ -107,16 +109,18 @@ static int parse_header(parser *ps, const char *b, const char *e, int line) {
       ne--;
     }
     if (memchr(nb, '"', (size_t)(ne - nb)) != NULL) {
-      return failf(ps->msg, ps->n, "%s:%d: header column %zu: quotes only around a whole name", ps->label, line,
-                   c + 1);
+      return failf(ps->msg, ps->n, "%s:%d: header column %zu: quotes only around a whole name", ps->label,
+                   line, c + 1);
     }
     if (ne == nb) {
-      return failf(ps->msg, ps->n, "%s:%d: header column %zu has no name (the first line that is not blank or "
-                   "'#' is the header: column names separated by commas)", ps->label, line, c + 1);
+      return failf(ps->msg, ps->n,
+                   "%s:%d: header column %zu has no name (the first line that is not blank or "
+                   "'#' is the header: column names separated by commas)",
+                   ps->label, line, c + 1);
     }
     if (ne - nb > NAME_MAX_LEN) {
-      return failf(ps->msg, ps->n, "%s:%d: header column %zu: name longer than %d characters", ps->label, line,
-                   c + 1, NAME_MAX_LEN);
+      return failf(ps->msg, ps->n, "%s:%d: header column %zu: name longer than %d characters", ps->label,
+                   line, c + 1, NAME_MAX_LEN);
     }
     t->names[c] = malloc((size_t)(ne - nb) + 1);
     if (t->names[c] == NULL) {
@@ -169,8 +173,8 @@ static int parse_row(parser *ps, const char *b, const char *e, int line) {
       for (const char *p = cb; p < e; p++) {
         got += *p == ',';
       }
-      return failf(ps->msg, ps->n, "%s:%d: %zu cells, but the header (line %d) has %zu columns", ps->label, line,
-                   got + 1, t->header_line, t->n_cols);
+      return failf(ps->msg, ps->n, "%s:%d: %zu cells, but the header (line %d) has %zu columns", ps->label,
+                   line, got + 1, t->header_line, t->n_cols);
     }
     const char *vb = cb;
     const char *ve = ce;
@@ -182,7 +186,8 @@ static int parse_row(parser *ps, const char *b, const char *e, int line) {
                    t->names[c]);
     }
     if (ve - vb >= CELL_MAX) {
-      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a number", ps->label, line, t->names[c], shown);
+      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a number", ps->label, line, t->names[c],
+                   shown);
     }
     char cell[CELL_MAX];
     memcpy(cell, vb, (size_t)(ve - vb));
@@ -191,11 +196,12 @@ static int parse_row(parser *ps, const char *b, const char *e, int line) {
     char *end = NULL;
     const double v = strtod(cell, &end);
     if (end == cell || *end != '\0') {
-      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a number", ps->label, line, t->names[c], shown);
+      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a number", ps->label, line, t->names[c],
+                   shown);
     }
     if (!isfinite(v)) {
-      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a finite number", ps->label, line, t->names[c],
-                   shown);
+      return failf(ps->msg, ps->n, "%s:%d: column '%s': '%s' is not a finite number", ps->label, line,
+                   t->names[c], shown);
     }
     row[c++] = v;
     if (ce == e) {
@@ -204,8 +210,9 @@ static int parse_row(parser *ps, const char *b, const char *e, int line) {
     cb = ce + 1;
   }
   if (c < t->n_cols) {
-    return failf(ps->msg, ps->n, "%s:%d: %zu cell(s), but the header (line %d) has %zu columns (missing '%s')",
-                 ps->label, line, c, t->header_line, t->n_cols, t->names[c]);
+    return failf(ps->msg, ps->n,
+                 "%s:%d: %zu cell(s), but the header (line %d) has %zu columns (missing '%s')", ps->label,
+                 line, c, t->header_line, t->n_cols, t->names[c]);
   }
   t->lines[t->n_rows++] = line;
   return 0;
@@ -250,7 +257,8 @@ int cli_csv_parse(const char *text, size_t len, const char *label, cli_csv_table
     rc = ps.t->names == NULL ? parse_header(&ps, tb, te, line) : parse_row(&ps, tb, te, line);
   }
   if (rc == 0 && ps.t->names == NULL) {
-    rc = failf(msg, n, "%s: no header line: expected column names separated by commas, e.g. 'time,areal_strain'",
+    rc = failf(msg, n,
+               "%s: no header line: expected column names separated by commas, e.g. 'time,areal_strain'",
                label);
   } else if (rc == 0 && ps.t->n_rows == 0) {
     rc = failf(msg, n, "%s:%d: a header but no data rows", label, ps.t->header_line);

@@ -46,7 +46,9 @@ static void putf(sbuf *b, const char *fmt, ...) {
   }
 }
 
-static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+static int is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 /* One line of the input, classified as the configuration reader does. */
 typedef struct ini_line {
@@ -116,8 +118,8 @@ static void put_value(sbuf *b, size_t indent, const char *indent_text, const cli
   put(b, "\n", 1);
 }
 
-int cli_ini_rewrite(const char *text, size_t len, const char *drop_prefix, const cli_ini_value *vals, size_t n_vals,
-                    const char *preamble, char **out) {
+int cli_ini_rewrite(const char *text, size_t len, const char *drop_prefix, const cli_ini_value *vals,
+                    size_t n_vals, const char *preamble, char **out) {
   *out = NULL;
   sbuf b = {NULL, 0, 0, 0};
   put(&b, "", 0);

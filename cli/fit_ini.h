@@ -23,7 +23,7 @@ typedef struct cli_ini_value {
  *   - preamble (if not NULL) comes first, each of its lines as a "; " comment.
  * Returns 0 and *out (NUL-terminated, the caller frees), or -1 when out of
  * memory. */
-int cli_ini_rewrite(const char *text, size_t len, const char *drop_prefix, const cli_ini_value *vals, size_t n_vals,
-                    const char *preamble, char **out);
+int cli_ini_rewrite(const char *text, size_t len, const char *drop_prefix, const cli_ini_value *vals,
+                    size_t n_vals, const char *preamble, char **out);
 
 #endif /* VISCODEA_CLI_FIT_INI_H */

@@ -6,10 +6,10 @@
 
 #include <math.h>
 #include <plplot.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 const char *cli_fit_plot_device(const char *path) {
   const char *dot = strrchr(path, '.');

@@ -156,7 +156,9 @@ void vsc_fit_free(vsc_fit *fit) {
 
 /* ---- set-up ------------------------------------------------------------ */
 
-static double run_end_s(const vsc_config *cfg) { return vsc_config_period_s(cfg) * cfg->voltage.cycles; }
+static double run_end_s(const vsc_config *cfg) {
+  return vsc_config_period_s(cfg) * cfg->voltage.cycles;
+}
 
 static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_kind kind, const double *x,
                         const double *y, size_t n, vsc_error *err) {
@@ -166,21 +168,24 @@ static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_ki
   const double t_end = run_end_s(cfg);
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]) || !isfinite(y[i])) {
-      return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: x = %g, y = %g: values must be finite", name,
-                       i, x[i], y[i]);
+      return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: x = %g, y = %g: values must be finite",
+                       name, i, x[i], y[i]);
     }
     if (i > 0 && !(x[i] > x[i - 1])) {
-      return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: %s %.17g after %.17g: must increase strictly",
-                       name, i, kind == VSC_FIT_HISTORY ? "time" : "cycle", x[i], x[i - 1]);
+      return fit_error(err, VSC_EINVAL, "",
+                       "dataset '%s', point %zu: %s %.17g after %.17g: must increase strictly", name, i,
+                       kind == VSC_FIT_HISTORY ? "time" : "cycle", x[i], x[i - 1]);
     }
     if (kind == VSC_FIT_HISTORY) {
       if (x[i] < 0.0 || x[i] > t_end) {
-        return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: time %.17g s is outside the run [0, %.17g] s",
-                         name, i, x[i], t_end);
+        return fit_error(err, VSC_EINVAL, "",
+                         "dataset '%s', point %zu: time %.17g s is outside the run [0, %.17g] s", name, i,
+                         x[i], t_end);
       }
     } else if (x[i] != floor(x[i]) || x[i] < 1.0 || x[i] > cfg->voltage.cycles) {
-      return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: cycle %g must be a whole number in 1 .. %d",
-                       name, i, x[i], cfg->voltage.cycles);
+      return fit_error(err, VSC_EINVAL, "",
+                       "dataset '%s', point %zu: cycle %g must be a whole number in 1 .. %d", name, i, x[i],
+                       cfg->voltage.cycles);
     }
   }
   return VSC_OK;
@@ -253,8 +258,8 @@ static int check_key_in(const fit_param *fp, const fit_dataset *ds, double *valu
   return VSC_OK;
 }
 
-int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space, double lower, double upper,
-                          vsc_error *err) {
+int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space, double lower,
+                          double upper, vsc_error *err) {
   if (fit == NULL || dotted_key == NULL) {
     return fit_error(err, VSC_EINVAL, "", "vsc_fit_add_parameter: NULL argument");
   }
@@ -283,8 +288,8 @@ int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space sp
     if (rc != VSC_OK) {
       return rc;
     }
-    return fit_error(err, VSC_EINVAL, dotted_key, "%s is not a real-valued key (integers and choices cannot be fitted)",
-                     dotted_key);
+    return fit_error(err, VSC_EINVAL, dotted_key,
+                     "%s is not a real-valued key (integers and choices cannot be fitted)", dotted_key);
   }
   if (fit->n_ds > 0) {
     fit_param tmp;
@@ -301,8 +306,8 @@ int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space sp
   const int has_lo = !isnan(lower) && lower > -INFINITY;
   const int has_hi = !isnan(upper) && upper < INFINITY;
   if (has_lo && has_hi && !(lower < upper)) {
-    return fit_error(err, VSC_EINVAL, dotted_key, "%s: lower bound %g must be below the upper bound %g", dotted_key,
-                     lower, upper);
+    return fit_error(err, VSC_EINVAL, dotted_key, "%s: lower bound %g must be below the upper bound %g",
+                     dotted_key, lower, upper);
   }
   fit_param *fp = &fit->par[fit->n_par];
   memset(fp, 0, sizeof *fp);
@@ -323,7 +328,8 @@ int vsc_fit_set_params(vsc_fit *fit, const vsc_fit_params *p, vsc_error *err) {
     return fit_error(err, VSC_EINVAL, "", "vsc_fit_set_params: NULL argument");
   }
   if (p->max_iterations < 1) {
-    return fit_error(err, VSC_EINVAL, "max_iterations", "max_iterations = %d: must be >= 1", p->max_iterations);
+    return fit_error(err, VSC_EINVAL, "max_iterations", "max_iterations = %d: must be >= 1",
+                     p->max_iterations);
   }
   if (!(p->xtol > 0.0 && p->xtol < 1.0)) {
     return fit_error(err, VSC_EINVAL, "xtol", "xtol = %g: must be in (0, 1)", p->xtol);
@@ -361,7 +367,9 @@ static double p_of_g(const fit_param *fp, double g) {
   return fp->space == VSC_FIT_LOG ? exp(g) : g * fp->scale;
 }
 
-static double logistic(double u) { return u >= 0.0 ? 1.0 / (1.0 + exp(-u)) : exp(u) / (1.0 + exp(u)); }
+static double logistic(double u) {
+  return u >= 0.0 ? 1.0 / (1.0 + exp(-u)) : exp(u) / (1.0 + exp(u));
+}
 
 static double g_of_u(const fit_param *fp, double u, double *dg_du) {
   if (fp->has_lo && fp->has_hi) {
@@ -422,13 +430,14 @@ static int prepare_params(vsc_fit *fit, vsc_error *err) {
       space = fp->p0 > 0.0 ? VSC_FIT_LOG : VSC_FIT_LINEAR;
     }
     if (space == VSC_FIT_LOG && !(fp->p0 > 0.0)) {
-      return fit_error(err, VSC_EINVAL, fp->key, "free parameter %s = %g: log space needs a positive start", fp->key,
-                       fp->p0);
+      return fit_error(err, VSC_EINVAL, fp->key, "free parameter %s = %g: log space needs a positive start",
+                       fp->key, fp->p0);
     }
     fp->scale = fp->p0 != 0.0 ? fabs(fp->p0) : 1.0;
     if ((fp->has_lo && !(fp->p0 > fp->lower)) || (fp->has_hi && !(fp->p0 < fp->upper))) {
-      return fit_error(err, VSC_EINVAL, fp->key, "free parameter %s: start %g is not strictly inside its bounds [%g, %g]",
-                       fp->key, fp->p0, fp->lower, fp->upper);
+      return fit_error(err, VSC_EINVAL, fp->key,
+                       "free parameter %s: start %g is not strictly inside its bounds [%g, %g]", fp->key,
+                       fp->p0, fp->lower, fp->upper);
     }
     /* resolve AUTO once; the caller's choice stays in fp->space for the next run */
     fit_param resolved = *fp;
@@ -466,7 +475,8 @@ typedef struct eval_ctx {
 /* Simulate dataset ds with the parameters p (physical); model[i] gets the
  * simulated value at each point (NaN where the run ended early). Returns
  * VSC_OK when every point was simulated. */
-static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, double *model, vsc_error *err) {
+static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, double *model,
+                    vsc_error *err) {
   vsc_config cfg = ds->cfg;
   for (int j = 0; j < fit->n_par; j++) {
     int rc = vsc_config_set_number(&cfg, fit->par[j].key, p[j], err);
@@ -593,7 +603,9 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
       }
     }
     for (size_t i = 0; i < n; i++) {
-      const double d = (okp && okm) ? (rp[i] - rm[i]) / (2.0 * h) : okp ? (rp[i] - r0[i]) / h : (r0[i] - rm[i]) / h;
+      const double d = (okp && okm) ? (rp[i] - rm[i]) / (2.0 * h)
+                       : okp        ? (rp[i] - r0[i]) / h
+                                    : (r0[i] - rm[i]) / h;
       gsl_matrix_set(J, i, (size_t)j, d);
     }
   }
@@ -656,7 +668,8 @@ static int one_start(vsc_fit *fit, int start, const double *u0, gsl_multifit_nli
     if (status == GSL_ENOPROG) {
       /* No reducing step: converged if the tests hold here, else stuck. */
       int info = 0;
-      if (gsl_multifit_nlinear_test(fit->prm.xtol, fit->prm.gtol, 0.0, &info, w) == GSL_SUCCESS && info != 0) {
+      if (gsl_multifit_nlinear_test(fit->prm.xtol, fit->prm.gtol, 0.0, &info, w) == GSL_SUCCESS &&
+          info != 0) {
         out->converged = 1;
         out->reason = info == 1 ? VSC_FIT_SMALL_STEP : VSC_FIT_SMALL_GRADIENT;
       } else {
@@ -766,8 +779,8 @@ static void errors(vsc_fit *fit, const start_outcome *best, gsl_matrix *covar) {
   }
   size_t used = strlen(r->note);
   if (!cov_ok) {
-    used += (size_t)snprintf(r->note + used, sizeof r->note - used, "%sno Jacobian at the solution: no errors",
-                             used ? "; " : "");
+    used += (size_t)snprintf(r->note + used, sizeof r->note - used,
+                             "%sno Jacobian at the solution: no errors", used ? "; " : "");
   }
   if (dependent && used < sizeof r->note) {
     used += (size_t)snprintf(r->note + used, sizeof r->note - used,
@@ -775,7 +788,8 @@ static void errors(vsc_fit *fit, const start_outcome *best, gsl_matrix *covar) {
                              used ? "; " : "", dependent);
   }
   if (at_bound && used < sizeof r->note) {
-    snprintf(r->note + used, sizeof r->note - used, "%s%d parameter(s) at a bound", used ? "; " : "", at_bound);
+    snprintf(r->note + used, sizeof r->note - used, "%s%d parameter(s) at a bound", used ? "; " : "",
+             at_bound);
   }
 }
 
@@ -916,7 +930,8 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
     if (strncmp(why, "not converged: ", 15) == 0) {
       why += 15;
     }
-    rc = fit_error(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", why, r->note[0] ? "; " : "", r->note);
+    rc = fit_error(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", why, r->note[0] ? "; " : "",
+                   r->note);
   }
 done:
   gsl_matrix_free(covar);
@@ -929,15 +944,21 @@ done:
 
 /* ---- results --------------------------------------------------------------- */
 
-const vsc_fit_report *vsc_fit_get_report(const vsc_fit *fit) { return fit ? &fit->rep : NULL; }
+const vsc_fit_report *vsc_fit_get_report(const vsc_fit *fit) {
+  return fit ? &fit->rep : NULL;
+}
 
-int vsc_fit_n_params(const vsc_fit *fit) { return fit ? fit->n_par : 0; }
+int vsc_fit_n_params(const vsc_fit *fit) {
+  return fit ? fit->n_par : 0;
+}
 
 const char *vsc_fit_param_key(const vsc_fit *fit, int i) {
   return (fit && i >= 0 && i < fit->n_par) ? fit->par[i].key : NULL;
 }
 
-int vsc_fit_n_datasets(const vsc_fit *fit) { return fit ? fit->n_ds : 0; }
+int vsc_fit_n_datasets(const vsc_fit *fit) {
+  return fit ? fit->n_ds : 0;
+}
 
 const char *vsc_fit_dataset_name(const vsc_fit *fit, int d) {
   return (fit && d >= 0 && d < fit->n_ds) ? fit->ds[d].name : NULL;

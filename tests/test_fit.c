@@ -32,7 +32,8 @@ static double volts_elastic(const vsc_config *c, double lam) {
 static double triangle(const vsc_config *c, double t) {
   const double period = 2.0 * c->voltage.peak_V / c->voltage.ramp_V_per_s;
   const double tc = fmod(t, period);
-  return tc <= 0.5 * period ? c->voltage.ramp_V_per_s * tc : c->voltage.peak_V - c->voltage.ramp_V_per_s * (tc - 0.5 * period);
+  return tc <= 0.5 * period ? c->voltage.ramp_V_per_s * tc
+                            : c->voltage.peak_V - c->voltage.ramp_V_per_s * (tc - 0.5 * period);
 }
 
 /* Deterministic Gaussian noise: a 64-bit LCG and Box-Muller. */
@@ -543,7 +544,8 @@ static void test_not_converged(void) {
   r = vsc_fit_get_report(f);
   CHECK(r->reason == VSC_FIT_STOPPED && log.calls == 2);
   vsc_fit_free(f);
-  CHECK(strcmp(vsc_fit_reason_string(VSC_FIT_NO_PROGRESS), "not converged: no step reduces the residual (trust region collapsed)") == 0);
+  CHECK(strcmp(vsc_fit_reason_string(VSC_FIT_NO_PROGRESS),
+               "not converged: no step reduces the residual (trust region collapsed)") == 0);
 }
 
 /* ---- bad input ------------------------------------------------------------------- */
@@ -559,17 +561,23 @@ static void test_bad_input(void) {
   CHECK(vsc_fit_new(&f, &e) == VSC_OK);
 
   const double t_nan[] = {1.0, NAN, 3.0};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_nan, y, 3, &e) == VSC_EINVAL && strstr(e.message, "point 1"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_nan, y, 3, &e) == VSC_EINVAL &&
+        strstr(e.message, "point 1"));
   const double y_inf[] = {0.1, 0.2, INFINITY};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y_inf, 3, &e) == VSC_EINVAL && strstr(e.message, "point 2"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y_inf, 3, &e) == VSC_EINVAL &&
+        strstr(e.message, "point 2"));
   const double t_back[] = {1.0, 3.0, 2.0};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_back, y, 3, &e) == VSC_EINVAL && strstr(e.message, "increase"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_back, y, 3, &e) == VSC_EINVAL &&
+        strstr(e.message, "increase"));
   const double t_late[] = {1.0, 65.0};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_late, y, 2, &e) == VSC_EINVAL && strstr(e.message, "outside"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t_late, y, 2, &e) == VSC_EINVAL &&
+        strstr(e.message, "outside"));
   const double cyc_frac[] = {1.0, 1.5};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_CYCLE_MAX, cyc_frac, y, 2, &e) == VSC_EINVAL && strstr(e.message, "whole"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_CYCLE_MAX, cyc_frac, y, 2, &e) == VSC_EINVAL &&
+        strstr(e.message, "whole"));
   const double cyc_big[] = {1.0, 3.0};
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_CYCLE_MAX, cyc_big, y, 2, &e) == VSC_EINVAL && strstr(e.message, "1 .. 2"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_CYCLE_MAX, cyc_big, y, 2, &e) == VSC_EINVAL &&
+        strstr(e.message, "1 .. 2"));
   CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 0, &e) == VSC_EINVAL);
   CHECK(vsc_fit_add_dataset(f, "", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_EINVAL);
   vsc_config bad = c;
@@ -579,7 +587,8 @@ static void test_bad_input(void) {
 
   CHECK(vsc_fit_run(f, &e) == VSC_EINVAL && strstr(e.message, "no dataset"));
   CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_OK);
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_EINVAL && strstr(e.message, "twice"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_EINVAL &&
+        strstr(e.message, "twice"));
   CHECK(vsc_fit_run(f, &e) == VSC_EINVAL && strstr(e.message, "no free parameter"));
 
   /* keys that cannot be fitted */
@@ -599,7 +608,8 @@ static void test_bad_input(void) {
   for (int j = 0; j < 4; j++) {
     CHECK(vsc_fit_add_parameter(f, keys[j], VSC_FIT_AUTO, NAN, NAN, &e) == VSC_OK);
   }
-  CHECK(vsc_fit_add_parameter(f, "equilibrium.mu", VSC_FIT_AUTO, NAN, NAN, &e) == VSC_EINVAL && strstr(e.message, "twice"));
+  CHECK(vsc_fit_add_parameter(f, "equilibrium.mu", VSC_FIT_AUTO, NAN, NAN, &e) == VSC_EINVAL &&
+        strstr(e.message, "twice"));
   CHECK(vsc_fit_run(f, &e) == VSC_EINVAL && strstr(e.message, "4 data point(s) for 4 free parameter(s)"));
   vsc_fit_free(f);
 

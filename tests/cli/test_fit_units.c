@@ -17,7 +17,8 @@ static void test_csv_good(void) {
   char msg[256];
   int rc = 0;
   /* BOM, CRLF, comments, blanks, quoted names, exponents, no final newline */
-  const char *text = "\xEF\xBB\xBF# exported\r\n\r\n \"time\" , areal_strain\r\n0, 1e-3\r\n# gap\r\n 2.5 ,-4E-2";
+  const char *text =
+      "\xEF\xBB\xBF# exported\r\n\r\n \"time\" , areal_strain\r\n0, 1e-3\r\n# gap\r\n 2.5 ,-4E-2";
   cli_csv_table *t = parse(text, &rc, msg, sizeof msg);
   CHECK(rc == 0 && t != NULL);
   if (t) {
@@ -77,7 +78,8 @@ static void test_csv_bad(void) {
     }
   }
   /* a NUL byte inside the text */
-  const char nul[] = "a\n1\n2\x00" "3\n";
+  const char nul[] = "a\n1\n2\x00"
+                     "3\n";
   char msg[256];
   cli_csv_table *t = NULL;
   CHECK(cli_csv_parse(nul, sizeof nul - 1, "f.csv", &t, msg, sizeof msg) == -1 && strstr(msg, "f.csv:3: ") &&
@@ -87,7 +89,8 @@ static void test_csv_bad(void) {
   strcpy(longcell, "a\n");
   memset(longcell + 2, '1', 1500);
   strcpy(longcell + 1502, "\n");
-  CHECK(cli_csv_parse(longcell, strlen(longcell), "f.csv", &t, msg, sizeof msg) == -1 && strstr(msg, "f.csv:2:"));
+  CHECK(cli_csv_parse(longcell, strlen(longcell), "f.csv", &t, msg, sizeof msg) == -1 &&
+        strstr(msg, "f.csv:2:"));
   free(longcell);
 }
 
