@@ -14,8 +14,10 @@ add_executable(viscodea_cli
   config_file.c
   csv_out.c
   csv_table.c
+  fit_data.c
   fit_ini.c
   fit_plot.c
+  fit_report.c
   json_out.c
   origins.c
   overrides.c

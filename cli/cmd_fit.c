@@ -22,8 +22,7 @@
 #include "atomic_file.h"
 #include "cli.h"
 #include "config_file.h"
-#include "csv_table.h"
-#include "fit_ini.h"
+#include "fit_cli.h"
 #include "fit_plot.h"
 #include "json_out.h"
 #include "overrides.h"
@@ -31,75 +30,66 @@
 
 CLI_COMMAND(fit);
 
-/* Largest data file read (a 30-cycle history sampled at 1 kHz is ~1 MB). */
-#define CLI_DATA_MAX_BYTES (256L * 1024 * 1024)
-/* A voltage column must follow the configured waveform to this fraction
- * of the peak voltage (a measured ramp is not perfectly linear). */
-#define VOLTAGE_TOLERANCE 0.02
-#define DATASET_PREFIX "dataset."
+free_param *cli_fit_find_free(const fit_state *s, const char *key) {
+  for (int j = 0; j < s->n_fp; j++) {
+    if (strcmp(s->fp[j].key, key) == 0) {
+      return (free_param *)&s->fp[j];
+    }
+  }
+  return NULL;
+}
 
-typedef struct override {
-  char section[96];
-  char key[96];
-  char value[256];
-  int line;
-} override;
-
-typedef struct dataset {
-  char name[VSC_NAME_MAX];
-  int line;      /* of its [dataset.NAME] header; 0: from the command line */
-  char *file;    /* as given; resolved against the config's folder in path */
-  char *path;    /* the file to read */
-  int file_line; /* line of "file = ...", 0 from the command line */
-  override *ovs;
-  int n_ovs, cap_ovs;
-  vsc_config cfg;
-  cli_csv_table *table;
-  vsc_fit_data_kind kind;
-  double *x, *y;
-  const int *lines; /* file line of each point (owned by table) */
-  size_t n;
-  int vcol; /* voltage column, -1: none */
-} dataset;
-
-typedef struct fit_args {
-  const char *config;
-  const char **data; /* positional data files */
-  int n_data;
-  const char **sets;
-  int n_sets;
-  const char **frees; /* --free arguments (comma lists) */
-  int n_frees;
-  const char **bounds; /* --bound KEY=LO:HI */
-  int n_bounds;
-  const char **linears; /* --linear KEY[,KEY] */
-  int n_linears;
-  int json, help, quiet;
-  const char *output; /* -o fitted.ini */
-  const char *plot;   /* --plot FILE.png|svg|pdf */
-  vsc_fit_params prm;
-} fit_args;
-
-typedef struct free_param {
-  char key[96];
-  double lower, upper;
-  vsc_fit_space space;
-  double start;
-} free_param;
-
-typedef struct fit_state {
-  fit_args a;
-  vsc_config base;
-  cli_origins org;
-  dataset *ds;
-  int n_ds, cap_ds;
-  free_param fp[VSC_FIT_MAX_PARAMS];
-  int n_fp;
-  vsc_fit *fit;
-  char *config_text; /* the configuration file, for -o */
-  size_t config_len;
-  int progress; /* print progress on stderr */
-} fit_state;
+/* Whole file into memory, at most max bytes. */
+int cli_fit_slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+    return CLI_EXIT_IO;
+  }
+  struct stat st;
+  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(fp);
+    cli_msgf(msg, n, "cannot read '%s': it is a directory", path);
+    return CLI_EXIT_IO;
+  }
+  size_t cap = 0, used = 0;
+  char *buf = NULL;
+  int rc = CLI_EXIT_OK;
+  for (;;) {
+    if (used == cap) {
+      if (cap > (size_t)max) {
+        cli_msgf(msg, n, "%s: larger than %ld bytes", path, max);
+        rc = CLI_EXIT_USAGE;
+        break;
+      }
+      char *bigger = realloc(buf, cap ? 2 * cap : 65536);
+      if (bigger == NULL) {
+        cli_msgf(msg, n, "%s: out of memory reading the file", path);
+        rc = CLI_EXIT_NUMERIC;
+        break;
+      }
+      buf = bigger;
+      cap = cap ? 2 * cap : 65536;
+    }
+    const size_t got = fread(buf + used, 1, cap - used, fp);
+    used += got;
+    if (got == 0) {
+      if (ferror(fp)) {
+        cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+        rc = CLI_EXIT_IO;
+      }
+      break;
+    }
+  }
+  fclose(fp);
+  if (rc != CLI_EXIT_OK) {
+    free(buf);
+    return rc;
+  }
+  *text = buf;
+  *len = used;
+  return CLI_EXIT_OK;
+}
 
 void cli_help_fit(FILE *out) {
   fputs("usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...] [options]\n"
@@ -143,6 +133,8 @@ void cli_help_fit(FILE *out) {
         "                           fit converged\n"
         "  --plot FILE              data against fit, one panel per dataset (.png,\n"
         "                           .svg or .pdf)\n"
+        "  --residuals FILE         write every point as CSV: dataset, kind, x,\n"
+        "                           measured, fitted, residual\n"
         "  --json                   print one JSON object instead of the report\n"
         "  -q, --quiet              no progress lines (they go to stderr, and only\n"
         "                           when it is a terminal)\n"
@@ -250,6 +242,8 @@ static int parse_args(int argc, char **argv, fit_args *a) {
       a->output = v;
     } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
       a->plot = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--residuals", &missing)) != NULL) {
+      a->residuals = v;
     } else if (!missing && (v = option_value(argc, argv, &i, "--starts", &missing)) != NULL) {
       rc = parse_long("--starts", v, 1, 10000, &l);
       a->prm.starts = (int)l;
@@ -291,15 +285,6 @@ static int parse_args(int argc, char **argv, fit_args *a) {
 
 /* ---- free parameters ------------------------------------------------------- */
 
-static free_param *find_free(fit_state *s, const char *key) {
-  for (int j = 0; j < s->n_fp; j++) {
-    if (strcmp(s->fp[j].key, key) == 0) {
-      return &s->fp[j];
-    }
-  }
-  return NULL;
-}
-
 /* Calls fn on every trimmed item of a comma-separated list. */
 static int each_item(const char *list, const char *opt, int (*fn)(fit_state *, const char *, const char *),
                      fit_state *s) {
@@ -334,7 +319,7 @@ static int each_item(const char *list, const char *opt, int (*fn)(fit_state *, c
 
 static int add_free(fit_state *s, const char *key, const char *opt) {
   (void)opt;
-  if (find_free(s, key)) {
+  if (cli_fit_find_free(s, key)) {
     cli_errorf("fit: --free %s given twice", key);
     return CLI_EXIT_USAGE;
   }
@@ -362,7 +347,7 @@ static int add_free(fit_state *s, const char *key, const char *opt) {
 }
 
 static int set_linear(fit_state *s, const char *key, const char *opt) {
-  free_param *f = find_free(s, key);
+  free_param *f = cli_fit_find_free(s, key);
   if (f == NULL) {
     cli_errorf("fit: %s %s: not a --free parameter", opt, key);
     return CLI_EXIT_USAGE;
@@ -383,7 +368,7 @@ static int parse_bound(fit_state *s, const char *arg) {
   char key[96];
   memcpy(key, arg, (size_t)(eq - arg));
   key[eq - arg] = '\0';
-  free_param *f = find_free(s, key);
+  free_param *f = cli_fit_find_free(s, key);
   if (f == NULL) {
     cli_errorf("fit: --bound %s: %s is not a --free parameter", arg, key);
     return CLI_EXIT_USAGE;
@@ -538,58 +523,6 @@ static void print_diagnostic(const char *path, const char *msg) {
   }
 }
 
-/* Whole file into memory, at most max bytes. */
-static int slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n) {
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
-    return CLI_EXIT_IO;
-  }
-  struct stat st;
-  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
-    fclose(fp);
-    cli_msgf(msg, n, "cannot read '%s': it is a directory", path);
-    return CLI_EXIT_IO;
-  }
-  size_t cap = 0, used = 0;
-  char *buf = NULL;
-  int rc = CLI_EXIT_OK;
-  for (;;) {
-    if (used == cap) {
-      if (cap > (size_t)max) {
-        cli_msgf(msg, n, "%s: larger than %ld bytes", path, max);
-        rc = CLI_EXIT_USAGE;
-        break;
-      }
-      char *bigger = realloc(buf, cap ? 2 * cap : 65536);
-      if (bigger == NULL) {
-        cli_msgf(msg, n, "%s: out of memory reading the file", path);
-        rc = CLI_EXIT_NUMERIC;
-        break;
-      }
-      buf = bigger;
-      cap = cap ? 2 * cap : 65536;
-    }
-    const size_t got = fread(buf + used, 1, cap - used, fp);
-    used += got;
-    if (got == 0) {
-      if (ferror(fp)) {
-        cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
-        rc = CLI_EXIT_IO;
-      }
-      break;
-    }
-  }
-  fclose(fp);
-  if (rc != CLI_EXIT_OK) {
-    free(buf);
-    return rc;
-  }
-  *text = buf;
-  *len = used;
-  return CLI_EXIT_OK;
-}
-
 /* path relative to the configuration's folder unless absolute. */
 static char *resolve(const char *config, const char *file) {
   const char *slash = strrchr(config, '/');
@@ -622,8 +555,8 @@ static int load_config(fit_state *s) {
     print_diagnostic(s->a.config, msg);
     return rc;
   }
-  if ((rc = slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg, sizeof msg)) !=
-      0) {
+  if ((rc = cli_fit_slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg,
+                          sizeof msg)) != 0) {
     print_diagnostic(s->a.config, msg);
     return rc;
   }
@@ -648,7 +581,7 @@ static int build_datasets(fit_state *s) {
       const override *o = &d->ovs[k];
       char dotted[200];
       snprintf(dotted, sizeof dotted, "%s.%s", o->section, o->key);
-      if (find_free(s, dotted)) {
+      if (cli_fit_find_free(s, dotted)) {
         fprintf(stderr,
                 "%s:%d: [dataset.%s] %s: is a --free parameter, shared by every dataset; a dataset "
                 "cannot override it\n",
@@ -683,160 +616,6 @@ static int build_datasets(fit_state *s) {
 }
 
 /* ---- data files ------------------------------------------------------------- */
-
-static const char *kind_name(vsc_fit_data_kind k) {
-  return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima";
-}
-
-static int col_any(const cli_csv_table *t, const char *a, const char *b) {
-  const int i = cli_csv_column(t, a);
-  return i >= 0 ? i : cli_csv_column(t, b);
-}
-
-static void list_columns(const cli_csv_table *t, char *out, size_t n) {
-  size_t used = 0;
-  out[0] = '\0';
-  for (size_t i = 0; i < t->n_cols && used + 4 < n; i++) {
-    const int w = snprintf(out + used, n - used, "%s%s", i ? ", " : "", t->names[i]);
-    if (w < 0) {
-      break;
-    }
-    used += (size_t)w;
-  }
-}
-
-static int read_data(fit_state *s, dataset *d) {
-  char msg[CLI_MSG_MAX];
-  char *text = NULL;
-  size_t len = 0;
-  int rc = slurp(d->path, CLI_DATA_MAX_BYTES, &text, &len, msg, sizeof msg);
-  if (rc != CLI_EXIT_OK) {
-    cli_errorf("%s", msg);
-    return rc;
-  }
-  const int prc = cli_csv_parse(text, len, d->path, &d->table, msg, sizeof msg);
-  free(text);
-  if (prc != 0) {
-    fprintf(stderr, "%s\n", msg);
-    return prc == -2 ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
-  }
-  const cli_csv_table *t = d->table;
-  const int tcol = col_any(t, "time", "time_s");
-  const int scol = cli_csv_column(t, "areal_strain");
-  const int ccol = cli_csv_column(t, "cycle");
-  const int mcol = cli_csv_column(t, "max_strain");
-  int xcol, ycol;
-  char cols[256];
-  list_columns(t, cols, sizeof cols);
-  if (ccol >= 0 && tcol >= 0) {
-    fprintf(stderr,
-            "%s:%d: both 'time' and 'cycle' columns: a file is either a time history (time, "
-            "areal_strain) or per-cycle maxima (cycle, max_strain)\n",
-            d->path, t->header_line);
-    return CLI_EXIT_USAGE;
-  }
-  if (ccol >= 0 || mcol >= 0) {
-    if (ccol < 0 || mcol < 0) {
-      fprintf(stderr, "%s:%d: per-cycle maxima need the columns 'cycle' and 'max_strain'; found: %s\n",
-              d->path, t->header_line, cols);
-      return CLI_EXIT_USAGE;
-    }
-    d->kind = VSC_FIT_CYCLE_MAX;
-    xcol = ccol;
-    ycol = mcol;
-  } else if (tcol >= 0 || scol >= 0) {
-    if (tcol < 0 || scol < 0) {
-      fprintf(stderr,
-              "%s:%d: a time history needs the columns 'time' (or 'time_s') and 'areal_strain'; found: %s\n",
-              d->path, t->header_line, cols);
-      return CLI_EXIT_USAGE;
-    }
-    d->kind = VSC_FIT_HISTORY;
-    xcol = tcol;
-    ycol = scol;
-    d->vcol = col_any(t, "voltage", "voltage_V");
-  } else {
-    fprintf(stderr,
-            "%s:%d: expected the columns 'time,areal_strain' (a time history) or 'cycle,max_strain' "
-            "(per-cycle maxima); found: %s\n",
-            d->path, t->header_line, cols);
-    return CLI_EXIT_USAGE;
-  }
-  d->n = t->n_rows;
-  d->lines = t->lines;
-  d->x = malloc(d->n * sizeof *d->x);
-  d->y = malloc(d->n * sizeof *d->y);
-  if (d->x == NULL || d->y == NULL) {
-    cli_errorf("fit: out of memory");
-    return CLI_EXIT_NUMERIC;
-  }
-  const double period = vsc_config_period_s(&d->cfg);
-  const int cycles = d->cfg.voltage.cycles;
-  for (size_t i = 0; i < d->n; i++) {
-    d->x[i] = t->values[i * t->n_cols + (size_t)xcol];
-    d->y[i] = t->values[i * t->n_cols + (size_t)ycol];
-    const int line = t->lines[i];
-    if (i > 0 && !(d->x[i] > d->x[i - 1])) {
-      fprintf(stderr, "%s:%d: %s %.10g after %.10g on line %d: must increase strictly\n", d->path, line,
-              t->names[xcol], d->x[i], d->x[i - 1], t->lines[i - 1]);
-      return CLI_EXIT_USAGE;
-    }
-    if (d->kind == VSC_FIT_HISTORY && (d->x[i] < 0.0 || d->x[i] > period * cycles)) {
-      fprintf(stderr,
-              "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycles of %.10g s)\n",
-              d->path, line, d->x[i], period * cycles, cycles, period);
-      return CLI_EXIT_USAGE;
-    }
-    if (d->kind == VSC_FIT_CYCLE_MAX && (d->x[i] != floor(d->x[i]) || d->x[i] < 1.0 || d->x[i] > cycles)) {
-      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (voltage.cycles)\n", d->path,
-              line, d->x[i], cycles);
-      return CLI_EXIT_USAGE;
-    }
-  }
-  (void)s;
-  return CLI_EXIT_OK;
-}
-
-/* The voltage column against the configured waveform, at the data times. */
-static int check_voltage(const dataset *d) {
-  if (d->vcol < 0) {
-    return CLI_EXIT_OK;
-  }
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_history = 0;
-  o.compute_steady = 0;
-  o.sample_times_s = d->x;
-  o.n_sample_times = d->n;
-  vsc_result *res = NULL;
-  vsc_error err;
-  memset(&err, 0, sizeof err);
-  const int rc = vsc_run(&d->cfg, &o, &res, &err);
-  if (rc < 0) {
-    cli_errorf("dataset '%s': the simulation fails at the starting values: %s", d->name, err.message);
-    return CLI_EXIT_USAGE;
-  }
-  const size_t cols = vsc_result_history_cols(res);
-  const double *rows = vsc_result_sample_data(res);
-  const double tol = VOLTAGE_TOLERANCE * d->cfg.voltage.peak_V;
-  int out = CLI_EXIT_OK;
-  for (size_t i = 0; i < vsc_result_sample_rows(res); i++) {
-    const double vd = d->table->values[i * d->table->n_cols + (size_t)d->vcol];
-    const double vm = rows[i * cols + 1];
-    if (fabs(vd - vm) > tol) {
-      fprintf(
-          stderr,
-          "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V, ramp %g V/s) "
-          "gives %.6g V there (tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
-          d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform),
-          d->cfg.voltage.peak_V, d->cfg.voltage.ramp_V_per_s, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
-      out = CLI_EXIT_USAGE;
-      break;
-    }
-  }
-  vsc_result_free(res);
-  return out;
-}
 
 /* ---- the fit ---------------------------------------------------------------------- */
 
@@ -906,163 +685,6 @@ static int setup_fit(fit_state *s) {
 
 /* ---- outputs ------------------------------------------------------------------------ */
 
-static const char *space_name(vsc_fit_space sp) {
-  return sp == VSC_FIT_LOG ? "log" : "linear";
-}
-
-static double dataset_rms(const fit_state *s, int i) {
-  size_t n = 0;
-  const double *m = vsc_fit_dataset_model(s->fit, i, &n);
-  if (m == NULL || n == 0) {
-    return NAN;
-  }
-  double ss = 0.0;
-  for (size_t k = 0; k < n; k++) {
-    const double r = m[k] - s->ds[i].y[k];
-    ss += r * r;
-  }
-  return sqrt(ss / (double)n);
-}
-
-static void report_text(FILE *out, const fit_state *s) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  fprintf(out, "viscodea fit %s: %d dataset%s, %zu points, %d free parameter%s\n", s->a.config, s->n_ds,
-          s->n_ds == 1 ? "" : "s", r->n_points, r->n_params, r->n_params == 1 ? "" : "s");
-  fprintf(out, "  %-16s %7s  %-13s %12s  %s\n", "dataset", "points", "kind", "rms", "file");
-  for (int i = 0; i < s->n_ds; i++) {
-    const dataset *d = &s->ds[i];
-    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, kind_name(d->kind), dataset_rms(s, i),
-            d->path);
-    for (int k = 0; k < d->n_ovs; k++) {
-      fprintf(out, "%s%s.%s=%s", k ? ", " : "  (", d->ovs[k].section, d->ovs[k].key, d->ovs[k].value);
-    }
-    fputs(d->n_ovs ? ")\n" : "\n", out);
-  }
-  fprintf(out, "\n%s\n", r->converged ? vsc_fit_reason_string(r->reason) : vsc_fit_reason_string(r->reason));
-  fprintf(
-      out,
-      "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
-      "%ld failed\n",
-      r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts, r->starts_converged,
-      r->evaluations, r->failed_evaluations);
-  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms,
-          r->sigma, r->dof);
-  if (!r->converged) {
-    fputs("  NOT CONVERGED: the values below are the last iterate, not a fit; their errors are not "
-          "meaningful\n",
-          out);
-  }
-  fprintf(out, "\n  %-3s %-22s %-6s %13s %13s %12s   %s\n", "", "parameter", "space", "start",
-          r->converged ? "fitted" : "last", "std error", "95 % interval");
-  for (int j = 0; j < r->n_params; j++) {
-    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j),
-            space_name(r->space[j]), s->fp[j].start, r->value[j]);
-    if (r->identifiable[j]) {
-      fprintf(out, "%12.4g   [%.6g, %.6g]\n", r->std_error[j], r->ci_low[j], r->ci_high[j]);
-    } else {
-      fprintf(out, "%12s   not determined by the data\n", "n/a");
-    }
-  }
-  if (r->n_params > 1) {
-    fputs("\n  correlation\n      ", out);
-    for (int j = 0; j < r->n_params; j++) {
-      char head[16];
-      snprintf(head, sizeof head, "[%d]", j + 1);
-      fprintf(out, " %7s", head);
-    }
-    fputc('\n', out);
-    for (int i = 0; i < r->n_params; i++) {
-      fprintf(out, "  [%d] ", i + 1);
-      for (int j = 0; j < r->n_params; j++) {
-        const double c = r->correlation[i * r->n_params + j];
-        if (isfinite(c)) {
-          fprintf(out, " %7.4f", c);
-        } else {
-          fprintf(out, " %7s", "n/a");
-        }
-      }
-      fputc('\n', out);
-    }
-  }
-  if (r->note[0]) {
-    fprintf(out, "\n  note: %s\n", r->note);
-  }
-}
-
-static cJSON *report_json(const fit_state *s) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  int ok = 1;
-  cJSON *o = cJSON_CreateObject();
-  ok = ok && cJSON_AddStringToObject(o, "config", s->a.config) != NULL;
-  ok = ok && cJSON_AddBoolToObject(o, "converged", r->converged) != NULL;
-  ok = ok && cJSON_AddStringToObject(o, "reason", vsc_fit_reason_string(r->reason)) != NULL;
-  ok = ok && cJSON_AddStringToObject(o, "note", r->note) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "iterations", r->iterations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "evaluations", (double)r->evaluations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "failed_evaluations", (double)r->failed_evaluations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "starts", r->starts) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "starts_converged", r->starts_converged) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "best_start", r->best_start + 1) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "points", (double)r->n_points) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "dof", r->dof) != NULL;
-  ok = ok && cli_json_add_number(o, "rms", r->rms) == 0;
-  ok = ok && cli_json_add_number(o, "sigma", r->sigma) == 0;
-  ok = ok && cli_json_add_number(o, "t_quantile", r->t_quantile) == 0;
-  cJSON *ps = cJSON_AddArrayToObject(o, "parameters");
-  ok = ok && ps != NULL;
-  for (int j = 0; ok && j < r->n_params; j++) {
-    cJSON *p = cJSON_CreateObject();
-    ok = p != NULL && cJSON_AddItemToArray(ps, p);
-    ok = ok && cJSON_AddStringToObject(p, "key", vsc_fit_param_key(s->fit, j)) != NULL;
-    ok = ok && cJSON_AddStringToObject(p, "space", space_name(r->space[j])) != NULL;
-    ok = ok && cli_json_add_number(p, "start", s->fp[j].start) == 0;
-    ok = ok && cli_json_add_number(p, "value", r->value[j]) == 0;
-    ok = ok && cli_json_add_number(p, "std_error", r->std_error[j]) == 0;
-    cJSON *ci = cJSON_AddObjectToObject(p, "ci95");
-    ok = ok && ci != NULL && cli_json_add_number(ci, "low", r->ci_low[j]) == 0 &&
-         cli_json_add_number(ci, "high", r->ci_high[j]) == 0;
-    ok = ok && cJSON_AddBoolToObject(p, "identifiable", r->identifiable[j]) != NULL;
-    ok = ok && cli_json_add_number(p, "lower_bound", s->fp[j].lower) == 0 &&
-         cli_json_add_number(p, "upper_bound", s->fp[j].upper) == 0;
-  }
-  cJSON *cm = cJSON_AddArrayToObject(o, "correlation");
-  ok = ok && cm != NULL;
-  for (int i = 0; ok && i < r->n_params; i++) {
-    cJSON *row = cJSON_CreateArray();
-    ok = row != NULL && cJSON_AddItemToArray(cm, row);
-    for (int j = 0; ok && j < r->n_params; j++) {
-      const double c = r->correlation[i * r->n_params + j];
-      cJSON *v = isfinite(c) ? cJSON_CreateNumber(c) : cJSON_CreateNull();
-      ok = v != NULL && cJSON_AddItemToArray(row, v);
-    }
-  }
-  cJSON *ds = cJSON_AddArrayToObject(o, "datasets");
-  ok = ok && ds != NULL;
-  for (int i = 0; ok && i < s->n_ds; i++) {
-    const dataset *d = &s->ds[i];
-    cJSON *dj = cJSON_CreateObject();
-    ok = dj != NULL && cJSON_AddItemToArray(ds, dj);
-    ok = ok && cJSON_AddStringToObject(dj, "name", d->name) != NULL;
-    ok = ok && cJSON_AddStringToObject(dj, "file", d->path) != NULL;
-    ok = ok &&
-         cJSON_AddStringToObject(dj, "kind", d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max") != NULL;
-    ok = ok && cJSON_AddNumberToObject(dj, "points", (double)d->n) != NULL;
-    ok = ok && cli_json_add_number(dj, "rms", dataset_rms(s, i)) == 0;
-    cJSON *ov = cJSON_AddObjectToObject(dj, "overrides");
-    ok = ok && ov != NULL;
-    for (int k = 0; ok && k < d->n_ovs; k++) {
-      char dotted[200];
-      snprintf(dotted, sizeof dotted, "%s.%s", d->ovs[k].section, d->ovs[k].key);
-      ok = cJSON_AddStringToObject(ov, dotted, d->ovs[k].value) != NULL;
-    }
-  }
-  if (!ok) {
-    cJSON_Delete(o);
-    return NULL;
-  }
-  return o;
-}
-
 /* The fitted configuration as text (see fit_ini.h). */
 typedef struct text_out {
   const char *text;
@@ -1071,85 +693,6 @@ typedef struct text_out {
 static int write_text(FILE *fp, const void *ctx) {
   const text_out *t = ctx;
   return fputs(t->text, fp) < 0 ? -1 : 0;
-}
-
-static char *fitted_ini(const fit_state *s) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  const int nv = r->n_params + s->a.n_sets;
-  cli_ini_value *vals = calloc((size_t)nv + 1, sizeof *vals);
-  char(*secs)[96] = calloc((size_t)nv + 1, sizeof *secs);
-  char(*keys)[96] = calloc((size_t)nv + 1, sizeof *keys);
-  char(*texts)[40] = calloc((size_t)nv + 1, sizeof *texts);
-  char(*notes)[200] = calloc((size_t)nv + 1, sizeof *notes);
-  char *out = NULL;
-  char preamble[1024];
-  if (!vals || !secs || !keys || !texts || !notes) {
-    goto done;
-  }
-  int k = 0;
-  /* --set values first, so that a fitted key set by --set takes the fitted value */
-  for (int i = 0; i < s->a.n_sets; i++) {
-    const char *arg = s->a.sets[i];
-    const char *eq = strchr(arg, '=');
-    const char *dot = NULL;
-    for (const char *p = arg; p < eq; p++) {
-      dot = *p == '.' ? p : dot;
-    }
-    if (eq == NULL || dot == NULL || (size_t)(dot - arg) >= 96 || (size_t)(eq - dot - 1) >= 96) {
-      continue; /* it was applied, so it is well formed; be safe anyway */
-    }
-    memcpy(secs[k], arg, (size_t)(dot - arg));
-    memcpy(keys[k], dot + 1, (size_t)(eq - dot - 1));
-    char dotted[200];
-    snprintf(dotted, sizeof dotted, "%s.%s", secs[k], keys[k]);
-    if (find_free((fit_state *)s, dotted)) {
-      continue;
-    }
-    snprintf(texts[k], sizeof texts[k], "%.39s", eq + 1);
-    snprintf(notes[k], sizeof notes[k], "from --set %.150s", arg);
-    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
-    k++;
-  }
-  for (int j = 0; j < r->n_params; j++) {
-    const char *key = vsc_fit_param_key(s->fit, j);
-    const char *dot = strrchr(key, '.');
-    memcpy(secs[k], key, (size_t)(dot - key));
-    snprintf(keys[k], sizeof keys[k], "%s", dot + 1);
-    snprintf(texts[k], sizeof texts[k], "%.10g", r->value[j]);
-    if (r->identifiable[j]) {
-      snprintf(notes[k], sizeof notes[k], "fitted: std error %.3g, 95 %% interval [%.6g, %.6g]; start %.6g",
-               r->std_error[j], r->ci_low[j], r->ci_high[j], s->fp[j].start);
-    } else {
-      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g",
-               s->fp[j].start);
-    }
-    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
-    k++;
-  }
-  size_t used = (size_t)snprintf(preamble, sizeof preamble,
-                                 "Fitted by viscodea %s: viscodea fit %s (%s, %d iterations)\n"
-                                 "residual rms %.4e over %zu points of %d dataset(s):",
-                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations,
-                                 r->rms, r->n_points, s->n_ds);
-  for (int i = 0; i < s->n_ds && used < sizeof preamble; i++) {
-    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "",
-                             s->ds[i].name, s->ds[i].path);
-  }
-  if (used < sizeof preamble) {
-    snprintf(preamble + used, sizeof preamble - used,
-             "\nThe [dataset.*] sections are left out: this is the shared base configuration;\n"
-             "a dataset's own keys are given with --set (viscodea run FILE --set KEY=VALUE).");
-  }
-  if (cli_ini_rewrite(s->config_text, s->config_len, DATASET_PREFIX, vals, (size_t)k, preamble, &out) != 0) {
-    out = NULL;
-  }
-done:
-  free(vals);
-  free(secs);
-  free(keys);
-  free(texts);
-  free(notes);
-  return out;
 }
 
 static int check_outputs(const fit_state *s) {
@@ -1164,17 +707,22 @@ static int check_outputs(const fit_state *s) {
   for (int i = 0; i < s->n_ds; i++) {
     inputs[1 + i] = s->ds[i].path;
   }
-  const char *outs[] = {s->a.output, s->a.plot};
+  const char *outs[] = {s->a.output, s->a.plot, s->a.residuals};
   int rc = CLI_EXIT_OK;
-  for (size_t i = 0; i < 2 && rc == CLI_EXIT_OK; i++) {
+  for (size_t i = 0; i < 3 && rc == CLI_EXIT_OK; i++) {
     if (outs[i] && (rc = cli_output_check(outs[i], inputs, n_in, msg, sizeof msg)) != CLI_EXIT_OK) {
       cli_errorf("%s", msg);
     }
   }
   free(inputs);
-  if (rc == CLI_EXIT_OK && s->a.output && s->a.plot && cli_same_file(s->a.output, s->a.plot)) {
-    cli_errorf("-o and --plot name the same file '%s'", s->a.output);
-    rc = CLI_EXIT_USAGE;
+  static const char *const names[] = {"-o", "--plot", "--residuals"};
+  for (size_t i = 0; i < 3 && rc == CLI_EXIT_OK; i++) {
+    for (size_t j = i + 1; j < 3 && rc == CLI_EXIT_OK; j++) {
+      if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
+        cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
+        rc = CLI_EXIT_USAGE;
+      }
+    }
   }
   if (rc == CLI_EXIT_OK && s->a.plot && cli_fit_plot_device(s->a.plot) == NULL) {
     cli_errorf("--plot %s: the name must end in .png, .svg or .pdf", s->a.plot);
@@ -1185,16 +733,16 @@ static int check_outputs(const fit_state *s) {
 
 static int emit(fit_state *s, int converged) {
   cJSON *json = NULL;
-  if (s->a.json && (json = report_json(s)) == NULL) {
+  if (s->a.json && (json = cli_fit_report_json(s)) == NULL) {
     cli_errorf("out of memory building the JSON output");
     return CLI_EXIT_NUMERIC;
   }
-  cli_output outs[2];
+  cli_output outs[3];
   size_t n_outs = 0;
   char *ini = NULL;
   text_out ini_out = {NULL};
   if (s->a.output && converged) {
-    if ((ini = fitted_ini(s)) == NULL) {
+    if ((ini = cli_fit_ini(s)) == NULL) {
       cJSON_Delete(json);
       cli_errorf("out of memory building the fitted configuration");
       return CLI_EXIT_NUMERIC;
@@ -1220,12 +768,15 @@ static int emit(fit_state *s, int converged) {
       size_t n = 0;
       const double *m = vsc_fit_dataset_model(s->fit, i, &n);
       snprintf(titles[i], sizeof titles[i], "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path,
-               dataset_rms(s, i));
+               cli_fit_dataset_rms(s, i));
       panels[i] = (cli_fit_panel){
           titles[i], s->ds[i].kind == VSC_FIT_HISTORY ? "time [s]" : "cycle", s->ds[i].x, s->ds[i].y, m, n};
     }
     plot = (cli_fit_plot){panels, (size_t)s->n_ds, cli_fit_plot_device(s->a.plot)};
     outs[n_outs++] = (cli_output){s->a.plot, cli_fit_plot_write, &plot, NULL};
+  }
+  if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+    outs[n_outs++] = (cli_output){s->a.residuals, cli_fit_write_residuals, s, NULL};
   }
   char msg[CLI_MSG_MAX];
   int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
@@ -1237,16 +788,20 @@ static int emit(fit_state *s, int converged) {
       rc = CLI_EXIT_NUMERIC;
     }
   } else {
-    report_text(stdout, s);
+    cli_fit_report_text(stdout, s);
     if (s->a.output && converged) {
       printf("\nfitted configuration written to %s\n", s->a.output);
     }
     if (plot.n_panels) {
       printf("%splot written to %s\n", s->a.output && converged ? "" : "\n", s->a.plot);
     }
+    if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+      printf("%sresiduals written to %s\n", (s->a.output && converged) || plot.n_panels ? "" : "\n",
+             s->a.residuals);
+    }
   }
-  if (s->a.plot && plot.n_panels == 0) {
-    cli_errorf("no plot: the model could not be evaluated at the fitted values");
+  if ((s->a.plot || s->a.residuals) && vsc_fit_dataset_model(s->fit, 0, NULL) == NULL) {
+    cli_errorf("no plot or residuals: the model could not be evaluated at the fitted values");
   }
   cJSON_Delete(json);
   free(ini);
@@ -1343,10 +898,10 @@ int cli_cmd_fit(int argc, char **argv) {
     rc = build_datasets(&s);
   }
   for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
-    rc = read_data(&s, &s.ds[i]);
+    rc = cli_fit_read_data(&s.ds[i]);
   }
   for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
-    rc = check_voltage(&s.ds[i]);
+    rc = cli_fit_check_voltage(&s.ds[i]);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&s);

@@ -27,7 +27,8 @@ def params(js):
 def test_joint_example_recovers_the_seed(tmp_path):
     out = tmp_path / "fitted.ini"
     plot = tmp_path / "fit.png"
-    r = run("fit", JOINT, "--free", FOUR, "--json", "-o", out, "--plot", plot)
+    res = tmp_path / "residuals.csv"
+    r = run("fit", JOINT, "--free", FOUR, "--json", "-o", out, "--plot", plot, "--residuals", res)
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""  # progress only on a terminal
     js = strict_json(r.stdout)
@@ -45,6 +46,16 @@ def test_joint_example_recovers_the_seed(tmp_path):
     c = js["correlation"]
     assert all(abs(c[i][i] - 1) < 1e-12 for i in range(4))
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # the residual CSV: one row per point; its rms per dataset is the reported one
+    import csv
+    rows = list(csv.DictReader(res.open()))
+    assert len(rows) == 510 and rows[0].keys() == {"dataset", "kind", "x", "measured", "fitted", "residual"}
+    for d in js["datasets"]:
+        rr = [float(x["fitted"]) - float(x["measured"]) for x in rows if x["dataset"] == d["name"]]
+        assert all(abs(float(x["residual"]) - (float(x["fitted"]) - float(x["measured"]))) < 1e-15
+                   for x in rows if x["dataset"] == d["name"])
+        assert len(rr) == d["points"]
+        assert (sum(v * v for v in rr) / len(rr)) ** 0.5 == pytest.approx(d["rms"], rel=1e-9)
     # the fitted configuration runs, with the fitted values
     text = out.read_text()
     assert not any(l.startswith("[dataset.") for l in text.splitlines()) and "fitted: std error" in text
@@ -232,6 +243,8 @@ def test_bad_options(tmp_path):
         (["--free", "equilibrium.mu", "--starts", "0"], "--starts 0"),
         (["--free", "equilibrium.mu", "--xtol", "abc"], "--xtol abc"),
         (["--free", "equilibrium.mu", "--plot", str(tmp_path / "x.gif")], ".png, .svg or .pdf"),
+        (["--free", "equilibrium.mu", "-o", str(tmp_path / "x"), "--residuals", str(tmp_path / "x")],
+         "name the same file"),
         ([], "no --free"),
     ]
     for args, words in cases:

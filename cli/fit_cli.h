@@ -1,0 +1,108 @@
+/* The state of `viscodea fit` shared by its files: cmd_fit.c (arguments,
+ * configuration, [dataset.NAME], the fit), fit_data.c (data files) and
+ * fit_report.c (report, JSON, fitted INI, residual CSV). Private to them. */
+#ifndef VISCODEA_CLI_FIT_CLI_H
+#define VISCODEA_CLI_FIT_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "cJSON.h"
+#include "csv_table.h"
+#include "origins.h"
+#include "viscodea/viscodea.h"
+
+/* Largest data file read (a 30-cycle history sampled at 1 kHz is ~1 MB). */
+#define CLI_DATA_MAX_BYTES (256L * 1024 * 1024)
+/* A voltage column must follow the configured waveform to this fraction
+ * of the peak voltage (a measured ramp is not perfectly linear). */
+#define VOLTAGE_TOLERANCE 0.02
+#define DATASET_PREFIX "dataset."
+
+typedef struct override {
+  char section[96];
+  char key[96];
+  char value[256];
+  int line;
+} override;
+
+typedef struct dataset {
+  char name[VSC_NAME_MAX];
+  int line;      /* of its [dataset.NAME] header; 0: from the command line */
+  char *file;    /* as given; resolved against the config's folder in path */
+  char *path;    /* the file to read */
+  int file_line; /* line of "file = ...", 0 from the command line */
+  override *ovs;
+  int n_ovs, cap_ovs;
+  vsc_config cfg;
+  cli_csv_table *table;
+  vsc_fit_data_kind kind;
+  double *x, *y;
+  const int *lines; /* file line of each point (owned by table) */
+  size_t n;
+  int vcol; /* voltage column, -1: none */
+} dataset;
+
+typedef struct fit_args {
+  const char *config;
+  const char **data; /* positional data files */
+  int n_data;
+  const char **sets;
+  int n_sets;
+  const char **frees; /* --free arguments (comma lists) */
+  int n_frees;
+  const char **bounds; /* --bound KEY=LO:HI */
+  int n_bounds;
+  const char **linears; /* --linear KEY[,KEY] */
+  int n_linears;
+  int json, help, quiet;
+  const char *output;    /* -o fitted.ini */
+  const char *plot;      /* --plot FILE.png|svg|pdf */
+  const char *residuals; /* --residuals FILE.csv */
+  vsc_fit_params prm;
+} fit_args;
+
+typedef struct free_param {
+  char key[96];
+  double lower, upper;
+  vsc_fit_space space;
+  double start;
+} free_param;
+
+typedef struct fit_state {
+  fit_args a;
+  vsc_config base;
+  cli_origins org;
+  dataset *ds;
+  int n_ds, cap_ds;
+  free_param fp[VSC_FIT_MAX_PARAMS];
+  int n_fp;
+  vsc_fit *fit;
+  char *config_text; /* the configuration file, for -o */
+  size_t config_len;
+  int progress; /* print progress on stderr */
+} fit_state;
+
+/* The free parameter named key, or NULL. */
+free_param *cli_fit_find_free(const fit_state *s, const char *key);
+
+/* Whole file into memory, at most max bytes: CLI_EXIT_OK, or an exit
+ * status with msg set. */
+int cli_fit_slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n);
+
+/* fit_data.c: reads d->path into d->x, d->y (kind from the columns),
+ * checking every bad-data class with "FILE:LINE: ..." on stderr; then the
+ * voltage column against the configured waveform. CLI_EXIT_OK or the exit
+ * status. */
+int cli_fit_read_data(dataset *d);
+int cli_fit_check_voltage(const dataset *d);
+const char *cli_fit_kind_name(vsc_fit_data_kind k);
+
+/* fit_report.c, after vsc_fit_run(). */
+void cli_fit_report_text(FILE *out, const fit_state *s);
+cJSON *cli_fit_report_json(const fit_state *s); /* NULL when out of memory */
+char *cli_fit_ini(const fit_state *s);          /* the fitted INI; NULL when out of memory */
+int cli_fit_write_residuals(FILE *fp, const void *fit_state_ctx); /* a cli_write_fn */
+double cli_fit_dataset_rms(const fit_state *s, int i);
+
+#endif /* VISCODEA_CLI_FIT_CLI_H */
