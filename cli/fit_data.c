@@ -93,8 +93,14 @@ int cli_fit_read_data(dataset *d) {
     cli_errorf("fit: out of memory");
     return CLI_EXIT_NUMERIC;
   }
-  const double period = vsc_config_period_s(&d->cfg);
-  const int cycles = d->cfg.voltage.cycles;
+  double t_end = 0.0;
+  int cycles = 0;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_config_run_span(&d->cfg, &t_end, &cycles, &err) != VSC_OK) {
+    cli_errorf("dataset '%s': %s", d->name, err.message);
+    return CLI_EXIT_USAGE;
+  }
   for (size_t i = 0; i < d->n; i++) {
     d->x[i] = t->values[i * t->n_cols + (size_t)xcol];
     d->y[i] = t->values[i * t->n_cols + (size_t)ycol];
@@ -104,15 +110,14 @@ int cli_fit_read_data(dataset *d) {
               t->names[xcol], d->x[i], d->x[i - 1], t->lines[i - 1]);
       return CLI_EXIT_USAGE;
     }
-    if (d->kind == VSC_FIT_HISTORY && (d->x[i] < 0.0 || d->x[i] > period * cycles)) {
-      fprintf(stderr,
-              "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycles of %.10g s)\n",
-              d->path, line, d->x[i], period * cycles, cycles, period);
+    if (d->kind == VSC_FIT_HISTORY && (d->x[i] < 0.0 || d->x[i] > t_end)) {
+      fprintf(stderr, "%s:%d: time %.10g s is outside the configured run: 0 to %.10g s (%d cycle%s)\n",
+              d->path, line, d->x[i], t_end, cycles, cycles == 1 ? "" : "s");
       return CLI_EXIT_USAGE;
     }
     if (d->kind == VSC_FIT_CYCLE_MAX && (d->x[i] != floor(d->x[i]) || d->x[i] < 1.0 || d->x[i] > cycles)) {
-      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (voltage.cycles)\n", d->path,
-              line, d->x[i], cycles);
+      fprintf(stderr, "%s:%d: cycle %.10g: expected a whole number from 1 to %d (the cycles of the run)\n",
+              d->path, line, d->x[i], cycles);
       return CLI_EXIT_USAGE;
     }
   }
@@ -146,12 +151,12 @@ int cli_fit_check_voltage(const dataset *d) {
     const double vd = d->table->values[i * d->table->n_cols + (size_t)d->vcol];
     const double vm = rows[i * cols + 1];
     if (fabs(vd - vm) > tol) {
-      fprintf(
-          stderr,
-          "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V, ramp %g V/s) "
-          "gives %.6g V there (tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
-          d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform),
-          d->cfg.voltage.peak_V, d->cfg.voltage.ramp_V_per_s, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
+      fprintf(stderr,
+              "%s:%d: voltage %.6g V at t = %.6g s, but the configured waveform (%s, peak %g V) gives %.6g V "
+              "there "
+              "(tolerance %.3g V = %g %% of the peak): check [voltage] or the time origin\n",
+              d->path, d->lines[i], vd, d->x[i], vsc_waveform_name(d->cfg.voltage.waveform),
+              d->cfg.voltage.peak_V, vm, tol, 100.0 * VOLTAGE_TOLERANCE);
       out = CLI_EXIT_USAGE;
       break;
     }

@@ -156,8 +156,11 @@ void vsc_fit_free(vsc_fit *fit) {
 
 /* ---- set-up ------------------------------------------------------------ */
 
-static double run_end_s(const vsc_config *cfg) {
-  return vsc_config_period_s(cfg) * cfg->voltage.cycles;
+/* The waveforms whose cycles repeat, so that a run can be shortened to the
+ * cycles the data need; a step or a csv trace sets its own length. */
+static int is_periodic(const vsc_config *cfg) {
+  const vsc_waveform_kind k = cfg->voltage.waveform;
+  return k == VSC_WAVE_TRIANGLE || k == VSC_WAVE_SINE || k == VSC_WAVE_TRAPEZOID;
 }
 
 static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_kind kind, const double *x,
@@ -165,7 +168,14 @@ static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_ki
   if (n == 0) {
     return fit_error(err, VSC_EINVAL, "", "dataset '%s': no data points", name);
   }
-  const double t_end = run_end_s(cfg);
+  double t_end = 0.0;
+  int cycles = 0;
+  const int rc = vsc_config_run_span(cfg, &t_end, &cycles, err);
+  if (rc != VSC_OK) {
+    char msg[sizeof err->message];
+    snprintf(msg, sizeof msg, "%s", err->message);
+    return fit_error(err, rc, err->key, "dataset '%s': %s", name, msg);
+  }
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]) || !isfinite(y[i])) {
       return fit_error(err, VSC_EINVAL, "", "dataset '%s', point %zu: x = %g, y = %g: values must be finite",
@@ -182,10 +192,10 @@ static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_ki
                          "dataset '%s', point %zu: time %.17g s is outside the run [0, %.17g] s", name, i,
                          x[i], t_end);
       }
-    } else if (x[i] != floor(x[i]) || x[i] < 1.0 || x[i] > cfg->voltage.cycles) {
+    } else if (x[i] != floor(x[i]) || x[i] < 1.0 || x[i] > cycles) {
       return fit_error(err, VSC_EINVAL, "",
                        "dataset '%s', point %zu: cycle %g must be a whole number in 1 .. %d", name, i, x[i],
-                       cfg->voltage.cycles);
+                       cycles);
     }
   }
   return VSC_OK;
@@ -488,20 +498,24 @@ static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, 
   vsc_run_options_default(&o);
   o.record_history = 0;
   o.compute_steady = 0;
-  /* Simulate only as many cycles as the data need. */
-  const double period = vsc_config_period_s(&cfg);
-  int cycles = cfg.voltage.cycles;
   if (ds->kind == VSC_FIT_HISTORY) {
     o.sample_times_s = ds->x;
     o.n_sample_times = ds->n;
-    const double need = ceil(ds->x[ds->n - 1] / period);
-    if (need >= 1.0 && need < cycles) {
-      cycles = (int)need;
-    }
-  } else {
-    cycles = (int)ds->x[ds->n - 1];
   }
-  cfg.voltage.cycles = cycles;
+  /* Simulate only as many cycles as the data need (periodic waveforms: the
+   * period is recomputed, since a free key may change it). */
+  if (is_periodic(&cfg)) {
+    int cycles = cfg.voltage.cycles;
+    if (ds->kind == VSC_FIT_HISTORY) {
+      const double need = ceil(ds->x[ds->n - 1] / vsc_config_period_s(&cfg));
+      if (need >= 1.0 && need < cycles) {
+        cycles = (int)need;
+      }
+    } else {
+      cycles = (int)ds->x[ds->n - 1];
+    }
+    cfg.voltage.cycles = cycles;
+  }
   vsc_result *res = NULL;
   const int rc = vsc_run(&cfg, &o, &res, err);
   if (rc < 0) {

@@ -452,6 +452,55 @@ static void test_joint_electrode(void) {
   vsc_fit_free(f);
 }
 
+static void test_other_waveforms(void) {
+  /* The run's span: cycles x period, or the step's own length. */
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+  double end = 0.0;
+  int cycles = 0;
+  vsc_error e;
+  CHECK(vsc_config_run_span(&c, &end, &cycles, &e) == VSC_OK && cycles == 30);
+  CHECK_CLOSE(end, 30 * 2 * 4000.0 / 250.0, 1e-15, 0.0);
+  vsc_config step = c;
+  step.voltage.waveform = VSC_WAVE_STEP;
+  step.voltage.rise_s = 10.0;
+  step.voltage.hold_s = 50.0;
+  CHECK(vsc_config_run_span(&step, &end, &cycles, &e) == VSC_OK && cycles == 1);
+  CHECK_CLOSE(end, 60.0, 1e-15, 0.0);
+
+  /* A creep test (step) and a raised-cosine history give tau back. */
+  vsc_config sine = c;
+  sine.voltage.waveform = VSC_WAVE_SINE;
+  sine.voltage.frequency_Hz = 1.0 / 32.0;
+  sine.voltage.cycles = 4;
+  step.voltage.peak_V = 3000.0;
+  const vsc_config *cases[] = {&sine, &step};
+  for (int k = 0; k < 2; k++) {
+    enum { N = 50 };
+    double t[N], y[N];
+    CHECK(vsc_config_run_span(cases[k], &end, NULL, &e) == VSC_OK);
+    for (int i = 0; i < N; i++) {
+      t[i] = end * (i + 1) / N;
+    }
+    CHECK(strain_at(cases[k], t, N, y) == 0);
+    vsc_config start = *cases[k];
+    start.branch[0].tau_s = 250.0;
+    vsc_fit *f = NULL;
+    vsc_fit_new(&f, &e);
+    CHECK(vsc_fit_add_dataset(f, "w", &start, VSC_FIT_HISTORY, t, y, N, &e) == VSC_OK);
+    CHECK(vsc_fit_add_parameter(f, "branch.beta.tau", VSC_FIT_AUTO, NAN, NAN, &e) == VSC_OK);
+    CHECK(vsc_fit_run(f, &e) == VSC_OK);
+    CHECK_CLOSE(vsc_fit_get_report(f)->value[0], 400.0, 1e-9, 0.0);
+    vsc_fit_free(f);
+    /* a time past the end of the run is refused */
+    t[N - 1] = end * 1.001;
+    vsc_fit_new(&f, &e);
+    CHECK(vsc_fit_add_dataset(f, "w", &start, VSC_FIT_HISTORY, t, y, N, &e) == VSC_EINVAL &&
+          strstr(e.message, "outside the run"));
+    vsc_fit_free(f);
+  }
+}
+
 /* ---- options ------------------------------------------------------------------ */
 
 static void test_bounds_and_starts(void) {
@@ -674,6 +723,7 @@ int main(void) {
   test_recover_noisy();
   test_error_calibration();
   test_joint_electrode();
+  test_other_waveforms();
   test_bounds_and_starts();
   test_not_converged();
   test_bad_input();

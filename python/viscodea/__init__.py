@@ -126,6 +126,7 @@ class _Lib:
             "vsc_config_set": (i, [vp, cp, cp, cp, vp]),
             "vsc_config_validate": (i, [vp, vp]),
             "vsc_config_period_s": (d, [vp]),
+            "vsc_config_active_volume_m3": (d, [vp]),
             "vsc_struct_size": (sz, [cp]),
             "vsc_struct_field": (i, [cp, cp, ctypes.POINTER(sz), ctypes.POINTER(i), ctypes.POINTER(sz)]),
             "vsc_run_options_default": (None, [vp]),
@@ -496,6 +497,8 @@ def _run(cfg, history, steady, path):
     lib.L.vsc_run_options_default(optp)
     lib.write(optp, "vsc_run_options", "record_history", _INT, 1 if history else 0)
     lib.write(optp, "vsc_run_options", "compute_steady", _INT, 1 if steady else 0)
+    # as `viscodea run`: the energy per cycle is accounted
+    lib.write(optp, "vsc_run_options", "compute_energy", _INT, 1)
     err = _Error(lib)
     res = ctypes.c_void_p()
     rc = lib.L.vsc_run(cfg.ptr, optp, ctypes.byref(res), err.ptr)
@@ -520,6 +523,20 @@ _CYCLE_KEYS = [
     ("max_strain", "max_strain", _DOUBLE),
     ("time_of_max", "time_of_max_s", _DOUBLE),
     ("residual_strain", "residual_strain", _DOUBLE),
+    # energies per cycle, J per m^3 of reference elastomer (docs/energy.md)
+    ("electrical_work", "electrical_work_J_per_m3", _DOUBLE),
+    ("dissipation", "dissipation_J_per_m3", _DOUBLE),
+    ("mechanical_work", "mechanical_work_J_per_m3", _DOUBLE),
+    ("stored_energy_change", "stored_energy_change_J_per_m3", _DOUBLE),
+    ("resistor_heat", "resistor_heat_J_per_m3", _DOUBLE),
+    ("film_peak_voltage", "film_peak_V", _DOUBLE),
+]
+# steady JSON key -> C field of vsc_steady (null unless found)
+_STEADY_ENERGY_KEYS = [
+    ("dissipation", "dissipation_J_per_m3"),
+    ("electrical_work", "electrical_work_J_per_m3"),
+    ("resistor_heat", "resistor_heat_J_per_m3"),
+    ("film_peak_voltage", "film_peak_V"),
 ]
 _INSTABILITY_KEYS = [
     ("time", "time_s", _DOUBLE),
@@ -548,7 +565,9 @@ class Result:
     """What a run produced; plain Python values, independent of the library.
 
     status                 "ok" or "instability"
-    cycles                 [{"cycle", "max_strain", "time_of_max" [s], "residual_strain"}]
+    cycles                 [{"cycle", "max_strain", "time_of_max" [s], "residual_strain",
+                            "electrical_work", "dissipation", "mechanical_work",
+                            "stored_energy_change", "resistor_heat" [J/m^3], "film_peak_voltage" [V]}]
     first_max_strain       maximum areal strain of cycle 1 (None: no cycle completed)
     last_max_strain        same for the last completed cycle
     steady_max_strain      maximum areal strain of the periodic steady state (None: not found)
@@ -556,9 +575,13 @@ class Result:
     last_residual_strain   areal strain at the end of the last completed cycle
     shift                  steady_max_strain - first_max_strain (None without both)
     instability            None, or {"time" [s], "voltage" [V], "stretch", "cycle", "strain"}
-    steady                 {"found", "iterations", "map_residual", "time_of_max" [s], "note"}
+    steady                 {"found", "iterations", "map_residual", "time_of_max" [s], "note",
+                            "dissipation", "electrical_work", "resistor_heat" [J/m^3 per cycle],
+                            "film_peak_voltage" [V]}
     stats                  solver counters {"steps", "rhs_evals", ...}
     period_s               duration of one voltage cycle [s]
+    active_volume_m3       reference volume of the electroded elastomer [m^3] (None without
+                           geometry.electrode_radius): J/m^3 times it is joules
     version                library version
     """
 
@@ -600,9 +623,12 @@ class Result:
             "time_of_max": _finite(lib.read(st, "vsc_steady", "time_of_max_s", _DOUBLE)) if found else None,
             "note": lib.read(st, "vsc_steady", "note", _CHARS),
         }
+        for k, f in _STEADY_ENERGY_KEYS:
+            self.steady[k] = _finite(lib.read(st, "vsc_steady", f, _DOUBLE)) if found else None
         sp = L.vsc_result_stats(res)
         self.stats = {k: lib.read(sp, "vsc_stats", k, _LONG) for k in _STATS_KEYS}
         self.period_s = _finite(L.vsc_config_period_s(cfg.ptr))
+        self.active_volume_m3 = _finite(L.vsc_config_active_volume_m3(cfg.ptr))
         self._history = None
         if with_history:
             self._history = self._copy_history(L, res)
@@ -644,6 +670,7 @@ class Result:
             "version": self.version,
             "status": self.status,
             "period_s": self.period_s,
+            "active_volume_m3": self.active_volume_m3,
         }
 
     def __repr__(self):

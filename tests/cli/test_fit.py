@@ -77,17 +77,32 @@ def history(tmp_path_factory):
     return h
 
 
-def test_run_output_is_data_and_recovery_is_exact(history):
-    # a `viscodea run -o` history is read as is (time_s, voltage_V, ..., areal_strain)
-    r = run("fit", CARBON, history, "--free", "equilibrium.mu,branch.beta.tau", "--json",
-            *sets("voltage.cycles=10", "equilibrium.mu=30e3", "branch.beta.tau=250"))
-    assert r.returncode == 0, r.stderr
-    js = strict_json(r.stdout)
-    p = params(js)
-    assert p["equilibrium.mu"]["value"] == pytest.approx(24.5e3, rel=1e-9)
-    assert p["branch.beta.tau"]["value"] == pytest.approx(400.0, rel=1e-9)
-    assert js["rms"] < 1e-9
-    assert p["equilibrium.mu"]["start"] == 30e3
+TIGHT = ["solver.rtol=1e-12", "solver.atol=1e-14"]
+
+
+def test_run_output_is_data_and_recovery_converges(history, tmp_path):
+    """A `viscodea run -o` history is read as is (time_s, voltage_V, ...,
+    areal_strain). `run` also integrates the energy quadratures (a different
+    step sequence), so its history agrees with the fit's simulations to the
+    integrator's accuracy, not bit for bit: the recovered parameters must
+    converge to the true ones as the tolerance tightens. (Exact recovery from
+    the library's own output, 1e-10, is tested in tests/test_fit.c.)"""
+    tight = tmp_path / "tight.csv"
+    assert run("run", CARBON, *sets("voltage.cycles=10", *TIGHT), "-o", tight).returncode == 0
+    start = ["voltage.cycles=10", "equilibrium.mu=30e3", "branch.beta.tau=250"]
+    err = {}
+    for name, data, extra in [("default", history, []), ("tight", tight, TIGHT)]:
+        r = run("fit", CARBON, data, "--free", "equilibrium.mu,branch.beta.tau", "--json", *sets(*start, *extra))
+        assert r.returncode == 0, r.stderr
+        js = strict_json(r.stdout)
+        p = params(js)
+        assert p["equilibrium.mu"]["start"] == 30e3
+        err[name] = (abs(p["equilibrium.mu"]["value"] / 24.5e3 - 1), abs(p["branch.beta.tau"]["value"] / 400 - 1),
+                     js["rms"])
+    d, t = err["default"], err["tight"]
+    assert d[2] < 1e-7 and t[2] < 1e-10          # the misfit is the integrator's error
+    assert t[0] < 1e-8 and t[1] < 1e-8          # recovery at rtol 1e-12
+    assert t[0] < 0.01 * d[0] and t[1] < 0.01 * d[1]  # and it converges with the tolerance
 
 
 def test_text_report(history):
@@ -111,7 +126,8 @@ def test_bounds_linear_and_starts(history):
     assert r.returncode == 0, r.stderr
     js = strict_json(r.stdout)
     assert js["starts"] == 3 and params(js)["equilibrium.mu"]["space"] == "linear"
-    assert params(js)["equilibrium.mu"]["value"] == pytest.approx(24.5e3, rel=1e-9)
+    # the history comes from `run` (see test_run_output_is_data_and_recovery_converges)
+    assert params(js)["equilibrium.mu"]["value"] == pytest.approx(24.5e3, rel=1e-6)
 
 
 def test_not_converged_exits_4_and_writes_no_config(history, tmp_path):
