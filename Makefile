@@ -27,6 +27,7 @@ bench: build
 	$(BUILD)/bench/bench_run
 	$(BUILD)/bench/bench_fit
 	/usr/bin/python3 bench/bench_scipy.py
+	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
 paper: build

@@ -16,11 +16,12 @@ add_executable(viscodea_cli
   csv_table.c
   fit_data.c
   fit_ini.c
-  fit_plot.c
   fit_report.c
+  figures.c
   json_out.c
   origins.c
   overrides.c
+  plot.c
   report.c
   ${VISCODEA_CLI_COMMANDS})
 # The library target is already called viscodea; the program keeps the name.
@@ -65,7 +66,7 @@ if(VISCODEA_BUILD_TESTS)
   set_tests_properties(cli_usage PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
 
   # One ctest per pytest file; pytest reports each case inside it.
-  foreach(name errors outputs atomic presets waveforms fit)
+  foreach(name errors outputs atomic presets waveforms paper plot fit)
     add_test(NAME cli_${name}
       COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_${name}.py)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")

@@ -23,9 +23,9 @@
 #include "cli.h"
 #include "config_file.h"
 #include "fit_cli.h"
-#include "fit_plot.h"
 #include "json_out.h"
 #include "overrides.h"
+#include "plot.h"
 #include "viscodea/viscodea.h"
 
 CLI_COMMAND(fit);
@@ -131,8 +131,8 @@ void cli_help_fit(FILE *out) {
         "                           the fitted values (and --set values) in place,\n"
         "                           without its [dataset.*] sections; only when the\n"
         "                           fit converged\n"
-        "  --plot FILE              data against fit, one panel per dataset (.png,\n"
-        "                           .svg or .pdf)\n"
+        "  --plot FILE              data against fit, one panel per dataset (at most\n"
+        "                           4; .png, .svg or .pdf)\n"
         "  --residuals FILE         write every point as CSV: dataset, kind, x,\n"
         "                           measured, fitted, residual\n"
         "  --json                   print one JSON object instead of the report\n"
@@ -724,8 +724,14 @@ static int check_outputs(const fit_state *s) {
       }
     }
   }
-  if (rc == CLI_EXIT_OK && s->a.plot && cli_fit_plot_device(s->a.plot) == NULL) {
-    cli_errorf("--plot %s: the name must end in .png, .svg or .pdf", s->a.plot);
+  if (rc == CLI_EXIT_OK && s->a.plot &&
+      (rc = cli_plot_check_format(s->a.plot, msg, sizeof msg)) != CLI_EXIT_OK) {
+    cli_errorf("--plot %s", msg);
+  }
+  if (rc == CLI_EXIT_OK && s->a.plot && s->n_ds > CLI_PLOT_MAX_PANELS) {
+    cli_errorf(
+        "--plot draws one panel per dataset, at most %d; this fit has %d datasets (use --residuals for all)",
+        CLI_PLOT_MAX_PANELS, s->n_ds);
     rc = CLI_EXIT_USAGE;
   }
   return rc;
@@ -750,30 +756,34 @@ static int emit(fit_state *s, int converged) {
     ini_out.text = ini;
     outs[n_outs++] = (cli_output){s->a.output, write_text, &ini_out, NULL};
   }
-  cli_fit_panel *panels = NULL;
-  cli_fit_plot plot = {NULL, 0, NULL};
-  char(*titles)[160] = NULL;
+  /* The figure (cli/plot.h): one panel per dataset, measured points and
+   * the fitted model at the same abscissae. */
+  cli_figure *fig = NULL;
+  cli_plot_file plot = {NULL, s->a.plot};
   if (s->a.plot && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
-    panels = calloc((size_t)s->n_ds, sizeof *panels);
-    titles = calloc((size_t)s->n_ds, sizeof *titles);
-    if (panels == NULL || titles == NULL) {
-      free(panels);
-      free(titles);
+    fig = cli_figure_new(s->n_ds);
+    int ok = fig != NULL;
+    for (int i = 0; ok && i < s->n_ds; i++) {
+      size_t n = 0;
+      const double *m = vsc_fit_dataset_model(s->fit, i, &n);
+      char title[200];
+      snprintf(title, sizeof title, "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path,
+               cli_fit_dataset_rms(s, i));
+      const int hist = s->ds[i].kind == VSC_FIT_HISTORY;
+      ok = cli_panel_labels(fig, i, title, hist ? "Time [s]" : "Cycle",
+                            hist ? "Areal strain [-]" : "Maximum areal strain [-]") == 0 &&
+           cli_panel_series(fig, i, "measured", s->ds[i].x, s->ds[i].y, n, CLI_PLOT_MARKERS) >= 0 &&
+           cli_panel_series(fig, i, "fitted", s->ds[i].x, m, n, CLI_PLOT_LINE) >= 0;
+    }
+    if (!ok) {
+      cli_figure_free(fig);
       free(ini);
       cJSON_Delete(json);
       cli_errorf("out of memory building the plot");
       return CLI_EXIT_NUMERIC;
     }
-    for (int i = 0; i < s->n_ds; i++) {
-      size_t n = 0;
-      const double *m = vsc_fit_dataset_model(s->fit, i, &n);
-      snprintf(titles[i], sizeof titles[i], "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path,
-               cli_fit_dataset_rms(s, i));
-      panels[i] = (cli_fit_panel){
-          titles[i], s->ds[i].kind == VSC_FIT_HISTORY ? "time [s]" : "cycle", s->ds[i].x, s->ds[i].y, m, n};
-    }
-    plot = (cli_fit_plot){panels, (size_t)s->n_ds, cli_fit_plot_device(s->a.plot)};
-    outs[n_outs++] = (cli_output){s->a.plot, cli_fit_plot_write, &plot, NULL};
+    plot.figure = fig;
+    outs[n_outs++] = (cli_output){s->a.plot, cli_plot_write, &plot, NULL};
   }
   if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
     outs[n_outs++] = (cli_output){s->a.residuals, cli_fit_write_residuals, s, NULL};
@@ -792,12 +802,11 @@ static int emit(fit_state *s, int converged) {
     if (s->a.output && converged) {
       printf("\nfitted configuration written to %s\n", s->a.output);
     }
-    if (plot.n_panels) {
+    if (fig) {
       printf("%splot written to %s\n", s->a.output && converged ? "" : "\n", s->a.plot);
     }
     if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
-      printf("%sresiduals written to %s\n", (s->a.output && converged) || plot.n_panels ? "" : "\n",
-             s->a.residuals);
+      printf("%sresiduals written to %s\n", (s->a.output && converged) || fig ? "" : "\n", s->a.residuals);
     }
   }
   if ((s->a.plot || s->a.residuals) && vsc_fit_dataset_model(s->fit, 0, NULL) == NULL) {
@@ -805,8 +814,7 @@ static int emit(fit_state *s, int converged) {
   }
   cJSON_Delete(json);
   free(ini);
-  free(panels);
-  free(titles);
+  cli_figure_free(fig);
   if (rc == CLI_EXIT_OK) {
     rc = cli_finish_stdout();
   }
