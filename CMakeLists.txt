@@ -37,6 +37,7 @@ set(VISCODEA_SOURCES
   src/steady.c
   src/quasistatic.c
   src/run.c
+  src/fit.c
   src/config_alloc.c)
 
 add_library(viscodea_obj OBJECT ${VISCODEA_SOURCES})

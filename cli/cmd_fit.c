@@ -1,0 +1,937 @@
+/* viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...] [options]
+ *
+ * Identifies configuration parameters from measured areal strain with the
+ * library's fit engine (vsc_fit, src/fit.c). Datasets come from the command
+ * line (the base configuration as is) and from [dataset.NAME] sections of
+ * the configuration, each naming its file and its overrides:
+ *
+ *   [dataset.hydrogel]
+ *   file = hydrogel.csv            ; relative to the configuration's folder
+ *   electrode.thickness = 0.5e-3   ; any SECTION.KEY = VALUE: this experiment only
+ *
+ * Order of work, as in `run`: read and check every input (configuration,
+ * overrides, data files, options), check the output paths, fit, build the
+ * outputs in memory, write the files atomically, then print. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "atomic_file.h"
+#include "cli.h"
+#include "config_file.h"
+#include "fit_cli.h"
+#include "json_out.h"
+#include "overrides.h"
+#include "plot.h"
+#include "viscodea/viscodea.h"
+
+CLI_COMMAND(fit);
+
+free_param *cli_fit_find_free(const fit_state *s, const char *key) {
+  for (int j = 0; j < s->n_fp; j++) {
+    if (strcmp(s->fp[j].key, key) == 0) {
+      return (free_param *)&s->fp[j];
+    }
+  }
+  return NULL;
+}
+
+/* Whole file into memory, at most max bytes. */
+int cli_fit_slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+    return CLI_EXIT_IO;
+  }
+  struct stat st;
+  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(fp);
+    cli_msgf(msg, n, "cannot read '%s': it is a directory", path);
+    return CLI_EXIT_IO;
+  }
+  size_t cap = 0, used = 0;
+  char *buf = NULL;
+  int rc = CLI_EXIT_OK;
+  for (;;) {
+    if (used == cap) {
+      if (cap > (size_t)max) {
+        cli_msgf(msg, n, "%s: larger than %ld bytes", path, max);
+        rc = CLI_EXIT_USAGE;
+        break;
+      }
+      char *bigger = realloc(buf, cap ? 2 * cap : 65536);
+      if (bigger == NULL) {
+        cli_msgf(msg, n, "%s: out of memory reading the file", path);
+        rc = CLI_EXIT_NUMERIC;
+        break;
+      }
+      buf = bigger;
+      cap = cap ? 2 * cap : 65536;
+    }
+    const size_t got = fread(buf + used, 1, cap - used, fp);
+    used += got;
+    if (got == 0) {
+      if (ferror(fp)) {
+        cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
+        rc = CLI_EXIT_IO;
+      }
+      break;
+    }
+  }
+  fclose(fp);
+  if (rc != CLI_EXIT_OK) {
+    free(buf);
+    return rc;
+  }
+  *text = buf;
+  *len = used;
+  return CLI_EXIT_OK;
+}
+
+void cli_help_fit(FILE *out) {
+  fputs("usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...] [options]\n"
+        "\n"
+        "Fit configuration parameters (any real-valued key: equilibrium.mu,\n"
+        "branch.beta.mu, branch.beta.tau, electrode.mu, ...) so that the simulated\n"
+        "areal strain matches measured areal strain, by nonlinear least squares\n"
+        "(GSL trust-region Levenberg-Marquardt). Report the fitted values, standard\n"
+        "errors, 95 % intervals, the correlation matrix and the residual RMS.\n"
+        "\n"
+        "Data (CSV with a header line; '#' lines are skipped):\n"
+        "  time,areal_strain[,voltage]  a time history (time in s from the start of\n"
+        "                               the run; voltage, if given, is checked\n"
+        "                               against the configured waveform)\n"
+        "  cycle,max_strain             per-cycle maxima (cycle numbers from 1)\n"
+        "A history written by 'viscodea run -o' (time_s, ..., areal_strain) is read\n"
+        "as is. Several experiments are fitted jointly: each DATA.csv on the command\n"
+        "line uses CONFIG.ini as is; each [dataset.NAME] section of CONFIG.ini names\n"
+        "a file and the keys that differ for that experiment:\n"
+        "  [dataset.hydrogel]\n"
+        "  file = hydrogel.csv            ; relative to CONFIG.ini's folder\n"
+        "  electrode.thickness = 0.5e-3   ; SECTION.KEY = VALUE\n"
+        "\n"
+        "Options:\n"
+        "  --free KEY[,KEY...]      the parameters to fit (repeatable); shared by\n"
+        "                           every dataset, started from CONFIG.ini's values\n"
+        "  --bound KEY=LO:HI        keep KEY inside (LO, HI); either side may be\n"
+        "                           empty: --bound branch.beta.tau=10:\n"
+        "  --linear KEY[,KEY...]    fit KEY in linear space (default: log space for\n"
+        "                           a positive start, which keeps it positive)\n"
+        "  --set SECTION.KEY=VALUE  override a key of CONFIG.ini (all datasets)\n"
+        "  --starts N               N starts: the configured values, then N-1 random\n"
+        "                           ones (factor e^0.5 spread, or uniform within\n"
+        "                           bounds); the best is reported (default 1)\n"
+        "  --seed N                 seed of the random starts (default 1)\n"
+        "  --max-iter N             iterations per start (default 100)\n"
+        "  --xtol X, --gtol X       convergence tests (defaults 1e-8, 1e-10)\n"
+        "  -o, --output FILE        write the fitted configuration: CONFIG.ini with\n"
+        "                           the fitted values (and --set values) in place,\n"
+        "                           without its [dataset.*] sections; only when the\n"
+        "                           fit converged\n"
+        "  --plot FILE              data against fit, one panel per dataset (at most\n"
+        "                           4; .png, .svg or .pdf)\n"
+        "  --residuals FILE         write every point as CSV: dataset, kind, x,\n"
+        "                           measured, fitted, residual\n"
+        "  --json                   print one JSON object instead of the report\n"
+        "  -q, --quiet              no progress lines (they go to stderr, and only\n"
+        "                           when it is a terminal)\n"
+        "  -h, --help               show this help\n"
+        "\n"
+        "Exit status:\n"
+        "  0  the fit converged\n"
+        "  1  bad usage, configuration or data (the message names file and line),\n"
+        "     or the simulation fails at the starting values\n"
+        "  2  I/O error: cannot read an input or write an output\n"
+        "  4  the fit did not converge (the report says why; -o is not written),\n"
+        "     or out of memory\n",
+        out);
+}
+
+/* ---- arguments ------------------------------------------------------------- */
+
+static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
+  const char *arg = argv[*i];
+  const size_t len = strlen(name);
+  if (strncmp(arg, name, len) != 0) {
+    return NULL;
+  }
+  if (arg[len] == '=' && name[1] == '-') {
+    return arg + len + 1;
+  }
+  if (arg[len] != '\0') {
+    return NULL;
+  }
+  if (*i + 1 >= argc) {
+    *missing = 1;
+    return NULL;
+  }
+  return argv[++*i];
+}
+
+static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
+  errno = 0;
+  char *end = NULL;
+  const long x = strtol(v, &end, 10);
+  if (end == v || *end != '\0' || errno == ERANGE || x < lo || x > hi) {
+    cli_errorf("fit: %s %s: expected a whole number in %ld .. %ld", opt, v, lo, hi);
+    return CLI_EXIT_USAGE;
+  }
+  *out = x;
+  return CLI_EXIT_OK;
+}
+
+static int parse_real(const char *opt, const char *v, double *out) {
+  errno = 0;
+  char *end = NULL;
+  const double x = strtod(v, &end);
+  if (end == v || *end != '\0' || !isfinite(x)) {
+    cli_errorf("fit: %s %s: expected a number", opt, v);
+    return CLI_EXIT_USAGE;
+  }
+  *out = x;
+  return CLI_EXIT_OK;
+}
+
+static int parse_args(int argc, char **argv, fit_args *a) {
+  memset(a, 0, sizeof *a);
+  vsc_fit_params_default(&a->prm);
+  const size_t n = (size_t)argc;
+  a->data = malloc(n * sizeof *a->data);
+  a->sets = malloc(n * sizeof *a->sets);
+  a->frees = malloc(n * sizeof *a->frees);
+  a->bounds = malloc(n * sizeof *a->bounds);
+  a->linears = malloc(n * sizeof *a->linears);
+  if (!a->data || !a->sets || !a->frees || !a->bounds || !a->linears) {
+    cli_errorf("fit: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  int options_done = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i];
+    int missing = 0;
+    const char *v = NULL;
+    long l = 0;
+    int rc = CLI_EXIT_OK;
+    if (options_done || arg[0] != '-' || arg[1] == '\0') {
+      if (a->config == NULL) {
+        a->config = arg;
+      } else {
+        a->data[a->n_data++] = arg;
+      }
+    } else if (strcmp(arg, "--") == 0) {
+      options_done = 1;
+    } else if (strcmp(arg, "--json") == 0) {
+      a->json = 1;
+    } else if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) {
+      a->quiet = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      a->help = 1;
+    } else if ((v = option_value(argc, argv, &i, "--free", &missing)) != NULL) {
+      a->frees[a->n_frees++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--bound", &missing)) != NULL) {
+      a->bounds[a->n_bounds++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--linear", &missing)) != NULL) {
+      a->linears[a->n_linears++] = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+      a->sets[a->n_sets++] = v;
+    } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+                            (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
+      a->output = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+      a->plot = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--residuals", &missing)) != NULL) {
+      a->residuals = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--starts", &missing)) != NULL) {
+      rc = parse_long("--starts", v, 1, 10000, &l);
+      a->prm.starts = (int)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--seed", &missing)) != NULL) {
+      rc = parse_long("--seed", v, 0, 2147483647L, &l);
+      a->prm.seed = (unsigned long)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--max-iter", &missing)) != NULL) {
+      rc = parse_long("--max-iter", v, 1, 100000, &l);
+      a->prm.max_iterations = (int)l;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--xtol", &missing)) != NULL) {
+      rc = parse_real("--xtol", v, &a->prm.xtol);
+    } else if (!missing && (v = option_value(argc, argv, &i, "--gtol", &missing)) != NULL) {
+      rc = parse_real("--gtol", v, &a->prm.gtol);
+    } else if (missing) {
+      cli_errorf("fit: option '%s' needs a value; see 'viscodea fit --help'", arg);
+      return CLI_EXIT_USAGE;
+    } else {
+      cli_errorf("fit: unknown option '%s'; see 'viscodea fit --help'", arg);
+      return CLI_EXIT_USAGE;
+    }
+    if (rc != CLI_EXIT_OK) {
+      return rc;
+    }
+  }
+  if (a->help) {
+    return CLI_EXIT_OK;
+  }
+  if (a->config == NULL) {
+    cli_errorf(
+        "fit: no configuration file; usage: viscodea fit CONFIG.ini [DATA.csv...] --free KEY[,KEY...]");
+    return CLI_EXIT_USAGE;
+  }
+  if (a->n_frees == 0) {
+    cli_errorf("fit: no --free KEY: name the parameters to fit, e.g. --free equilibrium.mu,branch.beta.tau");
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- free parameters ------------------------------------------------------- */
+
+/* Calls fn on every trimmed item of a comma-separated list. */
+static int each_item(const char *list, const char *opt, int (*fn)(fit_state *, const char *, const char *),
+                     fit_state *s) {
+  const char *p = list;
+  for (;;) {
+    const char *comma = strchr(p, ',');
+    size_t len = comma ? (size_t)(comma - p) : strlen(p);
+    while (len > 0 && (*p == ' ' || *p == '\t')) {
+      p++;
+      len--;
+    }
+    while (len > 0 && (p[len - 1] == ' ' || p[len - 1] == '\t')) {
+      len--;
+    }
+    char item[96];
+    if (len == 0 || len >= sizeof item) {
+      cli_errorf("fit: %s %s: expected KEY[,KEY...], e.g. %s equilibrium.mu,branch.beta.tau", opt, list, opt);
+      return CLI_EXIT_USAGE;
+    }
+    memcpy(item, p, len);
+    item[len] = '\0';
+    const int rc = fn(s, item, opt);
+    if (rc != CLI_EXIT_OK) {
+      return rc;
+    }
+    if (comma == NULL) {
+      return CLI_EXIT_OK;
+    }
+    p = comma + 1;
+  }
+}
+
+static int add_free(fit_state *s, const char *key, const char *opt) {
+  (void)opt;
+  if (cli_fit_find_free(s, key)) {
+    cli_errorf("fit: --free %s given twice", key);
+    return CLI_EXIT_USAGE;
+  }
+  if (s->n_fp >= VSC_FIT_MAX_PARAMS) {
+    cli_errorf("fit: at most %d free parameters", VSC_FIT_MAX_PARAMS);
+    return CLI_EXIT_USAGE;
+  }
+  free_param *f = &s->fp[s->n_fp++];
+  memset(f, 0, sizeof *f);
+  snprintf(f->key, sizeof f->key, "%s", key);
+  f->lower = f->upper = NAN;
+  f->space = VSC_FIT_AUTO;
+  /* The key must be one the base configuration holds, as a number. */
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_config_get_number(&s->base, key, &f->start, &err) != VSC_OK) {
+    cli_errorf("fit: --free %s: %s", key, err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (isnan(f->start)) {
+    cli_errorf("fit: --free %s: the configuration gives it no starting value", key);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int set_linear(fit_state *s, const char *key, const char *opt) {
+  free_param *f = cli_fit_find_free(s, key);
+  if (f == NULL) {
+    cli_errorf("fit: %s %s: not a --free parameter", opt, key);
+    return CLI_EXIT_USAGE;
+  }
+  f->space = VSC_FIT_LINEAR;
+  return CLI_EXIT_OK;
+}
+
+static int parse_bound(fit_state *s, const char *arg) {
+  const char *eq = strchr(arg, '=');
+  const char *colon = eq ? strchr(eq + 1, ':') : NULL;
+  if (eq == NULL || colon == NULL || eq == arg || (size_t)(eq - arg) >= 96) {
+    cli_errorf(
+        "fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
+        arg);
+    return CLI_EXIT_USAGE;
+  }
+  char key[96];
+  memcpy(key, arg, (size_t)(eq - arg));
+  key[eq - arg] = '\0';
+  free_param *f = cli_fit_find_free(s, key);
+  if (f == NULL) {
+    cli_errorf("fit: --bound %s: %s is not a --free parameter", arg, key);
+    return CLI_EXIT_USAGE;
+  }
+  double b[2] = {NAN, NAN};
+  const char *part[2] = {eq + 1, colon + 1};
+  const size_t plen[2] = {(size_t)(colon - eq - 1), strlen(colon + 1)};
+  for (int k = 0; k < 2; k++) {
+    if (plen[k] == 0) {
+      continue;
+    }
+    char text[64];
+    if (plen[k] >= sizeof text) {
+      cli_errorf("fit: --bound %s: bound too long", arg);
+      return CLI_EXIT_USAGE;
+    }
+    memcpy(text, part[k], plen[k]);
+    text[plen[k]] = '\0';
+    char *end = NULL;
+    b[k] = strtod(text, &end);
+    if (end == text || *end != '\0' || isnan(b[k])) {
+      cli_errorf("fit: --bound %s: '%s' is not a number", arg, text);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  f->lower = b[0];
+  f->upper = b[1];
+  return CLI_EXIT_OK;
+}
+
+/* ---- configuration and [dataset.NAME] ------------------------------------- */
+
+static dataset *new_dataset(fit_state *s) {
+  if (s->n_ds == s->cap_ds) {
+    const int cap = s->cap_ds ? 2 * s->cap_ds : 4;
+    dataset *p = realloc(s->ds, (size_t)cap * sizeof *p);
+    if (p == NULL) {
+      return NULL;
+    }
+    s->ds = p;
+    s->cap_ds = cap;
+  }
+  dataset *d = &s->ds[s->n_ds++];
+  memset(d, 0, sizeof *d);
+  d->vcol = -1;
+  return d;
+}
+
+static dataset *find_dataset(fit_state *s, const char *name) {
+  for (int i = 0; i < s->n_ds; i++) {
+    if (strcmp(s->ds[i].name, name) == 0) {
+      return &s->ds[i];
+    }
+  }
+  return NULL;
+}
+
+static int valid_name(const char *name) {
+  const size_t len = strlen(name);
+  if (len == 0 || len >= VSC_NAME_MAX) {
+    return 0;
+  }
+  for (const char *p = name; *p; p++) {
+    const char c = *p;
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+          c == '-')) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+/* cli_config_extra handler for [dataset.NAME]. */
+static int on_dataset_entry(void *user, const char *section, const char *key, const char *value, int line,
+                            char *msg, size_t n) {
+  fit_state *s = user;
+  const char *name = section + strlen(DATASET_PREFIX);
+  dataset *d = find_dataset(s, name);
+  if (key == NULL) {
+    if (!valid_name(name)) {
+      cli_msgf(msg, n, "a dataset name is 1 to %d letters, digits, '_' or '-'", VSC_NAME_MAX - 1);
+      return -1;
+    }
+    if (d == NULL && (d = new_dataset(s)) != NULL) {
+      snprintf(d->name, sizeof d->name, "%s", name);
+      d->line = line;
+    }
+    if (d == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    return 0;
+  }
+  if (d == NULL) {
+    cli_msgf(msg, n, "internal error: key before its section");
+    return -1;
+  }
+  if (strcmp(key, "file") == 0) {
+    free(d->file);
+    d->file = strdup(value);
+    d->file_line = line;
+    if (d->file == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    return 0;
+  }
+  const char *dot = strrchr(key, '.');
+  if (dot == NULL || dot == key || dot[1] == '\0' || (size_t)(dot - key) >= 96 || strlen(dot + 1) >= 96 ||
+      strlen(value) >= 256) {
+    cli_msgf(
+        msg, n,
+        "expected 'file = DATA.csv' or an override 'SECTION.KEY = VALUE' (e.g. electrode.thickness = 0)");
+    return -1;
+  }
+  override o;
+  memset(&o, 0, sizeof o);
+  memcpy(o.section, key, (size_t)(dot - key));
+  snprintf(o.key, sizeof o.key, "%s", dot + 1);
+  snprintf(o.value, sizeof o.value, "%s", value);
+  o.line = line;
+  /* Check the key and the value's syntax now, for a message at this line;
+   * the value is applied later, on top of the finished base. */
+  vsc_config scratch;
+  vsc_config_init(&scratch);
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_config_set(&scratch, o.section, o.key, o.value, &err) != VSC_OK) {
+    cli_msgf(msg, n, "%s", err.message);
+    return -1;
+  }
+  if (d->n_ovs == d->cap_ovs) {
+    const int cap = d->cap_ovs ? 2 * d->cap_ovs : 8;
+    override *p = realloc(d->ovs, (size_t)cap * sizeof *p);
+    if (p == NULL) {
+      cli_msgf(msg, n, "out of memory");
+      return -1;
+    }
+    d->ovs = p;
+    d->cap_ovs = cap;
+  }
+  d->ovs[d->n_ovs++] = o;
+  return 0;
+}
+
+static void print_diagnostic(const char *path, const char *msg) {
+  const size_t len = strlen(path);
+  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
+    fprintf(stderr, "%s\n", msg);
+  } else {
+    cli_errorf("%s", msg);
+  }
+}
+
+/* path relative to the configuration's folder unless absolute. */
+static char *resolve(const char *config, const char *file) {
+  const char *slash = strrchr(config, '/');
+  if (file[0] == '/' || slash == NULL) {
+    return strdup(file);
+  }
+  const size_t dl = (size_t)(slash - config) + 1;
+  char *p = malloc(dl + strlen(file) + 1);
+  if (p) {
+    memcpy(p, config, dl);
+    strcpy(p + dl, file);
+  }
+  return p;
+}
+
+static int load_config(fit_state *s) {
+  char msg[CLI_MSG_MAX];
+  const cli_config_extra extra = {DATASET_PREFIX, on_dataset_entry, s};
+  int rc = cli_config_load_ex(s->a.config, &s->base, &s->org, &extra, msg, sizeof msg);
+  for (int i = 0; i < s->a.n_sets && rc == CLI_EXIT_OK; i++) {
+    rc = cli_override_apply(&s->base, &s->org, s->a.sets[i], msg, sizeof msg);
+  }
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (rc == CLI_EXIT_OK && vsc_config_validate(&s->base, &err) != VSC_OK) {
+    cli_origins_explain(&s->org, &err, msg, sizeof msg);
+    rc = CLI_EXIT_USAGE;
+  }
+  if (rc != CLI_EXIT_OK) {
+    print_diagnostic(s->a.config, msg);
+    return rc;
+  }
+  if ((rc = cli_fit_slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg,
+                          sizeof msg)) != 0) {
+    print_diagnostic(s->a.config, msg);
+    return rc;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* Every dataset's configuration: the base plus its overrides, validated. */
+static int build_datasets(fit_state *s) {
+  for (int i = 0; i < s->n_ds; i++) {
+    dataset *d = &s->ds[i];
+    if (d->line > 0 && d->file == NULL) {
+      fprintf(stderr, "%s:%d: [dataset.%s]: no 'file = DATA.csv'\n", s->a.config, d->line, d->name);
+      return CLI_EXIT_USAGE;
+    }
+    d->path = d->line > 0 ? resolve(s->a.config, d->file) : strdup(d->file);
+    if (d->path == NULL) {
+      cli_errorf("fit: out of memory");
+      return CLI_EXIT_NUMERIC;
+    }
+    d->cfg = s->base;
+    for (int k = 0; k < d->n_ovs; k++) {
+      const override *o = &d->ovs[k];
+      char dotted[200];
+      snprintf(dotted, sizeof dotted, "%s.%s", o->section, o->key);
+      if (cli_fit_find_free(s, dotted)) {
+        fprintf(stderr,
+                "%s:%d: [dataset.%s] %s: is a --free parameter, shared by every dataset; a dataset "
+                "cannot override it\n",
+                s->a.config, o->line, d->name, dotted);
+        return CLI_EXIT_USAGE;
+      }
+      vsc_error err;
+      memset(&err, 0, sizeof err);
+      if (vsc_config_set(&d->cfg, o->section, o->key, o->value, &err) != VSC_OK) {
+        fprintf(stderr, "%s:%d: [dataset.%s] %s: %s\n", s->a.config, o->line, d->name, dotted, err.message);
+        return CLI_EXIT_USAGE;
+      }
+    }
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    if (vsc_config_validate(&d->cfg, &err) != VSC_OK) {
+      /* Point at the override that set the key, or else at the base. */
+      for (int k = 0; k < d->n_ovs; k++) {
+        char dotted[200];
+        snprintf(dotted, sizeof dotted, "%s.%s", d->ovs[k].section, d->ovs[k].key);
+        if (strcmp(dotted, err.key) == 0) {
+          fprintf(stderr, "%s:%d: [dataset.%s] %s: %s\n", s->a.config, d->ovs[k].line, d->name, dotted,
+                  err.message);
+          return CLI_EXIT_USAGE;
+        }
+      }
+      fprintf(stderr, "%s:%d: [dataset.%s]: %s\n", s->a.config, d->line, d->name, err.message);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- data files ------------------------------------------------------------- */
+
+/* ---- the fit ---------------------------------------------------------------------- */
+
+static int on_progress(const vsc_fit_progress *p, void *user) {
+  const fit_state *s = user;
+  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, s->a.prm.starts, p->iteration,
+          p->rms);
+  for (int j = 0; j < p->n_params; j++) {
+    fprintf(stderr, " %s=%.6g", p->keys[j], p->values[j]);
+  }
+  fputc('\n', stderr);
+  return 0;
+}
+
+static int exit_for(int status) {
+  if (status == VSC_ENOMEM) {
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_USAGE;
+}
+
+static int setup_fit(fit_state *s) {
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_fit_new(&s->fit, &err) != VSC_OK) {
+    cli_errorf("fit: %s", err.message);
+    return CLI_EXIT_NUMERIC;
+  }
+  size_t total = 0;
+  for (int i = 0; i < s->n_ds; i++) {
+    dataset *d = &s->ds[i];
+    total += d->n;
+    const int rc = vsc_fit_add_dataset(s->fit, d->name, &d->cfg, d->kind, d->x, d->y, d->n, &err);
+    if (rc != VSC_OK) {
+      cli_errorf("%s: %s", d->path, err.message);
+      return exit_for(rc);
+    }
+  }
+  if (total <= (size_t)s->n_fp) {
+    if (s->n_ds == 1) {
+      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path,
+              total, total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
+    } else {
+      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds,
+                 s->n_fp, s->n_fp + 1);
+    }
+    return CLI_EXIT_USAGE;
+  }
+  for (int j = 0; j < s->n_fp; j++) {
+    const free_param *f = &s->fp[j];
+    const int rc = vsc_fit_add_parameter(s->fit, f->key, f->space, f->lower, f->upper, &err);
+    if (rc != VSC_OK) {
+      cli_errorf("--free %s: %s", f->key, err.message);
+      return exit_for(rc);
+    }
+  }
+  const int rc = vsc_fit_set_params(s->fit, &s->a.prm, &err);
+  if (rc != VSC_OK) {
+    cli_errorf("fit: %s", err.message);
+    return exit_for(rc);
+  }
+  if (s->progress) {
+    vsc_fit_set_callback(s->fit, on_progress, s);
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---- outputs ------------------------------------------------------------------------ */
+
+/* The fitted configuration as text (see fit_ini.h). */
+typedef struct text_out {
+  const char *text;
+} text_out;
+
+static int write_text(FILE *fp, const void *ctx) {
+  const text_out *t = ctx;
+  return fputs(t->text, fp) < 0 ? -1 : 0;
+}
+
+static int check_outputs(const fit_state *s) {
+  char msg[CLI_MSG_MAX];
+  const size_t n_in = 1 + (size_t)s->n_ds;
+  const char **inputs = malloc(n_in * sizeof *inputs);
+  if (inputs == NULL) {
+    cli_errorf("fit: out of memory");
+    return CLI_EXIT_NUMERIC;
+  }
+  inputs[0] = s->a.config;
+  for (int i = 0; i < s->n_ds; i++) {
+    inputs[1 + i] = s->ds[i].path;
+  }
+  const char *outs[] = {s->a.output, s->a.plot, s->a.residuals};
+  int rc = CLI_EXIT_OK;
+  for (size_t i = 0; i < 3 && rc == CLI_EXIT_OK; i++) {
+    if (outs[i] && (rc = cli_output_check(outs[i], inputs, n_in, msg, sizeof msg)) != CLI_EXIT_OK) {
+      cli_errorf("%s", msg);
+    }
+  }
+  free(inputs);
+  static const char *const names[] = {"-o", "--plot", "--residuals"};
+  for (size_t i = 0; i < 3 && rc == CLI_EXIT_OK; i++) {
+    for (size_t j = i + 1; j < 3 && rc == CLI_EXIT_OK; j++) {
+      if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
+        cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
+        rc = CLI_EXIT_USAGE;
+      }
+    }
+  }
+  if (rc == CLI_EXIT_OK && s->a.plot &&
+      (rc = cli_plot_check_format(s->a.plot, msg, sizeof msg)) != CLI_EXIT_OK) {
+    cli_errorf("--plot %s", msg);
+  }
+  if (rc == CLI_EXIT_OK && s->a.plot && s->n_ds > CLI_PLOT_MAX_PANELS) {
+    cli_errorf(
+        "--plot draws one panel per dataset, at most %d; this fit has %d datasets (use --residuals for all)",
+        CLI_PLOT_MAX_PANELS, s->n_ds);
+    rc = CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
+static int emit(fit_state *s, int converged) {
+  cJSON *json = NULL;
+  if (s->a.json && (json = cli_fit_report_json(s)) == NULL) {
+    cli_errorf("out of memory building the JSON output");
+    return CLI_EXIT_NUMERIC;
+  }
+  cli_output outs[3];
+  size_t n_outs = 0;
+  char *ini = NULL;
+  text_out ini_out = {NULL};
+  if (s->a.output && converged) {
+    if ((ini = cli_fit_ini(s)) == NULL) {
+      cJSON_Delete(json);
+      cli_errorf("out of memory building the fitted configuration");
+      return CLI_EXIT_NUMERIC;
+    }
+    ini_out.text = ini;
+    outs[n_outs++] = (cli_output){s->a.output, write_text, &ini_out, NULL};
+  }
+  /* The figure (cli/plot.h): one panel per dataset, measured points and
+   * the fitted model at the same abscissae. */
+  cli_figure *fig = NULL;
+  cli_plot_file plot = {NULL, s->a.plot};
+  if (s->a.plot && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+    fig = cli_figure_new(s->n_ds);
+    int ok = fig != NULL;
+    for (int i = 0; ok && i < s->n_ds; i++) {
+      size_t n = 0;
+      const double *m = vsc_fit_dataset_model(s->fit, i, &n);
+      char title[200];
+      snprintf(title, sizeof title, "%s (%s): rms %.3g", s->ds[i].name, s->ds[i].path,
+               cli_fit_dataset_rms(s, i));
+      const int hist = s->ds[i].kind == VSC_FIT_HISTORY;
+      ok = cli_panel_labels(fig, i, title, hist ? "Time [s]" : "Cycle",
+                            hist ? "Areal strain [-]" : "Maximum areal strain [-]") == 0 &&
+           cli_panel_series(fig, i, "measured", s->ds[i].x, s->ds[i].y, n, CLI_PLOT_MARKERS) >= 0 &&
+           cli_panel_series(fig, i, "fitted", s->ds[i].x, m, n, CLI_PLOT_LINE) >= 0;
+    }
+    if (!ok) {
+      cli_figure_free(fig);
+      free(ini);
+      cJSON_Delete(json);
+      cli_errorf("out of memory building the plot");
+      return CLI_EXIT_NUMERIC;
+    }
+    plot.figure = fig;
+    outs[n_outs++] = (cli_output){s->a.plot, cli_plot_write, &plot, NULL};
+  }
+  if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+    outs[n_outs++] = (cli_output){s->a.residuals, cli_fit_write_residuals, s, NULL};
+  }
+  char msg[CLI_MSG_MAX];
+  int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
+  if (rc != CLI_EXIT_OK) {
+    cli_errorf("%s", msg);
+  } else if (json != NULL) {
+    if (cli_json_print(stdout, json) != 0) {
+      cli_errorf("out of memory printing the JSON output");
+      rc = CLI_EXIT_NUMERIC;
+    }
+  } else {
+    cli_fit_report_text(stdout, s);
+    if (s->a.output && converged) {
+      printf("\nfitted configuration written to %s\n", s->a.output);
+    }
+    if (fig) {
+      printf("%splot written to %s\n", s->a.output && converged ? "" : "\n", s->a.plot);
+    }
+    if (s->a.residuals && vsc_fit_dataset_model(s->fit, 0, NULL) != NULL) {
+      printf("%sresiduals written to %s\n", (s->a.output && converged) || fig ? "" : "\n", s->a.residuals);
+    }
+  }
+  if ((s->a.plot || s->a.residuals) && vsc_fit_dataset_model(s->fit, 0, NULL) == NULL) {
+    cli_errorf("no plot or residuals: the model could not be evaluated at the fitted values");
+  }
+  cJSON_Delete(json);
+  free(ini);
+  cli_figure_free(fig);
+  if (rc == CLI_EXIT_OK) {
+    rc = cli_finish_stdout();
+  }
+  return rc;
+}
+
+/* ---- main ------------------------------------------------------------------------------ */
+
+static void free_state(fit_state *s) {
+  for (int i = 0; i < s->n_ds; i++) {
+    free(s->ds[i].file);
+    free(s->ds[i].path);
+    free(s->ds[i].ovs);
+    free(s->ds[i].x);
+    free(s->ds[i].y);
+    cli_csv_free(s->ds[i].table);
+  }
+  free(s->ds);
+  vsc_fit_free(s->fit);
+  free(s->config_text);
+  cli_origins_free(&s->org);
+  free(s->a.data);
+  free(s->a.sets);
+  free(s->a.frees);
+  free(s->a.bounds);
+  free(s->a.linears);
+}
+
+/* A dataset for each DATA.csv on the command line, named after the file. */
+static int add_positional(fit_state *s) {
+  for (int i = 0; i < s->a.n_data; i++) {
+    const char *file = s->a.data[i];
+    const char *base = strrchr(file, '/');
+    base = base ? base + 1 : file;
+    char name[VSC_NAME_MAX];
+    snprintf(name, sizeof name, "%s", base);
+    char *dot = strrchr(name, '.');
+    if (dot && dot != name) {
+      *dot = '\0';
+    }
+    char unique[VSC_NAME_MAX];
+    snprintf(unique, sizeof unique, "%s", name);
+    for (int k = 2; find_dataset(s, unique) != NULL; k++) {
+      snprintf(unique, sizeof unique, "%.36s-%d", name, k);
+    }
+    dataset *d = new_dataset(s);
+    if (d == NULL || (d->file = strdup(file)) == NULL) {
+      cli_errorf("fit: out of memory");
+      return CLI_EXIT_NUMERIC;
+    }
+    snprintf(d->name, sizeof d->name, "%s", unique);
+  }
+  if (s->n_ds == 0) {
+    cli_errorf("fit: no data: give DATA.csv files after %s, or [dataset.NAME] sections in it", s->a.config);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_cmd_fit(int argc, char **argv) {
+  fit_state s;
+  memset(&s, 0, sizeof s);
+  cli_origins_init(&s.org, "");
+  int rc = parse_args(argc, argv, &s.a);
+  if (rc != CLI_EXIT_OK || s.a.help) {
+    if (s.a.help && rc == CLI_EXIT_OK) {
+      cli_help_fit(stdout);
+      rc = cli_finish_stdout();
+    }
+    free_state(&s);
+    return rc;
+  }
+  s.progress = !s.a.quiet && !s.a.json && isatty(STDERR_FILENO);
+  cli_origins_free(&s.org);
+  rc = load_config(&s);
+  for (int i = 0; i < s.a.n_frees && rc == CLI_EXIT_OK; i++) {
+    rc = each_item(s.a.frees[i], "--free", add_free, &s);
+  }
+  for (int i = 0; i < s.a.n_linears && rc == CLI_EXIT_OK; i++) {
+    rc = each_item(s.a.linears[i], "--linear", set_linear, &s);
+  }
+  for (int i = 0; i < s.a.n_bounds && rc == CLI_EXIT_OK; i++) {
+    rc = parse_bound(&s, s.a.bounds[i]);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = add_positional(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = build_datasets(&s);
+  }
+  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
+    rc = cli_fit_read_data(&s.ds[i]);
+  }
+  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
+    rc = cli_fit_check_voltage(&s.ds[i]);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = check_outputs(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    rc = setup_fit(&s);
+  }
+  if (rc == CLI_EXIT_OK) {
+    vsc_error err;
+    memset(&err, 0, sizeof err);
+    const int status = vsc_fit_run(s.fit, &err);
+    if (status == VSC_OK || status == VSC_ENOCONV) {
+      rc = emit(&s, status == VSC_OK);
+      if (rc == CLI_EXIT_OK && status == VSC_ENOCONV) {
+        cli_errorf("%s%s", err.message, s.a.output ? "; the fitted configuration was not written" : "");
+        rc = CLI_EXIT_NUMERIC;
+      }
+    } else {
+      cli_errorf("fit: %s", err.message);
+      rc = exit_for(status);
+    }
+  }
+  free_state(&s);
+  return rc;
+}
