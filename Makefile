@@ -25,6 +25,7 @@ test: build
 
 bench: build
 	$(BUILD)/bench/bench_run
+	$(BUILD)/bench/bench_fit
 	/usr/bin/python3 bench/bench_scipy.py
 	bench/bench_sweep.sh $(BUILD) build-mpi
 	bench/bench_paper.sh $(BUILD) 5
