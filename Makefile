@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install docs clean deps asan
+.PHONY: all configure build test bench paper install docs clean deps asan tsan
 
 all: build
 
@@ -27,6 +27,7 @@ bench: build
 	$(BUILD)/bench/bench_run
 	$(BUILD)/bench/bench_fit
 	/usr/bin/python3 bench/bench_scipy.py
+	bench/bench_sweep.sh $(BUILD) build-mpi
 	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
@@ -47,5 +48,13 @@ asan:
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ctest --output-on-failure -j$(JOBS)
 
+# ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
+# OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its
+# barriers and reports false races.
+tsan:
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS="-fsanitize=thread -fno-omit-frame-pointer"
+	cmake --build build-tsan -j$(JOBS) --target test_threads
+	cd build-tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R test_threads
+
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-tsan

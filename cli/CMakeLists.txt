@@ -72,3 +72,6 @@ if(VISCODEA_BUILD_TESTS)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
   endforeach()
 endif()
+
+# ---- sweeps and stability curves (cli/sweep.cmake) ---------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)

@@ -20,7 +20,9 @@ typedef struct cli_command {
 #define COMMAND_TABLE(X)                                                                                     \
   X(run, "simulate one configuration and report per-cycle strains")                                         \
   X(paper, "reproduce the seed paper's study: figures and a reproduction report")                           \
-  X(fit, "fit configuration parameters to measured areal strain")
+  X(fit, "fit configuration parameters to measured areal strain")                                          \
+  X(sweep, "run the Cartesian product of parameter values, one CSV row per case")                           \
+  X(stability, "quasi-static voltage-stretch curves and critical (pull-in) voltages")
 
 #define DECLARE_(name, summary) CLI_COMMAND(name);
 COMMAND_TABLE(DECLARE_)
