@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install docs clean deps asan valgrind fuzz fuzz-ci fuzz-build
+.PHONY: all configure build test bench paper install docs clean deps asan tsan valgrind fuzz fuzz-ci fuzz-build
 
 all: build
 
@@ -25,7 +25,10 @@ test: build
 
 bench: build
 	$(BUILD)/bench/bench_run
+	$(BUILD)/bench/bench_fit
 	/usr/bin/python3 bench/bench_scipy.py
+	bench/bench_sweep.sh $(BUILD) build-mpi
+	bench/bench_paper.sh $(BUILD) 5
 
 # The main job: reproduce the seed paper's study.
 paper: build
@@ -52,6 +55,7 @@ docs: configure
 # library: it runs in `make test` only.
 ASAN_LOGS = $(CURDIR)/build-asan/sanitizer-logs
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$(ASAN_LOGS)/asan \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan
 ASAN_PY_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) \
   ASAN_OPTIONS=detect_leaks=0:exitcode=99:log_path=$(ASAN_LOGS)/asan-python \
@@ -88,5 +92,13 @@ fuzz: fuzz-build
 fuzz-ci: fuzz-build
 	FUZZ_FLAGS=-seed=1 ./scripts/fuzz.sh build-fuzz 60
 
+# ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
+# OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its
+# barriers and reports false races.
+tsan:
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS="-fsanitize=thread -fno-omit-frame-pointer"
+	cmake --build build-tsan -j$(JOBS) --target test_threads
+	cd build-tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R test_threads
+
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

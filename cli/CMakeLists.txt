@@ -4,6 +4,7 @@
 # COMMAND_TABLE (cli/main.c).
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 file(GLOB VISCODEA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.c)
 
@@ -13,9 +14,15 @@ add_executable(viscodea_cli
   atomic_file.c
   config_file.c
   csv_out.c
+  csv_table.c
+  fit_data.c
+  fit_ini.c
+  fit_report.c
+  figures.c
   json_out.c
   origins.c
   overrides.c
+  plot.c
   report.c
   ${VISCODEA_CLI_COMMANDS})
 # The library target is already called viscodea; the program keeps the name.
@@ -32,7 +39,7 @@ if(DEFINED VISCODEA_WARNINGS)
 else()
   target_compile_options(viscodea_cli PRIVATE -Wall -Wextra -Wpedantic)
 endif()
-target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::INIH PkgConfig::CJSON)
+target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::INIH PkgConfig::CJSON PkgConfig::PLPLOT)
 install(TARGETS viscodea_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/viscodea.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
@@ -50,23 +57,32 @@ if(VISCODEA_BUILD_TESTS)
     VISCODEA_DOCS=${PROJECT_SOURCE_DIR}/docs
     PYTHONDONTWRITEBYTECODE=1)
 
+  # The pure text functions of `fit` (CSV reader, INI rewriter), in C.
+  add_executable(test_fit_units ${CLI_TEST_DIR}/test_fit_units.c csv_table.c fit_ini.c)
+  target_include_directories(test_fit_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(test_fit_units PRIVATE -Wall -Wextra)
+  add_test(NAME cli_fit_units COMMAND test_fit_units)
+
   add_test(NAME cli_usage COMMAND bash ${CLI_TEST_DIR}/test_usage.sh)
   set_tests_properties(cli_usage PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
 
   # One ctest per pytest file; pytest reports each case inside it.
-  foreach(name errors outputs atomic presets)
+  foreach(name errors outputs atomic presets waveforms paper plot fit)
     add_test(NAME cli_${name}
       COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_${name}.py)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
   endforeach()
 endif()
 
+# ---- sweeps and stability curves (cli/sweep.cmake) ---------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+
 # ---- the CLI without main() and its commands --------------------------------
-# Every cli/*.c but main.c and cmd_*.c, with the tool's own definitions and
-# libraries (read here, after they are set): the fuzz harnesses
-# (tests/fuzz/) call the readers directly. Built only when they need it.
-file(GLOB VISCODEA_CLI_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-list(FILTER VISCODEA_CLI_CORE_SOURCES EXCLUDE REGEX "/(main|cmd_[^/]*)\\.c$")
+# The tool's own sources but main.c and cmd_*.c, with its definitions and
+# libraries (read here, after every file above has added to them): the fuzz
+# harnesses (tests/fuzz/) call the readers directly. Built only for them.
+get_target_property(VISCODEA_CLI_CORE_SOURCES viscodea_cli SOURCES)
+list(FILTER VISCODEA_CLI_CORE_SOURCES EXCLUDE REGEX "(^|/)(main|cmd_[^/]*)\\.c$")
 add_library(viscodea_cli_core STATIC EXCLUDE_FROM_ALL ${VISCODEA_CLI_CORE_SOURCES})
 target_include_directories(viscodea_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 get_target_property(VISCODEA_CLI_DEFS viscodea_cli COMPILE_DEFINITIONS)

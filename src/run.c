@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "driver.h"
+#include "internal.h"
 #include "result.h"
 #include "steady.h"
 #include "system_homog.h"
@@ -20,24 +21,7 @@
 static pthread_once_t gsl_once = PTHREAD_ONCE_INIT;
 static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 
-void vsc_run_options_default(vsc_run_options *opt) {
-  opt->record_history = 1;
-  opt->compute_steady = 1;
-}
-
-/* Adams takes the fewest steps on the smooth, slow creep of the seed's
- * problem; a relaxation time short against a waveform piece makes the ODE
- * stiff, where Adams' small stability region would force tiny steps. */
-#define STIFF_TAU_FRACTION 0.05
-
-static vsc_method choose_method(const vsc_config *cfg, double period_s) {
-  for (int b = 0; b < cfg->n_branches; b++) {
-    if (cfg->branch[b].tau_s < STIFF_TAU_FRACTION * period_s) {
-      return VSC_METHOD_BDF;
-    }
-  }
-  return VSC_METHOD_ADAMS;
-}
+void vsc_gsl_quiet_once(void) { pthread_once(&gsl_once, gsl_quiet); }
 
 static int fail(vsc_error *err, int status, const char *msg) {
   if (err) {
@@ -47,6 +31,78 @@ static int fail(vsc_error *err, int status, const char *msg) {
   }
   return status;
 }
+
+void vsc_run_options_default(vsc_run_options *opt) {
+  opt->record_history = 1;
+  opt->compute_steady = 1;
+  opt->compute_energy = 0;
+  opt->sample_times_s = NULL;
+  opt->n_sample_times = 0;
+}
+
+int vsc_config_run_span(const vsc_config *cfg, double *end_s, int *cycles, vsc_error *err) {
+  vsc_waveform wf;
+  if (cfg == NULL || vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
+    return cfg == NULL ? fail(err, VSC_EINVAL, "vsc_config_run_span: NULL configuration") : VSC_EINVAL;
+  }
+  const int n = vsc_waveform_n_pieces(&wf);
+  if (end_s) {
+    *end_s = n > 0 ? vsc_waveform_piece(&wf, n - 1).t1_s : 0.0;
+  }
+  if (cycles) {
+    *cycles = vsc_waveform_n_cycles(&wf);
+  }
+  vsc_waveform_free(&wf);
+  return VSC_OK;
+}
+
+/* The requested output times: finite, strictly increasing, inside the run. */
+static int check_samples(const vsc_run_options *o, double t_end_s, vsc_error *err) {
+  if (o->n_sample_times > 0 && o->sample_times_s == NULL) {
+    return fail(err, VSC_EINVAL, "vsc_run: n_sample_times > 0 but sample_times_s is NULL");
+  }
+  for (size_t i = 0; i < o->n_sample_times; i++) {
+    const double t = o->sample_times_s[i];
+    if (!isfinite(t) || t < 0.0 || t > t_end_s) {
+      err->status = VSC_EINVAL;
+      err->key[0] = '\0';
+      snprintf(err->message, sizeof err->message,
+               "sample time %zu = %.17g s is outside the run [0, %.17g] s", i, t, t_end_s);
+      return VSC_EINVAL;
+    }
+    if (i > 0 && !(t > o->sample_times_s[i - 1])) {
+      err->status = VSC_EINVAL;
+      err->key[0] = '\0';
+      snprintf(err->message, sizeof err->message,
+               "sample times must increase strictly: time %zu = %.17g s after %.17g s", i, t,
+               o->sample_times_s[i - 1]);
+      return VSC_EINVAL;
+    }
+  }
+  return VSC_OK;
+}
+
+/* Adams takes the fewest steps on the smooth, slow creep of the seed's
+ * problem; a relaxation time short against a waveform piece makes the ODE
+ * stiff, where Adams' small stability region would force tiny steps. */
+#define STIFF_TAU_FRACTION 0.05
+
+static vsc_method choose_method(const vsc_config *cfg, const vsc_homog_sys *hs, double period_s) {
+  for (int b = 0; b < cfg->n_branches; b++) {
+    if (cfg->branch[b].tau_s < STIFF_TAU_FRACTION * period_s) {
+      return VSC_METHOD_BDF;
+    }
+  }
+  if (hs->rc) {
+    /* The charging time R C (C at the prestretch) is a relaxation time too. */
+    const double l2 = cfg->prestretch * cfg->prestretch;
+    if (cfg->circuit.resistance_ohm * hs->c0_F * l2 * l2 < STIFF_TAU_FRACTION * period_s) {
+      return VSC_METHOD_BDF;
+    }
+  }
+  return VSC_METHOD_ADAMS;
+}
+
 
 int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err) {
   vsc_error local;
@@ -58,7 +114,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     return fail(err, VSC_EINVAL, "vsc_run: NULL result pointer");
   }
   *out = NULL;
-  pthread_once(&gsl_once, gsl_quiet);
+  vsc_gsl_quiet_once();
   vsc_run_options o;
   vsc_run_options_default(&o);
   if (opt) {
@@ -74,52 +130,64 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     snprintf(err->message, sizeof err->message, "geometry.shape = circular is not available in this build yet");
     return VSC_EINVAL;
   }
-  if (cfg->circuit.resistance_ohm != 0.0) {
-    err->status = VSC_EINVAL;
-    snprintf(err->key, sizeof err->key, "circuit.resistance");
-    snprintf(err->message, sizeof err->message, "circuit.resistance > 0 is not available in this build yet");
-    return VSC_EINVAL;
-  }
   vsc_waveform wf;
   if (vsc_waveform_init(&wf, &cfg->voltage, err) != 0) {
     return VSC_EINVAL;
   }
+  const int n_pieces = vsc_waveform_n_pieces(&wf);
+  if ((rc = check_samples(&o, n_pieces > 0 ? vsc_waveform_piece(&wf, n_pieces - 1).t1_s : 0.0, err)) != VSC_OK) {
+    vsc_waveform_free(&wf);
+    return rc;
+  }
   vsc_homog_sys hs;
   vsc_system sys;
-  vsc_homog_system(&hs, cfg, &sys);
+  vsc_homog_system(&hs, cfg, o.compute_energy != 0, &sys);
 
   vsc_result *res = calloc(1, sizeof *res);
   if (res == NULL) {
+    vsc_waveform_free(&wf);
     return fail(err, VSC_ENOMEM, "out of memory");
   }
   res->cfg = *cfg;
   vsc_solver_params sp = cfg->solver;
   if (sp.method == VSC_METHOD_AUTO) {
-    sp.method = choose_method(cfg, wf.period_s);
+    sp.method = choose_method(cfg, &hs, wf.period_s);
   }
   vsc_driver *d = NULL;
   if ((rc = vsc_driver_new(&sys, &wf, &sp, &d, err)) != VSC_OK) {
+    vsc_waveform_free(&wf);
     free(res);
     return rc;
   }
   vsc_track tr;
   vsc_track_init(&tr, o.record_history, (size_t)(2 + sys.n_hist));
-  double y[VSC_MAX_BRANCHES + 1];
+  if ((rc = vsc_track_sample_at(&tr, o.sample_times_s, o.n_sample_times, err)) != VSC_OK) {
+    vsc_driver_free(d);
+    vsc_waveform_free(&wf);
+    free(res);
+    return rc;
+  }
+  double y[VSC_MAX_STATES];
   sys.ops->initial(sys.ctx, y);
   const int run_rc = vsc_driver_pieces(d, 0, vsc_waveform_n_pieces(&wf), y, 1.0, &tr, err);
   if (run_rc < 0) {
     vsc_track_free(&tr);
     vsc_driver_free(d);
+    vsc_waveform_free(&wf);
     free(res);
     return run_rc;
   }
   if (run_rc == VSC_INSTABILITY) {
     snprintf(res->steady.note, sizeof res->steady.note, "not computed: the run ended in an instability");
+  } else if (!wf.periodic) {
+    snprintf(res->steady.note, sizeof res->steady.note, "not applicable: waveform %s is not periodic",
+             vsc_waveform_name(cfg->voltage.waveform));
   } else if (o.compute_steady) {
     rc = vsc_steady_solve(d, &sys, &wf, y, STEADY_TOL_SCALE, &res->steady, err);
     if (rc < 0) {
       vsc_track_free(&tr);
       vsc_driver_free(d);
+      vsc_waveform_free(&wf);
       free(res);
       return rc;
     }
@@ -128,6 +196,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   }
   vsc_driver_stats(d, &res->stats);
   vsc_driver_free(d);
+  vsc_waveform_free(&wf);
 
   res->cycles = tr.cycles;
   res->n_cycles = tr.n_cycles;
@@ -135,6 +204,8 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   res->hist = tr.hist;
   res->rows = tr.rows;
   res->cols = tr.cols;
+  res->samp = tr.samp;
+  res->samp_rows = tr.i_samp;
   res->names = calloc(res->cols ? res->cols : 1, sizeof *res->names);
   if (res->names == NULL) {
     vsc_track_free(&tr);
@@ -156,6 +227,7 @@ void vsc_result_free(vsc_result *res) {
   }
   free(res->cycles);
   free(res->hist);
+  free(res->samp);
   free(res->names);
   free(res);
 }
@@ -191,6 +263,9 @@ double vsc_result_shift(const vsc_result *res) {
 size_t vsc_result_history_rows(const vsc_result *res) { return res ? res->rows : 0; }
 size_t vsc_result_history_cols(const vsc_result *res) { return res ? res->cols : 0; }
 const double *vsc_result_history_data(const vsc_result *res) { return res ? res->hist : NULL; }
+
+size_t vsc_result_sample_rows(const vsc_result *res) { return res ? res->samp_rows : 0; }
+const double *vsc_result_sample_data(const vsc_result *res) { return res ? res->samp : NULL; }
 
 const char *vsc_result_history_name(const vsc_result *res, size_t col) {
   if (res == NULL || col >= res->cols) {
