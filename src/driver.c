@@ -433,6 +433,12 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
       for (;;) {
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
+        /* The limit is on the whole run: CVODE's own limit is per call,
+         * and a piece may take many calls (one per event found). */
+        collect_stats(d);
+        if (flag >= 0 && d->stats.steps > d->sp.max_steps) {
+          return fail(err, VSC_ESOLVER, "step limit reached (solver.max_steps)", "");
+        }
         if (flag == CV_ROOT_RETURN) {
           int found[VSC_MAX_EVENTS] = {0, 0, 0};
           CVodeGetRootInfo(d->mem, found);

@@ -234,6 +234,40 @@ static void test_step_limit_whole_run(void) {
   CHECK(d.solver.max_steps == 5000000L);
 }
 
+static void test_step_limit_with_many_events(void) {
+  /* Found by fuzz_run (tests/fuzz/regressions/run/timeout-step-limit-
+   * between-events.ini): tau = 3e-31 s makes the strain-maximum event fire
+   * again and again within a piece, and each event restarted CVODE's own
+   * per-call step limit, while the run's total was checked only between
+   * pieces: 1.3e6 steps (5 s) with max_steps = 20000. Now the total is
+   * checked after every CVODE return: it may exceed the limit by at most
+   * one CVODE call's worth. */
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+  c.prestretch = 5.0;
+  c.permittivity_F_per_m = 6.11e-11;
+  c.equilibrium.mu_Pa = 23.5e3;
+  c.branch[0].spring.mu_Pa = 6e3;
+  c.branch[0].spring.jlim = 54.0;
+  c.branch[0].tau_s = 3e-31;
+  c.voltage.peak_V = 1.0;
+  c.voltage.cycles = 1;
+  c.solver.max_steps = 20000;
+  c.solver.samples_per_segment = 16;
+  vsc_error err;
+  vsc_result *r = NULL;
+  const int rc = vsc_run(&c, NULL, &r, &err); /* with the history, as the harness ran it */
+  if (rc < 0) {
+    CHECK(err.message[0] != '\0');
+  } else if (r) {
+    CHECK(all_finite(r));
+    printf("  tau 3e-31 s, max_steps 20000: %ld steps; steady state: %s\n", vsc_result_stats(r)->steps,
+           vsc_result_steady(r)->found ? "found" : vsc_result_steady(r)->note);
+    CHECK(vsc_result_stats(r)->steps <= 2 * c.solver.max_steps);
+  }
+  vsc_result_free(r);
+}
+
 /* The tau -> infinity limit cycle, computed here: with the dashpot frozen
  * over a cycle, the periodic state is the xi at which the branch stress
  * averages to zero over the cycle (d xi/dt = xi sigma_beta / eta). By the
@@ -610,6 +644,7 @@ int main(void) {
   test_tau_tiny_stiff();
   test_stiff_adams_hits_step_limit();
   test_step_limit_whole_run();
+  test_step_limit_with_many_events();
   test_tau_huge();
   test_jlim_near_prestretch_invariant();
   test_peak_zero();

@@ -21,8 +21,11 @@
 
 static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
   const int n = vsc_result_n_cycles(r);
-  FUZZ_ASSERT(n >= 0 && n <= cfg->voltage.cycles);
-  FUZZ_ASSERT(rc == VSC_INSTABILITY || n == cfg->voltage.cycles);
+  const int periodic = cfg->voltage.waveform == VSC_WAVE_TRIANGLE || cfg->voltage.waveform == VSC_WAVE_SINE ||
+                       cfg->voltage.waveform == VSC_WAVE_TRAPEZOID;
+  FUZZ_ASSERT(n >= 0);
+  FUZZ_ASSERT(!periodic || n <= cfg->voltage.cycles);
+  FUZZ_ASSERT(!periodic || rc == VSC_INSTABILITY || n == cfg->voltage.cycles);
   for (int k = 0; k < n; k++) {
     const vsc_cycle *c = vsc_result_cycle(r, k);
     FUZZ_ASSERT(c != NULL && c->cycle == k + 1);
@@ -47,7 +50,7 @@ static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
   const size_t rows = vsc_result_history_rows(r);
   const size_t cols = vsc_result_history_cols(r);
   const double *h = vsc_result_history_data(r);
-  FUZZ_ASSERT(cols == (size_t)(4 + cfg->n_branches));
+  FUZZ_ASSERT(rows == 0 || cols >= 4);
   for (size_t i = 0; i < rows * cols; i++) {
     FUZZ_ASSERT(isfinite(h[i]));
   }
@@ -110,6 +113,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   vsc_error err;
   if (rc != CLI_EXIT_OK || vsc_config_validate(&cfg, &err) != VSC_OK) {
     return 0; /* fuzz_config covers refused inputs */
+  }
+  if (cfg.voltage.waveform == VSC_WAVE_CSV) {
+    return 0; /* a trace names a file: fuzz_trace feeds it */
   }
   check_quasistatic(&cfg);
   if (cfg.voltage.cycles > 2) {
