@@ -78,7 +78,8 @@ valgrind: build
 
 # libFuzzer harnesses (tests/fuzz/), built with clang + ASan + UBSan in
 # build-fuzz. `make fuzz` runs each for FUZZ_SECONDS (default 10 minutes);
-# `make fuzz-ci` for 60 s each. See docs/robustness.md.
+# `make fuzz-ci` runs 200000 inputs each with a fixed seed (deterministic,
+# about a minute each; at most 120 s). See docs/robustness.md.
 FUZZ_SECONDS ?= 600
 FUZZ_CC ?= clang
 fuzz-build:
@@ -90,7 +91,7 @@ fuzz: fuzz-build
 	./scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
 
 fuzz-ci: fuzz-build
-	FUZZ_FLAGS=-seed=1 ./scripts/fuzz.sh build-fuzz 60
+	FUZZ_FLAGS=-seed=1 FUZZ_RUNS=200000 FUZZ_FRESH=1 ./scripts/fuzz.sh build-fuzz 120
 
 # ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
 # OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its

@@ -9,8 +9,11 @@
 # with the input saved as BUILD_DIR/fuzz/artifacts/NAME/crash-... : copy it
 # into tests/fuzz/regressions/NAME/ when fixing it, so it stays a test.
 # Prints, per harness, the executions, the time and the corpus size.
-# FUZZ_FLAGS adds libFuzzer flags (make fuzz-ci: -seed=1, so that a CI
-# failure replays the same way locally).
+# FUZZ_FLAGS adds libFuzzer flags. FUZZ_RUNS=N runs N inputs per harness
+# instead (SECONDS then only caps the time): with -seed=1 in FUZZ_FLAGS the
+# run is deterministic, so `make fuzz-ci` passes in CI exactly when it
+# passes here. FUZZ_FRESH=1 starts the working corpus afresh (as in a clean
+# clone) instead of growing the one of earlier runs.
 set -euo pipefail
 build=${1:?usage: scripts/fuzz.sh BUILD_DIR SECONDS [HARNESS...]}
 seconds=${2:?usage: scripts/fuzz.sh BUILD_DIR SECONDS [HARNESS...]}
@@ -34,6 +37,9 @@ for harness in "$@"; do
   fi
   work="$build/fuzz/$name"
   art="$build/fuzz/artifacts/$name"
+  if [ "${FUZZ_FRESH:-0}" = 1 ]; then
+    rm -rf "$work" "$art"
+  fi
   mkdir -p "$work" "$art"
   dict=()
   if [ -f "$src/$name.dict" ]; then
@@ -46,15 +52,19 @@ for harness in "$@"; do
   log="$build/fuzz/$name.log"
   echo "== $harness: ${seconds} s, log $log"
   set +e
-  "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  limit=(-max_total_time="$seconds")
+  if [ -n "${FUZZ_RUNS:-}" ]; then
+    limit+=(-runs="$FUZZ_RUNS")
+  fi
+  "$bin" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
     -print_final_stats=1 -artifact_prefix="$art/" ${FUZZ_FLAGS:-} "${dict[@]}" "$work" "${seeds[@]}" >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  secs=$(sed -n 's/^stat::total_run_time: *//p' "$log" 2>/dev/null | tail -1)
+  secs=$((SECONDS - t0))
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)
   files=$(find "$work" -type f | wc -l)
-  line="$harness: exit $rc, ${execs:-?} executions in ${seconds} s, $cov, corpus $files files"
+  line="$harness: exit $rc, ${execs:-?} executions in ${secs:-?} s, $cov, corpus $files files"
   echo "$line"
   summary+=("$line")
   if [ $rc -ne 0 ]; then
