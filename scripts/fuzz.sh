@@ -51,6 +51,7 @@ for harness in "$@"; do
   fi
   log="$build/fuzz/$name.log"
   echo "== $harness: ${seconds} s, log $log"
+  t0=$SECONDS
   set +e
   limit=(-max_total_time="$seconds")
   if [ -n "${FUZZ_RUNS:-}" ]; then

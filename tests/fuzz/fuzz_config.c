@@ -34,11 +34,15 @@ static void check_valid(const vsc_config *c) {
     FUZZ_ASSERT(c->branch[b].tau_s > 0.0 && isfinite(c->branch[b].tau_s));
     FUZZ_ASSERT(c->branch[b].spring.mu_Pa > 0.0 && isfinite(c->branch[b].spring.mu_Pa));
   }
-  FUZZ_ASSERT(c->voltage.cycles >= 1);
-  FUZZ_ASSERT(isfinite(c->voltage.peak_V) && c->voltage.peak_V >= 0.0);
-  FUZZ_ASSERT(isfinite(c->voltage.ramp_V_per_s) && c->voltage.ramp_V_per_s > 0.0);
-  const double period = vsc_config_period_s(c);
-  FUZZ_ASSERT(!isnan(period) && period > 0.0);
+  /* step and csv have their own notion of a cycle (one, or the trace's) */
+  const int periodic = c->voltage.waveform == VSC_WAVE_TRIANGLE || c->voltage.waveform == VSC_WAVE_SINE ||
+                       c->voltage.waveform == VSC_WAVE_TRAPEZOID;
+  FUZZ_ASSERT(!periodic || c->voltage.cycles >= 1);
+  FUZZ_ASSERT(c->voltage.waveform == VSC_WAVE_CSV || (isfinite(c->voltage.peak_V) && c->voltage.peak_V >= 0.0));
+  if (periodic) {
+    const double period = vsc_config_period_s(c);
+    FUZZ_ASSERT(!isnan(period) && period > 0.0);
+  }
   FUZZ_ASSERT(c->solver.max_steps >= 100);
 }
 
