@@ -33,6 +33,8 @@ set(VISCODEA_SOURCES
   src/equilibrium.c
   src/waveform.c
   src/system_homog.c
+  src/circular.c
+  src/system_circular.c
   src/driver.c
   src/steady.c
   src/quasistatic.c
@@ -63,7 +65,7 @@ target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 
 # ---- command-line tool ----------------------------------------------------
-if(VISCODEA_BUILD_CLI)
+if(VISCODEA_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
@@ -72,4 +74,6 @@ if(VISCODEA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

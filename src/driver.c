@@ -9,14 +9,17 @@
 #include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 struct vsc_driver {
   SUNContext sun;
   void *mem;
   N_Vector y;
-  SUNMatrix jac;
-  SUNLinearSolver ls;
+  SUNMatrix jac;         /* dense Jacobian (small systems), else NULL */
+  SUNLinearSolver ls;    /* dense, or matrix-free GMRES (large systems, BDF), or NULL */
+  SUNNonlinearSolver nls; /* fixed-point iteration (large systems, Adams), or NULL */
   const vsc_system *sys;
   const vsc_waveform *wf;
   vsc_solver_params sp;
@@ -27,7 +30,7 @@ struct vsc_driver {
   char msg[256];     /* last CVODE error message */
   vsc_stats stats;   /* summed over finished CVODE (re)initialisations */
   vsc_stats seen;    /* counters of the current initialisation already summed */
-  double jac_buf[VSC_MAX_BRANCHES * VSC_MAX_BRANCHES];
+  double *jac_buf;   /* n x n for the dense Jacobian, else NULL */
 };
 
 static void err_handler(int code, const char *module, const char *function,
@@ -104,9 +107,6 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err) {
   *out = NULL;
-  if (sys->n > VSC_MAX_BRANCHES) {
-    return fail(err, VSC_EINVAL, "too many states for the dense solver", "");
-  }
   vsc_driver *d = calloc(1, sizeof *d);
   if (d == NULL) {
     return fail(err, VSC_ENOMEM, "out of memory allocating the integrator", "");
@@ -120,10 +120,29 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
     return fail(err, VSC_ENOMEM, "SUNContext_Create failed", "");
   }
   d->y = N_VNew_Serial(d->n, d->sun);
-  d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
-  d->ls = (d->jac != NULL && d->y != NULL) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
+  int ok = d->y != NULL;
+  if (sys->n <= VSC_MAX_BRANCHES && sys->ops->jac != NULL) {
+    /* Small systems (the homogeneous model): Newton with the analytic dense
+     * Jacobian, for Adams as for BDF. */
+    d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
+    d->jac_buf = malloc((size_t)d->n * (size_t)d->n * sizeof *d->jac_buf);
+    d->ls = (d->jac != NULL && ok) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
+    ok = ok && d->jac && d->jac_buf && d->ls;
+  } else if (sp->method == VSC_METHOD_ADAMS) {
+    /* Large, non-stiff systems: functional iteration needs no Jacobian; it
+     * converges for steps below ~1/L, far above the waveform's scale when
+     * the relaxation times are long against the period. */
+    d->nls = ok ? SUNNonlinSol_FixedPoint(d->y, 0, d->sun) : NULL;
+    ok = ok && d->nls;
+  } else {
+    /* Large, stiff systems: Newton-Krylov, Jacobian-vector products by
+     * difference quotients of the right-hand side (the Jacobian is dense:
+     * the equilibrium couples every radius). */
+    d->ls = ok ? SUNLinSol_SPGMR(d->y, SUN_PREC_NONE, 0, d->sun) : NULL;
+    ok = ok && d->ls;
+  }
   d->mem = CVodeCreate(sp->method == VSC_METHOD_ADAMS ? CV_ADAMS : CV_BDF, d->sun);
-  if (d->y == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
+  if (!ok || d->mem == NULL) {
     vsc_driver_free(d);
     return fail(err, VSC_ENOMEM, "out of memory allocating CVODE", "");
   }
@@ -142,6 +161,10 @@ void vsc_driver_free(vsc_driver *d) {
   if (d->ls) {
     SUNLinSolFree(d->ls);
   }
+  if (d->nls) {
+    SUNNonlinSolFree(d->nls);
+  }
+  free(d->jac_buf);
   if (d->jac) {
     SUNMatDestroy(d->jac);
   }
@@ -195,11 +218,14 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     if (rc == CV_SUCCESS) {
       rc = CVodeSetUserData(d->mem, d);
     }
-    if (rc == CV_SUCCESS) {
+    if (rc == CV_SUCCESS && d->ls != NULL) {
       rc = CVodeSetLinearSolver(d->mem, d->ls, d->jac);
     }
-    if (rc == CV_SUCCESS) {
+    if (rc == CV_SUCCESS && d->jac != NULL) {
       rc = CVodeSetJacFn(d->mem, jac_cb);
+    }
+    if (rc == CV_SUCCESS && d->nls != NULL) {
+      rc = CVodeSetNonlinearSolver(d->mem, d->nls);
     }
     if (rc == CV_SUCCESS) {
       rc = CVodeRootInit(d->mem, VSC_N_EVENTS, root_cb);
@@ -208,6 +234,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
       int dir[VSC_N_EVENTS];
       dir[VSC_EVENT_MARGIN] = -1;  /* stable -> past the fold */
       dir[VSC_EVENT_DSTRAIN] = -1; /* rising -> falling: a maximum */
+      dir[VSC_EVENT_WRINKLE] = -1; /* taut -> slack */
       rc = CVodeSetRootDirection(d->mem, dir);
     }
     if (rc == CV_SUCCESS) {
@@ -263,6 +290,10 @@ static int push_history(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) 
   return VSC_OK;
 }
 
+static int profiles_on(const vsc_driver *d, const vsc_track *tr) {
+  return tr != NULL && tr->record_profiles && d->sys->ops->profile != NULL && tr->prof_len > 0;
+}
+
 /* Observe the state in d->y at t and take it as a candidate maximum. */
 static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
                      double *stretch, double *strain, vsc_error *err) {
@@ -275,7 +306,45 @@ static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
     tr->cur_max_strain = *strain;
     tr->cur_max_time_s = t;
     tr->cur_max_stretch = *stretch;
+    if (profiles_on(d, tr)) {
+      tr->cur_max_v = v;
+      if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), tr->cur_max_prof) != 0) {
+        return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
+      }
+    }
   }
+  return VSC_OK;
+}
+
+/* Append a profile snapshot; src NULL: compute it from d->y at (t, v). */
+static int push_profile(vsc_driver *d, vsc_track *tr, int cycle, int at_end, double t, double v,
+                        const double *src, vsc_error *err) {
+  if (tr->n_prof == tr->cap_prof) {
+    const size_t cap = tr->cap_prof ? 2 * tr->cap_prof : 16;
+    double *p = realloc(tr->prof_data, cap * tr->prof_len * sizeof *p);
+    if (p == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording profiles", "");
+    }
+    tr->prof_data = p;
+    vsc_profile *mt = realloc(tr->prof_meta, cap * sizeof *mt);
+    if (mt == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording profiles", "");
+    }
+    tr->prof_meta = mt;
+    tr->cap_prof = cap;
+  }
+  double *dst = tr->prof_data + tr->n_prof * tr->prof_len;
+  if (src != NULL) {
+    memcpy(dst, src, tr->prof_len * sizeof *dst);
+  } else if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), dst) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
+  }
+  vsc_profile *mt = &tr->prof_meta[tr->n_prof++];
+  mt->cycle = cycle + 1;
+  mt->at_end = at_end;
+  mt->time_s = t;
+  mt->voltage_V = v;
+  mt->data = NULL; /* set by the owner once the buffer stops moving */
   return VSC_OK;
 }
 
@@ -346,9 +415,24 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
         if (flag == CV_ROOT_RETURN) {
-          int found[VSC_N_EVENTS] = {0, 0};
+          int found[VSC_N_EVENTS] = {0};
           CVodeGetRootInfo(d->mem, found);
-          if (found[VSC_EVENT_MARGIN]) {
+          if (found[VSC_EVENT_MARGIN] || found[VSC_EVENT_WRINKLE]) {
+            const int ev = found[VSC_EVENT_MARGIN] ? VSC_EVENT_MARGIN : VSC_EVENT_WRINKLE;
+            double dv = 0.0;
+            const double v = vsc_waveform_eval(d->wf, k, tret, &dv);
+            vsc_event_site site = {NAN, NAN, 0, 1};
+            if (d->sys->ops->locate != NULL &&
+                d->sys->ops->locate(d->sys->ctx, ev, v, yv, &site) != 0) {
+              return fail(err, VSC_ENOEQUIL, "equilibrium solve failed locating an event", "");
+            }
+            if (!site.genuine) {
+              return fail(err, VSC_ENOCONV,
+                          "the equilibrium solve failed while the Hessian was still well "
+                          "positive definite (not a fold): numerical failure", "");
+            }
+            /* At a fold the state at the root is (just) past it; the
+             * observable is that of the last equilibrium found. */
             if ((rc = candidate(d, NULL, tret, 0, &stretch, &strain, err)) != VSC_OK) {
               return rc;
             }
@@ -356,13 +440,16 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
               return rc;
             }
             if (tr) {
-              double dv = 0.0;
               tr->inst.occurred = 1;
               tr->inst.time_s = tret;
-              tr->inst.voltage_V = vsc_waveform_eval(d->wf, k, tret, &dv);
+              tr->inst.voltage_V = v;
               tr->inst.stretch = stretch;
               tr->inst.strain = strain;
               tr->inst.cycle = pc.cycle + 1;
+              tr->inst.kind = ev == VSC_EVENT_MARGIN ? VSC_INSTAB_PULL_IN : VSC_INSTAB_WRINKLING;
+              tr->inst.radius_m = site.radius_m;
+              tr->inst.deformed_radius_m = site.deformed_radius_m;
+              tr->inst.direction = ev == VSC_EVENT_WRINKLE ? site.direction : 0;
             }
             if (d->sys->n > 0) {
               memcpy(y, yv, (size_t)d->sys->n * sizeof *y);
@@ -395,6 +482,15 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if (tr && pc.ends_cycle && (rc = push_cycle(tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
       return rc;
     }
+    if (pc.ends_cycle && profiles_on(d, tr)) {
+      double dv = 0.0;
+      const double v_end = vsc_waveform_eval(d->wf, k, pc.t1_s, &dv);
+      if ((rc = push_profile(d, tr, pc.cycle, 0, tr->cur_max_time_s, tr->cur_max_v, tr->cur_max_prof, err)) !=
+              VSC_OK ||
+          (rc = push_profile(d, tr, pc.cycle, 1, pc.t1_s, v_end, NULL, err)) != VSC_OK) {
+        return rc;
+      }
+    }
     collect_stats(d);
     if (d->stats.steps > d->sp.max_steps) {
       return fail(err, VSC_ESOLVER, "step limit reached (solver.max_steps)", "");
@@ -412,8 +508,21 @@ void vsc_track_init(vsc_track *t, int record_history, size_t cols) {
   t->cols = cols;
 }
 
+int vsc_track_profiles(vsc_track *t, size_t len) {
+  t->cur_max_prof = malloc((len ? len : 1) * sizeof *t->cur_max_prof);
+  if (t->cur_max_prof == NULL) {
+    return VSC_ENOMEM;
+  }
+  t->record_profiles = 1;
+  t->prof_len = len;
+  return VSC_OK;
+}
+
 void vsc_track_free(vsc_track *t) {
   free(t->hist);
   free(t->cycles);
+  free(t->prof_data);
+  free(t->prof_meta);
+  free(t->cur_max_prof);
   memset(t, 0, sizeof *t);
 }

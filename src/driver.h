@@ -1,5 +1,6 @@
-/* Time integration of a vsc_system over waveform pieces with CVODE (BDF,
- * dense direct linear solver), with the events the study needs: the fold
+/* Time integration of a vsc_system over waveform pieces with CVODE (Adams
+ * or BDF; dense Newton for small systems, functional iteration (Adams) or
+ * matrix-free Newton-GMRES (BDF) for large ones), with the events the study needs: the fold
  * (instability) and local maxima of the strain. Records per-cycle metrics
  * and, optionally, a time history. */
 #ifndef VSC_DRIVER_H
@@ -17,6 +18,14 @@ typedef struct vsc_track {
   vsc_instability inst;
   /* running maximum of the current cycle */
   double cur_max_strain, cur_max_time_s, cur_max_stretch;
+  /* radial profiles (systems with a profile op), two per completed cycle */
+  int record_profiles;
+  size_t prof_len;         /* rows x cols of one snapshot */
+  double *prof_data;       /* n_prof x prof_len */
+  vsc_profile *prof_meta;  /* n_prof; data pointers left NULL */
+  size_t n_prof, cap_prof;
+  double *cur_max_prof;    /* profile at the running maximum */
+  double cur_max_v;        /* voltage there, V */
 } vsc_track;
 
 typedef struct vsc_driver vsc_driver;
@@ -39,6 +48,8 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
 void vsc_driver_stats(vsc_driver *d, vsc_stats *st);
 
 void vsc_track_init(vsc_track *t, int record_history, size_t cols);
+/* Also record profiles of len = rows x cols doubles. VSC_OK or VSC_ENOMEM. */
+int vsc_track_profiles(vsc_track *t, size_t len);
 void vsc_track_free(vsc_track *t);
 
 #endif

@@ -14,6 +14,11 @@ struct vsc_result {
   double *hist;
   size_t rows, cols;
   char (*names)[VSC_NAME_MAX + 8];
+  /* radial profiles (shape = circular) */
+  vsc_profile *prof;     /* n_prof snapshots, data pointing into prof_data */
+  double *prof_data;
+  size_t n_prof, prof_rows, prof_cols;
+  char (*prof_names)[VSC_NAME_MAX + 16];
 };
 
 #endif

@@ -10,6 +10,7 @@
 #include "driver.h"
 #include "result.h"
 #include "steady.h"
+#include "system_circular.h"
 #include "system_homog.h"
 #include "viscodea/viscodea.h"
 #include "waveform.h"
@@ -23,6 +24,7 @@ static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
   opt->compute_steady = 1;
+  opt->record_profiles = 1;
 }
 
 /* Adams takes the fewest steps on the smooth, slow creep of the seed's
@@ -38,6 +40,9 @@ static vsc_method choose_method(const vsc_config *cfg, double period_s) {
   }
   return VSC_METHOD_ADAMS;
 }
+
+static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wfp,
+                      const vsc_system *sysp, vsc_result **out, vsc_error *err);
 
 static int fail(vsc_error *err, int status, const char *msg) {
   if (err) {
@@ -68,12 +73,6 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   if (rc != VSC_OK) {
     return rc;
   }
-  if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS) {
-    err->status = VSC_EINVAL;
-    snprintf(err->key, sizeof err->key, "geometry.shape");
-    snprintf(err->message, sizeof err->message, "geometry.shape = circular is not available in this build yet");
-    return VSC_EINVAL;
-  }
   if (cfg->circuit.resistance_ohm != 0.0) {
     err->status = VSC_EINVAL;
     snprintf(err->key, sizeof err->key, "circuit.resistance");
@@ -85,11 +84,33 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     return VSC_EINVAL;
   }
   vsc_homog_sys hs;
+  vsc_circ_sys cs;
   vsc_system sys;
-  vsc_homog_system(&hs, cfg, &sys);
+  memset(&cs, 0, sizeof cs);
+  if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    if ((rc = vsc_circ_system(&cs, cfg, &sys, err)) != VSC_OK) {
+      return rc;
+    }
+  } else {
+    vsc_homog_system(&hs, cfg, &sys);
+  }
+  rc = run_system(cfg, &o, &wf, &sys, out, err);
+  vsc_circ_system_free(&cs);
+  return rc;
+}
 
+/* Integrate, find the limit cycle, collect the result. */
+static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wfp,
+                      const vsc_system *sysp, vsc_result **out, vsc_error *err) {
+  const vsc_run_options o = *opt;
+  const vsc_waveform wf = *wfp;
+  const vsc_system sys = *sysp;
+  int rc;
   vsc_result *res = calloc(1, sizeof *res);
-  if (res == NULL) {
+  double *y = malloc((size_t)(sys.n + 1) * sizeof *y);
+  if (res == NULL || y == NULL) {
+    free(res);
+    free(y);
     return fail(err, VSC_ENOMEM, "out of memory");
   }
   res->cfg = *cfg;
@@ -100,17 +121,25 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   vsc_driver *d = NULL;
   if ((rc = vsc_driver_new(&sys, &wf, &sp, &d, err)) != VSC_OK) {
     free(res);
+    free(y);
     return rc;
   }
   vsc_track tr;
   vsc_track_init(&tr, o.record_history, (size_t)(2 + sys.n_hist));
-  double y[VSC_MAX_BRANCHES + 1];
+  if (o.record_profiles && sys.prof_rows > 0 && vsc_track_profiles(&tr, sys.prof_rows * sys.prof_cols) != VSC_OK) {
+    vsc_track_free(&tr);
+    vsc_driver_free(d);
+    free(res);
+    free(y);
+    return fail(err, VSC_ENOMEM, "out of memory");
+  }
   sys.ops->initial(sys.ctx, y);
   const int run_rc = vsc_driver_pieces(d, 0, vsc_waveform_n_pieces(&wf), y, 1.0, &tr, err);
   if (run_rc < 0) {
     vsc_track_free(&tr);
     vsc_driver_free(d);
     free(res);
+    free(y);
     return run_rc;
   }
   if (run_rc == VSC_INSTABILITY) {
@@ -121,6 +150,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
       vsc_track_free(&tr);
       vsc_driver_free(d);
       free(res);
+      free(y);
       return rc;
     }
   } else {
@@ -128,6 +158,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   }
   vsc_driver_stats(d, &res->stats);
   vsc_driver_free(d);
+  free(y);
 
   res->cycles = tr.cycles;
   res->n_cycles = tr.n_cycles;
@@ -135,11 +166,24 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   res->hist = tr.hist;
   res->rows = tr.rows;
   res->cols = tr.cols;
+  res->prof = tr.prof_meta;
+  res->prof_data = tr.prof_data;
+  res->n_prof = tr.n_prof;
+  free(tr.cur_max_prof);
+  memset(&tr, 0, sizeof tr);
+  res->prof_rows = res->n_prof ? sys.prof_rows : 0;
+  res->prof_cols = res->n_prof ? sys.prof_cols : 0;
+  for (size_t i = 0; i < res->n_prof; i++) {
+    res->prof[i].data = res->prof_data + i * res->prof_rows * res->prof_cols;
+  }
   res->names = calloc(res->cols ? res->cols : 1, sizeof *res->names);
-  if (res->names == NULL) {
-    vsc_track_free(&tr);
-    free(res);
+  res->prof_names = calloc(res->prof_cols ? res->prof_cols : 1, sizeof *res->prof_names);
+  if (res->names == NULL || res->prof_names == NULL) {
+    vsc_result_free(res);
     return fail(err, VSC_ENOMEM, "out of memory");
+  }
+  for (size_t j = 0; j < res->prof_cols; j++) {
+    snprintf(res->prof_names[j], sizeof res->prof_names[j], "%s", sys.prof_names[j]);
   }
   snprintf(res->names[0], sizeof res->names[0], "time_s");
   snprintf(res->names[1], sizeof res->names[1], "voltage_V");
@@ -157,6 +201,9 @@ void vsc_result_free(vsc_result *res) {
   free(res->cycles);
   free(res->hist);
   free(res->names);
+  free(res->prof);
+  free(res->prof_data);
+  free(res->prof_names);
   free(res);
 }
 
@@ -197,4 +244,23 @@ const char *vsc_result_history_name(const vsc_result *res, size_t col) {
     return NULL;
   }
   return res->names[col];
+}
+
+size_t vsc_result_n_profiles(const vsc_result *res) { return res ? res->n_prof : 0; }
+
+const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i) {
+  if (res == NULL || i >= res->n_prof) {
+    return NULL;
+  }
+  return &res->prof[i];
+}
+
+size_t vsc_result_profile_rows(const vsc_result *res) { return res ? res->prof_rows : 0; }
+size_t vsc_result_profile_cols(const vsc_result *res) { return res ? res->prof_cols : 0; }
+
+const char *vsc_result_profile_name(const vsc_result *res, size_t col) {
+  if (res == NULL || col >= res->prof_cols) {
+    return NULL;
+  }
+  return res->prof_names[col];
 }

@@ -7,15 +7,27 @@
 #include "steady.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multiroots.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "viscodea/viscodea.h"
 
 #define STEADY_MAX_ITERS 60
 #define FD_REL_STEP 1e-6
+/* Large states (the circular model: a viscous state per element) cannot
+ * afford a finite-difference Jacobian of the cycle map (n + 1 cycles per
+ * iteration). They use Anderson acceleration of the fixed-point iteration
+ * y <- P(y): one cycle per iteration, with the last AA_DEPTH differences;
+ * for a linear map this is equivalent to GMRES on (P' - I). */
+#define AA_DEPTH 6
+#define AA_MAX_ITERS 80
+/* Stop when max |P(y) - y| <= AA_TOL max |y|: the map is integrated with
+ * relative tolerance 1e-10, so its noise is about 1e-10. */
+#define AA_TOL 1e-9
 
 typedef struct map_ctx {
   vsc_driver *d;
@@ -25,6 +37,7 @@ typedef struct map_ctx {
   int unstable; /* the map reached a fold */
   int failed;   /* the integration failed */
   vsc_error err;
+  double *y0, *y1; /* n-value buffers */
 } map_ctx;
 
 static int eval_map(map_ctx *mc, const double *y0, double *y1) {
@@ -44,8 +57,8 @@ static int eval_map(map_ctx *mc, const double *y0, double *y1) {
 
 static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
   map_ctx *mc = params;
-  double y0[VSC_MAX_BRANCHES] = {0};
-  double y1[VSC_MAX_BRANCHES] = {0};
+  double *y0 = mc->y0;
+  double *y1 = mc->y1;
   const int n = mc->sys->n;
   for (int i = 0; i < n; i++) {
     y0[i] = gsl_vector_get(x, (size_t)i);
@@ -67,8 +80,8 @@ static int fdf_cb(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *
   if (rc != GSL_SUCCESS) {
     return rc;
   }
-  double y0[VSC_MAX_BRANCHES];
-  double y1[VSC_MAX_BRANCHES];
+  double *y0 = mc->y0;
+  double *y1 = mc->y1;
   for (int j = 0; j < n; j++) {
     for (int i = 0; i < n; i++) {
       y0[i] = gsl_vector_get(x, (size_t)i);
@@ -97,13 +110,135 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
   return rc;
 }
 
+static double vmax(const double *v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    m = fmax(m, fabs(v[i]));
+  }
+  return m;
+}
+
+/* Anderson acceleration (Walker & Ni 2011, type II): with F = P(y) - y,
+ *   y_{k+1} = P(y_k) - dG gamma,  gamma = argmin |F_k - dF gamma|_2,
+ * dF, dG the differences of the last m values of F and P(y). Result in y
+ * (found or not); returns the number of iterations, sets out fields. */
+static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
+  const int n = mc->sys->n;
+  const int mdep = AA_DEPTH;
+  double *buf = malloc((size_t)n * (size_t)(2 * (mdep + 1) + 2) * sizeof *buf);
+  gsl_matrix *a = gsl_matrix_alloc((size_t)n, (size_t)mdep);
+  gsl_vector *tau = gsl_vector_alloc((size_t)mdep);
+  gsl_vector *gam = gsl_vector_alloc((size_t)mdep);
+  gsl_vector *res = gsl_vector_alloc((size_t)n);
+  gsl_vector *rhs = gsl_vector_alloc((size_t)n);
+  int iter = 0;
+  if (buf == NULL || a == NULL || tau == NULL || gam == NULL || res == NULL || rhs == NULL) {
+    mc->failed = 1;
+    snprintf(mc->err.message, sizeof mc->err.message, "out of memory");
+    goto done;
+  }
+  /* ring buffers of F and P(y): slot k % (mdep + 1) */
+  double *fh = buf;
+  double *gh = buf + (size_t)n * (mdep + 1);
+  double *g = gh + (size_t)n * (mdep + 1);
+  for (iter = 0; iter < AA_MAX_ITERS; iter++) {
+    if (eval_map(mc, y, g) != GSL_SUCCESS) {
+      goto done;
+    }
+    const int slot = iter % (mdep + 1);
+    double *fk = fh + (size_t)slot * n;
+    double *gk = gh + (size_t)slot * n;
+    for (int i = 0; i < n; i++) {
+      fk[i] = g[i] - y[i];
+      gk[i] = g[i];
+    }
+    out->map_residual = vmax(fk, n);
+    if (out->map_residual <= AA_TOL * vmax(y, n)) {
+      out->found = 1;
+      break;
+    }
+    const int mk = iter < mdep ? iter : mdep;
+    if (mk == 0) {
+      memcpy(y, g, (size_t)n * sizeof *y);
+      continue;
+    }
+    /* columns j = 0..mk-1: F_{k-j} - F_{k-j-1} */
+    gsl_matrix_view av = gsl_matrix_submatrix(a, 0, 0, (size_t)n, (size_t)mk);
+    for (int j = 0; j < mk; j++) {
+      const double *fa = fh + (size_t)((iter - j) % (mdep + 1)) * n;
+      const double *fb = fh + (size_t)((iter - j - 1) % (mdep + 1)) * n;
+      for (int i = 0; i < n; i++) {
+        gsl_matrix_set(&av.matrix, (size_t)i, (size_t)j, fa[i] - fb[i]);
+      }
+    }
+    for (int i = 0; i < n; i++) {
+      gsl_vector_set(rhs, (size_t)i, fk[i]);
+    }
+    gsl_vector_view tv = gsl_vector_subvector(tau, 0, (size_t)mk);
+    gsl_vector_view gv = gsl_vector_subvector(gam, 0, (size_t)mk);
+    if (gsl_linalg_QR_decomp(&av.matrix, &tv.vector) != GSL_SUCCESS ||
+        gsl_linalg_QR_lssolve(&av.matrix, &tv.vector, rhs, &gv.vector, res) != GSL_SUCCESS) {
+      /* Degenerate differences: plain fixed-point step. */
+      memcpy(y, g, (size_t)n * sizeof *y);
+      continue;
+    }
+    memcpy(y, g, (size_t)n * sizeof *y);
+    for (int j = 0; j < mk; j++) {
+      const double gj = gsl_vector_get(&gv.vector, (size_t)j);
+      const double *ga = gh + (size_t)((iter - j) % (mdep + 1)) * n;
+      const double *gb = gh + (size_t)((iter - j - 1) % (mdep + 1)) * n;
+      if (!isfinite(gj)) {
+        continue;
+      }
+      for (int i = 0; i < n; i++) {
+        y[i] -= gj * (ga[i] - gb[i]);
+      }
+    }
+  }
+done:
+  free(buf);
+  gsl_matrix_free(a);
+  gsl_vector_free(tau);
+  gsl_vector_free(gam);
+  gsl_vector_free(res);
+  gsl_vector_free(rhs);
+  return iter;
+}
+
 int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                      double map_tol_scale, vsc_steady *out, vsc_error *err) {
   memset(out, 0, sizeof *out);
   const int n = sys->n;
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
-  double y[VSC_MAX_BRANCHES];
-  if (n == 0) {
+  double *y = malloc((size_t)(3 * n + 1) * sizeof *y);
+  if (y == NULL) {
+    if (err) {
+      err->status = VSC_ENOMEM;
+      snprintf(err->message, sizeof err->message, "out of memory in the steady-state solver");
+    }
+    return VSC_ENOMEM;
+  }
+  mc.y0 = y + n;
+  mc.y1 = y + 2 * n;
+  if (n > VSC_MAX_BRANCHES) {
+    memcpy(y, y_guess, (size_t)n * sizeof *y);
+    out->iterations = anderson(&mc, y, out);
+    if (!out->found) {
+      if (mc.unstable) {
+        snprintf(out->note, sizeof out->note,
+                 "no limit cycle: cycling from the candidate states reaches the instability");
+      } else if (mc.failed) {
+        snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
+                 mc.err.message);
+      } else {
+        snprintf(out->note, sizeof out->note,
+                 "steady-state (Anderson) iteration did not converge in %d cycles (residual %.3g)", out->iterations,
+                 out->map_residual);
+      }
+      free(y);
+      return VSC_OK;
+    }
+  } else if (n == 0) {
     /* Purely elastic: every cycle is the same; the first one is the limit. */
     out->found = 1;
   } else {
@@ -113,6 +248,7 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
     if (s == NULL || x == NULL) {
       gsl_multiroot_fdfsolver_free(s);
       gsl_vector_free(x);
+      free(y);
       if (err) {
         err->status = VSC_ENOMEM;
         snprintf(err->message, sizeof err->message, "out of memory in the steady-state solver");
@@ -162,6 +298,7 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
         snprintf(out->note, sizeof out->note, "steady-state iteration did not converge in %d iterations (%s)",
                  iter, gsl_strerror(status));
       }
+      free(y);
       return VSC_OK;
     }
   }
@@ -180,5 +317,6 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
                                    : "integration of the limit cycle failed");
   }
   vsc_track_free(&tr);
+  free(y);
   return VSC_OK;
 }

@@ -79,6 +79,8 @@ static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
     return -1;
   }
   g[VSC_EVENT_MARGIN] = eq.margin;
+  /* The dead load keeps the homogeneous membrane taut: it never wrinkles. */
+  g[VSC_EVENT_WRINKLE] = 1.0;
   if (eq.beyond) {
     g[VSC_EVENT_DSTRAIN] = 1.0;
     return 0;
@@ -139,6 +141,8 @@ static const vsc_system_ops homog_ops = {
     .events = h_events,
     .observe = h_observe,
     .history_row = h_history_row,
+    .locate = NULL,
+    .profile = NULL,
 };
 
 void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg,
@@ -161,4 +165,7 @@ void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg,
   sys->n_hist = nb + 2;
   sys->hist_names = hs->name_ptr;
   sys->newton_iters = &hs->newton;
+  sys->prof_rows = 0;
+  sys->prof_cols = 0;
+  sys->prof_names = NULL;
 }

@@ -42,8 +42,8 @@ VSC_API const char *vsc_version(void);
 #define VSC_STATUS_TABLE(X)                                                   \
   X(VSC_OK, 0, "success")                                                     \
   X(VSC_INSTABILITY, 1,                                                       \
-    "the run ended at an electromechanical instability (fold of the "         \
-    "equilibrium branch)")                                                    \
+    "the run ended at an instability (pull-in: fold of the equilibrium "      \
+    "branch; or wrinkling of the circular membrane)")                        \
   X(VSC_EINVAL, -1, "invalid argument or parameter")                          \
   X(VSC_ENOMEM, -2, "out of memory")                                          \
   X(VSC_ESOLVER, -3, "the time integrator failed")                            \
@@ -228,8 +228,9 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * ------------------------------------------------------------------------ */
 
 typedef struct vsc_run_options {
-  int record_history; /**< keep a time history (default 1) */
-  int compute_steady; /**< compute the periodic steady state (default 1) */
+  int record_history;  /**< keep a time history (default 1) */
+  int compute_steady;  /**< compute the periodic steady state (default 1) */
+  int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum and end (default 1) */
 } vsc_run_options;
 
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
@@ -245,14 +246,28 @@ typedef struct vsc_cycle {
   double end_time_s;      /**< time at the end of the cycle, s */
 } vsc_cycle;
 
-/** Where the run stopped at a fold of the equilibrium branch. */
+/** What stopped a run early. */
+typedef enum vsc_instability_kind {
+  VSC_INSTAB_NONE = 0,
+  VSC_INSTAB_PULL_IN = 1,  /**< fold of the equilibrium branch: the equilibrium Hessian stops being positive definite */
+  VSC_INSTAB_WRINKLING = 2 /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
+} vsc_instability_kind;
+
+/** Where the run stopped at an instability (pull-in or wrinkling). */
 typedef struct vsc_instability {
   int occurred;     /**< 0: none */
-  double time_s;    /**< time of the fold, s */
-  double voltage_V; /**< voltage at the fold, V */
-  double stretch;   /**< lambda at the fold */
-  double strain;    /**< areal strain at the fold */
+  double time_s;    /**< time of the event, s */
+  double voltage_V; /**< voltage at the event, V */
+  double stretch;   /**< lambda at the event (circular: r(A)/A at the electrode edge) */
+  double strain;    /**< areal strain at the event */
   int cycle;        /**< 1-based cycle in which it happened */
+  vsc_instability_kind kind; /**< pull-in or wrinkling */
+  double radius_m;  /**< shape = circular: where, as a radius in the prestretched state
+                         (the frame of geometry.electrode_radius), m: for pull-in the largest
+                         amplitude of the critical mode, for wrinkling the slack point; NaN for
+                         the homogeneous model */
+  double deformed_radius_m; /**< the same point's current radius r, m (NaN for homogeneous) */
+  int direction;    /**< wrinkling: 1 the radial, 2 the hoop stress reached zero; 0 otherwise */
 } vsc_instability;
 
 /** The periodic steady state (limit cycle) of the cycle map. */
@@ -301,12 +316,37 @@ VSC_API double vsc_result_shift(const vsc_result *res);
 
 /** Time history, row-major: rows x cols doubles, owned by res. Columns:
  *  time_s, voltage_V, stretch, one xi per branch, areal_strain.
+ *  shape = circular: stretch is r(A)/A at the electrode edge, and xi is the
+ *  (equibiaxial) dashpot stretch at the centre of the disc.
  *  Empty (rows = 0) when record_history was 0. */
 VSC_API size_t vsc_result_history_rows(const vsc_result *res);
 VSC_API size_t vsc_result_history_cols(const vsc_result *res);
 VSC_API const double *vsc_result_history_data(const vsc_result *res);
 /** Column name with its unit, e.g. "time_s", "xi_beta"; NULL out of range. */
 VSC_API const char *vsc_result_history_name(const vsc_result *res, size_t col);
+
+/** A radial profile of the circular actuator (shape = circular). */
+typedef struct vsc_profile {
+  int cycle;          /**< 1-based cycle */
+  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0) */
+  double time_s;      /**< time of the snapshot, s */
+  double voltage_V;   /**< voltage then, V */
+  const double *data; /**< rows x cols, row-major (see vsc_result_profile_name); owned by the result */
+} vsc_profile;
+
+/** Number of profile snapshots: two per completed cycle (maximum, end) for
+ *  shape = circular with record_profiles; 0 otherwise. */
+VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
+/** Snapshot i, 0-based in time order; NULL out of range. Owned by res. */
+VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);
+/** Rows per snapshot: one per radial element, centre to ring (element midpoints). */
+VSC_API size_t vsc_result_profile_rows(const vsc_result *res);
+VSC_API size_t vsc_result_profile_cols(const vsc_result *res);
+/** Column name with unit: "R_m" (reference radius), "r_m" (current radius),
+ *  "lambda1" (radial), "lambda2" (hoop), "xi1_NAME", "xi2_NAME" per branch,
+ *  "s1_Pa", "s2_Pa" (total nominal stresses, per unit reference area,
+ *  electrostatic part included). NULL out of range. */
+VSC_API const char *vsc_result_profile_name(const vsc_result *res, size_t col);
 
 /* ------------------------------------------------------------------------
  * Quasi-static equilibrium (no time integration).

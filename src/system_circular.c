@@ -1,0 +1,302 @@
+/* Binding of the circular actuator (circular.c) to the integrator's system
+ * interface. */
+#include "system_circular.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A failed equilibrium solve counts as a fold only when the Hessian margin
+ * of the last converged solve was already this small: the margin vanishes
+ * like the square root of the distance to a fold, and the root finder
+ * brackets the fold tightly before it reports it. */
+#define FOLD_MARGIN 1e-3
+
+int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq) {
+  const int n1 = cs->m->ne + 1;
+  if (r != cs->hint) {
+    memcpy(r, cs->hint, (size_t)n1 * sizeof *r);
+  }
+  const int rc = vsc_circ_equilibrium(cs->m, y, voltage_V, r, eq);
+  cs->newton += eq->iters;
+  if (rc != 0) {
+    return -1;
+  }
+  if (r != cs->hint) {
+    memcpy(cs->hint, r, (size_t)n1 * sizeof *r);
+  }
+  cs->last_margin = eq->margin;
+  cs->last_crit = eq->crit_node;
+  return 0;
+}
+
+static int c_initial(void *ctx, double *y) {
+  vsc_circ_sys *cs = ctx;
+  const int n = vsc_circ_n_state(cs->m);
+  for (int i = 0; i < n; i++) {
+    y[i] = cs->m->lp;
+  }
+  vsc_circ_uniform(cs->m, cs->hint);
+  cs->last_margin = 1.0;
+  return 0;
+}
+
+static int c_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *ydot) {
+  (void)t_s;
+  vsc_circ_sys *cs = ctx;
+  vsc_circ *m = cs->m;
+  vsc_circ_eq eq;
+  /* Past a fold there is no equilibrium on the branch: the rate is
+   * continued with r held at the last converged solution. The run stops at
+   * the fold event; this only keeps the right-hand side defined for the
+   * step that brackets it. */
+  const double *r = cs->r;
+  if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
+    r = cs->hint;
+  }
+  (void)dvdt;
+  const int stride = 2 * m->nb;
+  for (int e = 0; e < m->ne; e++) {
+    double l1;
+    double l2;
+    vsc_circ_stretches(m, r, e, &l1, &l2);
+    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL) !=
+        0) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
+static int c_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
+  (void)t_s;
+  vsc_circ_sys *cs = ctx;
+  vsc_circ *m = cs->m;
+  vsc_circ_eq eq;
+  if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
+    g[VSC_EVENT_MARGIN] = -1.0;
+    g[VSC_EVENT_DSTRAIN] = 1.0;
+    g[VSC_EVENT_WRINKLE] = 1.0;
+    return 0;
+  }
+  g[VSC_EVENT_MARGIN] = eq.margin;
+  /* Smallest principal stress, from the element stresses of the solve. */
+  double smin = INFINITY;
+  for (int e = 0; e < m->ne; e++) {
+    smin = fmin(smin, fmin(m->s[2 * e], m->s[2 * e + 1]));
+  }
+  g[VSC_EVENT_WRINKLE] = smin / m->mu_ref_Pa;
+  /* dr/dt = -K^-1 q, q = d(gradient)/dt at fixed r from the dashpot rates
+   * and dV/dt; the strain rises with r at the electrode edge. */
+  const int ni = m->ne - 1;
+  const int stride = 2 * m->nb;
+  for (int j = 0; j < ni; j++) {
+    cs->q[j] = 0.0;
+  }
+  for (int e = 0; e < m->ne; e++) {
+    double l1;
+    double l2;
+    double ds[2];
+    vsc_circ_stretches(m, cs->r, e, &l1, &l2);
+    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, dvdt, cs->rate, ds) != 0) {
+      return -1;
+    }
+    const double rr = m->rm[e];
+    const double hh = m->h[e];
+    if (e - 1 >= 0) {
+      cs->q[e - 1] += -rr * ds[0] + 0.5 * hh * ds[1];
+    }
+    if (e < ni) {
+      cs->q[e] += rr * ds[0] + 0.5 * hh * ds[1];
+    }
+  }
+  vsc_circ_hessian_solve(m, cs->q);
+  g[VSC_EVENT_DSTRAIN] = -cs->q[m->ne_disc - 1] / m->a_ref_m;
+  return 0;
+}
+
+static int c_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain) {
+  vsc_circ_sys *cs = ctx;
+  vsc_circ_eq eq;
+  if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
+    if (!(cs->last_margin < FOLD_MARGIN)) {
+      return -1;
+    }
+    /* Just past a fold (the state the root finder returns): report the
+     * last equilibrium, a hair before it. */
+    memcpy(cs->r, cs->hint, (size_t)(cs->m->ne + 1) * sizeof *cs->r);
+  }
+  *stretch = cs->r[cs->m->ne_disc] / cs->m->a_ref_m;
+  const double q = *stretch / cs->m->lp;
+  *strain = q * q - 1.0;
+  return 0;
+}
+
+static int c_history_row(void *ctx, double voltage_V, const double *y, double *row) {
+  vsc_circ_sys *cs = ctx;
+  double lam = 0.0;
+  double strain = 0.0;
+  if (c_observe(ctx, voltage_V, y, &lam, &strain) != 0) {
+    return -1;
+  }
+  row[0] = lam;
+  for (int b = 0; b < cs->m->nb; b++) {
+    row[1 + b] = y[2 * b]; /* centre element, radial = hoop there */
+  }
+  row[1 + cs->m->nb] = strain;
+  return 0;
+}
+
+static int c_profile(void *ctx, double voltage_V, const double *y, double *rows) {
+  vsc_circ_sys *cs = ctx;
+  vsc_circ *m = cs->m;
+  vsc_circ_eq eq;
+  if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
+    return -1;
+  }
+  const int nb = m->nb;
+  const int cols = 6 + 2 * nb;
+  for (int e = 0; e < m->ne; e++) {
+    double *row = rows + (size_t)e * cols;
+    double l1;
+    double l2;
+    double s[2];
+    vsc_circ_stretches(m, cs->r, e, &l1, &l2);
+    if (vsc_circ_element(m, e, l1, l2, y + (size_t)e * 2 * nb, voltage_V, s, NULL) != 0) {
+      return -1;
+    }
+    row[0] = m->rm[e];
+    row[1] = 0.5 * (cs->r[e] + cs->r[e + 1]);
+    row[2] = l1;
+    row[3] = l2;
+    for (int b = 0; b < nb; b++) {
+      row[4 + 2 * b] = y[(size_t)e * 2 * nb + 2 * b];
+      row[5 + 2 * b] = y[(size_t)e * 2 * nb + 2 * b + 1];
+    }
+    row[4 + 2 * nb] = s[0];
+    row[5 + 2 * nb] = s[1];
+  }
+  return 0;
+}
+
+static int c_locate(void *ctx, int event, double voltage_V, const double *y, vsc_event_site *site) {
+  vsc_circ_sys *cs = ctx;
+  vsc_circ *m = cs->m;
+  site->radius_m = NAN;
+  site->deformed_radius_m = NAN;
+  site->direction = 0;
+  site->genuine = 1;
+  if (event == VSC_EVENT_MARGIN) {
+    (void)y;
+    (void)voltage_V;
+    site->genuine = cs->last_margin < FOLD_MARGIN;
+    const int node = cs->last_crit;
+    site->radius_m = m->lp * m->rn[node];
+    site->deformed_radius_m = cs->hint[node];
+    return 0;
+  }
+  vsc_circ_eq eq;
+  if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
+    return -1;
+  }
+  int where = 0;
+  double smin = INFINITY;
+  for (int e = 0; e < m->ne; e++) {
+    for (int i = 0; i < 2; i++) {
+      if (m->s[2 * e + i] < smin) {
+        smin = m->s[2 * e + i];
+        where = e;
+        site->direction = i + 1;
+      }
+    }
+  }
+  site->radius_m = m->lp * m->rm[where];
+  site->deformed_radius_m = 0.5 * (cs->r[where] + cs->r[where + 1]);
+  return 0;
+}
+
+static const vsc_system_ops circ_ops = {
+    .initial = c_initial,
+    .rhs = c_rhs,
+    .jac = NULL,
+    .events = c_events,
+    .observe = c_observe,
+    .history_row = c_history_row,
+    .locate = c_locate,
+    .profile = c_profile,
+};
+
+void vsc_circ_system_free(vsc_circ_sys *cs) {
+  if (cs == NULL) {
+    return;
+  }
+  vsc_circ_free(cs->m);
+  free(cs->hint);
+  free(cs->r);
+  free(cs->q);
+  free(cs->rate);
+  free(cs->names);
+  free(cs->name_ptr);
+  memset(cs, 0, sizeof *cs);
+}
+
+int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vsc_error *err) {
+  memset(cs, 0, sizeof *cs);
+  int rc = vsc_circ_alloc(cfg, &cs->m, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  const vsc_circ *m = cs->m;
+  const int nb = m->nb;
+  const int n_hist = nb + 2;
+  const int n_prof = 6 + 2 * nb;
+  cs->hint = malloc((size_t)(m->ne + 1) * sizeof *cs->hint);
+  cs->r = malloc((size_t)(m->ne + 1) * sizeof *cs->r);
+  cs->q = malloc((size_t)m->ne * sizeof *cs->q);
+  cs->rate = malloc((size_t)(2 * nb + 1) * sizeof *cs->rate);
+  cs->names = calloc((size_t)(n_hist + n_prof), sizeof *cs->names);
+  cs->name_ptr = calloc((size_t)(n_hist + n_prof), sizeof *cs->name_ptr);
+  if (!cs->hint || !cs->r || !cs->q || !cs->rate || !cs->names || !cs->name_ptr) {
+    vsc_circ_system_free(cs);
+    if (err) {
+      err->status = VSC_ENOMEM;
+      snprintf(err->message, sizeof err->message, "out of memory building the circular model");
+    }
+    return VSC_ENOMEM;
+  }
+  vsc_circ_uniform(m, cs->hint);
+  cs->last_margin = 1.0;
+  /* history: as the homogeneous model */
+  snprintf(cs->names[0], sizeof cs->names[0], "stretch");
+  for (int b = 0; b < nb; b++) {
+    snprintf(cs->names[1 + b], sizeof cs->names[1 + b], "xi_%s", cfg->branch[b].name);
+  }
+  snprintf(cs->names[1 + nb], sizeof cs->names[1 + nb], "areal_strain");
+  /* profiles */
+  char(*p)[VSC_NAME_MAX + 16] = cs->names + n_hist;
+  snprintf(p[0], sizeof p[0], "R_m");
+  snprintf(p[1], sizeof p[1], "r_m");
+  snprintf(p[2], sizeof p[2], "lambda1");
+  snprintf(p[3], sizeof p[3], "lambda2");
+  for (int b = 0; b < nb; b++) {
+    snprintf(p[4 + 2 * b], sizeof p[0], "xi1_%s", cfg->branch[b].name);
+    snprintf(p[5 + 2 * b], sizeof p[0], "xi2_%s", cfg->branch[b].name);
+  }
+  snprintf(p[4 + 2 * nb], sizeof p[0], "s1_Pa");
+  snprintf(p[5 + 2 * nb], sizeof p[0], "s2_Pa");
+  for (int j = 0; j < n_hist + n_prof; j++) {
+    cs->name_ptr[j] = cs->names[j];
+  }
+  sys->ops = &circ_ops;
+  sys->ctx = cs;
+  sys->n = vsc_circ_n_state(m);
+  sys->n_hist = n_hist;
+  sys->hist_names = cs->name_ptr;
+  sys->newton_iters = &cs->newton;
+  sys->prof_rows = (size_t)m->ne;
+  sys->prof_cols = (size_t)n_prof;
+  sys->prof_names = cs->name_ptr + n_hist;
+  return VSC_OK;
+}
+

@@ -1,0 +1,34 @@
+/* The circular actuator (circular.c) as a vsc_system: state y = the
+ * dashpot stretches (radial, hoop) of every branch at every element; the
+ * nodal radii r are eliminated by solving the equilibrium inside every
+ * evaluation (Newton, tridiagonal Hessian), warm-started from the last
+ * converged r. */
+#ifndef VSC_SYSTEM_CIRCULAR_H
+#define VSC_SYSTEM_CIRCULAR_H
+
+#include "circular.h"
+#include "system.h"
+
+typedef struct vsc_circ_sys {
+  vsc_circ *m;
+  double *hint;  /* last converged nodal radii (ne + 1): warm start, never the answer */
+  double *r;     /* nodal radii of the evaluation in progress (ne + 1) */
+  double *q;     /* scratch, ne values */
+  double *rate;  /* scratch, 2 nb values */
+  double last_margin; /* Hessian margin of the last converged solve */
+  int last_crit;      /* node of its critical mode */
+  long newton;   /* Newton iterations */
+  char (*names)[VSC_NAME_MAX + 16]; /* history and profile column names */
+  const char **name_ptr;
+} vsc_circ_sys;
+
+/* Build for a validated configuration with shape = circular. Returns
+ * VSC_OK or VSC_ENOMEM. Free with vsc_circ_system_free. */
+int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vsc_error *err);
+void vsc_circ_system_free(vsc_circ_sys *cs);
+
+/* Equilibrium nodal radii (ne + 1 values into r) at state y and voltage V.
+ * Returns 0, or -1 when no stable equilibrium was found. */
+int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq);
+
+#endif
