@@ -2,7 +2,9 @@
  * (xi = lambda, so the branch springs carry no stress). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
+#include "circular.h"
 #include "equilibrium.h"
 #include "viscodea/viscodea.h"
 
@@ -32,12 +34,72 @@ static int fail(vsc_error *err, int status, const char *what, double v, const ch
   return status;
 }
 
+static int refuse_circular(const vsc_config *cfg, const char *what, vsc_error *err) {
+  if (cfg->geometry.shape != VSC_SHAPE_CIRCULAR) {
+    return VSC_OK;
+  }
+  if (err) {
+    err->status = VSC_EINVAL;
+    snprintf(err->key, sizeof err->key, "geometry.shape");
+    snprintf(err->message, sizeof err->message,
+             "%s is available for shape = homogeneous only (for circular, use vsc_equilibrium_stretch "
+             "or a run)", what);
+  }
+  return VSC_EINVAL;
+}
+
+/* Circular: follow the branch from V = 0 in voltage steps, Newton on the
+ * nodal radii warm-started from the previous step. Instantaneous: xi =
+ * lambda_p everywhere; relaxed: no branch springs. stretch = r(A)/A. */
+static int circular_stretch(const vsc_config *cfg, vsc_quasistatic mode, double voltage_V, double *stretch,
+                            vsc_error *err) {
+  vsc_config c = *cfg;
+  if (mode == VSC_QS_RELAXED) {
+    c.n_branches = 0;
+  }
+  vsc_circ *m = NULL;
+  int rc = vsc_circ_alloc(&c, &m, err);
+  if (rc != VSC_OK) {
+    return rc;
+  }
+  const int n = vsc_circ_n_state(m);
+  double *xi = malloc((size_t)(n + 1) * sizeof *xi);
+  double *r = malloc((size_t)(m->ne + 1) * sizeof *r);
+  if (xi == NULL || r == NULL) {
+    free(xi);
+    free(r);
+    vsc_circ_free(m);
+    return fail(err, VSC_ENOMEM, "out of memory at", voltage_V, " V");
+  }
+  for (int i = 0; i < n; i++) {
+    xi[i] = c.prestretch;
+  }
+  vsc_circ_uniform(m, r);
+  rc = VSC_OK;
+  const int steps = 64;
+  for (int k = 1; k <= steps; k++) {
+    vsc_circ_eq eq;
+    if (vsc_circ_equilibrium(m, xi, voltage_V * k / steps, r, &eq) != 0) {
+      rc = fail(err, VSC_ENOEQUIL, "no stable equilibrium of the circular membrane at", voltage_V * k / steps,
+                " V on the branch from V = 0 (past a fold, pull-in)");
+      break;
+    }
+  }
+  if (rc == VSC_OK) {
+    *stretch = r[m->ne_disc] / m->a_ref_m;
+  }
+  free(xi);
+  free(r);
+  vsc_circ_free(m);
+  return rc;
+}
+
 int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode, double stretch, double *voltage_V,
                             vsc_error *err) {
   vsc_homog m;
   double xi[VSC_MAX_BRANCHES];
   int rc = setup(cfg, mode, &m, xi, err);
-  if (rc != VSC_OK) {
+  if (rc != VSC_OK || (rc = refuse_circular(cfg, "vsc_equilibrium_voltage", err)) != VSC_OK) {
     return rc;
   }
   double f = 0.0;
@@ -59,6 +121,9 @@ int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode, double 
   int rc = setup(cfg, mode, &m, xi, err);
   if (rc != VSC_OK) {
     return rc;
+  }
+  if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    return circular_stretch(cfg, mode, voltage_V, stretch, err);
   }
   /* Follow the branch from V = 0 (where lambda = lambda_p) in voltage
    * steps, so that the root is the one continuous with the rest state. */
@@ -83,7 +148,7 @@ int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exist
   vsc_homog m;
   double xi[VSC_MAX_BRANCHES];
   int rc = setup(cfg, mode, &m, xi, err);
-  if (rc != VSC_OK) {
+  if (rc != VSC_OK || (rc = refuse_circular(cfg, "vsc_critical_voltage", err)) != VSC_OK) {
     return rc;
   }
   double lam_f = 0.0;

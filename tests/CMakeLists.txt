@@ -8,3 +8,10 @@ foreach(src ${VISCODEA_UNIT_TESTS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+
+# Circular actuator against an independent scipy shooting solution of the
+# radial ODE (strain, pull-in and wrinkling voltages).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME circular_shooting
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/circular_shooting.py $<TARGET_FILE:viscodea>)
+endif()

@@ -366,7 +366,12 @@ VSC_API int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode,
                                     vsc_error *err);
 
 /** Equilibrium stretch at voltage V on the branch continuous with V = 0.
- *  Returns VSC_OK, or VSC_ENOEQUIL past the fold of that branch. */
+ *  Returns VSC_OK, or VSC_ENOEQUIL past the fold of that branch.
+ *  shape = circular: the radial boundary-value problem (dashpots frozen at
+ *  lambda_p, or branches removed when relaxed); stretch = r(A)/A at the
+ *  electrode edge, so the areal strain is (stretch/lambda_p)^2 - 1.
+ *  vsc_equilibrium_voltage and vsc_critical_voltage are homogeneous-only
+ *  and return VSC_EINVAL for shape = circular. */
 VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
                                     double voltage_V, double *stretch,
                                     vsc_error *err);
