@@ -26,7 +26,7 @@
 
 /* Default number of elements; docs/circular.md shows the areal strain of
  * the seed's cases converged to better than 1e-6 at this size. */
-#define VSC_CIRC_DEFAULT_ELEMENTS 96
+#define VSC_CIRC_DEFAULT_ELEMENTS 32
 
 typedef struct vsc_circ {
   int nb;      /* Maxwell branches */
