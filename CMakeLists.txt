@@ -38,7 +38,8 @@ set(VISCODEA_SOURCES
   src/driver.c
   src/steady.c
   src/quasistatic.c
-  src/run.c)
+  src/run.c
+  src/config_alloc.c)
 
 add_library(viscodea_obj OBJECT ${VISCODEA_SOURCES})
 target_include_directories(viscodea_obj PUBLIC
@@ -64,16 +65,21 @@ target_include_directories(viscodea_static PUBLIC
 target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 
+# ---- install: libraries, headers, viscodea.pc, CMake package, Python ----
+include(cmake/viscodeaInstall.cmake)
+include(cmake/viscodeaDocs.cmake)
+
+if(VISCODEA_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # ---- command-line tool ----------------------------------------------------
-if(VISCODEA_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+if(VISCODEA_BUILD_CLI)
   add_subdirectory(cli)
 endif()
 
 # ---- tests and benchmarks -------------------------------------------------
 if(VISCODEA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

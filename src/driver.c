@@ -17,8 +17,9 @@ struct vsc_driver {
   SUNContext sun;
   void *mem;
   N_Vector y;
-  SUNMatrix jac;         /* dense Jacobian (small systems), else NULL */
-  SUNLinearSolver ls;    /* dense, or matrix-free GMRES (large systems, BDF), or NULL */
+  N_Vector atol; /* per-state absolute tolerances */
+  SUNMatrix jac;          /* dense Jacobian (small systems), else NULL */
+  SUNLinearSolver ls;     /* dense, or matrix-free GMRES (large systems, BDF), or NULL */
   SUNNonlinearSolver nls; /* fixed-point iteration (large systems, Adams), or NULL */
   const vsc_system *sys;
   const vsc_waveform *wf;
@@ -30,8 +31,10 @@ struct vsc_driver {
   char msg[256];     /* last CVODE error message */
   vsc_stats stats;   /* summed over finished CVODE (re)initialisations */
   vsc_stats seen;    /* counters of the current initialisation already summed */
-  double *jac_buf;   /* n x n for the dense Jacobian, else NULL */
+  double *jac_buf; /* n x n for the dense Jacobian, else NULL */
 };
+
+static int n_events(const vsc_system *sys) { return sys->n_events ? sys->n_events : 2; }
 
 static void err_handler(int code, const char *module, const char *function,
                         char *msg, void *user_data) {
@@ -107,6 +110,15 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err) {
   *out = NULL;
+  /* Large systems (the circular model) have no dense Jacobian, no
+   * quadratures and no energy balance (whose start state the track keeps
+   * in a VSC_MAX_STATES buffer). */
+  const int large = sys->n > VSC_MAX_STATES;
+  if ((large && (sys->ops->jac != NULL || sys->n_quad != 0 || sys->ops->cycle_energy != NULL)) ||
+      sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
+      sys->n_quad < 0 || (sys->n_events != 0 && sys->n_events < 2) || sys->n_events > VSC_MAX_EVENTS) {
+    return fail(err, VSC_EINVAL, "inconsistent system description for the integrator", "");
+  }
   vsc_driver *d = calloc(1, sizeof *d);
   if (d == NULL) {
     return fail(err, VSC_ENOMEM, "out of memory allocating the integrator", "");
@@ -120,8 +132,9 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
     return fail(err, VSC_ENOMEM, "SUNContext_Create failed", "");
   }
   d->y = N_VNew_Serial(d->n, d->sun);
-  int ok = d->y != NULL;
-  if (sys->n <= VSC_MAX_BRANCHES && sys->ops->jac != NULL) {
+  d->atol = N_VNew_Serial(d->n, d->sun);
+  int ok = d->y != NULL && d->atol != NULL;
+  if (!large && sys->ops->jac != NULL) {
     /* Small systems (the homogeneous model): Newton with the analytic dense
      * Jacobian, for Adams as for BDF. */
     d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
@@ -171,6 +184,9 @@ void vsc_driver_free(vsc_driver *d) {
   if (d->y) {
     N_VDestroy(d->y);
   }
+  if (d->atol) {
+    N_VDestroy(d->atol);
+  }
   if (d->sun) {
     SUNContext_Free(&d->sun);
   }
@@ -210,7 +226,7 @@ void vsc_driver_stats(vsc_driver *d, vsc_stats *st) {
 
 /* (Re)initialise CVODE at the start of a piece: the waveform's kink makes
  * the right-hand side non-smooth there, so the multistep history restarts. */
-static int start_piece(vsc_driver *d, double t0, double t1, double scale,
+static int start_piece(vsc_driver *d, double t0, double t1, double scale, int continuing,
                        vsc_error *err) {
   int rc;
   if (!d->cvode_ready) {
@@ -228,12 +244,13 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
       rc = CVodeSetNonlinearSolver(d->mem, d->nls);
     }
     if (rc == CV_SUCCESS) {
-      rc = CVodeRootInit(d->mem, VSC_N_EVENTS, root_cb);
+      rc = CVodeRootInit(d->mem, n_events(d->sys), root_cb);
     }
     if (rc == CV_SUCCESS) {
-      int dir[VSC_N_EVENTS];
+      int dir[VSC_MAX_EVENTS];
       dir[VSC_EVENT_MARGIN] = -1;  /* stable -> past the fold */
       dir[VSC_EVENT_DSTRAIN] = -1; /* rising -> falling: a maximum */
+      dir[VSC_EVENT_DFILM] = -1;   /* a maximum of |V_film| */
       dir[VSC_EVENT_WRINKLE] = -1; /* taut -> slack */
       rc = CVodeSetRootDirection(d->mem, dir);
     }
@@ -243,11 +260,12 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     if (rc == CV_SUCCESS) {
       rc = CVodeSetMaxNumSteps(d->mem, d->sp.max_steps);
     }
+
     if (rc != CV_SUCCESS) {
       return fail(err, VSC_ESOLVER, "CVODE set-up failed", d->msg);
     }
     d->cvode_ready = 1;
-  } else {
+  } else if (!continuing) {
     collect_stats(d);
     memset(&d->seen, 0, sizeof d->seen);
     rc = CVodeReInit(d->mem, t0, d->y);
@@ -256,7 +274,17 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale,
     }
 
   }
-  rc = CVodeSStolerances(d->mem, d->sp.rtol * scale, d->sp.atol * scale);
+  double *at = N_VGetArrayPointer(d->atol);
+  for (int i = 0; i < d->n; i++) {
+    const double sc =
+        (d->sys->n > 0 && i < VSC_MAX_STATES && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
+    at[i] = d->sp.atol * scale * sc;
+  }
+  /* The quadratures are in the error test: they are integrals of
+   * integrands that follow V(t) closely, while the dashpots creep slowly,
+   * so the steps the dashpots alone would allow leave the energies
+   * accurate to only ~1e-4 (measured; docs/energy.md). */
+  rc = continuing ? CV_SUCCESS : CVodeSVtolerances(d->mem, d->sp.rtol * scale, d->atol);
   if (rc == CV_SUCCESS) {
     rc = CVodeSetStopTime(d->mem, t1);
   }
@@ -294,28 +322,6 @@ static int profiles_on(const vsc_driver *d, const vsc_track *tr) {
   return tr != NULL && tr->record_profiles && d->sys->ops->profile != NULL && tr->prof_len > 0;
 }
 
-/* Observe the state in d->y at t and take it as a candidate maximum. */
-static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
-                     double *stretch, double *strain, vsc_error *err) {
-  double dv = 0.0;
-  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
-  if (d->sys->ops->observe(d->sys->ctx, v, N_VGetArrayPointer(d->y), stretch, strain) != 0) {
-    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed", "");
-  }
-  if (tr != NULL && (reset || *strain > tr->cur_max_strain)) {
-    tr->cur_max_strain = *strain;
-    tr->cur_max_time_s = t;
-    tr->cur_max_stretch = *stretch;
-    if (profiles_on(d, tr)) {
-      tr->cur_max_v = v;
-      if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), tr->cur_max_prof) != 0) {
-        return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
-      }
-    }
-  }
-  return VSC_OK;
-}
-
 /* Append a profile snapshot; src NULL: compute it from d->y at (t, v). */
 static int push_profile(vsc_driver *d, vsc_track *tr, int cycle, int at_end, double t, double v,
                         const double *src, vsc_error *err) {
@@ -348,7 +354,42 @@ static int push_profile(vsc_driver *d, vsc_track *tr, int cycle, int at_end, dou
   return VSC_OK;
 }
 
-static int push_cycle(vsc_track *tr, int cycle, double t, double stretch,
+/* Observe the state in d->y at t and take it as a candidate maximum. */
+static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
+                     double *stretch, double *strain, vsc_error *err) {
+  double dv = 0.0;
+  double film = 0.0;
+  const double v = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+  if (d->sys->ops->observe(d->sys->ctx, v, N_VGetArrayPointer(d->y), stretch, strain, &film) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed", "");
+  }
+  if (tr != NULL && (reset || *strain > tr->cur_max_strain)) {
+    tr->cur_max_strain = *strain;
+    tr->cur_max_time_s = t;
+    tr->cur_max_stretch = *stretch;
+    if (profiles_on(d, tr)) {
+      tr->cur_max_v = v;
+      if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), tr->cur_max_prof) != 0) {
+        return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
+      }
+    }
+  }
+  if (tr != NULL && (reset || fabs(film) > tr->cur_film_max_V)) {
+    tr->cur_film_max_V = fabs(film);
+  }
+  if (tr != NULL && reset) {
+    /* the start of a cycle: what its energy balance starts from */
+    tr->cyc_v0 = v;
+    tr->cyc_lam0 = *stretch;
+    if (d->n <= VSC_MAX_STATES) { /* larger systems have no energy balance */
+      memcpy(tr->cyc_y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
+    }
+    memset(tr->quad_acc, 0, sizeof tr->quad_acc);
+  }
+  return VSC_OK;
+}
+
+static int push_cycle(vsc_driver *d, vsc_track *tr, int cycle, double t, double stretch,
                       double strain, vsc_error *err) {
   if (tr->n_cycles == tr->cap_cycles) {
     const int cap = tr->cap_cycles ? 2 * tr->cap_cycles : 64;
@@ -367,6 +408,20 @@ static int push_cycle(vsc_track *tr, int cycle, double t, double stretch,
   c->residual_strain = strain;
   c->residual_stretch = stretch;
   c->end_time_s = t;
+  c->film_peak_V = tr->cur_film_max_V;
+  c->electrical_work_J_per_m3 = NAN;
+  c->dissipation_J_per_m3 = NAN;
+  c->mechanical_work_J_per_m3 = NAN;
+  c->stored_energy_change_J_per_m3 = NAN;
+  c->resistor_heat_J_per_m3 = NAN;
+  if (d->sys->ops->cycle_energy) {
+    double dv = 0.0;
+    const double v1 = vsc_waveform_eval(d->wf, d->piece, t, &dv);
+    if (d->sys->ops->cycle_energy(d->sys->ctx, tr->cyc_v0, tr->cyc_lam0, tr->cyc_y0, v1, stretch,
+                                  N_VGetArrayPointer(d->y), tr->quad_acc, c) != 0) {
+      return fail(err, VSC_ENOEQUIL, "equilibrium solve failed in the energy balance", "");
+    }
+  }
   return VSC_OK;
 }
 
@@ -389,21 +444,26 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
   } else {
     memcpy(yv, y, (size_t)d->sys->n * sizeof *y);
   }
-  const int per = d->wf->pieces_per_cycle;
+  const int nq = d->sys->n_quad;
+  const int q0 = d->sys->n - nq;
   double stretch = 0.0;
   double strain = 0.0;
   int rc;
   for (int k = k0; k < k1; k++) {
     const vsc_piece pc = vsc_waveform_piece(d->wf, k);
     d->piece = k;
-    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, err);
+    /* the quadratures restart from 0 with CVODE (continuing = 0) */
+    for (int i = 0; i < nq; i++) {
+      yv[q0 + i] = 0.0;
+    }
+    rc = start_piece(d, pc.t0_s, pc.t1_s, rtol_scale, 0, err);
     if (rc != VSC_OK) {
       return rc;
     }
     if (k == k0 && (rc = push_history(d, tr, pc.t0_s, err)) != VSC_OK) {
       return rc;
     }
-    if ((rc = candidate(d, tr, pc.t0_s, k % per == 0, &stretch, &strain, err)) != VSC_OK) {
+    if ((rc = candidate(d, tr, pc.t0_s, pc.starts_cycle, &stretch, &strain, err)) != VSC_OK) {
       return rc;
     }
     const int nout = (tr && tr->record_history && d->sp.samples_per_segment > 1)
@@ -415,21 +475,22 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
         if (flag == CV_ROOT_RETURN) {
-          int found[VSC_N_EVENTS] = {0};
+          int found[VSC_MAX_EVENTS] = {0};
           CVodeGetRootInfo(d->mem, found);
-          if (found[VSC_EVENT_MARGIN] || found[VSC_EVENT_WRINKLE]) {
+          const int wrinkled = n_events(d->sys) > VSC_EVENT_WRINKLE && found[VSC_EVENT_WRINKLE];
+          if (found[VSC_EVENT_MARGIN] || wrinkled) {
             const int ev = found[VSC_EVENT_MARGIN] ? VSC_EVENT_MARGIN : VSC_EVENT_WRINKLE;
             double dv = 0.0;
             const double v = vsc_waveform_eval(d->wf, k, tret, &dv);
             vsc_event_site site = {NAN, NAN, 0, 1};
-            if (d->sys->ops->locate != NULL &&
-                d->sys->ops->locate(d->sys->ctx, ev, v, yv, &site) != 0) {
+            if (d->sys->ops->locate != NULL && d->sys->ops->locate(d->sys->ctx, ev, v, yv, &site) != 0) {
               return fail(err, VSC_ENOEQUIL, "equilibrium solve failed locating an event", "");
             }
             if (!site.genuine) {
               return fail(err, VSC_ENOCONV,
                           "the equilibrium solve failed while the Hessian was still well "
-                          "positive definite (not a fold): numerical failure", "");
+                          "positive definite (not a fold): numerical failure",
+                          "");
             }
             /* At a fold the state at the root is (just) past it; the
              * observable is that of the last equilibrium found. */
@@ -457,7 +518,7 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
             collect_stats(d);
             return VSC_INSTABILITY;
           }
-          if (found[VSC_EVENT_DSTRAIN]) {
+          if (found[VSC_EVENT_DSTRAIN] || (n_events(d->sys) > VSC_EVENT_DFILM && found[VSC_EVENT_DFILM])) {
             if ((rc = candidate(d, tr, tret, 0, &stretch, &strain, err)) != VSC_OK) {
               return rc;
             }
@@ -479,7 +540,12 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if ((rc = candidate(d, tr, pc.t1_s, 0, &stretch, &strain, err)) != VSC_OK) {
       return rc;
     }
-    if (tr && pc.ends_cycle && (rc = push_cycle(tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
+    if (tr) {
+      for (int i = 0; i < nq; i++) {
+        tr->quad_acc[i] += yv[q0 + i];
+      }
+    }
+    if (tr && pc.ends_cycle && (rc = push_cycle(d, tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
       return rc;
     }
     if (pc.ends_cycle && profiles_on(d, tr)) {

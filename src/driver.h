@@ -1,7 +1,8 @@
 /* Time integration of a vsc_system over waveform pieces with CVODE (Adams
  * or BDF; dense Newton for small systems, functional iteration (Adams) or
- * matrix-free Newton-GMRES (BDF) for large ones), with the events the study needs: the fold
- * (instability) and local maxima of the strain. Records per-cycle metrics
+ * matrix-free Newton-GMRES (BDF) for large ones), with the events the
+ * study needs: the fold and wrinkling (instabilities) and local maxima of
+ * the strain. Records per-cycle metrics
  * and, optionally, a time history. */
 #ifndef VSC_DRIVER_H
 #define VSC_DRIVER_H
@@ -18,6 +19,7 @@ typedef struct vsc_track {
   vsc_instability inst;
   /* running maximum of the current cycle */
   double cur_max_strain, cur_max_time_s, cur_max_stretch;
+  double cur_film_max_V; /* largest |film voltage| so far in the cycle */
   /* radial profiles (systems with a profile op), two per completed cycle */
   int record_profiles;
   size_t prof_len;         /* rows x cols of one snapshot */
@@ -26,11 +28,15 @@ typedef struct vsc_track {
   size_t n_prof, cap_prof;
   double *cur_max_prof;    /* profile at the running maximum */
   double cur_max_v;        /* voltage there, V */
+  /* the current cycle's start, and its quadratures summed over its pieces */
+  double cyc_v0, cyc_lam0;
+  double cyc_y0[VSC_MAX_STATES];
+  double quad_acc[VSC_MAX_QUAD];
 } vsc_track;
 
 typedef struct vsc_driver vsc_driver;
 
-/* Allocate CVODE for sys. Returns VSC_OK or a negative status (err filled). */
+/* Allocate CVODE for sys (sys and wf must outlive the driver). Returns VSC_OK or a negative status (err filled). */
 int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err);
@@ -40,7 +46,9 @@ void vsc_driver_free(vsc_driver *d);
  * to the state at the end. Times are those of the waveform pieces. Cycle
  * metrics go to track (may be NULL); a fold stops the integration with
  * VSC_INSTABILITY and track->inst filled. rtol_scale multiplies the
- * configured tolerances (1 for the run itself). */
+ * configured tolerances (1 for the run itself). The quadratures of sys
+ * are set to 0 at every piece start; track sums them per cycle. k0 must be
+ * the first piece of a cycle. */
 int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
                       double rtol_scale, vsc_track *track, vsc_error *err);
 

@@ -24,6 +24,7 @@ static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
   opt->compute_steady = 1;
+  opt->compute_energy = 0;
   opt->record_profiles = 1;
 }
 
@@ -32,17 +33,24 @@ void vsc_run_options_default(vsc_run_options *opt) {
  * stiff, where Adams' small stability region would force tiny steps. */
 #define STIFF_TAU_FRACTION 0.05
 
-static vsc_method choose_method(const vsc_config *cfg, double period_s) {
+static vsc_method choose_method(const vsc_config *cfg, const vsc_homog_sys *hs, double period_s) {
   for (int b = 0; b < cfg->n_branches; b++) {
     if (cfg->branch[b].tau_s < STIFF_TAU_FRACTION * period_s) {
+      return VSC_METHOD_BDF;
+    }
+  }
+  if (hs->rc) {
+    /* The charging time R C (C at the prestretch) is a relaxation time too. */
+    const double l2 = cfg->prestretch * cfg->prestretch;
+    if (cfg->circuit.resistance_ohm * hs->c0_F * l2 * l2 < STIFF_TAU_FRACTION * period_s) {
       return VSC_METHOD_BDF;
     }
   }
   return VSC_METHOD_ADAMS;
 }
 
-static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wfp,
-                      const vsc_system *sysp, vsc_result **out, vsc_error *err);
+static int run_system(const vsc_config *cfg, const vsc_run_options *opt, vsc_waveform *wf, vsc_system *sys,
+                      const vsc_homog_sys *hs, vsc_result **out, vsc_error *err);
 
 static int fail(vsc_error *err, int status, const char *msg) {
   if (err) {
@@ -73,10 +81,11 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   if (rc != VSC_OK) {
     return rc;
   }
-  if (cfg->circuit.resistance_ohm != 0.0) {
+  if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR && cfg->circuit.resistance_ohm > 0.0) {
     err->status = VSC_EINVAL;
     snprintf(err->key, sizeof err->key, "circuit.resistance");
-    snprintf(err->message, sizeof err->message, "circuit.resistance > 0 is not available in this build yet");
+    snprintf(err->message, sizeof err->message,
+             "circuit.resistance > 0 is available for geometry.shape = homogeneous only");
     return VSC_EINVAL;
   }
   vsc_waveform wf;
@@ -87,27 +96,31 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   vsc_circ_sys cs;
   vsc_system sys;
   memset(&cs, 0, sizeof cs);
+  memset(&sys, 0, sizeof sys);
+  /* The homogeneous system also serves the method choice of both shapes. */
+  vsc_homog_system(&hs, cfg, cfg->geometry.shape == VSC_SHAPE_HOMOGENEOUS && o.compute_energy != 0, &sys);
   if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    memset(&sys, 0, sizeof sys);
     if ((rc = vsc_circ_system(&cs, cfg, &sys, err)) != VSC_OK) {
+      vsc_waveform_free(&wf);
       return rc;
     }
-  } else {
-    vsc_homog_system(&hs, cfg, &sys);
   }
-  rc = run_system(cfg, &o, &wf, &sys, out, err);
+  rc = run_system(cfg, &o, &wf, &sys, &hs, out, err);
   vsc_circ_system_free(&cs);
+  vsc_waveform_free(&wf);
   return rc;
 }
 
 /* Integrate, find the limit cycle, collect the result. */
-static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wfp,
-                      const vsc_system *sysp, vsc_result **out, vsc_error *err) {
+static int run_system(const vsc_config *cfg, const vsc_run_options *opt, vsc_waveform *wfp, vsc_system *sysp,
+                      const vsc_homog_sys *hs, vsc_result **out, vsc_error *err) {
   const vsc_run_options o = *opt;
   const vsc_waveform wf = *wfp;
   const vsc_system sys = *sysp;
   int rc;
   vsc_result *res = calloc(1, sizeof *res);
-  double *y = malloc((size_t)(sys.n + 1) * sizeof *y);
+  double *y = calloc((size_t)(sys.n + 1), sizeof *y);
   if (res == NULL || y == NULL) {
     free(res);
     free(y);
@@ -116,7 +129,7 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const v
   res->cfg = *cfg;
   vsc_solver_params sp = cfg->solver;
   if (sp.method == VSC_METHOD_AUTO) {
-    sp.method = choose_method(cfg, wf.period_s);
+    sp.method = choose_method(cfg, hs, wf.period_s);
   }
   vsc_driver *d = NULL;
   if ((rc = vsc_driver_new(&sys, &wf, &sp, &d, err)) != VSC_OK) {
@@ -144,6 +157,9 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const v
   }
   if (run_rc == VSC_INSTABILITY) {
     snprintf(res->steady.note, sizeof res->steady.note, "not computed: the run ended in an instability");
+  } else if (!wf.periodic) {
+    snprintf(res->steady.note, sizeof res->steady.note, "not applicable: waveform %s is not periodic",
+             vsc_waveform_name(cfg->voltage.waveform));
   } else if (o.compute_steady) {
     rc = vsc_steady_solve(d, &sys, &wf, y, STEADY_TOL_SCALE, &res->steady, err);
     if (rc < 0) {

@@ -26,7 +26,9 @@
 #define AA_DEPTH 6
 #define AA_MAX_ITERS 80
 /* Stop when max |P(y) - y| <= AA_TOL max |y|: the map is integrated with
- * relative tolerance 1e-10, so its noise is about 1e-10. */
+ * relative tolerance 1e-10 (run rtol x 1e-2), so its noise is about that;
+ * the fixed point then agrees with a 300-cycle run at the same tolerance to
+ * 5e-10 in strain (tests/test_circular.c). */
 #define AA_TOL 1e-9
 
 typedef struct map_ctx {
@@ -37,13 +39,20 @@ typedef struct map_ctx {
   int unstable; /* the map reached a fold */
   int failed;   /* the integration failed */
   vsc_error err;
-  double *y0, *y1; /* n-value buffers */
 } map_ctx;
 
+/* Model-state part of the system (the quadratures are not part of the
+ * cycle map's state). */
+static int n_model(const vsc_system *sys) { return sys->n - sys->n_quad; }
+
 static int eval_map(map_ctx *mc, const double *y0, double *y1) {
-  const int n = mc->sys->n;
-  memcpy(y1, y0, (size_t)n * sizeof *y0);
-  const int rc = vsc_driver_pieces(mc->d, 0, mc->wf->pieces_per_cycle, y1, mc->tol_scale, NULL, &mc->err);
+  double y[VSC_MAX_STATES] = {0};
+  memcpy(y, y0, (size_t)n_model(mc->sys) * sizeof *y0);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(mc->d, k0, k1, y, mc->tol_scale, NULL, &mc->err);
+  memcpy(y1, y, (size_t)n_model(mc->sys) * sizeof *y1);
   if (rc == VSC_INSTABILITY) {
     mc->unstable = 1;
     return GSL_EDOM;
@@ -57,9 +66,9 @@ static int eval_map(map_ctx *mc, const double *y0, double *y1) {
 
 static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
   map_ctx *mc = params;
-  double *y0 = mc->y0;
-  double *y1 = mc->y1;
-  const int n = mc->sys->n;
+  double y0[VSC_MAX_STATES] = {0};
+  double y1[VSC_MAX_STATES] = {0};
+  const int n = n_model(mc->sys);
   for (int i = 0; i < n; i++) {
     y0[i] = gsl_vector_get(x, (size_t)i);
   }
@@ -75,13 +84,13 @@ static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
 
 static int fdf_cb(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *jac) {
   map_ctx *mc = params;
-  const int n = mc->sys->n;
+  const int n = n_model(mc->sys);
   int rc = f_cb(x, params, f);
   if (rc != GSL_SUCCESS) {
     return rc;
   }
-  double *y0 = mc->y0;
-  double *y1 = mc->y1;
+  double y0[VSC_MAX_STATES];
+  double y1[VSC_MAX_STATES];
   for (int j = 0; j < n; j++) {
     for (int i = 0; i < n; i++) {
       y0[i] = gsl_vector_get(x, (size_t)i);
@@ -101,7 +110,7 @@ static int fdf_cb(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *
 
 static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
   map_ctx *mc = params;
-  gsl_vector *f = gsl_vector_alloc((size_t)mc->sys->n);
+  gsl_vector *f = gsl_vector_alloc((size_t)n_model(mc->sys));
   if (f == NULL) {
     return GSL_ENOMEM;
   }
@@ -118,14 +127,32 @@ static double vmax(const double *v, int n) {
   return m;
 }
 
+/* One cycle of the map for large systems (no quadratures): y1 = P(y0). */
+static int eval_map_large(map_ctx *mc, const double *y0, double *y1) {
+  memcpy(y1, y0, (size_t)mc->sys->n * sizeof *y1);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(mc->d, k0, k1, y1, mc->tol_scale, NULL, &mc->err);
+  if (rc == VSC_INSTABILITY) {
+    mc->unstable = 1;
+    return GSL_EDOM;
+  }
+  if (rc != VSC_OK) {
+    mc->failed = 1;
+    return GSL_EFAILED;
+  }
+  return GSL_SUCCESS;
+}
+
 /* Anderson acceleration (Walker & Ni 2011, type II): with F = P(y) - y,
  *   y_{k+1} = P(y_k) - dG gamma,  gamma = argmin |F_k - dF gamma|_2,
- * dF, dG the differences of the last m values of F and P(y). Result in y
- * (found or not); returns the number of iterations, sets out fields. */
+ * dF, dG the differences of the last m values of F and P(y). Result in y;
+ * returns the number of cycles of the map evaluated. */
 static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
   const int n = mc->sys->n;
   const int mdep = AA_DEPTH;
-  double *buf = malloc((size_t)n * (size_t)(2 * (mdep + 1) + 2) * sizeof *buf);
+  double *buf = malloc((size_t)n * (size_t)(2 * (mdep + 1) + 1) * sizeof *buf);
   gsl_matrix *a = gsl_matrix_alloc((size_t)n, (size_t)mdep);
   gsl_vector *tau = gsl_vector_alloc((size_t)mdep);
   gsl_vector *gam = gsl_vector_alloc((size_t)mdep);
@@ -142,7 +169,7 @@ static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
   double *gh = buf + (size_t)n * (mdep + 1);
   double *g = gh + (size_t)n * (mdep + 1);
   for (iter = 0; iter < AA_MAX_ITERS; iter++) {
-    if (eval_map(mc, y, g) != GSL_SUCCESS) {
+    if (eval_map_large(mc, y, g) != GSL_SUCCESS) {
       goto done;
     }
     const int slot = iter % (mdep + 1);
@@ -155,14 +182,15 @@ static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
     out->map_residual = vmax(fk, n);
     if (out->map_residual <= AA_TOL * vmax(y, n)) {
       out->found = 1;
+      iter++;
       break;
     }
     const int mk = iter < mdep ? iter : mdep;
+    memcpy(y, g, (size_t)n * sizeof *y);
     if (mk == 0) {
-      memcpy(y, g, (size_t)n * sizeof *y);
       continue;
     }
-    /* columns j = 0..mk-1: F_{k-j} - F_{k-j-1} */
+    /* columns j: F_{k-j} - F_{k-j-1} */
     gsl_matrix_view av = gsl_matrix_submatrix(a, 0, 0, (size_t)n, (size_t)mk);
     for (int j = 0; j < mk; j++) {
       const double *fa = fh + (size_t)((iter - j) % (mdep + 1)) * n;
@@ -178,11 +206,8 @@ static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
     gsl_vector_view gv = gsl_vector_subvector(gam, 0, (size_t)mk);
     if (gsl_linalg_QR_decomp(&av.matrix, &tv.vector) != GSL_SUCCESS ||
         gsl_linalg_QR_lssolve(&av.matrix, &tv.vector, rhs, &gv.vector, res) != GSL_SUCCESS) {
-      /* Degenerate differences: plain fixed-point step. */
-      memcpy(y, g, (size_t)n * sizeof *y);
-      continue;
+      continue; /* degenerate differences: a plain fixed-point step */
     }
-    memcpy(y, g, (size_t)n * sizeof *y);
     for (int j = 0; j < mk; j++) {
       const double gj = gsl_vector_get(&gv.vector, (size_t)j);
       const double *ga = gh + (size_t)((iter - j) % (mdep + 1)) * n;
@@ -205,12 +230,11 @@ done:
   return iter;
 }
 
-int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
-                     double map_tol_scale, vsc_steady *out, vsc_error *err) {
-  memset(out, 0, sizeof *out);
-  const int n = sys->n;
+/* The limit cycle of a large system (n > VSC_MAX_STATES, no quadratures). */
+static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
+                        double map_tol_scale, vsc_steady *out, vsc_error *err) {
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
-  double *y = malloc((size_t)(3 * n + 1) * sizeof *y);
+  double *y = malloc((size_t)sys->n * sizeof *y);
   if (y == NULL) {
     if (err) {
       err->status = VSC_ENOMEM;
@@ -218,29 +242,60 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
     }
     return VSC_ENOMEM;
   }
-  mc.y0 = y + n;
-  mc.y1 = y + 2 * n;
-  if (n > VSC_MAX_BRANCHES) {
-    memcpy(y, y_guess, (size_t)n * sizeof *y);
-    out->iterations = anderson(&mc, y, out);
-    if (!out->found) {
-      if (mc.unstable) {
-        snprintf(out->note, sizeof out->note,
-                 "no limit cycle: cycling from the candidate states reaches the instability");
-      } else if (mc.failed) {
-        snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
-                 mc.err.message);
-      } else {
-        snprintf(out->note, sizeof out->note,
-                 "steady-state (Anderson) iteration did not converge in %d cycles (residual %.3g)", out->iterations,
-                 out->map_residual);
-      }
-      free(y);
-      return VSC_OK;
+  memcpy(y, y_guess, (size_t)sys->n * sizeof *y);
+  out->iterations = anderson(&mc, y, out);
+  if (!out->found) {
+    if (mc.unstable) {
+      snprintf(out->note, sizeof out->note, "no limit cycle: cycling from the candidate states reaches the instability");
+    } else if (mc.failed) {
+      snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
+               mc.err.message);
+    } else {
+      snprintf(out->note, sizeof out->note,
+               "steady-state (Anderson) iteration did not converge in %d cycles (residual %.3g)", out->iterations,
+               out->map_residual);
     }
-  } else if (n == 0) {
+    free(y);
+    return VSC_OK;
+  }
+  vsc_track tr;
+  vsc_track_init(&tr, 0, 0);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(d, k0, k1, y, map_tol_scale, &tr, &mc.err);
+  if (rc == VSC_OK && tr.n_cycles == 1) {
+    out->max_strain = tr.cycles[0].max_strain;
+    out->time_of_max_s = tr.cycles[0].time_of_max_s;
+    out->residual_strain = tr.cycles[0].residual_strain;
+    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
+    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
+    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
+    out->film_peak_V = tr.cycles[0].film_peak_V;
+  } else {
+    out->found = 0;
+    snprintf(out->note, sizeof out->note, "%s",
+             rc == VSC_INSTABILITY ? "no limit cycle: the periodic state reaches the instability"
+                                   : "integration of the limit cycle failed");
+  }
+  vsc_track_free(&tr);
+  free(y);
+  return VSC_OK;
+}
+
+int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
+                     double map_tol_scale, vsc_steady *out, vsc_error *err) {
+  memset(out, 0, sizeof *out);
+  if (sys->n > VSC_MAX_STATES) {
+    return steady_large(d, sys, wf, y_guess, map_tol_scale, out, err);
+  }
+  const int n = n_model(sys);
+  map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
+  double y[VSC_MAX_STATES] = {0};
+  if (n == 0) {
     /* Purely elastic: every cycle is the same; the first one is the limit. */
     out->found = 1;
+    memcpy(y, y_guess, (size_t)sys->n * sizeof *y);
   } else {
     gsl_multiroot_function_fdf fn = {.f = f_cb, .df = df_cb, .fdf = fdf_cb, .n = (size_t)n, .params = &mc};
     gsl_multiroot_fdfsolver *s = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, (size_t)n);
@@ -248,7 +303,6 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
     if (s == NULL || x == NULL) {
       gsl_multiroot_fdfsolver_free(s);
       gsl_vector_free(x);
-      free(y);
       if (err) {
         err->status = VSC_ENOMEM;
         snprintf(err->message, sizeof err->message, "out of memory in the steady-state solver");
@@ -298,18 +352,27 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
         snprintf(out->note, sizeof out->note, "steady-state iteration did not converge in %d iterations (%s)",
                  iter, gsl_strerror(status));
       }
-      free(y);
       return VSC_OK;
     }
   }
   /* One cycle on the limit cycle, tracked, for its metrics. */
   vsc_track tr;
   vsc_track_init(&tr, 0, 0);
-  const int rc = vsc_driver_pieces(d, 0, wf->pieces_per_cycle, n ? y : (double[1]){0.0}, map_tol_scale, &tr, &mc.err);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
+  for (int i = n; i < sys->n; i++) {
+    y[i] = 0.0;
+  }
+  const int rc = vsc_driver_pieces(d, k0, k1, y, map_tol_scale, &tr, &mc.err);
   if (rc == VSC_OK && tr.n_cycles == 1) {
     out->max_strain = tr.cycles[0].max_strain;
     out->time_of_max_s = tr.cycles[0].time_of_max_s;
     out->residual_strain = tr.cycles[0].residual_strain;
+    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
+    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
+    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
+    out->film_peak_V = tr.cycles[0].film_peak_V;
   } else {
     out->found = 0;
     snprintf(out->note, sizeof out->note, "%s",
@@ -317,6 +380,5 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
                                    : "integration of the limit cycle failed");
   }
   vsc_track_free(&tr);
-  free(y);
   return VSC_OK;
 }

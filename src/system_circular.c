@@ -77,10 +77,13 @@ static int c_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
   if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
     g[VSC_EVENT_MARGIN] = -1.0;
     g[VSC_EVENT_DSTRAIN] = 1.0;
+    g[VSC_EVENT_DFILM] = 1.0;
     g[VSC_EVENT_WRINKLE] = 1.0;
     return 0;
   }
   g[VSC_EVENT_MARGIN] = eq.margin;
+  /* No circuit: the film voltage is the supply's, tracked elsewhere. */
+  g[VSC_EVENT_DFILM] = 1.0;
   /* Smallest principal stress, from the element stresses of the solve. */
   double smin = INFINITY;
   for (int e = 0; e < m->ne; e++) {
@@ -116,8 +119,10 @@ static int c_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
   return 0;
 }
 
-static int c_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain) {
+static int c_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
+                     double *film_V) {
   vsc_circ_sys *cs = ctx;
+  *film_V = voltage_V;
   vsc_circ_eq eq;
   if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
     if (!(cs->last_margin < FOLD_MARGIN)) {
@@ -137,7 +142,8 @@ static int c_history_row(void *ctx, double voltage_V, const double *y, double *r
   vsc_circ_sys *cs = ctx;
   double lam = 0.0;
   double strain = 0.0;
-  if (c_observe(ctx, voltage_V, y, &lam, &strain) != 0) {
+  double film = 0.0;
+  if (c_observe(ctx, voltage_V, y, &lam, &strain, &film) != 0) {
     return -1;
   }
   row[0] = lam;
@@ -223,6 +229,7 @@ static const vsc_system_ops circ_ops = {
     .events = c_events,
     .observe = c_observe,
     .history_row = c_history_row,
+    .cycle_energy = NULL, /* energy accounting: homogeneous model only */
     .locate = c_locate,
     .profile = c_profile,
 };
@@ -291,6 +298,8 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vs
   sys->ops = &circ_ops;
   sys->ctx = cs;
   sys->n = vsc_circ_n_state(m);
+  sys->n_quad = 0;
+  sys->n_events = VSC_MAX_EVENTS; /* margin, strain maxima, (film: inert), wrinkling */
   sys->n_hist = n_hist;
   sys->hist_names = cs->name_ptr;
   sys->newton_iters = &cs->newton;

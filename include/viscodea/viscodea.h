@@ -1,5 +1,6 @@
-/*
- * viscodea: viscoelastic dielectric elastomer actuators under cyclic voltage.
+/**
+ * @file viscodea.h
+ * @brief viscodea: viscoelastic dielectric elastomer actuators under cyclic voltage.
  *
  * Public C API. The library never prints and never exits: every function
  * that can fail returns a status code (vsc_status) and, where it takes a
@@ -22,16 +23,19 @@
 extern "C" {
 #endif
 
+/** Marks the functions exported by the shared library. Building it
+ *  (VISCODEA_BUILDING), every other symbol is hidden; for users of the
+ *  header it is empty. */
 #if defined(VISCODEA_BUILDING) && defined(__GNUC__)
 #define VSC_API __attribute__((visibility("default")))
 #else
 #define VSC_API
 #endif
 
-#define VSC_VERSION_MAJOR 0
-#define VSC_VERSION_MINOR 1
-#define VSC_VERSION_PATCH 0
-#define VSC_VERSION_STRING "0.1.0"
+#define VSC_VERSION_MAJOR 0 /**< major version of this header; the soname is libviscodea.so.MAJOR */
+#define VSC_VERSION_MINOR 1 /**< minor version of this header */
+#define VSC_VERSION_PATCH 0 /**< patch version of this header */
+#define VSC_VERSION_STRING "0.1.0" /**< "MAJOR.MINOR.PATCH" of this header; compare vsc_version() */
 
 /** Version of the library actually linked, "MAJOR.MINOR.PATCH". */
 VSC_API const char *vsc_version(void);
@@ -39,6 +43,8 @@ VSC_API const char *vsc_version(void);
 /* ------------------------------------------------------------------------
  * Status codes: 0 success, > 0 information, < 0 failure.
  * ------------------------------------------------------------------------ */
+/** Every status code once, as X(name, value, text): the enum vsc_status
+ *  and vsc_status_string() are generated from it. */
 #define VSC_STATUS_TABLE(X)                                                   \
   X(VSC_OK, 0, "success")                                                     \
   X(VSC_INSTABILITY, 1,                                                       \
@@ -53,7 +59,12 @@ VSC_API const char *vsc_version(void);
   X(VSC_EUNKNOWN_KEY, -7, "unknown configuration key")                        \
   X(VSC_EMISSING, -8, "a required configuration key is missing")
 
+/** @cond VSC_INTERNAL */
 #define VSC_STATUS_ENUM_(name, value, text) name = value,
+/** @endcond */
+/** Status code returned by the library's functions: VSC_OK (0) success,
+ *  VSC_INSTABILITY (> 0) a result that ended at an instability, negative
+ *  values failures. Names, values and texts: VSC_STATUS_TABLE. */
 typedef enum vsc_status { VSC_STATUS_TABLE(VSC_STATUS_ENUM_) } vsc_status;
 #undef VSC_STATUS_ENUM_
 
@@ -79,7 +90,7 @@ typedef enum vsc_spring_model {
 
 /** A hyperelastic spring. */
 typedef struct vsc_spring {
-  vsc_spring_model model;
+  vsc_spring_model model; /**< strain-energy law */
   double mu_Pa; /**< small-strain shear modulus, Pa (> 0) */
   double jlim;  /**< Gent extension limit of I1 - 3 (> 0); unused for neo-Hookean */
 } vsc_spring;
@@ -89,27 +100,49 @@ typedef struct vsc_spring {
  *  the Gent limit or for a <= 0. */
 VSC_API double vsc_spring_stress(const vsc_spring *spring, double a);
 
-#define VSC_MAX_BRANCHES 16
-#define VSC_NAME_MAX 48
+#define VSC_MAX_BRANCHES 16 /**< most Maxwell branches a configuration holds */
+#define VSC_NAME_MAX 48     /**< size of a branch name buffer, NUL included */
 
 /** A Maxwell branch: spring in series with a Newtonian dashpot of
  *  viscosity eta = tau_s * spring.mu_Pa (Pa s). */
 typedef struct vsc_branch {
   char name[VSC_NAME_MAX]; /**< the NAME of its [branch.NAME] section */
-  vsc_spring spring;
+  vsc_spring spring; /**< the branch's spring, sees lambda / xi */
   double tau_s; /**< relaxation time, s (> 0) */
 } vsc_branch;
 
-/** Voltage waveforms. Only triangle today; the enum grows. */
+/** Voltage waveforms of [voltage] waveform = NAME. */
 typedef enum vsc_waveform_kind {
-  VSC_WAVE_TRIANGLE = 0 /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
+  VSC_WAVE_TRIANGLE = 0,  /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
+  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar */
+  VSC_WAVE_TRAPEZOID = 2, /**< ramp up, hold high, ramp down, hold low at 0 V, repeated */
+  VSC_WAVE_STEP = 3,      /**< creep test: ramp to peak in rise_s, hold for hold_s (one cycle) */
+  VSC_WAVE_CSV = 4        /**< measured trace from a CSV file, piecewise linear */
 } vsc_waveform_kind;
 
+/** Size of vsc_voltage_params.file, bytes (the path's length + 1 at most). */
+#define VSC_PATH_MAX 512
+
+/** The supply voltage. Which keys a waveform uses (others are ignored):
+ *  triangle: peak_V, ramp_V_per_s, cycles;
+ *  sine: peak_V, frequency_Hz, cycles, bipolar;
+ *  trapezoid: peak_V, ramp_V_per_s, hold_high_s, hold_low_s, cycles;
+ *  step: peak_V, rise_s, hold_s;
+ *  csv: file, period_s. */
 typedef struct vsc_voltage_params {
-  vsc_waveform_kind waveform;
+  vsc_waveform_kind waveform; /**< shape of one cycle */
   double peak_V;       /**< peak voltage, V (>= 0) */
   double ramp_V_per_s; /**< ramp rate, V/s (> 0) */
   int cycles;          /**< number of cycles (>= 1) */
+  double frequency_Hz; /**< sine: frequency, Hz (> 0) */
+  int bipolar;         /**< sine: 0 raised cosine 0..peak (default), 1 peak sin(2 pi f t) */
+  double hold_high_s;  /**< trapezoid: hold at peak, s (>= 0, default 0) */
+  double hold_low_s;   /**< trapezoid: hold at 0 V after the ramp down, s (>= 0, default 0) */
+  double rise_s;       /**< step: duration of the linear rise to peak, s (> 0) */
+  double hold_s;       /**< step: hold at peak after the rise, s (>= 0) */
+  char file[VSC_PATH_MAX]; /**< csv: trace with a header naming columns time (s) and voltage (V);
+                                opened by vsc_run() as given (relative to the working directory) */
+  double period_s;     /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
 } vsc_voltage_params;
 
 /** Linear multistep family used by CVODE. */
@@ -122,8 +155,8 @@ typedef enum vsc_method {
 /** Numerical options. Tolerances are parameters, not constants. */
 typedef struct vsc_solver_params {
   vsc_method method; /**< default VSC_METHOD_AUTO */
-  double rtol;    /**< CVODE relative tolerance (default 1e-8) */
-  double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-10) */
+  double rtol;    /**< CVODE relative tolerance (default 1e-9) */
+  double atol;    /**< CVODE absolute tolerance on dashpot stretches (default 1e-11) */
   long max_steps; /**< step limit for a whole run (default 5e6); exceeding it is an error */
   int samples_per_segment; /**< history samples per smooth piece of the waveform (default 64) */
 } vsc_solver_params;
@@ -162,13 +195,13 @@ typedef struct vsc_config {
   double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
   vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
   /* [voltage] */
-  vsc_voltage_params voltage;
+  vsc_voltage_params voltage; /**< applied voltage */
   /* [solver] */
-  vsc_solver_params solver;
+  vsc_solver_params solver; /**< numerical options */
   /* [geometry] */
-  vsc_geometry_params geometry;
+  vsc_geometry_params geometry; /**< actuator shape */
   /* [circuit] */
-  vsc_circuit_params circuit;
+  vsc_circuit_params circuit; /**< external circuit */
 } vsc_config;
 
 /** Initialise a configuration with every required key unset (NaN / 0) and
@@ -214,11 +247,19 @@ VSC_API const char *vsc_spring_model_name(vsc_spring_model model);
 VSC_API const char *vsc_shape_name(vsc_shape shape);
 /** Name of a solver method as used in config files ("auto", "adams", "bdf"). */
 VSC_API const char *vsc_method_name(vsc_method method);
-/** Name of a waveform as used in config files ("triangle"). */
+/** Name of a waveform as used in config files ("triangle", "sine",
+ *  "trapezoid", "step", "csv"). */
 VSC_API const char *vsc_waveform_name(vsc_waveform_kind kind);
 
-/** Duration of one voltage cycle, s. */
+/** Duration of one voltage cycle, s (csv: period_s, NaN without it since
+ *  the trace file is only read by vsc_run()). */
 VSC_API double vsc_config_period_s(const vsc_config *cfg);
+
+/** Reference (unstretched) volume of the electroded elastomer,
+ *  pi (electrode_radius / lambda_p)^2 H0, m^3: multiply a J/m^3 energy by it
+ *  for joules of the whole actuator. NaN when geometry.electrode_radius is
+ *  unset. */
+VSC_API double vsc_config_active_volume_m3(const vsc_config *cfg);
 
 /** Cauchy stress of the prestretch, sigma_p = sigma_alpha(lambda_p), Pa. */
 VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
@@ -227,12 +268,22 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * Running a simulation.
  * ------------------------------------------------------------------------ */
 
+/** What vsc_run() computes besides the per-cycle metrics. */
 typedef struct vsc_run_options {
-  int record_history;  /**< keep a time history (default 1) */
-  int compute_steady;  /**< compute the periodic steady state (default 1) */
-  int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum and end (default 1) */
+  int record_history; /**< keep a time history (default 1) */
+  int compute_steady; /**< compute the periodic steady state (default 1) */
+  int compute_energy; /**< energy accounting per cycle (default 0): electrical work, dissipation,
+                           mechanical work, stored-energy change, resistor heat (docs/energy.md).
+                           It integrates them under error control, which takes ~1.75x the CVODE
+                           steps of the seed case; with 0 those fields are NaN and the run is
+                           exactly the one without them (what fits and sweeps want).
+                           Homogeneous model only (shape = circular: the fields stay NaN). */
+  int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum
+                            and end (default 1; see vsc_result_profile()) */
 } vsc_run_options;
 
+/** Fill opt with the defaults: history recorded, steady state computed,
+ *  no energy accounting. */
 VSC_API void vsc_run_options_default(vsc_run_options *opt);
 
 /** Metrics of one completed voltage cycle. */
@@ -244,6 +295,18 @@ typedef struct vsc_cycle {
   double residual_strain; /**< areal strain at the end of the cycle (V back to 0) */
   double residual_stretch;/**< lambda at the end of the cycle */
   double end_time_s;      /**< time at the end of the cycle, s */
+  /* Energy over the cycle per unit reference (unstretched) volume of
+   * elastomer, J/m^3. They balance:
+   *   electrical_work + mechanical_work = stored_energy_change + dissipation
+   * (docs/energy.md). NaN when the model does not account energy. */
+  double electrical_work_J_per_m3;  /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
+  double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt */
+  double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda */
+  double stored_energy_change_J_per_m3; /**< change of springs + hydrogel + electrostatic energy */
+  double resistor_heat_J_per_m3;    /**< heat in the series resistance, integral of (V - V_film)^2 / R dt,
+                                         per unit reference volume of the electroded elastomer; 0 for R = 0 */
+  double film_peak_V;               /**< largest |voltage across the elastomer| over the cycle, V
+                                         (the supply's for R = 0) */
 } vsc_cycle;
 
 /** What stopped a run early. */
@@ -278,6 +341,10 @@ typedef struct vsc_steady {
   double residual_strain; /**< areal strain at the end of the limit cycle */
   int iterations;         /**< root-finder iterations */
   double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution */
+  double dissipation_J_per_m3;     /**< viscous heat per limit cycle, J/m^3 of reference elastomer */
+  double electrical_work_J_per_m3; /**< electrical work per limit cycle, J/m^3 (equals the heat there) */
+  double resistor_heat_J_per_m3;   /**< series-resistance heat per limit cycle, J/m^3 */
+  double film_peak_V;              /**< largest |film voltage| over the limit cycle, V */
   char note[160];         /**< why it was not found, when found == 0 */
 } vsc_steady;
 
@@ -290,6 +357,8 @@ typedef struct vsc_stats {
   long newton_iters; /**< Newton iterations of the equilibrium solve */
 } vsc_stats;
 
+/** Opaque result of vsc_run(): cycles, instability, steady state, history.
+ *  Owned by the caller of vsc_run(), freed with vsc_result_free(). */
 typedef struct vsc_result vsc_result;
 
 /** Simulate cfg (validated first). On VSC_OK or VSC_INSTABILITY, *out holds
@@ -298,14 +367,18 @@ typedef struct vsc_result vsc_result;
 VSC_API int vsc_run(const vsc_config *cfg, const vsc_run_options *opt,
                     vsc_result **out, vsc_error *err);
 
+/** Free a result and everything its accessors returned; NULL is accepted. */
 VSC_API void vsc_result_free(vsc_result *res);
 
 /** Number of completed cycles (fewer than configured after an instability). */
 VSC_API int vsc_result_n_cycles(const vsc_result *res);
 /** Cycle i, 0-based; NULL when out of range. Owned by res. */
 VSC_API const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i);
+/** The instability that ended the run (occurred = 0 if none). Owned by res. */
 VSC_API const vsc_instability *vsc_result_instability(const vsc_result *res);
+/** The periodic steady state (found = 0 if not computed). Owned by res. */
 VSC_API const vsc_steady *vsc_result_steady(const vsc_result *res);
+/** Solver statistics of the run. Owned by res. */
 VSC_API const vsc_stats *vsc_result_stats(const vsc_result *res);
 /** Maximum strain of the first cycle; NaN when no cycle completed. */
 VSC_API double vsc_result_first_max_strain(const vsc_result *res);
@@ -315,12 +388,16 @@ VSC_API double vsc_result_last_max_strain(const vsc_result *res);
 VSC_API double vsc_result_shift(const vsc_result *res);
 
 /** Time history, row-major: rows x cols doubles, owned by res. Columns:
- *  time_s, voltage_V, stretch, one xi per branch, areal_strain.
+ *  time_s, voltage_V (the supply), stretch, one xi per branch,
+ *  areal_strain; with circuit.resistance > 0 also film_voltage_V (across
+ *  the elastomer) and charge_C (on the electrodes).
  *  shape = circular: stretch is r(A)/A at the electrode edge, and xi is the
  *  (equibiaxial) dashpot stretch at the centre of the disc.
  *  Empty (rows = 0) when record_history was 0. */
 VSC_API size_t vsc_result_history_rows(const vsc_result *res);
+/** Number of history columns (see vsc_result_history_rows()). */
 VSC_API size_t vsc_result_history_cols(const vsc_result *res);
+/** The history, rows x cols doubles in row-major order. Owned by res. */
 VSC_API const double *vsc_result_history_data(const vsc_result *res);
 /** Column name with its unit, e.g. "time_s", "xi_beta"; NULL out of range. */
 VSC_API const char *vsc_result_history_name(const vsc_result *res, size_t col);
@@ -341,6 +418,7 @@ VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
 VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);
 /** Rows per snapshot: one per radial element, centre to ring (element midpoints). */
 VSC_API size_t vsc_result_profile_rows(const vsc_result *res);
+/** Columns per profile row (6 + 2 per branch; see vsc_result_profile_name()). */
 VSC_API size_t vsc_result_profile_cols(const vsc_result *res);
 /** Column name with unit: "R_m" (reference radius), "r_m" (current radius),
  *  "lambda1" (radial), "lambda2" (hoop), "xi1_NAME", "xi2_NAME" per branch,
@@ -382,6 +460,46 @@ VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
 VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
                                  int *exists, double *voltage_V,
                                  double *stretch, vsc_error *err);
+
+/* ------------------------------------------------------------------------
+ * Language bindings: heap configurations and struct layouts.
+ *
+ * For callers that cannot embed the structs above (Python's ctypes): the
+ * structs grow between versions, so a binding allocates the configuration
+ * here and reads result fields at the offsets the library reports.
+ * ------------------------------------------------------------------------ */
+
+/** A configuration on the heap, initialised with vsc_config_init().
+ *  The caller owns it and frees it with vsc_config_free(). NULL when out of
+ *  memory. */
+VSC_API vsc_config *vsc_config_new(void);
+
+/** Free a configuration from vsc_config_new(); NULL is accepted. */
+VSC_API void vsc_config_free(vsc_config *cfg);
+
+/** sizeof(vsc_config) in bytes in the linked library. */
+VSC_API size_t vsc_config_sizeof(void);
+
+/** How a field reported by vsc_struct_field() is stored. */
+typedef enum vsc_field_kind {
+  VSC_FIELD_INT = 0,    /**< int */
+  VSC_FIELD_LONG = 1,   /**< long */
+  VSC_FIELD_DOUBLE = 2, /**< double */
+  VSC_FIELD_CHARS = 3   /**< NUL-terminated char array of the reported size */
+} vsc_field_kind;
+
+/** sizeof a public struct given by its C name ("vsc_config", "vsc_error",
+ *  "vsc_cycle", "vsc_instability", "vsc_steady", "vsc_stats",
+ *  "vsc_run_options"), in bytes; 0 for any other name or NULL. */
+VSC_API size_t vsc_struct_size(const char *type);
+
+/** Layout of one field of a public struct: type is its C name (as for
+ *  vsc_struct_size()), field the member name ("max_strain").
+ *  Fills *offset (bytes from the start of the struct), *kind (a
+ *  vsc_field_kind) and *size (bytes); any of them may be NULL.
+ *  Returns VSC_OK, or VSC_EINVAL for an unknown type or field. */
+VSC_API int vsc_struct_field(const char *type, const char *field,
+                             size_t *offset, int *kind, size_t *size);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,159 @@
+/* Run report: see report.h. Strains are printed with 6 decimals (1e-6 is
+ * far below what the experiments resolve, far above the solver's
+ * tolerance), times with 3. */
+#include "report.h"
+
+#include <math.h>
+
+static void voltage(FILE *out, const vsc_voltage_params *v, double period_s) {
+  const char *plural = v->cycles == 1 ? "" : "s";
+  switch (v->waveform) {
+  case VSC_WAVE_TRIANGLE:
+    fprintf(out, "  voltage     triangle, peak %g V, ramp %g V/s, period %g s, %d cycle%s\n", v->peak_V,
+            v->ramp_V_per_s, period_s, v->cycles, plural);
+    break;
+  case VSC_WAVE_SINE:
+    fprintf(out, "  voltage     sine (%s), peak %g V, frequency %g Hz, period %g s, %d cycle%s\n",
+            v->bipolar ? "bipolar" : "raised cosine", v->peak_V, v->frequency_Hz, period_s, v->cycles, plural);
+    break;
+  case VSC_WAVE_TRAPEZOID:
+    fprintf(out, "  voltage     trapezoid, peak %g V, ramp %g V/s, hold high %g s, hold low %g s, period %g s, "
+            "%d cycle%s\n", v->peak_V, v->ramp_V_per_s, v->hold_high_s, v->hold_low_s, period_s, v->cycles,
+            plural);
+    break;
+  case VSC_WAVE_STEP:
+    fprintf(out, "  voltage     step (creep test), peak %g V, rise %g s, hold %g s\n", v->peak_V, v->rise_s,
+            v->hold_s);
+    break;
+  case VSC_WAVE_CSV:
+    if (isnan(v->period_s)) {
+      fprintf(out, "  voltage     csv trace %s (one cycle)\n", v->file);
+    } else {
+      fprintf(out, "  voltage     csv trace %s, cut into cycles of %g s\n", v->file, v->period_s);
+    }
+    break;
+  }
+}
+
+static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
+  fprintf(out, "viscodea run %s\n", config_path);
+  fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, permittivity = %g F/m\n", cfg->thickness_m,
+          cfg->prestretch, cfg->permittivity_F_per_m);
+  fprintf(out, "  equilibrium %s, mu = %g Pa, jlim = %g\n", vsc_spring_model_name(cfg->equilibrium.model),
+          cfg->equilibrium.mu_Pa, cfg->equilibrium.jlim);
+  for (int b = 0; b < cfg->n_branches; b++) {
+    const vsc_branch *br = &cfg->branch[b];
+    fprintf(out, "  branch %-4s %s, mu = %g Pa, jlim = %g, tau = %g s\n", br->name,
+            vsc_spring_model_name(br->spring.model), br->spring.mu_Pa, br->spring.jlim, br->tau_s);
+  }
+  if (cfg->electrode_thickness_m > 0.0) {
+    fprintf(out, "  electrode   H2 = %g m, %s, mu = %g Pa, jlim = %g\n", cfg->electrode_thickness_m,
+            vsc_spring_model_name(cfg->electrode.model), cfg->electrode.mu_Pa, cfg->electrode.jlim);
+  } else {
+    fputs("  electrode   compliant (thickness 0)\n", out);
+  }
+  voltage(out, &cfg->voltage, vsc_config_period_s(cfg));
+  if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS) {
+    fprintf(out, "  geometry    %s, electrode radius %g m, ring radius %g m\n",
+            vsc_shape_name(cfg->geometry.shape), cfg->geometry.electrode_radius_m,
+            cfg->geometry.ring_radius_m);
+  }
+  if (cfg->circuit.resistance_ohm > 0.0) {
+    fprintf(out, "  circuit     series resistance %g ohm\n", cfg->circuit.resistance_ohm);
+  }
+}
+
+static void table(FILE *out, const vsc_result *res) {
+  fputs("\n  cycle   max strain   time of max [s]   residual strain\n", out);
+  for (int i = 0; i < vsc_result_n_cycles(res); i++) {
+    const vsc_cycle *c = vsc_result_cycle(res, i);
+    fprintf(out, "  %5d   %10.6f   %15.3f   %15.6f\n", c->cycle, c->max_strain, c->time_of_max_s,
+            c->residual_strain);
+  }
+  if (vsc_result_n_cycles(res) == 0) {
+    fputs("      (no cycle completed)\n", out);
+  }
+}
+
+/* "%.6f", or "n/a" when the value does not exist. */
+static void strain_line(FILE *out, const char *label, double v, const char *note) {
+  if (isfinite(v)) {
+    fprintf(out, "  %-26s %10.6f%s%s\n", label, v, note ? "  " : "", note ? note : "");
+  } else {
+    fprintf(out, "  %-26s %10s%s%s\n", label, "n/a", note ? "  " : "", note ? note : "");
+  }
+}
+
+/* "123.456 J/m^3 (1.23e-03 J)" with the joules when the volume is known. */
+static void energy_line(FILE *out, const char *label, double v, double volume_m3) {
+  if (!isfinite(v)) {
+    fprintf(out, "  %-26s %10s\n", label, "n/a");
+  } else if (isfinite(volume_m3)) {
+    fprintf(out, "  %-26s %10.4f J/m^3 (%.4e J for the electroded elastomer)\n", label, v, v * volume_m3);
+  } else {
+    fprintf(out, "  %-26s %10.4f J/m^3\n", label, v);
+  }
+}
+
+/* Heat per cycle: the limit cycle's when there is one, else the last cycle's. */
+static void energy(FILE *out, const vsc_config *cfg, const vsc_result *res) {
+  const vsc_steady *st = vsc_result_steady(res);
+  const int n = vsc_result_n_cycles(res);
+  const double vol = vsc_config_active_volume_m3(cfg);
+  if (st->found) {
+    energy_line(out, "heat per cycle (steady)", st->dissipation_J_per_m3, vol);
+    if (cfg->circuit.resistance_ohm > 0.0) {
+      energy_line(out, "resistor heat (steady)", st->resistor_heat_J_per_m3, vol);
+      fprintf(out, "  %-26s %10.3f V\n", "film peak voltage (steady)", st->film_peak_V);
+    }
+  } else if (n > 0) {
+    const vsc_cycle *c = vsc_result_cycle(res, n - 1);
+    energy_line(out, "heat in the last cycle", c->dissipation_J_per_m3, vol);
+    if (cfg->circuit.resistance_ohm > 0.0) {
+      energy_line(out, "resistor heat, last cycle", c->resistor_heat_J_per_m3, vol);
+      fprintf(out, "  %-26s %10.3f V\n", "film peak, last cycle", c->film_peak_V);
+    }
+  }
+}
+
+static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
+  const vsc_steady *st = vsc_result_steady(res);
+  const int n = vsc_result_n_cycles(res);
+  char note[224];
+  fputs("\nsummary\n", out);
+  strain_line(out, "first-cycle max strain", vsc_result_first_max_strain(res), NULL);
+  snprintf(note, sizeof note, "(cycle %d of %d)", n, cfg->voltage.cycles);
+  strain_line(out, "last-cycle max strain", vsc_result_last_max_strain(res), n > 0 ? note : NULL);
+  strain_line(out, "last-cycle residual strain", n > 0 ? vsc_result_cycle(res, n - 1)->residual_strain : NAN,
+              NULL);
+  if (st->found) {
+    snprintf(note, sizeof note, "(periodic steady state: %d iterations, map residual %.2e)", st->iterations,
+             st->map_residual);
+  } else {
+    snprintf(note, sizeof note, "(no steady state: %s)", st->note[0] ? st->note : "not found");
+  }
+  strain_line(out, "steady max strain", st->found ? st->max_strain : NAN, note);
+  strain_line(out, "steady residual strain", st->found ? st->residual_strain : NAN, NULL);
+  strain_line(out, "shift (steady - first)", vsc_result_shift(res), NULL);
+  energy(out, cfg, res);
+  const vsc_instability *in = vsc_result_instability(res);
+  if (in->occurred) {
+    fprintf(out,
+            "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
+            "  %-26s (fold of the equilibrium branch: pull-in; the run stopped there)\n",
+            "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "");
+  } else {
+    fprintf(out, "  %-26s none\n", "instability");
+  }
+  const vsc_stats *s = vsc_result_stats(res);
+  fprintf(out,
+          "  %-26s %ld steps, %ld rhs evals, %ld Jacobians, %ld root evals, %ld Newton iterations (%s)\n",
+          "solver", s->steps, s->rhs_evals, s->jac_evals, s->root_evals, s->newton_iters,
+          vsc_method_name(cfg->solver.method));
+}
+
+void cli_report_run(FILE *out, const char *config_path, const vsc_config *cfg, const vsc_result *res) {
+  inputs(out, config_path, cfg);
+  table(out, res);
+  summary(out, cfg, res);
+}
