@@ -1,6 +1,7 @@
 /* viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]
  *                         [-o history.csv] [--cycles-csv cycles.csv]
  *                         [--plot FILE.{png,svg,pdf} [--data MEASURED.csv]]
+ *                         [--profiles PROFILES.csv]
  *
  * Order of work, so that a failure leaves nothing behind: read and check
  * every input, check the output paths, run, build every output in memory,
@@ -31,12 +32,14 @@ typedef struct run_args {
   const char *cycles_csv; /* --cycles-csv */
   const char *plot;       /* --plot */
   const char *data;       /* --data: measured points overlaid on the plot */
+  const char *profiles;   /* --profiles: radial profiles (shape = circular) */
 } run_args;
 
 void cli_help_run(FILE *out) {
   fputs("usage: viscodea run CONFIG.ini [--set SECTION.KEY=VALUE]... [--json]\n"
         "                    [-o HISTORY.csv] [--cycles-csv CYCLES.csv]\n"
         "                    [--plot FILE.png|FILE.svg|FILE.pdf [--data MEASURED.csv]]\n"
+        "                    [--profiles PROFILES.csv]\n"
         "\n"
         "Simulate the actuator described by CONFIG.ini (see examples/*.ini) under\n"
         "its cyclic voltage; print each cycle's maximum and residual areal strain,\n"
@@ -59,6 +62,12 @@ void cli_help_run(FILE *out) {
         "  --plot FILE              draw the strain history and the per-cycle maximum\n"
         "                           strain (with the steady state) into FILE: .png,\n"
         "                           .svg or .pdf\n"
+        "  --profiles FILE          geometry.shape = circular: radial profiles at every\n"
+        "                           cycle's strain maximum (at = peak) and end (at = end):\n"
+        "                           cycle, at, time_s, voltage_V, R_m (reference radius),\n"
+        "                           r_m, lambda1, lambda2, xi1_NAME, xi2_NAME, s1_Pa,\n"
+        "                           s2_Pa, one row per radial element; with --plot, two\n"
+        "                           more panels show the last cycle's profiles\n"
         "  --data MEASURED.csv      overlay measured points on the history plot: a CSV\n"
         "                           with a header naming a time column (time..., s)\n"
         "                           and an areal strain column (...strain...)\n"
@@ -133,6 +142,8 @@ static int parse_args(int argc, char **argv, run_args *a) {
       a->plot = v;
     } else if (!missing && (v = option_value(argc, argv, &i, "--data", &missing)) != NULL) {
       a->data = v;
+    } else if (!missing && (v = option_value(argc, argv, &i, "--profiles", &missing)) != NULL) {
+      a->profiles = v;
     } else if (missing) {
       cli_errorf("run: option '%s' needs a value; see 'viscodea run --help'", arg);
       return CLI_EXIT_USAGE;
@@ -218,8 +229,8 @@ static int check_outputs(const run_args *a) {
   char msg[CLI_MSG_MAX];
   const char *inputs[] = {a->config, a->data};
   const size_t n_inputs = a->data ? 2 : 1;
-  const char *outs[] = {a->history, a->cycles_csv, a->plot};
-  const char *names[] = {"-o", "--cycles-csv", "--plot"};
+  const char *outs[] = {a->history, a->cycles_csv, a->plot, a->profiles};
+  const char *names[] = {"-o", "--cycles-csv", "--plot", "--profiles"};
   if (a->plot) {
     const int rc = cli_plot_check_format(a->plot, msg, sizeof msg);
     if (rc != CLI_EXIT_OK) {
@@ -227,15 +238,15 @@ static int check_outputs(const run_args *a) {
       return rc;
     }
   }
-  for (size_t i = 0; i < 3; i++) {
+  for (size_t i = 0; i < 4; i++) {
     const int rc = outs[i] ? cli_output_check(outs[i], inputs, n_inputs, msg, sizeof msg) : CLI_EXIT_OK;
     if (rc != CLI_EXIT_OK) {
       cli_errorf("%s", msg);
       return rc;
     }
   }
-  for (size_t i = 0; i < 3; i++) {
-    for (size_t j = i + 1; j < 3; j++) {
+  for (size_t i = 0; i < 4; i++) {
+    for (size_t j = i + 1; j < 4; j++) {
       if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
         cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
         return CLI_EXIT_USAGE;
@@ -251,10 +262,59 @@ static const char *base_name(const char *path) {
   return slash ? slash + 1 : path;
 }
 
+/* Two panels of the last completed cycle's radial profiles (at its strain
+ * maximum and its end) against the radius in the prestretched state, mm:
+ * the stretches, and the total nominal stresses. */
+static int profile_panels(cli_figure *fig, int p0, const vsc_config *cfg, const vsc_result *res) {
+  const size_t np = vsc_result_n_profiles(res);
+  const size_t rows = vsc_result_profile_rows(res);
+  const size_t cols = vsc_result_profile_cols(res);
+  double *buf = malloc(3 * rows * sizeof *buf);
+  if (buf == NULL || np < 2) {
+    free(buf);
+    return buf == NULL ? -1 : 0;
+  }
+  double *x = buf;
+  double *y1 = buf + rows;
+  double *y2 = buf + 2 * rows;
+  int ok = cli_panel_labels(fig, p0, "Radial profiles, last cycle", "Radius, prestretched state [mm]",
+                            "Stretch [-]") == 0 &&
+           cli_panel_labels(fig, p0 + 1, NULL, "Radius, prestretched state [mm]",
+                            "Nominal stress [kPa]") == 0;
+  for (size_t k = np - 2; ok && k < np; k++) {
+    const vsc_profile *pr = vsc_result_profile(res, k);
+    const char *at = pr->at_end ? "end" : "peak";
+    for (size_t i = 0; i < rows; i++) {
+      const double *row = pr->data + i * cols;
+      x[i] = 1e3 * cfg->prestretch * row[0];
+      y1[i] = row[2];
+      y2[i] = row[3];
+    }
+    char l1[64];
+    char l2[64];
+    snprintf(l1, sizeof l1, "radial, %s", at);
+    snprintf(l2, sizeof l2, "hoop, %s", at);
+    ok = cli_panel_series(fig, p0, l1, x, y1, rows, CLI_PLOT_LINE) >= 0 &&
+         cli_panel_series(fig, p0, l2, x, y2, rows, CLI_PLOT_LINE) >= 0;
+    for (size_t i = 0; ok && i < rows; i++) {
+      const double *row = pr->data + i * cols;
+      y1[i] = 1e-3 * row[cols - 2];
+      y2[i] = 1e-3 * row[cols - 1];
+    }
+    ok = ok && cli_panel_series(fig, p0 + 1, l1, x, y1, rows, CLI_PLOT_LINE) >= 0 &&
+         cli_panel_series(fig, p0 + 1, l2, x, y2, rows, CLI_PLOT_LINE) >= 0;
+  }
+  free(buf);
+  return ok ? 0 : -1;
+}
+
 /* Two panels: the strain history (with the measured points) and the
- * per-cycle maximum strain with the steady state. NULL when out of memory. */
-static cli_figure *run_figure(const run_args *a, const vsc_result *res, const cli_measured *measured) {
-  cli_figure *fig = cli_figure_new(2);
+ * per-cycle maximum strain with the steady state; two more with the radial
+ * profiles when the run has them. NULL when out of memory. */
+static cli_figure *run_figure(const run_args *a, const vsc_config *cfg, const vsc_result *res,
+                              const cli_measured *measured) {
+  const int prof = vsc_result_n_profiles(res) >= 2;
+  cli_figure *fig = cli_figure_new(prof ? 4 : 2);
   if (fig == NULL) {
     return NULL;
   }
@@ -281,6 +341,9 @@ static cli_figure *run_figure(const run_args *a, const vsc_result *res, const cl
   if (ok && vsc_result_n_cycles(res) > 0) {
     cli_panel_xrange(fig, 1, 0.0, vsc_result_n_cycles(res) + 1.0);
   }
+  if (ok && prof) {
+    ok = profile_panels(fig, 2, cfg, res) == 0;
+  }
   if (!ok) {
     cli_figure_free(fig);
     return NULL;
@@ -304,13 +367,13 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
     return CLI_EXIT_NUMERIC;
   }
   cli_figure *fig = NULL;
-  if (a->plot && (fig = run_figure(a, res, measured)) == NULL) {
+  if (a->plot && (fig = run_figure(a, cfg, res, measured)) == NULL) {
     cJSON_Delete(json);
     cli_errorf("out of memory building the plot");
     return CLI_EXIT_NUMERIC;
   }
   cli_plot_file pf = {fig, a->plot};
-  cli_output outs[3];
+  cli_output outs[4];
   size_t n_outs = 0;
   if (a->history) {
     outs[n_outs++] = (cli_output){a->history, cli_csv_history, res, NULL};
@@ -320,6 +383,9 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
   }
   if (a->plot) {
     outs[n_outs++] = (cli_output){a->plot, cli_plot_write, &pf, NULL};
+  }
+  if (a->profiles) {
+    outs[n_outs++] = (cli_output){a->profiles, cli_csv_profiles, res, NULL};
   }
   char msg[CLI_MSG_MAX];
   int rc = cli_write_outputs(outs, n_outs, msg, sizeof msg);
@@ -355,6 +421,11 @@ int cli_cmd_run(int argc, char **argv) {
   vsc_config cfg;
   cli_origins org;
   rc = load_config(&a, &cfg, &org);
+  if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
+    cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
+               "e.g. --set geometry.shape=circular");
+    rc = CLI_EXIT_USAGE;
+  }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);
   }
@@ -386,8 +457,15 @@ int cli_cmd_run(int argc, char **argv) {
   }
   if (rc == CLI_EXIT_OK && status == VSC_INSTABILITY) {
     const vsc_instability *in = vsc_result_instability(res);
-    cli_errorf("the run ended at an electromechanical instability at t = %.3f s (V = %.1f V, cycle %d)",
-               in->time_s, in->voltage_V, in->cycle);
+    if (in->kind == VSC_INSTAB_WRINKLING) {
+      cli_errorf("the run ended when the membrane wrinkled (the %s stress reached zero at r = %.3f mm) at "
+                 "t = %.3f s (V = %.1f V, cycle %d)",
+                 in->direction == 1 ? "radial" : "hoop", 1e3 * in->radius_m, in->time_s, in->voltage_V,
+                 in->cycle);
+    } else {
+      cli_errorf("the run ended at an electromechanical instability at t = %.3f s (V = %.1f V, cycle %d)",
+                 in->time_s, in->voltage_V, in->cycle);
+    }
     rc = CLI_EXIT_INSTABILITY;
   }
   vsc_result_free(res);

@@ -36,3 +36,26 @@ int cli_csv_cycles(FILE *fp, const void *result) {
   }
   return ferror(fp) ? -1 : 0;
 }
+
+int cli_csv_profiles(FILE *fp, const void *result) {
+  const vsc_result *res = result;
+  const size_t rows = vsc_result_profile_rows(res);
+  const size_t cols = vsc_result_profile_cols(res);
+  fputs("cycle,at,time_s,voltage_V", fp);
+  for (size_t j = 0; j < cols; j++) {
+    const char *name = vsc_result_profile_name(res, j);
+    fprintf(fp, ",%s", name ? name : "?");
+  }
+  fputc('\n', fp);
+  for (size_t p = 0; p < vsc_result_n_profiles(res) && !ferror(fp); p++) {
+    const vsc_profile *pr = vsc_result_profile(res, p);
+    for (size_t i = 0; i < rows; i++) {
+      fprintf(fp, "%d,%s,%.17g,%.17g", pr->cycle, pr->at_end ? "end" : "peak", pr->time_s, pr->voltage_V);
+      for (size_t j = 0; j < cols; j++) {
+        fprintf(fp, ",%.17g", pr->data[i * cols + j]);
+      }
+      fputc('\n', fp);
+    }
+  }
+  return ferror(fp) ? -1 : 0;
+}

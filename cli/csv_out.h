@@ -13,4 +13,10 @@ int cli_csv_history(FILE *fp, const void *result);
 /* One row per completed cycle: cycle,max_strain,time_of_max_s,residual_strain. */
 int cli_csv_cycles(FILE *fp, const void *result);
 
+/* Radial profiles of a shape = circular run: one row per element per
+ * snapshot (each cycle's strain maximum "peak" and its "end"): cycle, at,
+ * time_s, voltage_V, then vsc_result_profile_name's columns (R_m, r_m,
+ * lambda1, lambda2, xi1_NAME, xi2_NAME..., s1_Pa, s2_Pa). */
+int cli_csv_profiles(FILE *fp, const void *result);
+
 #endif /* VISCODEA_CLI_CSV_OUT_H */

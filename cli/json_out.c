@@ -172,6 +172,13 @@ static void instability(cJSON *root, const vsc_result *res, int *ok) {
   num(o, "stretch", in->stretch, ok);
   integer(o, "cycle", in->cycle, ok);
   num(o, "strain", in->strain, ok);
+  str(o, "kind", in->kind == VSC_INSTAB_WRINKLING ? "wrinkling" : "pull-in", ok);
+  /* shape = circular: where (prestretched-frame and current radius, m) */
+  num(o, "radius_m", in->radius_m, ok);
+  num(o, "deformed_radius_m", in->deformed_radius_m, ok);
+  if (in->kind == VSC_INSTAB_WRINKLING) {
+    str(o, "direction", in->direction == 1 ? "radial" : "hoop", ok);
+  }
 }
 
 cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res, int status) {

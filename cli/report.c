@@ -137,11 +137,22 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   strain_line(out, "shift (steady - first)", vsc_result_shift(res), NULL);
   energy(out, cfg, res);
   const vsc_instability *in = vsc_result_instability(res);
-  if (in->occurred) {
+  if (in->occurred && in->kind == VSC_INSTAB_WRINKLING) {
+    fprintf(out,
+            "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
+            "  %-26s (wrinkling: the %s stress reached zero at r = %.3f mm of the prestretched\n"
+            "  %-26s  membrane; the membrane slackens there, the run stopped)\n",
+            "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "",
+            in->direction == 1 ? "radial" : "hoop", 1e3 * in->radius_m, "");
+  } else if (in->occurred) {
     fprintf(out,
             "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
             "  %-26s (fold of the equilibrium branch: pull-in; the run stopped there)\n",
             "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "");
+    if (isfinite(in->radius_m)) {
+      fprintf(out, "  %-26s (critical mode largest at r = %.3f mm of the prestretched membrane)\n", "",
+              1e3 * in->radius_m);
+    }
   } else {
     fprintf(out, "  %-26s none\n", "instability");
   }
