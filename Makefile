@@ -25,6 +25,7 @@ test: build
 
 bench: build
 	$(BUILD)/bench/bench_run
+	$(BUILD)/bench/bench_circular
 	/usr/bin/python3 bench/bench_scipy.py
 	bench/bench_paper.sh $(BUILD) 5
 
