@@ -42,7 +42,25 @@ typedef struct paper_case {
   void (*adjust)(vsc_config *cfg); /* anything else that differs from the seed preset; NULL: nothing */
 } paper_case;
 
-/* The seed's seven cases: Fig. 2 is the first, Fig. 3 all of them. */
+/* The circular actuator (geometry.shape = circular, docs/circular.md). The
+ * seed gives no geometry: the electrode disc of 10 mm radius on a ring of
+ * 30 mm (prestretched state) is the project's assumption, and a ring of
+ * 100 mm shows how much the answer depends on it. */
+#define CIRC_ELECTRODE_M 0.010
+#define CIRC_RING_M 0.030
+#define CIRC_WIDE_RING_M 0.100
+static void circular_ring30(vsc_config *cfg) {
+  cfg->geometry.shape = VSC_SHAPE_CIRCULAR;
+  cfg->geometry.electrode_radius_m = CIRC_ELECTRODE_M;
+  cfg->geometry.ring_radius_m = CIRC_RING_M;
+}
+static void circular_ring100(vsc_config *cfg) {
+  circular_ring30(cfg);
+  cfg->geometry.ring_radius_m = CIRC_WIDE_RING_M;
+}
+
+/* The seed's seven cases (Fig. 2 is the first, Fig. 3 all of them), then
+ * the circular boundary-value problem on the same parameters. */
 static const paper_case cases[] = {
     {"hydrogel-4kV-250", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 250.0, NULL},
     {"hydrogel-4kV-500", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 500.0, NULL},
@@ -51,6 +69,11 @@ static const paper_case cases[] = {
     {"carbon-grease-4kV-500", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 500.0, NULL},
     {"carbon-grease-4kV-1000", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 1000.0, NULL},
     {"carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, NULL},
+    {"circular-carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, circular_ring30},
+    {"circular-carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0, circular_ring30},
+    {"circular-hydrogel-4kV-250", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 250.0, circular_ring30},
+    {"circular-ring100-carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0,
+     circular_ring100},
 };
 #define N_CASES ((int)(sizeof cases / sizeof cases[0]))
 
@@ -89,6 +112,12 @@ static const paper_figure figures[] = {
      "per-cycle maximum strain at 250, 500 and 1000 V/s (hydrogel, 4 kV); dashed: the steady state; bracket "
      "left of cycle 1: the shift, from the first-cycle maximum to the steady state",
      FIG_MAXIMA, {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000", NULL}, {0}},
+    {"fig4", "Homogeneous against circular, 4 kV, 250 V/s",
+     "per-cycle maximum strain of the homogeneous model and of the circular boundary-value problem (electrode "
+     "10 mm, ring 30 mm, assumed), carbon grease and hydrogel, 4 kV, 250 V/s; dashed: the steady state",
+     FIG_MAXIMA,
+     {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250", "hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
+     {0}},
 };
 #define N_FIGURES ((int)(sizeof figures / sizeof figures[0]))
 
@@ -371,18 +400,23 @@ static void run_studies(paper *p) {
 /* The legend label of case c in figure f: only what varies between the
  * figure's cases (electrode, peak, ramp), so the legend stays short. */
 static void series_label(const paper_figure *f, const paper_case *c, char *out, size_t n) {
-  int vary_e = 0, vary_v = 0, vary_r = 0;
+  int vary_e = 0, vary_v = 0, vary_r = 0, vary_s = 0;
   const paper_case *c0 = find_case(f->case_ids[0], NULL);
   for (int k = 1; k < FIG_MAX_CASES && f->case_ids[k]; k++) {
     const paper_case *ck = find_case(f->case_ids[k], NULL);
     vary_e |= strcmp(ck->electrode, c0->electrode) != 0;
     vary_v |= ck->peak_V != c0->peak_V;
     vary_r |= ck->ramp_V_per_s != c0->ramp_V_per_s;
+    vary_s |= ck->adjust != c0->adjust;
   }
   out[0] = '\0';
   size_t used = 0;
   if (vary_e) {
     used += (size_t)snprintf(out + used, n - used, "%s", c->electrode);
+  }
+  if (vary_s && used < n) {
+    used += (size_t)snprintf(out + used, n - used, "%s%s", used ? ", " : "",
+                             c->adjust == NULL ? "homogeneous" : "circular");
   }
   if (vary_v && used < n) {
     used += (size_t)snprintf(out + used, n - used, "%s%g kV", used ? ", " : "", c->peak_V / 1000.0);
@@ -831,6 +865,67 @@ static void report_studies(FILE *fp, const paper *p) {
   }
 }
 
+/* Homogeneous against circular (docs/circular.md). */
+static void report_circular(FILE *fp, const paper *p) {
+  static const char *const pairs[][2] = {
+      {"carbon-grease-3.5kV-250", "circular-carbon-grease-3.5kV-250"},
+      {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250"},
+      {"hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
+      {"carbon-grease-4kV-250", "circular-ring100-carbon-grease-4kV-250"},
+  };
+  fprintf(fp, "## Homogeneous against circular\n\n"
+              "The seed blames its carbon-grease 4 kV discrepancy on the constant-σp approximation of the "
+              "homogeneous model. `geometry.shape = circular` removes it: the membrane is a radial boundary-value "
+              "problem, an electroded disc inside a passive prestretched annulus on a rigid ring, with a viscous "
+              "state at every radius (docs/circular.md). **The seed gives no geometry: an electrode radius of "
+              "%g mm and a ring radius of %g mm in the prestretched state are assumed** (a ring of %g mm in the "
+              "last row, to show how much the answer depends on it). Strain: of the electroded disc, "
+              "(r(A)/(λp A))² − 1, as the seed measured it.\n\n"
+              "| case | homogeneous first max | circular first max | homogeneous steady max | circular steady max "
+              "| homogeneous shift | circular shift |\n|---|---|---|---|---|---|---|\n",
+          1e3 * CIRC_ELECTRODE_M, 1e3 * CIRC_RING_M, 1e3 * CIRC_WIDE_RING_M);
+  const size_t np = sizeof pairs / sizeof pairs[0];
+  for (size_t k = 0; k < np; k++) {
+    const vsc_result *h = result_of(p, pairs[k][0]);
+    const vsc_result *c = result_of(p, pairs[k][1]);
+    char b[6][32];
+    fprintf(fp, "| %s | %s | %s | %s | %s | %s | %s |\n", pairs[k][1], fmt6(vsc_result_first_max_strain(h), b[0], 32),
+            fmt6(vsc_result_first_max_strain(c), b[1], 32), fmt6(steady_max(h), b[2], 32),
+            fmt6(steady_max(c), b[3], 32), fmt6(vsc_result_shift(h), b[4], 32), fmt6(vsc_result_shift(c), b[5], 32));
+  }
+  const vsc_result *h4 = result_of(p, "carbon-grease-4kV-250");
+  const vsc_result *c4 = result_of(p, "circular-carbon-grease-4kV-250");
+  const vsc_result *w4 = result_of(p, "circular-ring100-carbon-grease-4kV-250");
+  const vsc_result *ch = result_of(p, "circular-hydrogel-4kV-250");
+  const double sh = vsc_result_shift(h4), sc = vsc_result_shift(c4), sw = vsc_result_shift(w4);
+  fprintf(fp, "\nWhat it says about the seed's carbon-grease 4 kV discrepancy (measured shift %.2f at 250 V/s): ",
+          seed_cg_shift[0]);
+  if (isfinite(sh) && isfinite(sc) && isfinite(sw)) {
+    const int closer = fabs(sc - seed_cg_shift[0]) < fabs(sh - seed_cg_shift[0]);
+    fprintf(fp, "the circular membrane gives a shift of %.3f (ring %g mm) and %.3f (ring %g mm) against the "
+                "homogeneous model's %.3f, %s the measured value. ",
+            sc, 1e3 * CIRC_RING_M, sw, 1e3 * CIRC_WIDE_RING_M, sh,
+            closer ? "closer to" : "further from");
+    if (!closer) {
+      fprintf(fp, "The passive annulus holds the disc back: the actuated strain and its creep both shrink%s. "
+                  "Replacing the constant-σp load by the annulus "
+                  "therefore does not explain the large shift the seed measured with carbon grease at 4 kV; with "
+                  "the seed's moduli and one Maxwell branch, the discrepancy must come from elsewhere (see the "
+                  "studies above). ",
+              sw > sc ? ", and the more the smaller the ring" : "");
+    }
+  } else {
+    fprintf(fp, "a shift is missing (a run ended early or found no steady state): see the table. ");
+  }
+  fprintf(fp, "Hydrogel against carbon grease, circular, 4 kV: steady max %.4f against %.4f.\n\n"
+              "The electroded disc deforms homogeneously (equibiaxially, with uniform dashpot stretches), so its "
+              "strain is that of a homogeneous membrane whose load is the annulus's reaction instead of a dead "
+              "load; the stretch is inhomogeneous only in the annulus. Reproduce one row: `viscodea run "
+              "examples/paper-carbon-grease.ini --set geometry.shape=circular --set "
+              "geometry.electrode_radius=0.01 --set geometry.ring_radius=0.03 --json --profiles profiles.csv`.\n\n",
+          steady_max(ch), steady_max(c4));
+}
+
 static void report_figures(FILE *fp) {
   fprintf(fp, "## Figures\n\nEach figure is a PNG, an SVG and the CSV of its data (strains dimensionless, time in "
               "s, voltage in V).\n\n");
@@ -857,6 +952,7 @@ static int write_report(FILE *fp, const void *ctx) {
   report_cases(fp, p);
   report_claims(fp, p);
   report_studies(fp, p);
+  report_circular(fp, p);
   report_figures(fp);
   fprintf(fp, "## Reproduce\n\n```sh\nviscodea paper -d OUTDIR\n# one case, e.g. carbon grease at 4 kV, 500 V/s:\n"
               "viscodea run examples/paper-carbon-grease.ini --set voltage.ramp=500 --json\n```\n\n"
@@ -878,6 +974,8 @@ void cli_help_paper(FILE *out) {
         "  fig3a  per-cycle maximum strain: hydrogel 4 kV, carbon grease 3.5 and 4 kV\n"
         "  fig3b  per-cycle maximum strain at 250, 500, 1000 V/s, carbon grease, 4 kV\n"
         "  fig3c  the same for hydrogel\n"
+        "  fig4   homogeneous against circular (geometry.shape = circular; electrode\n"
+        "         10 mm, ring 30 mm assumed), carbon grease and hydrogel, 4 kV\n"
         "each as .png, .svg and .csv (the plotted data), and report.md: the\n"
         "parameters, a table per case, every claim of the seed against the model,\n"
         "and what the model would need where it disagrees.\n"

@@ -250,7 +250,9 @@ def test_instability():
     res = viscodea.run_config(cfg)
     assert res.status == "instability"
     inst = res.instability
-    assert set(inst) == {"time", "voltage", "stretch", "cycle", "strain"}
+    assert set(inst) == {"time", "voltage", "stretch", "cycle", "strain", "kind", "radius_m", "deformed_radius_m"}
+    # the homogeneous model folds (pull-in) and has no radius
+    assert inst["kind"] == "pull-in" and inst["radius_m"] is None and inst["deformed_radius_m"] is None
     assert inst["cycle"] == 1 and res.cycles == []
     assert res.first_max_strain is None and res.shift is None
     # On the rising ramp of cycle 1: V = 250 V/s * t, below the peak.

@@ -610,6 +610,16 @@ class Result:
             self.instability = {
                 k: _value(lib.read(inst, "vsc_instability", f, kind), kind) for k, f, kind in _INSTABILITY_KEYS
             }
+            # As `run --json`: what stopped the run, and where (shape = circular)
+            kind = lib.read(inst, "vsc_instability", "kind", _INT)
+            self.instability["kind"] = "wrinkling" if kind == 2 else "pull-in"
+            self.instability["radius_m"] = _finite(lib.read(inst, "vsc_instability", "radius_m", _DOUBLE))
+            self.instability["deformed_radius_m"] = _finite(
+                lib.read(inst, "vsc_instability", "deformed_radius_m", _DOUBLE)
+            )
+            if kind == 2:
+                direction = lib.read(inst, "vsc_instability", "direction", _INT)
+                self.instability["direction"] = "radial" if direction == 1 else "hoop"
         else:
             self.instability = None
         iterations = lib.read(st, "vsc_steady", "iterations", _INT)

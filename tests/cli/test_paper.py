@@ -15,7 +15,7 @@ import pytest
 
 from cli_helpers import CARBON, HYDROGEL, VISCODEA, run, sets, strict_json
 
-FIGURES = ["fig2a", "fig2b", "fig3a", "fig3b", "fig3c"]
+FIGURES = ["fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig4"]
 # plot.h: CLI_PLOT_PNG_WIDTH x CLI_PLOT_PNG_HEIGHT for one panel; each
 # further panel adds half the height.
 PNG_SIZE = (1200, 900)
@@ -29,6 +29,11 @@ CASES = {
     "carbon-grease-4kV-500": (CARBON, 4000, 500),
     "carbon-grease-4kV-1000": (CARBON, 4000, 1000),
     "carbon-grease-3.5kV-250": (CARBON, 3500, 250),
+    # the circular boundary-value problem, geometry assumed (docs/circular.md)
+    "circular-carbon-grease-3.5kV-250": (CARBON, 3500, 250, "geometry.ring_radius=0.03"),
+    "circular-carbon-grease-4kV-250": (CARBON, 4000, 250, "geometry.ring_radius=0.03"),
+    "circular-hydrogel-4kV-250": (HYDROGEL, 4000, 250, "geometry.ring_radius=0.03"),
+    "circular-ring100-carbon-grease-4kV-250": (CARBON, 4000, 250, "geometry.ring_radius=0.1"),
 }
 
 
@@ -127,8 +132,9 @@ def test_svg_is_well_formed(paper, name):
 
 
 def run_json(case, *extra):
-    preset, peak, ramp = CASES[case]
-    proc = run("run", preset, *sets(f"voltage.peak={peak}", f"voltage.ramp={ramp}"), "--json", *extra)
+    preset, peak, ramp, *ring = CASES[case]
+    shape = ("geometry.shape=circular", "geometry.electrode_radius=0.01", ring[0]) if ring else ()
+    proc = run("run", preset, *sets(f"voltage.peak={peak}", f"voltage.ramp={ramp}", *shape), "--json", *extra)
     assert proc.returncode == 0, proc.stderr
     return strict_json(proc.stdout)
 
