@@ -1,0 +1,73 @@
+"""`viscodea run` with geometry.shape = circular: the profiles CSV against
+the JSON and the model's own invariants, the instability report of a
+wrinkling membrane, and the usage errors of --profiles."""
+
+import csv
+
+import pytest
+
+from cli_helpers import CARBON, run, sets, strict_json
+
+CIRCULAR = ("geometry.shape=circular", "geometry.electrode_radius=0.01", "geometry.ring_radius=0.03")
+
+
+@pytest.fixture(scope="module")
+def circular(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("circular")
+    prof = tmp / "profiles.csv"
+    proc = run("run", CARBON, *sets(*CIRCULAR, "voltage.cycles=3", "geometry.elements=20"), "--json",
+               "--profiles", prof)
+    assert proc.returncode == 0, proc.stderr
+    with open(prof, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return strict_json(proc.stdout), rows
+
+
+def test_profiles_two_snapshots_per_cycle(circular):
+    doc, rows = circular
+    assert len(rows) == 3 * 2 * 20
+    for cyc in (1, 2, 3):
+        for at in ("peak", "end"):
+            snap = [r for r in rows if r["cycle"] == str(cyc) and r["at"] == at]
+            assert len(snap) == 20
+    assert list(rows[0])[:8] == ["cycle", "at", "time_s", "voltage_V", "R_m", "r_m", "lambda1", "lambda2"]
+    assert list(rows[0])[-2:] == ["s1_Pa", "s2_Pa"]
+
+
+def test_profiles_agree_with_the_cycle_metrics(circular):
+    doc, rows = circular
+    lp = doc["parameters"]["elastomer"]["prestretch"]
+    for c in doc["cycles"]:
+        peak = [r for r in rows if r["cycle"] == str(c["cycle"]) and r["at"] == "peak"]
+        assert float(peak[0]["time_s"]) == pytest.approx(c["time_of_max"], abs=0.0)
+        # the electroded disc deforms homogeneously: its stretch is the strain's
+        lam = float(peak[0]["lambda1"])
+        assert lam == pytest.approx(float(peak[0]["lambda2"]), rel=1e-12)
+        assert (lam / lp) ** 2 - 1 == pytest.approx(c["max_strain"], rel=1e-9)
+        end = [r for r in rows if r["cycle"] == str(c["cycle"]) and r["at"] == "end"]
+        assert float(end[0]["voltage_V"]) == 0.0
+        # the ring holds: the outermost element's outer node is the ring
+        assert float(end[-1]["r_m"]) < 0.03
+
+
+def test_wrinkling_is_reported_and_exits_3():
+    proc = run("run", CARBON, *sets(*CIRCULAR, "voltage.peak=9000", "voltage.cycles=1",
+                                   "geometry.elements=16"), "--json")
+    assert proc.returncode == 3, proc.stderr
+    inst = strict_json(proc.stdout)["instability"]
+    assert inst["kind"] == "wrinkling" and inst["direction"] in ("radial", "hoop")
+    assert 0 < inst["radius_m"] < 0.01
+    assert "wrinkled" in proc.stderr
+
+
+def test_profiles_need_circular(tmp_path):
+    proc = run("run", CARBON, "--profiles", tmp_path / "p.csv")
+    assert proc.returncode == 1
+    assert "geometry.shape = circular" in proc.stderr
+    assert not (tmp_path / "p.csv").exists()
+
+
+def test_circular_with_resistance_is_refused():
+    proc = run("run", CARBON, *sets(*CIRCULAR, "circuit.resistance=1e9"))
+    assert proc.returncode == 1
+    assert "circuit.resistance" in proc.stderr
