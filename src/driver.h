@@ -32,6 +32,12 @@ typedef struct vsc_track {
   double cyc_v0, cyc_lam0;
   double cyc_y0[VSC_MAX_STATES];
   double quad_acc[VSC_MAX_QUAD];
+  /* Requested output times (ascending, borrowed from the caller): the
+   * integrator stops at each one exactly (CVODE's dense output, within the
+   * run's tolerance) and stores a history-shaped row in samp. */
+  const double *samp_t;
+  size_t n_samp, i_samp; /* i_samp: next one to take */
+  double *samp;          /* n_samp x cols, row-major; rows 0..i_samp-1 filled */
 } vsc_track;
 
 typedef struct vsc_driver vsc_driver;
@@ -58,6 +64,10 @@ void vsc_driver_stats(vsc_driver *d, vsc_stats *st);
 void vsc_track_init(vsc_track *t, int record_history, size_t cols);
 /* Also record profiles of len = rows x cols doubles. VSC_OK or VSC_ENOMEM. */
 int vsc_track_profiles(vsc_track *t, size_t len);
+/* Ask for rows at times t_s[0..n-1] (ascending, inside the run; t_s stays
+ * owned by the caller and must outlive the integration). VSC_ENOMEM or
+ * VSC_OK. */
+int vsc_track_sample_at(vsc_track *t, const double *t_s, size_t n, vsc_error *err);
 void vsc_track_free(vsc_track *t);
 
 #endif
