@@ -33,6 +33,8 @@ set(VISCODEA_SOURCES
   src/equilibrium.c
   src/waveform.c
   src/system_homog.c
+  src/circular.c
+  src/system_circular.c
   src/driver.c
   src/steady.c
   src/quasistatic.c

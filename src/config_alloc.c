@@ -58,6 +58,10 @@ static const field_def field_table[] = {
     F(vsc_instability, stretch, VSC_FIELD_DOUBLE),
     F(vsc_instability, strain, VSC_FIELD_DOUBLE),
     F(vsc_instability, cycle, VSC_FIELD_INT),
+    F(vsc_instability, kind, VSC_FIELD_INT),
+    F(vsc_instability, radius_m, VSC_FIELD_DOUBLE),
+    F(vsc_instability, deformed_radius_m, VSC_FIELD_DOUBLE),
+    F(vsc_instability, direction, VSC_FIELD_INT),
     F(vsc_steady, found, VSC_FIELD_INT),
     F(vsc_steady, max_strain, VSC_FIELD_DOUBLE),
     F(vsc_steady, time_of_max_s, VSC_FIELD_DOUBLE),
@@ -77,6 +81,7 @@ static const field_def field_table[] = {
     F(vsc_run_options, record_history, VSC_FIELD_INT),
     F(vsc_run_options, compute_steady, VSC_FIELD_INT),
     F(vsc_run_options, compute_energy, VSC_FIELD_INT),
+    F(vsc_run_options, record_profiles, VSC_FIELD_INT),
 };
 #undef F
 #define N_FIELDS (sizeof field_table / sizeof field_table[0])

@@ -9,15 +9,18 @@
 #include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 struct vsc_driver {
   SUNContext sun;
   void *mem;
   N_Vector y;
   N_Vector atol; /* per-state absolute tolerances */
-  SUNMatrix jac;
-  SUNLinearSolver ls;
+  SUNMatrix jac;          /* dense Jacobian (small systems), else NULL */
+  SUNLinearSolver ls;     /* dense, or matrix-free GMRES (large systems, BDF), or NULL */
+  SUNNonlinearSolver nls; /* fixed-point iteration (large systems, Adams), or NULL */
   const vsc_system *sys;
   const vsc_waveform *wf;
   vsc_solver_params sp;
@@ -28,7 +31,7 @@ struct vsc_driver {
   char msg[256];     /* last CVODE error message */
   vsc_stats stats;   /* summed over finished CVODE (re)initialisations */
   vsc_stats seen;    /* counters of the current initialisation already summed */
-  double jac_buf[VSC_MAX_STATES * VSC_MAX_STATES];
+  double *jac_buf; /* n x n for the dense Jacobian, else NULL */
 };
 
 static int n_events(const vsc_system *sys) { return sys->n_events ? sys->n_events : 2; }
@@ -107,9 +110,14 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err) {
   *out = NULL;
-  if (sys->n > VSC_MAX_STATES || sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
+  /* Large systems (the circular model) have no dense Jacobian, no
+   * quadratures and no energy balance (whose start state the track keeps
+   * in a VSC_MAX_STATES buffer). */
+  const int large = sys->n > VSC_MAX_STATES;
+  if ((large && (sys->ops->jac != NULL || sys->n_quad != 0 || sys->ops->cycle_energy != NULL)) ||
+      sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
       sys->n_quad < 0 || (sys->n_events != 0 && sys->n_events < 2) || sys->n_events > VSC_MAX_EVENTS) {
-    return fail(err, VSC_EINVAL, "too many states for the dense solver", "");
+    return fail(err, VSC_EINVAL, "inconsistent system description for the integrator", "");
   }
   vsc_driver *d = calloc(1, sizeof *d);
   if (d == NULL) {
@@ -125,10 +133,29 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
   }
   d->y = N_VNew_Serial(d->n, d->sun);
   d->atol = N_VNew_Serial(d->n, d->sun);
-  d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
-  d->ls = (d->jac != NULL && d->y != NULL) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
+  int ok = d->y != NULL && d->atol != NULL;
+  if (!large && sys->ops->jac != NULL) {
+    /* Small systems (the homogeneous model): Newton with the analytic dense
+     * Jacobian, for Adams as for BDF. */
+    d->jac = SUNDenseMatrix(d->n, d->n, d->sun);
+    d->jac_buf = malloc((size_t)d->n * (size_t)d->n * sizeof *d->jac_buf);
+    d->ls = (d->jac != NULL && ok) ? SUNLinSol_Dense(d->y, d->jac, d->sun) : NULL;
+    ok = ok && d->jac && d->jac_buf && d->ls;
+  } else if (sp->method == VSC_METHOD_ADAMS) {
+    /* Large, non-stiff systems: functional iteration needs no Jacobian; it
+     * converges for steps below ~1/L, far above the waveform's scale when
+     * the relaxation times are long against the period. */
+    d->nls = ok ? SUNNonlinSol_FixedPoint(d->y, 0, d->sun) : NULL;
+    ok = ok && d->nls;
+  } else {
+    /* Large, stiff systems: Newton-Krylov, Jacobian-vector products by
+     * difference quotients of the right-hand side (the Jacobian is dense:
+     * the equilibrium couples every radius). */
+    d->ls = ok ? SUNLinSol_SPGMR(d->y, SUN_PREC_NONE, 0, d->sun) : NULL;
+    ok = ok && d->ls;
+  }
   d->mem = CVodeCreate(sp->method == VSC_METHOD_ADAMS ? CV_ADAMS : CV_BDF, d->sun);
-  if (d->y == NULL || d->atol == NULL || d->jac == NULL || d->ls == NULL || d->mem == NULL) {
+  if (!ok || d->mem == NULL) {
     vsc_driver_free(d);
     return fail(err, VSC_ENOMEM, "out of memory allocating CVODE", "");
   }
@@ -147,6 +174,10 @@ void vsc_driver_free(vsc_driver *d) {
   if (d->ls) {
     SUNLinSolFree(d->ls);
   }
+  if (d->nls) {
+    SUNNonlinSolFree(d->nls);
+  }
+  free(d->jac_buf);
   if (d->jac) {
     SUNMatDestroy(d->jac);
   }
@@ -203,11 +234,14 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
     if (rc == CV_SUCCESS) {
       rc = CVodeSetUserData(d->mem, d);
     }
-    if (rc == CV_SUCCESS) {
+    if (rc == CV_SUCCESS && d->ls != NULL) {
       rc = CVodeSetLinearSolver(d->mem, d->ls, d->jac);
     }
-    if (rc == CV_SUCCESS) {
+    if (rc == CV_SUCCESS && d->jac != NULL) {
       rc = CVodeSetJacFn(d->mem, jac_cb);
+    }
+    if (rc == CV_SUCCESS && d->nls != NULL) {
+      rc = CVodeSetNonlinearSolver(d->mem, d->nls);
     }
     if (rc == CV_SUCCESS) {
       rc = CVodeRootInit(d->mem, n_events(d->sys), root_cb);
@@ -217,6 +251,7 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
       dir[VSC_EVENT_MARGIN] = -1;  /* stable -> past the fold */
       dir[VSC_EVENT_DSTRAIN] = -1; /* rising -> falling: a maximum */
       dir[VSC_EVENT_DFILM] = -1;   /* a maximum of |V_film| */
+      dir[VSC_EVENT_WRINKLE] = -1; /* taut -> slack */
       rc = CVodeSetRootDirection(d->mem, dir);
     }
     if (rc == CV_SUCCESS) {
@@ -241,7 +276,8 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
   }
   double *at = N_VGetArrayPointer(d->atol);
   for (int i = 0; i < d->n; i++) {
-    const double sc = (d->sys->n > 0 && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
+    const double sc =
+        (d->sys->n > 0 && i < VSC_MAX_STATES && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
     at[i] = d->sp.atol * scale * sc;
   }
   /* The quadratures are in the error test: they are integrals of
@@ -306,6 +342,42 @@ static int take_samples(vsc_driver *d, vsc_track *tr, double t, vsc_error *err) 
   return VSC_OK;
 }
 
+static int profiles_on(const vsc_driver *d, const vsc_track *tr) {
+  return tr != NULL && tr->record_profiles && d->sys->ops->profile != NULL && tr->prof_len > 0;
+}
+
+/* Append a profile snapshot; src NULL: compute it from d->y at (t, v). */
+static int push_profile(vsc_driver *d, vsc_track *tr, int cycle, int at_end, double t, double v,
+                        const double *src, vsc_error *err) {
+  if (tr->n_prof == tr->cap_prof) {
+    const size_t cap = tr->cap_prof ? 2 * tr->cap_prof : 16;
+    double *p = realloc(tr->prof_data, cap * tr->prof_len * sizeof *p);
+    if (p == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording profiles", "");
+    }
+    tr->prof_data = p;
+    vsc_profile *mt = realloc(tr->prof_meta, cap * sizeof *mt);
+    if (mt == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording profiles", "");
+    }
+    tr->prof_meta = mt;
+    tr->cap_prof = cap;
+  }
+  double *dst = tr->prof_data + tr->n_prof * tr->prof_len;
+  if (src != NULL) {
+    memcpy(dst, src, tr->prof_len * sizeof *dst);
+  } else if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), dst) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
+  }
+  vsc_profile *mt = &tr->prof_meta[tr->n_prof++];
+  mt->cycle = cycle + 1;
+  mt->at_end = at_end;
+  mt->time_s = t;
+  mt->voltage_V = v;
+  mt->data = NULL; /* set by the owner once the buffer stops moving */
+  return VSC_OK;
+}
+
 /* Observe the state in d->y at t and take it as a candidate maximum. */
 static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
                      double *stretch, double *strain, vsc_error *err) {
@@ -319,6 +391,12 @@ static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
     tr->cur_max_strain = *strain;
     tr->cur_max_time_s = t;
     tr->cur_max_stretch = *stretch;
+    if (profiles_on(d, tr)) {
+      tr->cur_max_v = v;
+      if (d->sys->ops->profile(d->sys->ctx, v, N_VGetArrayPointer(d->y), tr->cur_max_prof) != 0) {
+        return fail(err, VSC_ENOEQUIL, "equilibrium solve failed while recording a profile", "");
+      }
+    }
   }
   if (tr != NULL && (reset || fabs(film) > tr->cur_film_max_V)) {
     tr->cur_film_max_V = fabs(film);
@@ -327,7 +405,9 @@ static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
     /* the start of a cycle: what its energy balance starts from */
     tr->cyc_v0 = v;
     tr->cyc_lam0 = *stretch;
-    memcpy(tr->cyc_y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
+    if (d->n <= VSC_MAX_STATES) { /* larger systems have no energy balance */
+      memcpy(tr->cyc_y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
+    }
     memset(tr->quad_acc, 0, sizeof tr->quad_acc);
   }
   return VSC_OK;
@@ -432,9 +512,25 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
         double tret = 0.0;
         const int flag = CVode(d->mem, tout, d->y, &tret, CV_NORMAL);
         if (flag == CV_ROOT_RETURN) {
-          int found[VSC_MAX_EVENTS] = {0, 0, 0};
+          int found[VSC_MAX_EVENTS] = {0};
           CVodeGetRootInfo(d->mem, found);
-          if (found[VSC_EVENT_MARGIN]) {
+          const int wrinkled = n_events(d->sys) > VSC_EVENT_WRINKLE && found[VSC_EVENT_WRINKLE];
+          if (found[VSC_EVENT_MARGIN] || wrinkled) {
+            const int ev = found[VSC_EVENT_MARGIN] ? VSC_EVENT_MARGIN : VSC_EVENT_WRINKLE;
+            double dv = 0.0;
+            const double v = vsc_waveform_eval(d->wf, k, tret, &dv);
+            vsc_event_site site = {NAN, NAN, 0, 1};
+            if (d->sys->ops->locate != NULL && d->sys->ops->locate(d->sys->ctx, ev, v, yv, &site) != 0) {
+              return fail(err, VSC_ENOEQUIL, "equilibrium solve failed locating an event", "");
+            }
+            if (!site.genuine) {
+              return fail(err, VSC_ENOCONV,
+                          "the equilibrium solve failed while the Hessian was still well "
+                          "positive definite (not a fold): numerical failure",
+                          "");
+            }
+            /* At a fold the state at the root is (just) past it; the
+             * observable is that of the last equilibrium found. */
             if ((rc = candidate(d, NULL, tret, 0, &stretch, &strain, err)) != VSC_OK) {
               return rc;
             }
@@ -442,13 +538,16 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
               return rc;
             }
             if (tr) {
-              double dv = 0.0;
               tr->inst.occurred = 1;
               tr->inst.time_s = tret;
-              tr->inst.voltage_V = vsc_waveform_eval(d->wf, k, tret, &dv);
+              tr->inst.voltage_V = v;
               tr->inst.stretch = stretch;
               tr->inst.strain = strain;
               tr->inst.cycle = pc.cycle + 1;
+              tr->inst.kind = ev == VSC_EVENT_MARGIN ? VSC_INSTAB_PULL_IN : VSC_INSTAB_WRINKLING;
+              tr->inst.radius_m = site.radius_m;
+              tr->inst.deformed_radius_m = site.deformed_radius_m;
+              tr->inst.direction = ev == VSC_EVENT_WRINKLE ? site.direction : 0;
             }
             if (d->sys->n > 0) {
               memcpy(y, yv, (size_t)d->sys->n * sizeof *y);
@@ -492,6 +591,15 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y,
     if (tr && pc.ends_cycle && (rc = push_cycle(d, tr, pc.cycle, pc.t1_s, stretch, strain, err)) != VSC_OK) {
       return rc;
     }
+    if (pc.ends_cycle && profiles_on(d, tr)) {
+      double dv = 0.0;
+      const double v_end = vsc_waveform_eval(d->wf, k, pc.t1_s, &dv);
+      if ((rc = push_profile(d, tr, pc.cycle, 0, tr->cur_max_time_s, tr->cur_max_v, tr->cur_max_prof, err)) !=
+              VSC_OK ||
+          (rc = push_profile(d, tr, pc.cycle, 1, pc.t1_s, v_end, NULL, err)) != VSC_OK) {
+        return rc;
+      }
+    }
     collect_stats(d);
     if (d->stats.steps > d->sp.max_steps) {
       return fail(err, VSC_ESOLVER, "step limit reached (solver.max_steps)", "");
@@ -507,6 +615,16 @@ void vsc_track_init(vsc_track *t, int record_history, size_t cols) {
   memset(t, 0, sizeof *t);
   t->record_history = record_history;
   t->cols = cols;
+}
+
+int vsc_track_profiles(vsc_track *t, size_t len) {
+  t->cur_max_prof = malloc((len ? len : 1) * sizeof *t->cur_max_prof);
+  if (t->cur_max_prof == NULL) {
+    return VSC_ENOMEM;
+  }
+  t->record_profiles = 1;
+  t->prof_len = len;
+  return VSC_OK;
 }
 
 int vsc_track_sample_at(vsc_track *t, const double *t_s, size_t n, vsc_error *err) {
@@ -529,5 +647,8 @@ void vsc_track_free(vsc_track *t) {
   free(t->samp);
   free(t->hist);
   free(t->cycles);
+  free(t->prof_data);
+  free(t->prof_meta);
+  free(t->cur_max_prof);
   memset(t, 0, sizeof *t);
 }

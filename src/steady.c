@@ -7,15 +7,29 @@
 #include "steady.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multiroots.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "viscodea/viscodea.h"
 
 #define STEADY_MAX_ITERS 60
 #define FD_REL_STEP 1e-6
+/* Large states (the circular model: a viscous state per element) cannot
+ * afford a finite-difference Jacobian of the cycle map (n + 1 cycles per
+ * iteration). They use Anderson acceleration of the fixed-point iteration
+ * y <- P(y): one cycle per iteration, with the last AA_DEPTH differences;
+ * for a linear map this is equivalent to GMRES on (P' - I). */
+#define AA_DEPTH 6
+#define AA_MAX_ITERS 80
+/* Stop when max |P(y) - y| <= AA_TOL max |y|: the map is integrated with
+ * relative tolerance 1e-10 (run rtol x 1e-2), so its noise is about that;
+ * the fixed point then agrees with a 300-cycle run at the same tolerance to
+ * 5e-10 in strain (tests/test_circular.c). */
+#define AA_TOL 1e-9
 
 typedef struct map_ctx {
   vsc_driver *d;
@@ -105,9 +119,176 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *jac) {
   return rc;
 }
 
+static double vmax(const double *v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    m = fmax(m, fabs(v[i]));
+  }
+  return m;
+}
+
+/* One cycle of the map for large systems (no quadratures): y1 = P(y0). */
+static int eval_map_large(map_ctx *mc, const double *y0, double *y1) {
+  memcpy(y1, y0, (size_t)mc->sys->n * sizeof *y1);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(mc->d, k0, k1, y1, mc->tol_scale, NULL, &mc->err);
+  if (rc == VSC_INSTABILITY) {
+    mc->unstable = 1;
+    return GSL_EDOM;
+  }
+  if (rc != VSC_OK) {
+    mc->failed = 1;
+    return GSL_EFAILED;
+  }
+  return GSL_SUCCESS;
+}
+
+/* Anderson acceleration (Walker & Ni 2011, type II): with F = P(y) - y,
+ *   y_{k+1} = P(y_k) - dG gamma,  gamma = argmin |F_k - dF gamma|_2,
+ * dF, dG the differences of the last m values of F and P(y). Result in y;
+ * returns the number of cycles of the map evaluated. */
+static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
+  const int n = mc->sys->n;
+  const int mdep = AA_DEPTH;
+  double *buf = malloc((size_t)n * (size_t)(2 * (mdep + 1) + 1) * sizeof *buf);
+  gsl_matrix *a = gsl_matrix_alloc((size_t)n, (size_t)mdep);
+  gsl_vector *tau = gsl_vector_alloc((size_t)mdep);
+  gsl_vector *gam = gsl_vector_alloc((size_t)mdep);
+  gsl_vector *res = gsl_vector_alloc((size_t)n);
+  gsl_vector *rhs = gsl_vector_alloc((size_t)n);
+  int iter = 0;
+  if (buf == NULL || a == NULL || tau == NULL || gam == NULL || res == NULL || rhs == NULL) {
+    mc->failed = 1;
+    snprintf(mc->err.message, sizeof mc->err.message, "out of memory");
+    goto done;
+  }
+  /* ring buffers of F and P(y): slot k % (mdep + 1) */
+  double *fh = buf;
+  double *gh = buf + (size_t)n * (mdep + 1);
+  double *g = gh + (size_t)n * (mdep + 1);
+  for (iter = 0; iter < AA_MAX_ITERS; iter++) {
+    if (eval_map_large(mc, y, g) != GSL_SUCCESS) {
+      goto done;
+    }
+    const int slot = iter % (mdep + 1);
+    double *fk = fh + (size_t)slot * n;
+    double *gk = gh + (size_t)slot * n;
+    for (int i = 0; i < n; i++) {
+      fk[i] = g[i] - y[i];
+      gk[i] = g[i];
+    }
+    out->map_residual = vmax(fk, n);
+    if (out->map_residual <= AA_TOL * vmax(y, n)) {
+      out->found = 1;
+      iter++;
+      break;
+    }
+    const int mk = iter < mdep ? iter : mdep;
+    memcpy(y, g, (size_t)n * sizeof *y);
+    if (mk == 0) {
+      continue;
+    }
+    /* columns j: F_{k-j} - F_{k-j-1} */
+    gsl_matrix_view av = gsl_matrix_submatrix(a, 0, 0, (size_t)n, (size_t)mk);
+    for (int j = 0; j < mk; j++) {
+      const double *fa = fh + (size_t)((iter - j) % (mdep + 1)) * n;
+      const double *fb = fh + (size_t)((iter - j - 1) % (mdep + 1)) * n;
+      for (int i = 0; i < n; i++) {
+        gsl_matrix_set(&av.matrix, (size_t)i, (size_t)j, fa[i] - fb[i]);
+      }
+    }
+    for (int i = 0; i < n; i++) {
+      gsl_vector_set(rhs, (size_t)i, fk[i]);
+    }
+    gsl_vector_view tv = gsl_vector_subvector(tau, 0, (size_t)mk);
+    gsl_vector_view gv = gsl_vector_subvector(gam, 0, (size_t)mk);
+    if (gsl_linalg_QR_decomp(&av.matrix, &tv.vector) != GSL_SUCCESS ||
+        gsl_linalg_QR_lssolve(&av.matrix, &tv.vector, rhs, &gv.vector, res) != GSL_SUCCESS) {
+      continue; /* degenerate differences: a plain fixed-point step */
+    }
+    for (int j = 0; j < mk; j++) {
+      const double gj = gsl_vector_get(&gv.vector, (size_t)j);
+      const double *ga = gh + (size_t)((iter - j) % (mdep + 1)) * n;
+      const double *gb = gh + (size_t)((iter - j - 1) % (mdep + 1)) * n;
+      if (!isfinite(gj)) {
+        continue;
+      }
+      for (int i = 0; i < n; i++) {
+        y[i] -= gj * (ga[i] - gb[i]);
+      }
+    }
+  }
+done:
+  free(buf);
+  gsl_matrix_free(a);
+  gsl_vector_free(tau);
+  gsl_vector_free(gam);
+  gsl_vector_free(res);
+  gsl_vector_free(rhs);
+  return iter;
+}
+
+/* The limit cycle of a large system (n > VSC_MAX_STATES, no quadratures). */
+static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
+                        double map_tol_scale, vsc_steady *out, vsc_error *err) {
+  map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
+  double *y = malloc((size_t)sys->n * sizeof *y);
+  if (y == NULL) {
+    if (err) {
+      err->status = VSC_ENOMEM;
+      snprintf(err->message, sizeof err->message, "out of memory in the steady-state solver");
+    }
+    return VSC_ENOMEM;
+  }
+  memcpy(y, y_guess, (size_t)sys->n * sizeof *y);
+  out->iterations = anderson(&mc, y, out);
+  if (!out->found) {
+    if (mc.unstable) {
+      snprintf(out->note, sizeof out->note, "no limit cycle: cycling from the candidate states reaches the instability");
+    } else if (mc.failed) {
+      snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
+               mc.err.message);
+    } else {
+      snprintf(out->note, sizeof out->note,
+               "steady-state (Anderson) iteration did not converge in %d cycles (residual %.3g)", out->iterations,
+               out->map_residual);
+    }
+    free(y);
+    return VSC_OK;
+  }
+  vsc_track tr;
+  vsc_track_init(&tr, 0, 0);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(d, k0, k1, y, map_tol_scale, &tr, &mc.err);
+  if (rc == VSC_OK && tr.n_cycles == 1) {
+    out->max_strain = tr.cycles[0].max_strain;
+    out->time_of_max_s = tr.cycles[0].time_of_max_s;
+    out->residual_strain = tr.cycles[0].residual_strain;
+    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
+    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
+    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
+    out->film_peak_V = tr.cycles[0].film_peak_V;
+  } else {
+    out->found = 0;
+    snprintf(out->note, sizeof out->note, "%s",
+             rc == VSC_INSTABILITY ? "no limit cycle: the periodic state reaches the instability"
+                                   : "integration of the limit cycle failed");
+  }
+  vsc_track_free(&tr);
+  free(y);
+  return VSC_OK;
+}
+
 int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                      double map_tol_scale, vsc_steady *out, vsc_error *err) {
   memset(out, 0, sizeof *out);
+  if (sys->n > VSC_MAX_STATES) {
+    return steady_large(d, sys, wf, y_guess, map_tol_scale, out, err);
+  }
   const int n = n_model(sys);
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
   double y[VSC_MAX_STATES] = {0};

@@ -46,3 +46,10 @@ if(DOXYGEN_EXECUTABLE)
   add_test(NAME api_docs COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/docs/Doxyfile
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
 endif()
+
+# Circular actuator against an independent scipy shooting solution of the
+# radial ODE (strain, pull-in and wrinkling voltages).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME circular_shooting
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/circular_shooting.py $<TARGET_FILE:viscodea>)
+endif()
