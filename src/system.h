@@ -3,7 +3,7 @@
  *
  * The homogeneous model is one implementation (system_homog.c, with or
  * without the series-resistance circuit); the radial boundary-value problem
- * plugs in the same way, so the driver (pieces, events, cycle metrics,
+ * (system_circular.c, a viscous state per element) plugs in the same way, so the driver (pieces, events, cycle metrics,
  * steady state) is shared.
  *
  * State layout: y[0 .. n - n_quad) is the model state (what the limit cycle
@@ -27,8 +27,18 @@ enum {
   VSC_EVENT_MARGIN = 0,  /* stability margin: > 0 stable, crosses 0 at a fold */
   VSC_EVENT_DSTRAIN = 1, /* has the sign of d(strain)/dt */
   VSC_EVENT_DFILM = 2,   /* has the sign of d|V_film|/dt */
-  VSC_MAX_EVENTS = 3
+  VSC_EVENT_WRINKLE = 3, /* smallest principal nominal stress (scaled): crosses 0 when the membrane slackens */
+  VSC_MAX_EVENTS = 4
 };
+
+/* Where an event happened, for the report. */
+typedef struct vsc_event_site {
+  double radius_m;          /* prestretched-frame radius, m (NaN when not applicable) */
+  double deformed_radius_m; /* current radius, m (NaN when not applicable) */
+  int direction;            /* wrinkling: 1 radial, 2 hoop */
+  int genuine;              /* pull-in: 1 when the equilibrium was lost at a vanishing Hessian
+                               margin (a fold), 0 when the solve failed for another reason */
+} vsc_event_site;
 
 /* Largest CVODE state: the branches, a charge, and quadratures. */
 #define VSC_MAX_QUAD 4
@@ -62,6 +72,11 @@ typedef struct vsc_system_ops {
   int (*cycle_energy)(void *ctx, double v0, double lam0, const double *y0,
                       double v1, double lam1, const double *y1,
                       const double *quad, vsc_cycle *c);
+  /* Optional (may be NULL): where event `event` happened at state y. */
+  int (*locate)(void *ctx, int event, double voltage_V, const double *y,
+                vsc_event_site *site);
+  /* Optional (may be NULL): the radial profile, prof_rows x prof_cols. */
+  int (*profile)(void *ctx, double voltage_V, const double *y, double *rows);
 } vsc_system_ops;
 
 /* A zero-initialised field means its default: n_quad 0 (no quadratures),
@@ -72,11 +87,14 @@ typedef struct vsc_system {
   void *ctx;
   int n;         /* CVODE state size, quadratures included */
   int n_quad;    /* the last n_quad states are quadratures */
-  int n_events;  /* 2, or 3 with VSC_EVENT_DFILM */
-  double atol_scale[VSC_MAX_STATES]; /* absolute tolerance of y[i] = solver.atol * atol_scale[i] */
+  int n_events;  /* 2, 3 with VSC_EVENT_DFILM, 4 with VSC_EVENT_WRINKLE (circular) */
+  double atol_scale[VSC_MAX_STATES]; /* absolute tolerance of y[i] = solver.atol * atol_scale[i];
+                                        states beyond VSC_MAX_STATES (large systems) use 1 */
   int n_hist;    /* history columns provided by history_row */
   const char *const *hist_names; /* n_hist names with units */
   long *newton_iters; /* counter the system increments, may be NULL */
+  size_t prof_rows, prof_cols; /* profile size (0 without profiles) */
+  const char *const *prof_names; /* prof_cols names with units */
 } vsc_system;
 
 #endif

@@ -392,4 +392,7 @@ void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy,
   sys->n_hist = j;
   sys->hist_names = hs->name_ptr;
   sys->newton_iters = &hs->newton;
+  sys->prof_rows = 0;
+  sys->prof_cols = 0;
+  sys->prof_names = NULL;
 }

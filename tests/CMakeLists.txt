@@ -47,6 +47,13 @@ if(DOXYGEN_EXECUTABLE)
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
 endif()
 
+# Circular actuator against an independent scipy shooting solution of the
+# radial ODE (strain, pull-in and wrinkling voltages).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME circular_shooting
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/circular_shooting.py $<TARGET_FILE:viscodea>)
+endif()
+
 # Fuzz harnesses (tests/fuzz/): replayed on their corpus as ctests here,
 # libFuzzer binaries with -DVISCODEA_FUZZ=ON (`make fuzz`).
 if(VISCODEA_BUILD_CLI)
