@@ -3,7 +3,8 @@
  * voltage, both limits).
  * Reads the input as cli/config_file.c does, then runs vsc_run() on it with
  * the cost capped (at most 2 cycles, solver.max_steps <= 20000, 16 history
- * samples per piece) so that one input takes milliseconds, not minutes.
+ * samples per piece, 8 elements for the circular model) so that one input
+ * takes milliseconds, not minutes.
  *
  * Properties, for every input: no crash, leak or undefined behaviour; the
  * status is one of the documented codes; a failure carries a message and
@@ -126,6 +127,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   if (cfg.solver.samples_per_segment > 16) {
     cfg.solver.samples_per_segment = 16;
+  }
+  if (cfg.geometry.elements > 8 || (cfg.geometry.shape == VSC_SHAPE_CIRCULAR && cfg.geometry.elements == 0)) {
+    cfg.geometry.elements = 8; /* the circular model's cost grows with its mesh */
   }
   vsc_run_options opt;
   vsc_run_options_default(&opt);
