@@ -48,8 +48,9 @@ docs: configure
 # build-asan/sanitizer-logs, so that one from a process whose exit status a
 # test does not look at still fails the target; exitcode=99 makes the
 # others visible as a wrong exit status too.
-# The Python binding loads the instrumented libviscodea.so into an
-# uninstrumented python3: it runs with the ASan runtime preloaded and
+# The Python tests that load the instrumented libviscodea.so into an
+# uninstrumented python3 (the binding, the circular-model cross-check) run
+# with the ASan runtime preloaded and
 # without leak detection (the interpreter's own allocations at exit are not
 # ours; the C tests cover the library's leaks). `install` builds programs
 # against the installed library with plain flags, which cannot load an ASan
@@ -66,8 +67,8 @@ asan:
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
 	rm -rf $(ASAN_LOGS) && mkdir -p $(ASAN_LOGS)
-	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j$(JOBS) -E '^(python_binding|install)$$'
-	cd build-asan && $(ASAN_PY_ENV) ctest --output-on-failure -R '^python_binding$$'
+	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j$(JOBS) -E '^(python_binding|circular_shooting|install)$$'
+	cd build-asan && $(ASAN_PY_ENV) ctest --output-on-failure -R '^(python_binding|circular_shooting)$$'
 	@if [ -n "$$(ls -A $(ASAN_LOGS))" ]; then \
 	  echo "sanitizer reports:"; cat $(ASAN_LOGS)/*; exit 1; \
 	else echo "asan: no sanitizer report"; fi
