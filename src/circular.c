@@ -248,9 +248,10 @@ int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2, const doubl
 }
 
 int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2, const double *xi_e, double voltage_V,
-                   double dvdt_V_per_s, double *rate, double *dsdt) {
+                   double dvdt_V_per_s, double *rate, double *dsdt, double *diss_W_per_m3) {
   double ds1 = 0.0;
   double ds2 = 0.0;
+  double diss = 0.0;
   for (int b = 0; b < m->nb; b++) {
     const vsc_spring *sp = &m->beta[b];
     const double x1 = xi_e[2 * b];
@@ -272,6 +273,9 @@ int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2, const double 
     const double r2 = x2 * f * (2.0 * b2s - b1s - b3s);
     rate[2 * b] = r1;
     rate[2 * b + 1] = r2;
+    /* -dW_b/dxi . dxi/dt = sum_i W_i b_i (dxi_i/dt)/xi_i = sum_i (t_i - t_3) d_i
+     * = 3 |dev t|^2 / eta >= 0 (d_i the dashpot's stretching rates) */
+    diss += w1[0] * b1 * r1 / x1 + w1[1] * b2 * r2 / x2;
     if (dsdt) {
       /* s_i = W_i(b)/xi_i with b_j = l_j/xi_j:
        * ds_i/dxi_k = -delta_ik W_i/xi_i^2 - W_ik b_k/(xi_i xi_k). */
@@ -292,6 +296,70 @@ int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2, const double 
     dsdt[0] = ds1;
     dsdt[1] = ds2;
   }
+  if (diss_W_per_m3) {
+    *diss_W_per_m3 = diss;
+  }
+  return 0;
+}
+
+/* The 2-D Gent (neo-Hookean) energy, J/m^3; -1 outside the admissible range. */
+static int gent2_energy(const vsc_spring *sp, double b1, double b2, double *w) {
+  if (!(b1 > 0.0) || !(b2 > 0.0)) {
+    return -1;
+  }
+  const double i1 = b1 * b1 + b2 * b2 + 1.0 / (b1 * b1 * b2 * b2);
+  if (sp->model != VSC_SPRING_GENT) {
+    *w = 0.5 * sp->mu_Pa * (i1 - 3.0);
+    return 0;
+  }
+  const double d = 1.0 - (i1 - 3.0) / sp->jlim;
+  if (!(d > 0.0)) {
+    return -1;
+  }
+  *w = -0.5 * sp->mu_Pa * sp->jlim * log(d);
+  return 0;
+}
+
+double vsc_circ_weight(const vsc_circ *m, int e) {
+  return 2.0 * m->rm[e] * m->h[e] / (m->a_ref_m * m->a_ref_m);
+}
+
+int vsc_circ_stored(const vsc_circ *m, const double *r, const double *xi, double voltage_V, double *free_J_per_m3,
+                    double *charge_C_per_m3) {
+  const int stride = 2 * m->nb;
+  double f = 0.0;
+  double a = 0.0; /* sum over the disc of weight x l1^2 l2^2 */
+  for (int e = 0; e < m->ne; e++) {
+    double l1;
+    double l2;
+    double w;
+    vsc_circ_stretches(m, r, e, &l1, &l2);
+    if (gent2_energy(&m->alpha, l1, l2, &w) != 0) {
+      return -1;
+    }
+    double we = w;
+    const double *x = xi + (size_t)e * stride;
+    for (int b = 0; b < m->nb; b++) {
+      if (gent2_energy(&m->beta[b], l1 / x[2 * b], l2 / x[2 * b + 1], &w) != 0) {
+        return -1;
+      }
+      we += w;
+    }
+    const double om = vsc_circ_weight(m, e);
+    if (e < m->ne_disc) {
+      if (m->w > 0.0) {
+        if (gent2_energy(&m->gamma, l1 / m->lp, l2 / m->lp, &w) != 0) {
+          return -1;
+        }
+        we += m->w * w;
+      }
+      a += om * l1 * l1 * l2 * l2;
+    }
+    f += om * we;
+  }
+  const double q = m->c_F_per_m3 * voltage_V * a;
+  *free_J_per_m3 = f + 0.5 * q * voltage_V;
+  *charge_C_per_m3 = q;
   return 0;
 }
 

@@ -85,10 +85,29 @@ int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2,
  *   dxi_i/dt = xi_i (2 t_i - t_j - t_3) / eta,
  *   t_k = mu b_k^2 / (1 - (I - 3)/J), b = (l1/xi_1, l2/xi_2, 1/(b1 b2)).
  * If dsdt is not NULL it receives the rate of the element's stresses at
- * fixed stretches caused by these rates and by dV/dt (Pa/s). */
+ * fixed stretches caused by these rates and by dV/dt (Pa/s). If
+ * diss_W_per_m3 is not NULL it receives the element's viscous dissipation
+ * per unit reference volume, -sum_b dW_b/dxi_b . dxi_b/dt
+ * = sum_b sum_i t_i (dxi_i/dt)/xi_i (i = 1, 2, 3; W/m^3, >= 0). */
 int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2,
                    const double *xi_e, double voltage_V, double dvdt_V_per_s,
-                   double *rate, double *dsdt);
+                   double *rate, double *dsdt, double *diss_W_per_m3);
+
+/* Quadrature weight of element e per unit reference volume of the
+ * electroded disc: 2 R_e h_e / A^2 (the weights of the disc's elements sum
+ * to 1 exactly: R_e h_e = (R_e+1^2 - R_e^2)/2). A whole-membrane integral is
+ * pi A^2 H0 sum_e weight_e (integrand)_e. */
+double vsc_circ_weight(const vsc_circ *m, int e);
+
+/* Stored free energy F and charge q, per unit reference volume of the
+ * electroded disc (pi A^2 H0), at nodal radii r, dashpot stretches xi and
+ * voltage V (docs/energy.md):
+ *   F = sum_e weight_e (W_alpha + sum_b W_b + [disc] w W_gamma)
+ *       + q V / 2,    q = c V sum_disc weight_e l1^2 l2^2  (C/m^3).
+ * Returns -1 outside the admissible range. */
+int vsc_circ_stored(const vsc_circ *m, const double *r, const double *xi,
+                    double voltage_V, double *free_J_per_m3,
+                    double *charge_C_per_m3);
 
 /* Outcome of the equilibrium solve. */
 typedef struct vsc_circ_eq {

@@ -110,11 +110,9 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf,
                    const vsc_solver_params *sp, vsc_driver **out,
                    vsc_error *err) {
   *out = NULL;
-  /* Large systems (the circular model) have no dense Jacobian, no
-   * quadratures and no energy balance (whose start state the track keeps
-   * in a VSC_MAX_STATES buffer). */
+  /* Large systems (the circular model) have no dense Jacobian. */
   const int large = sys->n > VSC_MAX_STATES;
-  if ((large && (sys->ops->jac != NULL || sys->n_quad != 0 || sys->ops->cycle_energy != NULL)) ||
+  if ((large && sys->ops->jac != NULL) ||
       sys->n_quad > VSC_MAX_QUAD || sys->n_quad > sys->n ||
       sys->n_quad < 0 || (sys->n_events != 0 && sys->n_events < 2) || sys->n_events > VSC_MAX_EVENTS) {
     return fail(err, VSC_EINVAL, "inconsistent system description for the integrator", "");
@@ -275,9 +273,12 @@ static int start_piece(vsc_driver *d, double t0, double t1, double scale, int co
 
   }
   double *at = N_VGetArrayPointer(d->atol);
+  const int q0 = d->sys->n - d->sys->n_quad;
   for (int i = 0; i < d->n; i++) {
-    const double sc =
-        (d->sys->n > 0 && i < VSC_MAX_STATES && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
+    double sc = (d->sys->n > 0 && i < VSC_MAX_STATES && d->sys->atol_scale[i] > 0.0) ? d->sys->atol_scale[i] : 1.0;
+    if (i >= q0 && d->sys->n > 0 && d->sys->quad_atol_scale[i - q0] > 0.0) {
+      sc = d->sys->quad_atol_scale[i - q0];
+    }
     at[i] = d->sp.atol * scale * sc;
   }
   /* The quadratures are in the error test: they are integrals of
@@ -405,8 +406,15 @@ static int candidate(vsc_driver *d, vsc_track *tr, double t, int reset,
     /* the start of a cycle: what its energy balance starts from */
     tr->cyc_v0 = v;
     tr->cyc_lam0 = *stretch;
-    if (d->n <= VSC_MAX_STATES) { /* larger systems have no energy balance */
-      memcpy(tr->cyc_y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
+    if (d->sys->ops->cycle_energy != NULL) {
+      if (d->n > VSC_MAX_STATES && tr->cyc_y0_big == NULL) {
+        tr->cyc_y0_big = malloc((size_t)d->n * sizeof *tr->cyc_y0_big);
+        if (tr->cyc_y0_big == NULL) {
+          return fail(err, VSC_ENOMEM, "out of memory recording the cycle's start", "");
+        }
+      }
+      double *y0 = d->n > VSC_MAX_STATES ? tr->cyc_y0_big : tr->cyc_y0;
+      memcpy(y0, N_VGetArrayPointer(d->y), (size_t)d->n * sizeof(double));
     }
     memset(tr->quad_acc, 0, sizeof tr->quad_acc);
   }
@@ -441,7 +449,8 @@ static int push_cycle(vsc_driver *d, vsc_track *tr, int cycle, double t, double 
   if (d->sys->ops->cycle_energy) {
     double dv = 0.0;
     const double v1 = vsc_waveform_eval(d->wf, d->piece, t, &dv);
-    if (d->sys->ops->cycle_energy(d->sys->ctx, tr->cyc_v0, tr->cyc_lam0, tr->cyc_y0, v1, stretch,
+    const double *y0 = d->n > VSC_MAX_STATES ? tr->cyc_y0_big : tr->cyc_y0;
+    if (d->sys->ops->cycle_energy(d->sys->ctx, tr->cyc_v0, tr->cyc_lam0, y0, v1, stretch,
                                   N_VGetArrayPointer(d->y), tr->quad_acc, c) != 0) {
       return fail(err, VSC_ENOEQUIL, "equilibrium solve failed in the energy balance", "");
     }
@@ -650,5 +659,6 @@ void vsc_track_free(vsc_track *t) {
   free(t->prof_data);
   free(t->prof_meta);
   free(t->cur_max_prof);
+  free(t->cyc_y0_big);
   memset(t, 0, sizeof *t);
 }

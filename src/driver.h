@@ -31,6 +31,7 @@ typedef struct vsc_track {
   /* the current cycle's start, and its quadratures summed over its pieces */
   double cyc_v0, cyc_lam0;
   double cyc_y0[VSC_MAX_STATES];
+  double *cyc_y0_big; /* the start state of larger systems (allocated on first use), else NULL */
   double quad_acc[VSC_MAX_QUAD];
   /* Requested output times (ascending, borrowed from the caller): the
    * integrator stops at each one exactly (CVODE's dense output, within the

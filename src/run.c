@@ -153,7 +153,7 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
   vsc_homog_system(&hs, cfg, cfg->geometry.shape == VSC_SHAPE_HOMOGENEOUS && o.compute_energy != 0, &sys);
   if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
     memset(&sys, 0, sizeof sys);
-    if ((rc = vsc_circ_system(&cs, cfg, &sys, err)) != VSC_OK) {
+    if ((rc = vsc_circ_system(&cs, cfg, o.compute_energy != 0, &sys, err)) != VSC_OK) {
       vsc_waveform_free(&wf);
       return rc;
     }
@@ -247,6 +247,7 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *opt, vsc_wav
   res->prof_data = tr.prof_data;
   res->n_prof = tr.n_prof;
   free(tr.cur_max_prof);
+  free(tr.cyc_y0_big);
   memset(&tr, 0, sizeof tr);
   res->prof_rows = res->n_prof ? sys.prof_rows : 0;
   res->prof_cols = res->n_prof ? sys.prof_cols : 0;

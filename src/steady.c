@@ -127,13 +127,20 @@ static double vmax(const double *v, int n) {
   return m;
 }
 
-/* One cycle of the map for large systems (no quadratures): y1 = P(y0). */
-static int eval_map_large(map_ctx *mc, const double *y0, double *y1) {
-  memcpy(y1, y0, (size_t)mc->sys->n * sizeof *y1);
+/* One cycle of the map for large systems: y1 = P(y0), both of the model
+ * state's size; full (sys->n values) is the integrator's buffer, whose
+ * quadratures are restarted at every piece and not part of the map. */
+static int eval_map_large(map_ctx *mc, const double *y0, double *y1, double *full) {
+  const int nm = n_model(mc->sys);
+  memcpy(full, y0, (size_t)nm * sizeof *full);
+  for (int i = nm; i < mc->sys->n; i++) {
+    full[i] = 0.0;
+  }
   int k0 = 0;
   int k1 = 0;
   vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
-  const int rc = vsc_driver_pieces(mc->d, k0, k1, y1, mc->tol_scale, NULL, &mc->err);
+  const int rc = vsc_driver_pieces(mc->d, k0, k1, full, mc->tol_scale, NULL, &mc->err);
+  memcpy(y1, full, (size_t)nm * sizeof *y1);
   if (rc == VSC_INSTABILITY) {
     mc->unstable = 1;
     return GSL_EDOM;
@@ -150,9 +157,9 @@ static int eval_map_large(map_ctx *mc, const double *y0, double *y1) {
  * dF, dG the differences of the last m values of F and P(y). Result in y;
  * returns the number of cycles of the map evaluated. */
 static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
-  const int n = mc->sys->n;
+  const int n = n_model(mc->sys);
   const int mdep = AA_DEPTH;
-  double *buf = malloc((size_t)n * (size_t)(2 * (mdep + 1) + 1) * sizeof *buf);
+  double *buf = malloc(((size_t)n * (size_t)(2 * (mdep + 1) + 1) + (size_t)mc->sys->n) * sizeof *buf);
   gsl_matrix *a = gsl_matrix_alloc((size_t)n, (size_t)mdep);
   gsl_vector *tau = gsl_vector_alloc((size_t)mdep);
   gsl_vector *gam = gsl_vector_alloc((size_t)mdep);
@@ -168,8 +175,9 @@ static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
   double *fh = buf;
   double *gh = buf + (size_t)n * (mdep + 1);
   double *g = gh + (size_t)n * (mdep + 1);
+  double *full = g + n;
   for (iter = 0; iter < AA_MAX_ITERS; iter++) {
-    if (eval_map_large(mc, y, g) != GSL_SUCCESS) {
+    if (eval_map_large(mc, y, g, full) != GSL_SUCCESS) {
       goto done;
     }
     const int slot = iter % (mdep + 1);
@@ -230,7 +238,7 @@ done:
   return iter;
 }
 
-/* The limit cycle of a large system (n > VSC_MAX_STATES, no quadratures). */
+/* The limit cycle of a large system (n > VSC_MAX_STATES). */
 static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                         double map_tol_scale, vsc_steady *out, vsc_error *err) {
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale};
@@ -244,6 +252,9 @@ static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform
   }
   memcpy(y, y_guess, (size_t)sys->n * sizeof *y);
   out->iterations = anderson(&mc, y, out);
+  for (int i = n_model(sys); i < sys->n; i++) {
+    y[i] = 0.0;
+  }
   if (!out->found) {
     if (mc.unstable) {
       snprintf(out->note, sizeof out->note, "no limit cycle: cycling from the candidate states reaches the instability");

@@ -81,7 +81,8 @@ typedef struct vsc_system_ops {
 
 /* A zero-initialised field means its default: n_quad 0 (no quadratures),
  * n_events 0 (the two every system provides), atol_scale[i] 0 (1: a
- * stretch-like state), ops->cycle_energy NULL (energies NaN). */
+ * stretch-like state), quad_atol_scale[i] 0 (atol_scale's), ops->cycle_energy
+ * NULL (energies NaN). */
 typedef struct vsc_system {
   const vsc_system_ops *ops;
   void *ctx;
@@ -90,6 +91,8 @@ typedef struct vsc_system {
   int n_events;  /* 2, 3 with VSC_EVENT_DFILM, 4 with VSC_EVENT_WRINKLE (circular) */
   double atol_scale[VSC_MAX_STATES]; /* absolute tolerance of y[i] = solver.atol * atol_scale[i];
                                         states beyond VSC_MAX_STATES (large systems) use 1 */
+  double quad_atol_scale[VSC_MAX_QUAD]; /* absolute tolerance scale of quadrature i (state n - n_quad + i)
+                                           when > 0, overriding atol_scale (large systems set this) */
   int n_hist;    /* history columns provided by history_row */
   const char *const *hist_names; /* n_hist names with units */
   long *newton_iters; /* counter the system increments, may be NULL */

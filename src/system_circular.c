@@ -1,5 +1,12 @@
 /* Binding of the circular actuator (circular.c) to the integrator's system
- * interface. */
+ * interface.
+ *
+ * Energy accounting (optional; docs/energy.md, docs/circular.md), per unit
+ * reference volume of the electroded disc (pi A^2 H0): with E the elastic
+ * energy and C(r) the capacitance of the discretised membrane, equilibrium
+ * at the interior nodes (the centre and the ring are fixed) gives
+ *   V dQ = dF + D dt,  F = E + C V^2 / 2,  D = -dE/dxi . dxi/dt >= 0,
+ * exactly for the discrete model; the ring does no work. */
 #include "system_circular.h"
 
 #include <math.h>
@@ -12,6 +19,9 @@
  * like the square root of the distance to a fold, and the root finder
  * brackets the fold tightly before it reports it. */
 #define FOLD_MARGIN 1e-3
+
+/* quadrature slots after the model state */
+enum { Q_ELEC = 0, Q_DISS = 1, N_QUAD = 2 };
 
 int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq) {
   const int n1 = cs->m->ne + 1;
@@ -37,7 +47,11 @@ static int c_initial(void *ctx, double *y) {
   for (int i = 0; i < n; i++) {
     y[i] = cs->m->lp;
   }
+  for (int i = 0; i < cs->nq; i++) {
+    y[n + i] = 0.0;
+  }
   vsc_circ_uniform(cs->m, cs->hint);
+  vsc_circ_uniform(cs->m, cs->r_cycle);
   cs->last_margin = 1.0;
   return 0;
 }
@@ -55,17 +69,40 @@ static int c_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
   if (vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq) != 0) {
     r = cs->hint;
   }
-  (void)dvdt;
   const int stride = 2 * m->nb;
+  if (cs->nq == 0) {
+    for (int e = 0; e < m->ne; e++) {
+      double l1;
+      double l2;
+      vsc_circ_stretches(m, r, e, &l1, &l2);
+      if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL,
+                         NULL) != 0) {
+        return 1;
+      }
+    }
+    return 0;
+  }
+  double diss = 0.0;
+  double area = 0.0; /* sum over the disc of weight x l1^2 l2^2 */
   for (int e = 0; e < m->ne; e++) {
     double l1;
     double l2;
+    double de = 0.0;
     vsc_circ_stretches(m, r, e, &l1, &l2);
-    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL) !=
-        0) {
+    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL,
+                       &de) != 0) {
       return 1;
     }
+    const double om = vsc_circ_weight(m, e);
+    diss += om * de;
+    if (e < m->ne_disc) {
+      area += om * l1 * l1 * l2 * l2;
+    }
   }
+  const int iq = vsc_circ_n_state(m);
+  /* q dV/dt, q = c V area: the electrical work follows by parts */
+  ydot[iq + Q_ELEC] = m->c_F_per_m3 * voltage_V * area * dvdt;
+  ydot[iq + Q_DISS] = diss;
   return 0;
 }
 
@@ -102,7 +139,7 @@ static int c_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
     double l2;
     double ds[2];
     vsc_circ_stretches(m, cs->r, e, &l1, &l2);
-    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, dvdt, cs->rate, ds) != 0) {
+    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, dvdt, cs->rate, ds, NULL) != 0) {
       return -1;
     }
     const double rr = m->rm[e];
@@ -222,6 +259,54 @@ static int c_locate(void *ctx, int event, double voltage_V, const double *y, vsc
   return 0;
 }
 
+/* Free energy and charge at (y, V), solved from the warm start in
+ * cs->r_cycle, which receives the solution. Leaves cs->hint alone: the
+ * integration continues from exactly where it was. */
+static int stored_at(vsc_circ_sys *cs, const double *y, double voltage_V, double *f, double *q) {
+  vsc_circ_eq eq;
+  const int rc = vsc_circ_equilibrium(cs->m, y, voltage_V, cs->r_cycle, &eq);
+  cs->newton += eq.iters;
+  if (rc != 0) {
+    return -1;
+  }
+  return vsc_circ_stored(cs->m, cs->r_cycle, y, voltage_V, f, q);
+}
+
+static int c_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
+                          const double *y1, const double *quad, vsc_cycle *cy) {
+  (void)lam0;
+  (void)lam1;
+  vsc_circ_sys *cs = ctx;
+  double f0;
+  double q0;
+  double f1;
+  double q1;
+  /* r_cycle holds the equilibrium at the end of the last cycle, which is
+   * this one's start: one Newton iteration for y0, a warm start for y1. */
+  if (stored_at(cs, y0, v0, &f0, &q0) != 0 || stored_at(cs, y1, v1, &f1, &q1) != 0) {
+    return -1;
+  }
+  cy->stored_energy_change_J_per_m3 = f1 - f0;
+  cy->mechanical_work_J_per_m3 = 0.0; /* the ring is fixed: it does no work */
+  cy->dissipation_J_per_m3 = quad[Q_DISS];
+  /* integral of V dq = [V q] - integral of q dV */
+  cy->electrical_work_J_per_m3 = v1 * q1 - v0 * q0 - quad[Q_ELEC];
+  cy->resistor_heat_J_per_m3 = 0.0;
+  return 0;
+}
+
+static const vsc_system_ops circ_ops_energy = {
+    .initial = c_initial,
+    .rhs = c_rhs,
+    .jac = NULL,
+    .events = c_events,
+    .observe = c_observe,
+    .history_row = c_history_row,
+    .cycle_energy = c_cycle_energy,
+    .locate = c_locate,
+    .profile = c_profile,
+};
+
 static const vsc_system_ops circ_ops = {
     .initial = c_initial,
     .rhs = c_rhs,
@@ -229,7 +314,7 @@ static const vsc_system_ops circ_ops = {
     .events = c_events,
     .observe = c_observe,
     .history_row = c_history_row,
-    .cycle_energy = NULL, /* energy accounting: homogeneous model only */
+    .cycle_energy = NULL, /* energy accounting off: NaN energies, no quadratures */
     .locate = c_locate,
     .profile = c_profile,
 };
@@ -241,6 +326,7 @@ void vsc_circ_system_free(vsc_circ_sys *cs) {
   vsc_circ_free(cs->m);
   free(cs->hint);
   free(cs->r);
+  free(cs->r_cycle);
   free(cs->q);
   free(cs->rate);
   free(cs->names);
@@ -248,7 +334,7 @@ void vsc_circ_system_free(vsc_circ_sys *cs) {
   memset(cs, 0, sizeof *cs);
 }
 
-int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vsc_error *err) {
+int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys, vsc_error *err) {
   memset(cs, 0, sizeof *cs);
   int rc = vsc_circ_alloc(cfg, &cs->m, err);
   if (rc != VSC_OK) {
@@ -260,11 +346,12 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vs
   const int n_prof = 6 + 2 * nb;
   cs->hint = malloc((size_t)(m->ne + 1) * sizeof *cs->hint);
   cs->r = malloc((size_t)(m->ne + 1) * sizeof *cs->r);
+  cs->r_cycle = malloc((size_t)(m->ne + 1) * sizeof *cs->r_cycle);
   cs->q = malloc((size_t)m->ne * sizeof *cs->q);
   cs->rate = malloc((size_t)(2 * nb + 1) * sizeof *cs->rate);
   cs->names = calloc((size_t)(n_hist + n_prof), sizeof *cs->names);
   cs->name_ptr = calloc((size_t)(n_hist + n_prof), sizeof *cs->name_ptr);
-  if (!cs->hint || !cs->r || !cs->q || !cs->rate || !cs->names || !cs->name_ptr) {
+  if (!cs->hint || !cs->r || !cs->r_cycle || !cs->q || !cs->rate || !cs->names || !cs->name_ptr) {
     vsc_circ_system_free(cs);
     if (err) {
       err->status = VSC_ENOMEM;
@@ -273,7 +360,9 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vs
     return VSC_ENOMEM;
   }
   vsc_circ_uniform(m, cs->hint);
+  vsc_circ_uniform(m, cs->r_cycle);
   cs->last_margin = 1.0;
+  cs->nq = energy ? N_QUAD : 0;
   /* history: as the homogeneous model */
   snprintf(cs->names[0], sizeof cs->names[0], "stretch");
   for (int b = 0; b < nb; b++) {
@@ -295,10 +384,13 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vs
   for (int j = 0; j < n_hist + n_prof; j++) {
     cs->name_ptr[j] = cs->names[j];
   }
-  sys->ops = &circ_ops;
+  sys->ops = energy ? &circ_ops_energy : &circ_ops;
   sys->ctx = cs;
-  sys->n = vsc_circ_n_state(m);
-  sys->n_quad = 0;
+  sys->n = vsc_circ_n_state(m) + cs->nq;
+  sys->n_quad = cs->nq;
+  for (int i = 0; i < cs->nq; i++) {
+    sys->quad_atol_scale[i] = m->mu_ref_Pa; /* energies in units of the modulus, as the homogeneous model */
+  }
   sys->n_events = VSC_MAX_EVENTS; /* margin, strain maxima, (film: inert), wrinkling */
   sys->n_hist = n_hist;
   sys->hist_names = cs->name_ptr;

@@ -13,6 +13,8 @@ typedef struct vsc_circ_sys {
   vsc_circ *m;
   double *hint;  /* last converged nodal radii (ne + 1): warm start, never the answer */
   double *r;     /* nodal radii of the evaluation in progress (ne + 1) */
+  double *r_cycle; /* equilibrium radii at the last cycle end (ne + 1): warm start of the energy balance */
+  int nq;        /* quadratures (0: energy accounting off, 2: on) */
   double *q;     /* scratch, ne values */
   double *rate;  /* scratch, 2 nb values */
   double last_margin; /* Hessian margin of the last converged solve */
@@ -22,9 +24,11 @@ typedef struct vsc_circ_sys {
   const char **name_ptr;
 } vsc_circ_sys;
 
-/* Build for a validated configuration with shape = circular. Returns
- * VSC_OK or VSC_ENOMEM. Free with vsc_circ_system_free. */
-int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, vsc_system *sys, vsc_error *err);
+/* Build for a validated configuration with shape = circular; energy != 0
+ * adds the energy accounting (two quadratures after the viscous state, and
+ * cycle_energy). Returns VSC_OK or VSC_ENOMEM. Free with
+ * vsc_circ_system_free. */
+int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys, vsc_error *err);
 void vsc_circ_system_free(vsc_circ_sys *cs);
 
 /* Equilibrium nodal radii (ne + 1 values into r) at state y and voltage V.

@@ -145,7 +145,7 @@ static void test_centre_rates(void) {
   seed_circular(&c, VSC_SEED_HYDROGEL, 20);
   vsc_circ_sys cs;
   vsc_system sys;
-  CHECK(vsc_circ_system(&cs, &c, &sys, NULL) == VSC_OK);
+  CHECK(vsc_circ_system(&cs, &c, 0, &sys, NULL) == VSC_OK);
   double *y = malloc((size_t)sys.n * sizeof *y);
   double *yd = malloc((size_t)sys.n * sizeof *yd);
   sys.ops->initial(sys.ctx, y);
