@@ -6,7 +6,8 @@
  * (second order: docs/circular.md), so the timing is of a mesh converged
  * to the stated accuracy. Geometry: electrode radius 10 mm, ring 30 mm in
  * the prestretched state (the project's assumption). One JSON line per
- * measurement. */
+ * measurement. The energy cases add the energy accounting
+ * (vsc_run_options.compute_energy, as `viscodea run` does). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -46,7 +47,7 @@ static double last_strain(int elements, int cycles) {
   return s;
 }
 
-static void bench(const char *name, int elements, int steady, int profiles) {
+static void bench(const char *name, int elements, int steady, int profiles, int energy) {
   vsc_config c;
   seed(&c, elements);
   vsc_run_options o;
@@ -54,6 +55,7 @@ static void bench(const char *name, int elements, int steady, int profiles) {
   o.record_history = 0;
   o.compute_steady = steady;
   o.record_profiles = profiles;
+  o.compute_energy = energy;
   double best = 1e30;
   vsc_stats st;
   memset(&st, 0, sizeof st);
@@ -73,9 +75,9 @@ static void bench(const char *name, int elements, int steady, int profiles) {
     const double dt = (now_s() - t0) / reps;
     best = dt < best ? dt : best;
   }
-  printf("{\"impl\":\"c\",\"case\":\"%s\",\"elements\":%d,\"steady\":%s,\"profiles\":%s,\"seconds\":%.6g,"
+  printf("{\"impl\":\"c\",\"case\":\"%s\",\"elements\":%d,\"steady\":%s,\"profiles\":%s,\"energy\":%s,\"seconds\":%.6g,"
          "\"steps\":%ld,\"rhs_evals\":%ld,\"root_evals\":%ld,\"newton_iters\":%ld}\n",
-         name, elements, steady ? "true" : "false", profiles ? "true" : "false", best, st.steps, st.rhs_evals,
+         name, elements, steady ? "true" : "false", profiles ? "true" : "false", energy ? "true" : "false", best, st.steps, st.rhs_evals,
          st.root_evals, st.newton_iters);
 }
 
@@ -87,8 +89,10 @@ int main(void) {
   printf("{\"case\":\"circular-carbon-grease-4kV\",\"cycle30_max_strain_default_mesh\":%.10f,"
          "\"richardson_limit\":%.10f,\"mesh_error\":%.3g}\n",
          s_def, limit, s_def - limit);
-  bench("circular-carbon-grease-4kV", 0, 0, 0);
-  bench("circular-carbon-grease-4kV", 0, 0, 1);
-  bench("circular-carbon-grease-4kV", 0, 1, 1);
+  bench("circular-carbon-grease-4kV", 0, 0, 0, 0);
+  bench("circular-carbon-grease-4kV", 0, 0, 1, 0);
+  bench("circular-carbon-grease-4kV", 0, 1, 1, 0);
+  bench("circular-carbon-grease-4kV", 0, 0, 0, 1);
+  bench("circular-carbon-grease-4kV", 0, 1, 1, 1);
   return 0;
 }
