@@ -84,12 +84,17 @@ static void strain_line(FILE *out, const char *label, double v, const char *note
   }
 }
 
-/* "123.456 J/m^3 (1.23e-03 J)" with the joules when the volume is known. */
-static void energy_line(FILE *out, const char *label, double v, double volume_m3) {
+/* "123.456 J/m^3 (1.23e-03 J)" with the joules when the volume is known.
+ * The energies are per unit reference volume of the electroded elastomer;
+ * for shape = circular they are integrals over the whole membrane (disc
+ * and passive annulus) divided by that volume, so the product is the
+ * whole membrane's joules. */
+static void energy_line(FILE *out, const char *label, double v, double volume_m3, int circular) {
   if (!isfinite(v)) {
     fprintf(out, "  %-26s %10s\n", label, "n/a");
   } else if (isfinite(volume_m3)) {
-    fprintf(out, "  %-26s %10.4f J/m^3 (%.4e J for the electroded elastomer)\n", label, v, v * volume_m3);
+    fprintf(out, "  %-26s %10.4f J/m^3 (%.4e J for the %s)\n", label, v, v * volume_m3,
+            circular ? "whole membrane" : "electroded elastomer");
   } else {
     fprintf(out, "  %-26s %10.4f J/m^3\n", label, v);
   }
@@ -100,17 +105,18 @@ static void energy(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   const vsc_steady *st = vsc_result_steady(res);
   const int n = vsc_result_n_cycles(res);
   const double vol = vsc_config_active_volume_m3(cfg);
+  const int circ = cfg->geometry.shape == VSC_SHAPE_CIRCULAR;
   if (st->found) {
-    energy_line(out, "heat per cycle (steady)", st->dissipation_J_per_m3, vol);
+    energy_line(out, "heat per cycle (steady)", st->dissipation_J_per_m3, vol, circ);
     if (cfg->circuit.resistance_ohm > 0.0) {
-      energy_line(out, "resistor heat (steady)", st->resistor_heat_J_per_m3, vol);
+      energy_line(out, "resistor heat (steady)", st->resistor_heat_J_per_m3, vol, circ);
       fprintf(out, "  %-26s %10.3f V\n", "film peak voltage (steady)", st->film_peak_V);
     }
   } else if (n > 0) {
     const vsc_cycle *c = vsc_result_cycle(res, n - 1);
-    energy_line(out, "heat in the last cycle", c->dissipation_J_per_m3, vol);
+    energy_line(out, "heat in the last cycle", c->dissipation_J_per_m3, vol, circ);
     if (cfg->circuit.resistance_ohm > 0.0) {
-      energy_line(out, "resistor heat, last cycle", c->resistor_heat_J_per_m3, vol);
+      energy_line(out, "resistor heat, last cycle", c->resistor_heat_J_per_m3, vol, circ);
       fprintf(out, "  %-26s %10.3f V\n", "film peak, last cycle", c->film_peak_V);
     }
   }
