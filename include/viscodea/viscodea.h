@@ -264,8 +264,9 @@ VSC_API int vsc_config_run_span(const vsc_config *cfg, double *end_s, int *cycle
 
 /** Reference (unstretched) volume of the electroded elastomer,
  *  pi (electrode_radius / lambda_p)^2 H0, m^3: multiply a J/m^3 energy by it
- *  for joules of the whole actuator. NaN when geometry.electrode_radius is
- *  unset. */
+ *  for joules of the whole actuator (shape = circular: of the whole
+ *  membrane, disc and passive annulus, whose energies are normalised by
+ *  this volume). NaN when geometry.electrode_radius is unset. */
 VSC_API double vsc_config_active_volume_m3(const vsc_config *cfg);
 
 /** Cauchy stress of the prestretch, sigma_p = sigma_alpha(lambda_p), Pa. */
@@ -282,9 +283,9 @@ typedef struct vsc_run_options {
   int compute_energy; /**< energy accounting per cycle (default 0): electrical work, dissipation,
                            mechanical work, stored-energy change, resistor heat (docs/energy.md).
                            It integrates them under error control, which takes ~1.75x the CVODE
-                           steps of the seed case; with 0 those fields are NaN and the run is
-                           exactly the one without them (what fits and sweeps want).
-                           Homogeneous model only (shape = circular: the fields stay NaN). */
+                           steps of the seed case (1.6x for shape = circular); with 0 those
+                           fields are NaN and the run is exactly the one without them (what
+                           fits and sweeps want). Both shapes (circular: docs/circular.md). */
   /** Optional output times, s (default NULL): strictly increasing, within
    *  [0, cycles * period]. The integrator stops at each one (the solution
    *  there is CVODE's, not an interpolation of the history), and the rows
@@ -311,10 +312,15 @@ typedef struct vsc_cycle {
   /* Energy over the cycle per unit reference (unstretched) volume of
    * elastomer, J/m^3. They balance:
    *   electrical_work + mechanical_work = stored_energy_change + dissipation
-   * (docs/energy.md). NaN when the model does not account energy. */
+   * (docs/energy.md). NaN when energy is not accounted (compute_energy 0).
+   * shape = circular: integrals over the whole membrane divided by the
+   * reference volume of the electroded disc (vsc_config_active_volume_m3),
+   * q = eps V lambda1^2 lambda2^2 / H0^2 on the disc, the 2-D dashpot
+   * dissipation, no mechanical work (the ring is fixed). */
   double electrical_work_J_per_m3;  /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
   double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt */
-  double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda */
+  double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda;
+                                         0 for shape = circular */
   double stored_energy_change_J_per_m3; /**< change of springs + hydrogel + electrostatic energy */
   double resistor_heat_J_per_m3;    /**< heat in the series resistance, integral of (V - V_film)^2 / R dt,
                                          per unit reference volume of the electroded elastomer; 0 for R = 0 */

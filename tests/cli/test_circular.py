@@ -71,3 +71,27 @@ def test_circular_with_resistance_is_refused():
     proc = run("run", CARBON, *sets(*CIRCULAR, "circuit.resistance=1e9"))
     assert proc.returncode == 1
     assert "circuit.resistance" in proc.stderr
+
+
+def test_energy_per_cycle_balances_and_joules_are_reported(circular):
+    """`run` accounts energy for the circular membrane too: numbers, not
+    null; they balance (the ring does no work) to the default tolerance's
+    accuracy, and the report gives the whole membrane's joules."""
+    doc, _ = circular
+    for c in doc["cycles"]:
+        we, df, d = c["electrical_work"], c["stored_energy_change"], c["dissipation"]
+        assert c["mechanical_work"] == 0
+        assert d > 0
+        assert abs(we - df - d) <= 1e-5 * max(abs(we), abs(df), d)
+    st = doc["steady"]
+    assert st["found"]
+    assert st["electrical_work"] == pytest.approx(st["dissipation"], rel=1e-5)
+    vol = doc["active_volume_m3"]
+    assert vol == pytest.approx(3.141592653589793 * (0.01 / doc["parameters"]["elastomer"]["prestretch"]) ** 2
+                                * doc["parameters"]["elastomer"]["thickness"], rel=1e-12)
+    proc = run("run", CARBON, *sets(*CIRCULAR, "voltage.cycles=3", "geometry.elements=20"))
+    assert proc.returncode == 0, proc.stderr
+    line = [l for l in proc.stdout.splitlines() if "heat per cycle (steady)" in l][0]
+    assert "J for the whole membrane" in line
+    joules = float(line.split("J/m^3 (")[1].split()[0])
+    assert joules == pytest.approx(st["dissipation"] * vol, rel=1e-4)
