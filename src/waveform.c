@@ -223,8 +223,15 @@ static int csv_pieces(vsc_waveform *w, const trace *tr, vsc_error *err) {
                per);
       return bad(err, "voltage.period", msg);
     }
-    if (k > 1e8) {
-      return bad(err, "voltage.period", "voltage.period: more than 1e8 cycles in the trace");
+    /* The pieces are stored for every cycle (~50 bytes each): 1e8 cycles
+     * cut from a two-row trace took 5 GB before a step was made. A run of
+     * more than 1e6 cycles (at least two pieces and some steps each) cannot
+     * finish within the default step limit anyway. */
+    if (k > 1e6) {
+      char msg[240];
+      snprintf(msg, sizeof msg, "voltage.period = %g s cuts the %g s trace into %.3g cycles; at most 1e6", per,
+               dur, k);
+      return bad(err, "voltage.period", msg);
     }
     n_cycles = (int)k;
   }

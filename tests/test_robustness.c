@@ -15,9 +15,12 @@
  *   10 branches             10 identical branches of mu/10 = one branch
  *   step limit              solver.max_steps exceeded: VSC_ESOLVER, no result
  */
+#define _XOPEN_SOURCE 700 /* mkstemp, fdopen, unlink */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "viscodea/viscodea.h"
 #include "vtest.h"
@@ -266,6 +269,39 @@ static void test_step_limit_with_many_events(void) {
     CHECK(vsc_result_stats(r)->steps <= 2 * c.solver.max_steps);
   }
   vsc_result_free(r);
+}
+
+static void test_trace_cut_into_too_many_cycles(void) {
+  /* Found by fuzz_trace (tests/fuzz/regressions/trace/): a two-row trace
+   * cut by voltage.period into millions of cycles stored a piece per cycle
+   * before the first step (a 44-byte file took 2 GB; up to 1e8 cycles, 5 GB,
+   * were accepted). Now more than 1e6 cycles is refused, naming the key. */
+  char path[] = "/tmp/viscodea-robustness-XXXXXX";
+  const int fd = mkstemp(path);
+  CHECK(fd >= 0);
+  if (fd < 0) {
+    return;
+  }
+  FILE *fp = fdopen(fd, "w");
+  fputs("time,voltage\n0,0\n2e6,100\n", fp);
+  fclose(fp);
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.waveform = VSC_WAVE_CSV;
+  snprintf(c.voltage.file, sizeof c.voltage.file, "%s", path);
+  c.voltage.period_s = 1.0; /* 2e6 cycles */
+  c.solver.max_steps = 1000;
+  int rc = 0;
+  vsc_error err;
+  vsc_result *r = run(&c, &rc, &err);
+  CHECK(rc == VSC_EINVAL);
+  CHECK(strcmp(err.key, "voltage.period") == 0);
+  vsc_result_free(r);
+  c.voltage.period_s = 4.0; /* 5e5 cycles: accepted, and the step limit ends the run */
+  r = run(&c, &rc, &err);
+  CHECK(rc == VSC_ESOLVER);
+  vsc_result_free(r);
+  unlink(path);
 }
 
 /* The tau -> infinity limit cycle, computed here: with the dashpot frozen
@@ -645,6 +681,7 @@ int main(void) {
   test_stiff_adams_hits_step_limit();
   test_step_limit_whole_run();
   test_step_limit_with_many_events();
+  test_trace_cut_into_too_many_cycles();
   test_tau_huge();
   test_jlim_near_prestretch_invariant();
   test_peak_zero();
