@@ -23,6 +23,7 @@ add_executable(viscodea_cli
   overrides.c
   plot.c
   report.c
+  args.c
   ${VISCODEA_CLI_COMMANDS})
 # The library target is already called viscodea; the program keeps the name.
 set_target_properties(viscodea_cli PROPERTIES

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "atomic_file.h"
+#include "args.h"
 #include "cli.h"
 #include "config_file.h"
 #include "fit_cli.h"
@@ -152,24 +153,6 @@ void cli_help_fit(FILE *out) {
 
 /* ---- arguments ------------------------------------------------------------- */
 
-static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
-  const char *arg = argv[*i];
-  const size_t len = strlen(name);
-  if (strncmp(arg, name, len) != 0) {
-    return NULL;
-  }
-  if (arg[len] == '=' && name[1] == '-') {
-    return arg + len + 1;
-  }
-  if (arg[len] != '\0') {
-    return NULL;
-  }
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  return argv[++*i];
-}
 
 static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
   errno = 0;
@@ -229,33 +212,33 @@ static int parse_args(int argc, char **argv, fit_args *a) {
       a->quiet = 1;
     } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
       a->help = 1;
-    } else if ((v = option_value(argc, argv, &i, "--free", &missing)) != NULL) {
+    } else if ((v = cli_option_value(argc, argv, &i, "--free", &missing)) != NULL) {
       a->frees[a->n_frees++] = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--bound", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--bound", &missing)) != NULL) {
       a->bounds[a->n_bounds++] = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--linear", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--linear", &missing)) != NULL) {
       a->linears[a->n_linears++] = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--set", &missing)) != NULL) {
       a->sets[a->n_sets++] = v;
-    } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
-                            (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
+    } else if (!missing && ((v = cli_option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+                            (!missing && (v = cli_option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
       a->output = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
       a->plot = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--residuals", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--residuals", &missing)) != NULL) {
       a->residuals = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--starts", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--starts", &missing)) != NULL) {
       rc = parse_long("--starts", v, 1, 10000, &l);
       a->prm.starts = (int)l;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--seed", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--seed", &missing)) != NULL) {
       rc = parse_long("--seed", v, 0, 2147483647L, &l);
       a->prm.seed = (unsigned long)l;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--max-iter", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--max-iter", &missing)) != NULL) {
       rc = parse_long("--max-iter", v, 1, 100000, &l);
       a->prm.max_iterations = (int)l;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--xtol", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--xtol", &missing)) != NULL) {
       rc = parse_real("--xtol", v, &a->prm.xtol);
-    } else if (!missing && (v = option_value(argc, argv, &i, "--gtol", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--gtol", &missing)) != NULL) {
       rc = parse_real("--gtol", v, &a->prm.gtol);
     } else if (missing) {
       cli_errorf("fit: option '%s' needs a value; see 'viscodea fit --help'", arg);
@@ -514,14 +497,6 @@ static int on_dataset_entry(void *user, const char *section, const char *key, co
   return 0;
 }
 
-static void print_diagnostic(const char *path, const char *msg) {
-  const size_t len = strlen(path);
-  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
-    fprintf(stderr, "%s\n", msg);
-  } else {
-    cli_errorf("%s", msg);
-  }
-}
 
 /* path relative to the configuration's folder unless absolute. */
 static char *resolve(const char *config, const char *file) {
@@ -541,23 +516,13 @@ static char *resolve(const char *config, const char *file) {
 static int load_config(fit_state *s) {
   char msg[CLI_MSG_MAX];
   const cli_config_extra extra = {DATASET_PREFIX, on_dataset_entry, s};
-  int rc = cli_config_load_ex(s->a.config, &s->base, &s->org, &extra, msg, sizeof msg);
-  for (int i = 0; i < s->a.n_sets && rc == CLI_EXIT_OK; i++) {
-    rc = cli_override_apply(&s->base, &s->org, s->a.sets[i], msg, sizeof msg);
-  }
-  vsc_error err;
-  memset(&err, 0, sizeof err);
-  if (rc == CLI_EXIT_OK && vsc_config_validate(&s->base, &err) != VSC_OK) {
-    cli_origins_explain(&s->org, &err, msg, sizeof msg);
-    rc = CLI_EXIT_USAGE;
-  }
+  int rc = cli_load_config(s->a.config, &extra, s->a.sets, s->a.n_sets, 1, &s->base, &s->org);
   if (rc != CLI_EXIT_OK) {
-    print_diagnostic(s->a.config, msg);
     return rc;
   }
   if ((rc = cli_fit_slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg,
                           sizeof msg)) != 0) {
-    print_diagnostic(s->a.config, msg);
+    cli_print_diagnostic(s->a.config, msg);
     return rc;
   }
   return CLI_EXIT_OK;

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "args.h"
 #include "cli.h"
 #include "config_file.h"
 #include "csv_out.h"
@@ -86,26 +87,6 @@ void cli_help_run(FILE *out) {
         out);
 }
 
-/* The value of an option given as "--opt VALUE" or "--opt=VALUE"; NULL
- * when argv[*i] is not that option. */
-static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
-  const char *arg = argv[*i];
-  const size_t len = strlen(name);
-  if (strncmp(arg, name, len) != 0) {
-    return NULL;
-  }
-  if (arg[len] == '=' && name[1] == '-') {
-    return arg + len + 1;
-  }
-  if (arg[len] != '\0') {
-    return NULL;
-  }
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  return argv[++*i];
-}
 
 static int parse_args(int argc, char **argv, run_args *a) {
   memset(a, 0, sizeof *a);
@@ -131,18 +112,18 @@ static int parse_args(int argc, char **argv, run_args *a) {
       a->json = 1;
     } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
       a->help = 1;
-    } else if ((v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+    } else if ((v = cli_option_value(argc, argv, &i, "--set", &missing)) != NULL) {
       a->sets[a->n_sets++] = v;
-    } else if ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
-               (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL)) {
+    } else if ((v = cli_option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+               (!missing && (v = cli_option_value(argc, argv, &i, "--output", &missing)) != NULL)) {
       a->history = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--cycles-csv", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--cycles-csv", &missing)) != NULL) {
       a->cycles_csv = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
       a->plot = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--data", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--data", &missing)) != NULL) {
       a->data = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--profiles", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--profiles", &missing)) != NULL) {
       a->profiles = v;
     } else if (missing) {
       cli_errorf("run: option '%s' needs a value; see 'viscodea run --help'", arg);
@@ -167,38 +148,7 @@ static int parse_args(int argc, char **argv, run_args *a) {
   return CLI_EXIT_OK;
 }
 
-/* A message that begins with the file's name is located (FILE:LINE: ...)
- * and printed as is, as compilers do; any other gets the program's name. */
-static void print_diagnostic(const char *path, const char *msg) {
-  const size_t len = strlen(path);
-  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
-    fprintf(stderr, "%s\n", msg);
-  } else {
-    cli_errorf("%s", msg);
-  }
-}
 
-/* Reads the file, applies the overrides, validates. */
-static int load_config(const run_args *a, vsc_config *cfg, cli_origins *org) {
-  char msg[CLI_MSG_MAX];
-  int rc = cli_config_load(a->config, cfg, org, msg, sizeof msg);
-  for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
-    rc = cli_override_apply(cfg, org, a->sets[i], msg, sizeof msg);
-  }
-  if (rc == CLI_EXIT_OK) {
-    rc = cli_config_resolve_paths(a->config, cfg, org, msg, sizeof msg);
-  }
-  vsc_error err;
-  memset(&err, 0, sizeof err);
-  if (rc == CLI_EXIT_OK && vsc_config_validate(cfg, &err) != VSC_OK) {
-    cli_origins_explain(org, &err, msg, sizeof msg);
-    rc = CLI_EXIT_USAGE;
-  }
-  if (rc != CLI_EXIT_OK) {
-    print_diagnostic(a->config, msg);
-  }
-  return rc;
-}
 
 static int check_outputs(const run_args *a) {
   char msg[CLI_MSG_MAX];
@@ -395,7 +345,7 @@ int cli_cmd_run(int argc, char **argv) {
   }
   vsc_config cfg;
   cli_origins org;
-  rc = load_config(&a, &cfg, &org);
+  rc = cli_load_config(a.config, NULL, a.sets, a.n_sets, 1, &cfg, &org);
   if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
     cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
                "e.g. --set geometry.shape=circular");
@@ -409,7 +359,7 @@ int cli_cmd_run(int argc, char **argv) {
     char msg[CLI_MSG_MAX];
     rc = cli_measured_load(a.data, &measured, msg, sizeof msg);
     if (rc != CLI_EXIT_OK) {
-      print_diagnostic(a.data, msg);
+      cli_print_diagnostic(a.data, msg);
     }
   }
   vsc_result *res = NULL;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "args.h"
 #include "cli.h"
 #include "config_file.h"
 #include "overrides.h"
@@ -60,24 +61,6 @@ typedef struct stab_args {
   const char *plot;
 } stab_args;
 
-static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
-  const char *arg = argv[*i];
-  const size_t len = strlen(name);
-  if (strncmp(arg, name, len) != 0) {
-    return NULL;
-  }
-  if (arg[len] == '=' && name[1] == '-') {
-    return arg + len + 1;
-  }
-  if (arg[len] != '\0') {
-    return NULL;
-  }
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  return argv[++*i];
-}
 
 static int parse_args(int argc, char **argv, stab_args *a) {
   memset(a, 0, sizeof *a);
@@ -102,14 +85,14 @@ static int parse_args(int argc, char **argv, stab_args *a) {
       options_done = 1;
     } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
       a->help = 1;
-    } else if ((v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+    } else if ((v = cli_option_value(argc, argv, &i, "--set", &missing)) != NULL) {
       a->sets[a->n_sets++] = v;
-    } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
-                            (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
+    } else if (!missing && ((v = cli_option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+                            (!missing && (v = cli_option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
       a->csv = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--plot", &missing)) != NULL) {
       a->plot = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--points", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--points", &missing)) != NULL) {
       char *end = NULL;
       a->points = strtol(v, &end, 10);
       if (end == v || *end != '\0' || a->points < 2 || a->points > 10000000L) {
@@ -143,35 +126,7 @@ static int parse_args(int argc, char **argv, stab_args *a) {
   return CLI_EXIT_OK;
 }
 
-static void print_diagnostic(const char *path, const char *msg) {
-  const size_t len = strlen(path);
-  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
-    fprintf(stderr, "%s\n", msg);
-  } else {
-    cli_errorf("%s", msg);
-  }
-}
 
-static int load_config(const stab_args *a, vsc_config *cfg, cli_origins *org) {
-  char msg[CLI_MSG_MAX];
-  int rc = cli_config_load(a->config, cfg, org, msg, sizeof msg);
-  for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
-    rc = cli_override_apply(cfg, org, a->sets[i], msg, sizeof msg);
-  }
-  if (rc == CLI_EXIT_OK) {
-    rc = cli_config_resolve_paths(a->config, cfg, org, msg, sizeof msg);
-  }
-  vsc_error err;
-  memset(&err, 0, sizeof err);
-  if (rc == CLI_EXIT_OK && vsc_config_validate(cfg, &err) != VSC_OK) {
-    cli_origins_explain(org, &err, msg, sizeof msg);
-    rc = CLI_EXIT_USAGE;
-  }
-  if (rc != CLI_EXIT_OK) {
-    print_diagnostic(a->config, msg);
-  }
-  return rc;
-}
 
 static int write_csv(FILE *fp, const void *ctx) { return stab_write_csv(fp, ctx); }
 
@@ -206,7 +161,7 @@ int cli_cmd_stability(int argc, char **argv) {
   }
   vsc_config cfg;
   cli_origins org;
-  rc = load_config(&a, &cfg, &org);
+  rc = cli_load_config(a.config, NULL, a.sets, a.n_sets, 1, &cfg, &org);
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);
   }

@@ -18,6 +18,7 @@
 #endif
 
 #include "atomic_file.h"
+#include "args.h"
 #include "cli.h"
 #include "config_file.h"
 #include "overrides.h"
@@ -89,24 +90,6 @@ typedef struct sweep_args {
   const char *output;
 } sweep_args;
 
-static const char *option_value(int argc, char **argv, int *i, const char *name, int *missing) {
-  const char *arg = argv[*i];
-  const size_t len = strlen(name);
-  if (strncmp(arg, name, len) != 0) {
-    return NULL;
-  }
-  if (arg[len] == '=' && name[1] == '-') {
-    return arg + len + 1;
-  }
-  if (arg[len] != '\0') {
-    return NULL;
-  }
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  return argv[++*i];
-}
 
 static int parse_threads(const char *text, int *n) {
   char *end = NULL;
@@ -142,26 +125,26 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
       options_done = 1;
     } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
       a->help = 1;
-    } else if ((v = option_value(argc, argv, &i, "--vary", &missing)) != NULL) {
+    } else if ((v = cli_option_value(argc, argv, &i, "--vary", &missing)) != NULL) {
       a->varies[a->n_varies++] = v;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--set", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--set", &missing)) != NULL) {
       a->sets[a->n_sets++] = v;
-    } else if (!missing && ((v = option_value(argc, argv, &i, "-j", &missing)) != NULL ||
-                            (!missing && (v = option_value(argc, argv, &i, "--threads", &missing)) != NULL))) {
+    } else if (!missing && ((v = cli_option_value(argc, argv, &i, "-j", &missing)) != NULL ||
+                            (!missing && (v = cli_option_value(argc, argv, &i, "--threads", &missing)) != NULL))) {
       if (parse_threads(v, &a->threads) != CLI_EXIT_OK) {
         return CLI_EXIT_USAGE;
       }
     } else if (strcmp(arg, "--energy") == 0) {
       a->energy = 1;
-    } else if (!missing && (v = option_value(argc, argv, &i, "--chunk", &missing)) != NULL) {
+    } else if (!missing && (v = cli_option_value(argc, argv, &i, "--chunk", &missing)) != NULL) {
       char *end = NULL;
       a->chunk = strtol(v, &end, 10);
       if (end == v || *end != '\0' || a->chunk < 1 || a->chunk > 100000000L) {
         cli_errorf("sweep: --chunk %s: expected a whole number of cases from 1 to 100000000", v);
         return CLI_EXIT_USAGE;
       }
-    } else if (!missing && ((v = option_value(argc, argv, &i, "-o", &missing)) != NULL ||
-                            (!missing && (v = option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
+    } else if (!missing && ((v = cli_option_value(argc, argv, &i, "-o", &missing)) != NULL ||
+                            (!missing && (v = cli_option_value(argc, argv, &i, "--output", &missing)) != NULL))) {
       a->output = v;
     } else if (missing) {
       cli_errorf("sweep: option '%s' needs a value; see 'viscodea sweep --help'", arg);
@@ -186,14 +169,6 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
   return CLI_EXIT_OK;
 }
 
-static void print_diagnostic(const char *path, const char *msg) {
-  const size_t len = strlen(path);
-  if (strncmp(msg, path, len) == 0 && msg[len] == ':') {
-    fprintf(stderr, "%s\n", msg);
-  } else {
-    cli_errorf("%s", msg);
-  }
-}
 
 /* Reads the file, applies --set and --vary, and checks the first case: a
  * missing key, or a bad value of a key that is not varied, would fail
@@ -201,15 +176,8 @@ static void print_diagnostic(const char *path, const char *msg) {
  * key fails only the cases that have it. */
 static int load(const sweep_args *a, vsc_config *base, cli_origins *org, sweep_spec *spec) {
   char msg[CLI_MSG_MAX];
-  int rc = cli_config_load(a->config, base, org, msg, sizeof msg);
-  for (int i = 0; i < a->n_sets && rc == CLI_EXIT_OK; i++) {
-    rc = cli_override_apply(base, org, a->sets[i], msg, sizeof msg);
-  }
-  if (rc == CLI_EXIT_OK) {
-    rc = cli_config_resolve_paths(a->config, base, org, msg, sizeof msg);
-  }
+  int rc = cli_load_config(a->config, NULL, a->sets, a->n_sets, 0, base, org);
   if (rc != CLI_EXIT_OK) {
-    print_diagnostic(a->config, msg);
     return rc;
   }
   for (int i = 0; i < a->n_varies; i++) {
@@ -230,7 +198,7 @@ static int load(const sweep_args *a, vsc_config *base, cli_origins *org, sweep_s
     }
   }
   cli_origins_explain(org, &err, msg, sizeof msg);
-  print_diagnostic(a->config, msg);
+  cli_print_diagnostic(a->config, msg);
   return CLI_EXIT_USAGE;
 }
 
