@@ -4,7 +4,7 @@ PREFIX ?= /usr/local
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build test bench paper install docs clean deps asan tsan
+.PHONY: all configure build test bench paper install docs clean deps asan tsan valgrind fuzz fuzz-ci fuzz-build
 
 all: build
 
@@ -42,12 +42,58 @@ install: build
 docs: configure
 	cmake --build $(BUILD) --target docs
 
-# AddressSanitizer + UndefinedBehaviorSanitizer build and test run.
+# AddressSanitizer + UndefinedBehaviorSanitizer build and the whole test
+# suite on it, the CLI tests included (the binary they spawn is
+# instrumented). Every sanitizer report goes to a file in
+# build-asan/sanitizer-logs, so that one from a process whose exit status a
+# test does not look at still fails the target; exitcode=99 makes the
+# others visible as a wrong exit status too.
+# The Python tests that load the instrumented libviscodea.so into an
+# uninstrumented python3 (the binding, the circular-model cross-check) run
+# with the ASan runtime preloaded and
+# without leak detection (the interpreter's own allocations at exit are not
+# ours; the C tests cover the library's leaks). `install` builds programs
+# against the installed library with plain flags, which cannot load an ASan
+# library: it runs in `make test` only.
+ASAN_LOGS = $(CURDIR)/build-asan/sanitizer-logs
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$(ASAN_LOGS)/asan \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan
+ASAN_PY_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) \
+  ASAN_OPTIONS=detect_leaks=0:exitcode=99:log_path=$(ASAN_LOGS)/asan-python \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99:log_path=$(ASAN_LOGS)/ubsan-python
 asan:
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ctest --output-on-failure -j$(JOBS)
+	rm -rf $(ASAN_LOGS) && mkdir -p $(ASAN_LOGS)
+	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j$(JOBS) -E '^(python_binding|circular_shooting|install)$$'
+	cd build-asan && $(ASAN_PY_ENV) ctest --output-on-failure -R '^(python_binding|circular_shooting)$$'
+	@if [ -n "$$(ls -A $(ASAN_LOGS))" ]; then \
+	  echo "sanitizer reports:"; cat $(ASAN_LOGS)/*; exit 1; \
+	else echo "asan: no sanitizer report"; fi
+
+# valgrind memcheck over the CLI on the examples and every failure class:
+# zero errors, zero definite or indirect leaks (scripts/valgrind.sh).
+valgrind: build
+	./scripts/valgrind.sh $(BUILD)
+
+# libFuzzer harnesses (tests/fuzz/), built with clang + ASan + UBSan in
+# build-fuzz. `make fuzz` runs each for FUZZ_SECONDS (default 10 minutes);
+# `make fuzz-ci` runs 200000 inputs each with a fixed seed (deterministic,
+# about a minute each; at most 120 s). See docs/robustness.md.
+FUZZ_SECONDS ?= 600
+FUZZ_CC ?= clang
+fuzz-build:
+	CC=$(FUZZ_CC) cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DVISCODEA_FUZZ=ON \
+	  -DCMAKE_C_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_targets
+
+fuzz: fuzz-build
+	./scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
+fuzz-ci: fuzz-build
+	FUZZ_FLAGS=-seed=1 FUZZ_RUNS=200000 FUZZ_FRESH=1 ./scripts/fuzz.sh build-fuzz 120
 
 # ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
 # OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its
@@ -58,4 +104,4 @@ tsan:
 	cd build-tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R test_threads
 
 clean:
-	rm -rf $(BUILD) build-asan build-tsan
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

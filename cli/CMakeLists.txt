@@ -10,6 +10,7 @@ file(GLOB VISCODEA_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cm
 
 add_executable(viscodea_cli
   main.c
+  cli.c
   atomic_file.c
   config_file.c
   csv_out.c
@@ -76,3 +77,17 @@ endif()
 
 # ---- sweeps and stability curves (cli/sweep.cmake) ---------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+
+# ---- the CLI without main() and its commands --------------------------------
+# The tool's own sources but main.c and cmd_*.c, with its definitions and
+# libraries (read here, after every file above has added to them): the fuzz
+# harnesses (tests/fuzz/) call the readers directly. Built only for them.
+get_target_property(VISCODEA_CLI_CORE_SOURCES viscodea_cli SOURCES)
+list(FILTER VISCODEA_CLI_CORE_SOURCES EXCLUDE REGEX "(^|/)(main|cmd_[^/]*)\\.c$")
+add_library(viscodea_cli_core STATIC EXCLUDE_FROM_ALL ${VISCODEA_CLI_CORE_SOURCES})
+target_include_directories(viscodea_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+get_target_property(VISCODEA_CLI_DEFS viscodea_cli COMPILE_DEFINITIONS)
+get_target_property(VISCODEA_CLI_LIBS viscodea_cli LINK_LIBRARIES)
+target_compile_definitions(viscodea_cli_core PUBLIC ${VISCODEA_CLI_DEFS})
+target_link_libraries(viscodea_cli_core PUBLIC ${VISCODEA_CLI_LIBS})
+set_target_properties(viscodea_cli_core PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

@@ -38,6 +38,16 @@ typedef struct cli_config_extra {
 int cli_config_load_ex(const char *path, vsc_config *cfg, cli_origins *org, const cli_config_extra *extra,
                        char *msg, size_t n);
 
+/* The same two on a buffer already in memory: text[0..len) need not be
+ * NUL-terminated and is only read; name stands for the file in messages
+ * and must outlive org. The _load functions are these after reading the
+ * file; the fuzz harnesses (tests/fuzz/) call them directly. Same returns,
+ * except that they never return CLI_EXIT_IO for a read error. */
+int cli_config_parse(const char *name, const char *text, size_t len, vsc_config *cfg, cli_origins *org,
+                     char *msg, size_t n);
+int cli_config_parse_ex(const char *name, const char *text, size_t len, vsc_config *cfg, cli_origins *org,
+                        const cli_config_extra *extra, char *msg, size_t n);
+
 /* After the file and the --set overrides: a relative [voltage] file written
  * in the configuration file (config_path) is made to name the file beside
  * it; one given by --set stays relative to the working directory. Every

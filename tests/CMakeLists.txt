@@ -53,3 +53,9 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME circular_shooting
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/circular_shooting.py $<TARGET_FILE:viscodea>)
 endif()
+
+# Fuzz harnesses (tests/fuzz/): replayed on their corpus as ctests here,
+# libFuzzer binaries with -DVISCODEA_FUZZ=ON (`make fuzz`).
+if(VISCODEA_BUILD_CLI)
+  add_subdirectory(fuzz)
+endif()

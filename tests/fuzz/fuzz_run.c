@@ -1,0 +1,150 @@
+/* Fuzz harness: a configuration file that passes validation, simulated,
+ * and its quasi-static curves (critical voltage, equilibrium stretch and
+ * voltage, both limits).
+ * Reads the input as cli/config_file.c does, then runs vsc_run() on it with
+ * the cost capped (at most 2 cycles, solver.max_steps <= 20000, 16 history
+ * samples per piece, 8 elements for the circular model) so that one input
+ * takes milliseconds, not minutes.
+ *
+ * Properties, for every input: no crash, leak or undefined behaviour; the
+ * status is one of the documented codes; a failure carries a message and
+ * no result; a success or an instability reports only finite numbers
+ * (cycle metrics, history, steady state, the instability itself): a
+ * numerical problem must be an error, never a NaN printed as a result. */
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "config_file.h"
+#include "fuzz.h"
+#include "origins.h"
+#include "viscodea/viscodea.h"
+
+static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
+  const int n = vsc_result_n_cycles(r);
+  const int periodic = cfg->voltage.waveform == VSC_WAVE_TRIANGLE || cfg->voltage.waveform == VSC_WAVE_SINE ||
+                       cfg->voltage.waveform == VSC_WAVE_TRAPEZOID;
+  FUZZ_ASSERT(n >= 0);
+  FUZZ_ASSERT(!periodic || n <= cfg->voltage.cycles);
+  FUZZ_ASSERT(!periodic || rc == VSC_INSTABILITY || n == cfg->voltage.cycles);
+  for (int k = 0; k < n; k++) {
+    const vsc_cycle *c = vsc_result_cycle(r, k);
+    FUZZ_ASSERT(c != NULL && c->cycle == k + 1);
+    FUZZ_ASSERT(isfinite(c->max_strain) && isfinite(c->residual_strain));
+    FUZZ_ASSERT(isfinite(c->max_stretch) && c->max_stretch > 0.0);
+    FUZZ_ASSERT(isfinite(c->residual_stretch) && c->residual_stretch > 0.0);
+    FUZZ_ASSERT(isfinite(c->time_of_max_s) && isfinite(c->end_time_s));
+    FUZZ_ASSERT(c->max_strain >= c->residual_strain);
+  }
+  const vsc_instability *in = vsc_result_instability(r);
+  FUZZ_ASSERT((rc == VSC_INSTABILITY) == (in->occurred != 0));
+  if (in->occurred) {
+    FUZZ_ASSERT(isfinite(in->time_s) && isfinite(in->voltage_V) && isfinite(in->stretch) &&
+                isfinite(in->strain));
+  }
+  const vsc_steady *s = vsc_result_steady(r);
+  if (s->found) {
+    FUZZ_ASSERT(isfinite(s->max_strain) && isfinite(s->residual_strain) && isfinite(s->time_of_max_s));
+  } else {
+    FUZZ_ASSERT(s->note[0] != '\0');
+  }
+  const size_t rows = vsc_result_history_rows(r);
+  const size_t cols = vsc_result_history_cols(r);
+  const double *h = vsc_result_history_data(r);
+  FUZZ_ASSERT(rows == 0 || cols >= 4);
+  for (size_t i = 0; i < rows * cols; i++) {
+    FUZZ_ASSERT(isfinite(h[i]));
+  }
+  for (size_t j = 0; j < cols; j++) {
+    FUZZ_ASSERT(vsc_result_history_name(r, j) != NULL);
+  }
+}
+
+/* The quasi-static functions on a valid configuration: documented status,
+ * finite outputs, and stretch(V), voltage(stretch), stretch(voltage)
+ * returns to the same stretch on the rising branch (at half the critical
+ * voltage, or at 1 V without a fold). */
+static void check_quasistatic(const vsc_config *cfg) {
+  for (int mode = 0; mode < 2; mode++) {
+    vsc_error err;
+    int exists = 0;
+    double vc = NAN;
+    double lc = NAN;
+    int rc = vsc_critical_voltage(cfg, (vsc_quasistatic)mode, &exists, &vc, &lc, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_ENOCONV || rc == VSC_ENOEQUIL || rc == VSC_EINVAL);
+    if (rc != VSC_OK) {
+      FUZZ_ASSERT(err.message[0] != '\0');
+      continue;
+    }
+    if (exists) {
+      FUZZ_ASSERT(isfinite(vc) && vc > 0.0 && isfinite(lc) && lc > 0.0);
+    }
+    const double v = exists ? 0.5 * vc : 1.0;
+    double lam = NAN;
+    rc = vsc_equilibrium_stretch(cfg, (vsc_quasistatic)mode, v, &lam, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_ENOCONV || rc == VSC_ENOEQUIL || rc == VSC_EINVAL);
+    if (rc != VSC_OK) {
+      FUZZ_ASSERT(err.message[0] != '\0');
+      continue;
+    }
+    FUZZ_ASSERT(isfinite(lam) && lam > 0.0);
+    FUZZ_ASSERT(!exists || lam <= lc);
+    double back = NAN;
+    rc = vsc_equilibrium_voltage(cfg, (vsc_quasistatic)mode, lam, &back, &err);
+    FUZZ_ASSERT(rc == VSC_OK || rc == VSC_EINVAL);
+    if (rc == VSC_OK) {
+      /* Back to the stretch: V(lambda) may be below the resolution of
+       * lambda (a tiny permittivity), so compare stretches, which the
+       * solve gets to ~1e-14 relative. */
+      FUZZ_ASSERT(isfinite(back) && back >= 0.0);
+      double lam2 = NAN;
+      rc = vsc_equilibrium_stretch(cfg, (vsc_quasistatic)mode, back, &lam2, &err);
+      FUZZ_ASSERT(rc == VSC_OK);
+      FUZZ_ASSERT(fabs(lam2 - lam) <= 1e-9 * lam);
+    }
+  }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  vsc_config cfg;
+  cli_origins org;
+  char msg[CLI_MSG_MAX];
+  const int rc = cli_config_parse("fuzz.ini", (const char *)data, size, &cfg, &org, msg, sizeof msg);
+  cli_origins_free(&org);
+  vsc_error err;
+  if (rc != CLI_EXIT_OK || vsc_config_validate(&cfg, &err) != VSC_OK) {
+    return 0; /* fuzz_config covers refused inputs */
+  }
+  if (cfg.voltage.waveform == VSC_WAVE_CSV) {
+    return 0; /* a trace names a file: fuzz_trace feeds it */
+  }
+  check_quasistatic(&cfg);
+  if (cfg.voltage.cycles > 2) {
+    cfg.voltage.cycles = 2;
+  }
+  if (cfg.solver.max_steps > 20000) {
+    cfg.solver.max_steps = 20000;
+  }
+  if (cfg.solver.samples_per_segment > 16) {
+    cfg.solver.samples_per_segment = 16;
+  }
+  if (cfg.geometry.elements > 8 || (cfg.geometry.shape == VSC_SHAPE_CIRCULAR && cfg.geometry.elements == 0)) {
+    cfg.geometry.elements = 8; /* the circular model's cost grows with its mesh */
+  }
+  vsc_run_options opt;
+  vsc_run_options_default(&opt);
+  vsc_result *r = NULL;
+  memset(&err, 0, sizeof err);
+  const int run_rc = vsc_run(&cfg, &opt, &r, &err);
+  FUZZ_ASSERT(run_rc == VSC_OK || run_rc == VSC_INSTABILITY || run_rc == VSC_EINVAL || run_rc == VSC_ENOMEM ||
+              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV);
+  if (run_rc < 0) {
+    FUZZ_ASSERT(r == NULL);
+    FUZZ_ASSERT(err.status == run_rc && err.message[0] != '\0');
+    return 0;
+  }
+  FUZZ_ASSERT(r != NULL);
+  check_result(&cfg, r, run_rc);
+  vsc_result_free(r);
+  return 0;
+}
