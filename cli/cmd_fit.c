@@ -153,7 +153,6 @@ void cli_help_fit(FILE *out) {
 
 /* ---- arguments ------------------------------------------------------------- */
 
-
 static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
   errno = 0;
   char *end = NULL;
@@ -496,7 +495,6 @@ static int on_dataset_entry(void *user, const char *section, const char *key, co
   d->ovs[d->n_ovs++] = o;
   return 0;
 }
-
 
 /* path relative to the configuration's folder unless absolute. */
 static char *resolve(const char *config, const char *file) {

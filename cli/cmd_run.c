@@ -87,7 +87,6 @@ void cli_help_run(FILE *out) {
         out);
 }
 
-
 static int parse_args(int argc, char **argv, run_args *a) {
   memset(a, 0, sizeof *a);
   a->sets = malloc((size_t)argc * sizeof *a->sets);
@@ -147,8 +146,6 @@ static int parse_args(int argc, char **argv, run_args *a) {
   }
   return CLI_EXIT_OK;
 }
-
-
 
 static int check_outputs(const run_args *a) {
   char msg[CLI_MSG_MAX];

@@ -61,7 +61,6 @@ typedef struct stab_args {
   const char *plot;
 } stab_args;
 
-
 static int parse_args(int argc, char **argv, stab_args *a) {
   memset(a, 0, sizeof *a);
   a->points = DEFAULT_POINTS;
@@ -125,8 +124,6 @@ static int parse_args(int argc, char **argv, stab_args *a) {
   }
   return CLI_EXIT_OK;
 }
-
-
 
 static int write_csv(FILE *fp, const void *ctx) { return stab_write_csv(fp, ctx); }
 

@@ -90,7 +90,6 @@ typedef struct sweep_args {
   const char *output;
 } sweep_args;
 
-
 static int parse_threads(const char *text, int *n) {
   char *end = NULL;
   const long v = strtol(text, &end, 10);
@@ -168,7 +167,6 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
   }
   return CLI_EXIT_OK;
 }
-
 
 /* Reads the file, applies --set and --vary, and checks the first case: a
  * missing key, or a bad value of a key that is not varied, would fail
