@@ -25,6 +25,7 @@ add_executable(viscodea_cli
   plot.c
   report.c
   args.c
+  read_file.c
   ${VISCODEA_CLI_COMMANDS})
 # The library target is already called viscodea; the program keeps the name.
 set_target_properties(viscodea_cli PROPERTIES

@@ -27,6 +27,7 @@
 #include "json_out.h"
 #include "overrides.h"
 #include "plot.h"
+#include "read_file.h"
 #include "viscodea/viscodea.h"
 
 CLI_COMMAND(fit);
@@ -38,58 +39,6 @@ free_param *cli_fit_find_free(const fit_state *s, const char *key) {
     }
   }
   return NULL;
-}
-
-/* Whole file into memory, at most max bytes. */
-int cli_fit_slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n) {
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
-    return CLI_EXIT_IO;
-  }
-  struct stat st;
-  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
-    fclose(fp);
-    cli_msgf(msg, n, "cannot read '%s': it is a directory", path);
-    return CLI_EXIT_IO;
-  }
-  size_t cap = 0, used = 0;
-  char *buf = NULL;
-  int rc = CLI_EXIT_OK;
-  for (;;) {
-    if (used == cap) {
-      if (cap > (size_t)max) {
-        cli_msgf(msg, n, "%s: larger than %ld bytes", path, max);
-        rc = CLI_EXIT_USAGE;
-        break;
-      }
-      char *bigger = realloc(buf, cap ? 2 * cap : 65536);
-      if (bigger == NULL) {
-        cli_msgf(msg, n, "%s: out of memory reading the file", path);
-        rc = CLI_EXIT_NUMERIC;
-        break;
-      }
-      buf = bigger;
-      cap = cap ? 2 * cap : 65536;
-    }
-    const size_t got = fread(buf + used, 1, cap - used, fp);
-    used += got;
-    if (got == 0) {
-      if (ferror(fp)) {
-        cli_msgf(msg, n, "cannot read '%s': %s", path, strerror(errno));
-        rc = CLI_EXIT_IO;
-      }
-      break;
-    }
-  }
-  fclose(fp);
-  if (rc != CLI_EXIT_OK) {
-    free(buf);
-    return rc;
-  }
-  *text = buf;
-  *len = used;
-  return CLI_EXIT_OK;
 }
 
 void cli_help_fit(FILE *out) {
@@ -518,7 +467,7 @@ static int load_config(fit_state *s) {
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
-  if ((rc = cli_fit_slurp(s->a.config, CLI_CONFIG_MAX_BYTES, &s->config_text, &s->config_len, msg,
+  if ((rc = cli_read_file(s->a.config, "", CLI_CONFIG_MAX_BYTES, "", &s->config_text, &s->config_len, msg,
                           sizeof msg)) != 0) {
     cli_print_diagnostic(s->a.config, msg);
     return rc;

@@ -10,6 +10,7 @@
  * would take as a continuation of the previous value) and no comment, so
  * every build behaves the same, and the handler knows its line. */
 #include "config_file.h"
+#include "read_file.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -251,63 +252,6 @@ static void quote_line(const ini_ctx *c, int line, char *out, size_t n) {
   snprintf(out, n, "%.*s%s", (int)len, p, len == 60 ? "..." : "");
 }
 
-/* Reads the whole file: the reader needs random access for messages, and a
- * pipe (process substitution) works as well as a regular file. */
-static int slurp(const char *path, char **text, size_t *len, char *msg, size_t n) {
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    cli_msgf(msg, n, "cannot read configuration '%s': %s", path, strerror(errno));
-    return CLI_EXIT_IO;
-  }
-  struct stat st;
-  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
-    fclose(fp);
-    cli_msgf(msg, n, "cannot read configuration '%s': it is a directory", path);
-    return CLI_EXIT_IO;
-  }
-  size_t cap = 0;
-  size_t used = 0;
-  char *buf = NULL;
-  int rc = CLI_EXIT_OK;
-  for (;;) {
-    if (used == cap) {
-      if (cap > CLI_CONFIG_MAX_BYTES) {
-        break; /* too big: reported below */
-      }
-      char *bigger = realloc(buf, cap ? 2 * cap : 4096);
-      if (bigger == NULL) {
-        cli_msgf(msg, n, "%s: out of memory reading the file", path);
-        rc = CLI_EXIT_NUMERIC;
-        break;
-      }
-      buf = bigger;
-      cap = cap ? 2 * cap : 4096;
-    }
-    const size_t got = fread(buf + used, 1, cap - used, fp);
-    used += got;
-    if (got == 0) {
-      if (ferror(fp)) {
-        cli_msgf(msg, n, "cannot read configuration '%s': %s", path, strerror(errno));
-        rc = CLI_EXIT_IO;
-      }
-      break;
-    }
-  }
-  fclose(fp);
-  if (rc == CLI_EXIT_OK && used > CLI_CONFIG_MAX_BYTES) {
-    cli_msgf(msg, n, "%s: larger than %d bytes: not a viscodea configuration file", path,
-             CLI_CONFIG_MAX_BYTES);
-    rc = CLI_EXIT_USAGE;
-  }
-  if (rc != CLI_EXIT_OK) {
-    free(buf);
-    return rc;
-  }
-  *text = buf;
-  *len = used;
-  return CLI_EXIT_OK;
-}
-
 /* An empty [branch.NAME] still declares a branch: create it (with the
  * default model) so that validation names the keys it lacks, rather than
  * dropping the section silently. */
@@ -390,7 +334,8 @@ int cli_config_load_ex(const char *path, vsc_config *cfg, cli_origins *org, cons
   cli_origins_init(org, path);
   char *text = NULL;
   size_t len = 0;
-  int rc = slurp(path, &text, &len, msg, n);
+  int rc = cli_read_file(path, "configuration ", CLI_CONFIG_MAX_BYTES, ": not a viscodea configuration file", &text,
+                         &len, msg, n);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }

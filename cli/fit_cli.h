@@ -86,9 +86,6 @@ typedef struct fit_state {
 /* The free parameter named key, or NULL. */
 free_param *cli_fit_find_free(const fit_state *s, const char *key);
 
-/* Whole file into memory, at most max bytes: CLI_EXIT_OK, or an exit
- * status with msg set. */
-int cli_fit_slurp(const char *path, long max, char **text, size_t *len, char *msg, size_t n);
 
 /* fit_data.c: reads d->path into d->x, d->y (kind from the columns),
  * checking every bad-data class with "FILE:LINE: ..." on stderr; then the

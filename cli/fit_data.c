@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "fit_cli.h"
+#include "read_file.h"
 
 const char *cli_fit_kind_name(vsc_fit_data_kind k) {
   return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima";
@@ -32,7 +33,7 @@ int cli_fit_read_data(dataset *d) {
   char msg[CLI_MSG_MAX];
   char *text = NULL;
   size_t len = 0;
-  int rc = cli_fit_slurp(d->path, CLI_DATA_MAX_BYTES, &text, &len, msg, sizeof msg);
+  int rc = cli_read_file(d->path, "", CLI_DATA_MAX_BYTES, "", &text, &len, msg, sizeof msg);
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
     return rc;
