@@ -229,6 +229,33 @@ static double vmax(const double *v, int n) {
 /* One cycle of the map for large systems: y1 = P(y0), both of the model
  * state's size; full (sys->n values) is the integrator's buffer, whose
  * quadratures are restarted at every piece and not part of the map. */
+/* One cycle from y (on the limit cycle), tracked, for its metrics; a
+ * failure here means there is no usable limit cycle (out->found = 0). */
+static void limit_cycle_metrics(vsc_driver *d, const vsc_waveform *wf, double *y, double tol_scale,
+                                vsc_steady *out, vsc_error *err) {
+  vsc_track tr;
+  vsc_track_init(&tr, 0, 0);
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
+  const int rc = vsc_driver_pieces(d, k0, k1, y, tol_scale, &tr, err);
+  if (rc == VSC_OK && tr.n_cycles == 1) {
+    out->max_strain = tr.cycles[0].max_strain;
+    out->time_of_max_s = tr.cycles[0].time_of_max_s;
+    out->residual_strain = tr.cycles[0].residual_strain;
+    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
+    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
+    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
+    out->film_peak_V = tr.cycles[0].film_peak_V;
+  } else {
+    out->found = 0;
+    snprintf(out->note, sizeof out->note, "%s",
+             rc == VSC_INSTABILITY ? "no limit cycle: the periodic state reaches the instability"
+                                   : "integration of the limit cycle failed");
+  }
+  vsc_track_free(&tr);
+}
+
 static int eval_map_large(map_ctx *mc, const double *y0, double *y1, double *full) {
   const int nm = n_model(mc->sys);
   memcpy(full, y0, (size_t)nm * sizeof *full);
@@ -368,27 +395,7 @@ static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform
     free(y);
     return VSC_OK;
   }
-  vsc_track tr;
-  vsc_track_init(&tr, 0, 0);
-  int k0 = 0;
-  int k1 = 0;
-  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
-  const int rc = vsc_driver_pieces(d, k0, k1, y, map_tol_scale, &tr, &mc.err);
-  if (rc == VSC_OK && tr.n_cycles == 1) {
-    out->max_strain = tr.cycles[0].max_strain;
-    out->time_of_max_s = tr.cycles[0].time_of_max_s;
-    out->residual_strain = tr.cycles[0].residual_strain;
-    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
-    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
-    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
-    out->film_peak_V = tr.cycles[0].film_peak_V;
-  } else {
-    out->found = 0;
-    snprintf(out->note, sizeof out->note, "%s",
-             rc == VSC_INSTABILITY ? "no limit cycle: the periodic state reaches the instability"
-                                   : "integration of the limit cycle failed");
-  }
-  vsc_track_free(&tr);
+  limit_cycle_metrics(d, wf, y, map_tol_scale, out, &mc.err);
   free(y);
   return VSC_OK;
 }
@@ -473,30 +480,9 @@ int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *w
       return VSC_OK;
     }
   }
-  /* One cycle on the limit cycle, tracked, for its metrics. */
-  vsc_track tr;
-  vsc_track_init(&tr, 0, 0);
-  int k0 = 0;
-  int k1 = 0;
-  vsc_waveform_cycle_pieces(wf, 0, &k0, &k1);
   for (int i = n; i < sys->n; i++) {
     y[i] = 0.0;
   }
-  const int rc = vsc_driver_pieces(d, k0, k1, y, mc.tol_scale, &tr, &mc.err);
-  if (rc == VSC_OK && tr.n_cycles == 1) {
-    out->max_strain = tr.cycles[0].max_strain;
-    out->time_of_max_s = tr.cycles[0].time_of_max_s;
-    out->residual_strain = tr.cycles[0].residual_strain;
-    out->dissipation_J_per_m3 = tr.cycles[0].dissipation_J_per_m3;
-    out->electrical_work_J_per_m3 = tr.cycles[0].electrical_work_J_per_m3;
-    out->resistor_heat_J_per_m3 = tr.cycles[0].resistor_heat_J_per_m3;
-    out->film_peak_V = tr.cycles[0].film_peak_V;
-  } else {
-    out->found = 0;
-    snprintf(out->note, sizeof out->note, "%s",
-             rc == VSC_INSTABILITY ? "no limit cycle: the periodic state reaches the instability"
-                                   : "integration of the limit cycle failed");
-  }
-  vsc_track_free(&tr);
+  limit_cycle_metrics(d, wf, y, mc.tol_scale, out, &mc.err);
   return VSC_OK;
 }
