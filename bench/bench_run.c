@@ -15,7 +15,10 @@
  * Output: one JSON line per case, like bench/bench_scipy.py.
  *
  * BENCH_ROUNDS (default 30) sets the rounds; BENCH_ONCE=1 runs each case
- * once without timing (for callgrind: valgrind --tool=callgrind). */
+ * once without timing (for callgrind: valgrind --tool=callgrind);
+ * BENCH_CASE=K (0 .. 8, 8 the sweep) runs case K only, e.g. for the
+ * instruction count of one case:
+ *   BENCH_ONCE=1 BENCH_CASE=0 valgrind --tool=callgrind build/bench/bench_run */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -75,6 +78,8 @@ int main(void) {
   const char *env = getenv("BENCH_ROUNDS");
   const int rounds = env ? atoi(env) : 30;
   const int once = getenv("BENCH_ONCE") != NULL;
+  const char *only_env = getenv("BENCH_CASE");
+  const int only = only_env ? atoi(only_env) : -1;
   enum { N_CASES = 8, SWEEP = 1000 };
   bench_case bc[N_CASES];
   memset(bc, 0, sizeof bc);
@@ -92,6 +97,9 @@ int main(void) {
     bc[i].steady = steady[i];
     bc[i].energy = energy[i];
     bc[i].best = INFINITY;
+    if (only >= 0 && i != only) {
+      continue;
+    }
     if (run_once(&bc[i], &bc[i].cfg) != 0) {
       return 1;
     }
@@ -107,6 +115,9 @@ int main(void) {
   double sweep_best = INFINITY;
   for (int round = 0; round < (once ? 1 : rounds); round++) {
     for (int i = 0; i < N_CASES; i++) {
+      if (only >= 0 && i != only) {
+        continue;
+      }
       const int batch = once ? 1 : bc[i].batch;
       const double t0 = cpu_s();
       for (int k = 0; k < batch; k++) {
@@ -115,7 +126,7 @@ int main(void) {
       const double dt = (cpu_s() - t0) / batch;
       bc[i].best = dt < bc[i].best ? dt : bc[i].best;
     }
-    if (round < (once ? 1 : 3)) {
+    if (round < (once ? 1 : 3) && (only < 0 || only == N_CASES)) {
       /* three sweeps are plenty: 1000 cases each */
       const double t0 = cpu_s();
       for (int k = 0; k < (once ? 10 : SWEEP); k++) {
@@ -128,12 +139,18 @@ int main(void) {
     }
   }
   for (int i = 0; i < N_CASES; i++) {
+    if (only >= 0 && i != only) {
+      continue;
+    }
     const bench_case *b = &bc[i];
     printf("{\"impl\":\"c\",\"case\":\"%s\",\"cycles\":30,\"steady\":%s,\"energy\":%s,\"cpu_seconds\":%.6g,"
            "\"steps\":%ld,\"rhs_evals\":%ld,\"root_evals\":%ld,\"newton_iters\":%ld,\"max_strain_30\":%.10f,"
            "\"steady_max_strain\":%.10f}\n",
            b->name, b->steady ? "true" : "false", b->energy ? "true" : "false", b->best, b->st.steps, b->st.rhs_evals,
            b->st.root_evals, b->st.newton_iters, b->max_strain, b->steady_max);
+  }
+  if (only >= 0 && only != N_CASES) {
+    return 0;
   }
   printf("{\"impl\":\"c\",\"case\":\"%s\",\"cycles\":30,\"steady\":true,\"energy\":false,\"cpu_seconds\":%.6g,"
          "\"cases_per_cpu_second\":%.0f}\n",

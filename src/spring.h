@@ -22,6 +22,20 @@
 int vsc_spring_eval(const vsc_spring *s, double a, double *sigma_Pa,
                     double *d1_Pa, double *d2_Pa);
 
+/* vsc_spring_eval with ia = 1/a given (a caller evaluating several springs
+ * at related stretches shares one division between them): the Gent family
+ * inline (vsc_gent_stress), the other laws through vsc_spring_eval. */
+static inline int vsc_spring_eval_inv(const vsc_spring *s, double a, double ia, double *sigma_Pa, double *d1_Pa,
+                                      double *d2_Pa) {
+  if (!(a > 0.0)) {
+    return -1;
+  }
+  if (s->model == VSC_SPRING_GENT || s->model == VSC_SPRING_NEO_HOOKEAN) {
+    return vsc_gent_stress(s, a, ia, sigma_Pa, d1_Pa, d2_Pa);
+  }
+  return vsc_spring_eval(s, a, sigma_Pa, d1_Pa, d2_Pa);
+}
+
 /* Largest admissible equibiaxial stretch of the spring: the root of
  * 2 a^2 + a^-4 - 3 = J above 1 for Gent, of 2 a^2 + a^-4 = 3 lambda_L^2
  * for Arruda-Boyce; +inf for the laws without a lock. */

@@ -1,49 +1,13 @@
 /* Gent and neo-Hookean springs, the seed's laws:
  *   W = -(mu J/2) ln(1 - (I1 - 3)/J),   neo-Hookean W = (mu/2)(I1 - 3).
- * The arithmetic is the one viscodea has always used (results of the seed's
- * cases are unchanged to the last digit). */
+ * The equibiaxial stress is vsc_gent_stress (spring_laws.h), inline for
+ * the model's right-hand sides. */
 #include <math.h>
 
 #include "spring_laws.h"
 
 int vsc_gent_eval(const vsc_spring *s, double a, double *sigma_Pa, double *d1_Pa, double *d2_Pa) {
-  const double a2 = a * a;
-  const double am4 = 1.0 / (a2 * a2);
-  const double am5 = am4 / a;
-  const double am6 = am4 / a2;
-  /* numerator N(a) = a^2 - a^-4 and its derivatives */
-  const double n0 = a2 - am4;
-  const double n1 = 2.0 * a + 4.0 * am5;
-  const double n2 = 2.0 - 20.0 * am6;
-  if (s->model == VSC_SPRING_NEO_HOOKEAN) {
-    *sigma_Pa = s->mu_Pa * n0;
-    if (d1_Pa) {
-      *d1_Pa = s->mu_Pa * n1;
-    }
-    if (d2_Pa) {
-      *d2_Pa = s->mu_Pa * n2;
-    }
-    return 0;
-  }
-  /* denominator D(a) = 1 - (2 a^2 + a^-4 - 3)/J and its derivatives */
-  const double inv_j = 1.0 / s->jlim;
-  const double d0 = 1.0 - (2.0 * a2 + am4 - 3.0) * inv_j;
-  if (!(d0 > 0.0)) {
-    return -1;
-  }
-  const double d1 = -(4.0 * a - 4.0 * am5) * inv_j;
-  const double d2 = -(4.0 + 20.0 * am6) * inv_j;
-  const double inv_d = 1.0 / d0;
-  const double q = (n1 * d0 - n0 * d1) * inv_d * inv_d; /* (N/D)' */
-  *sigma_Pa = s->mu_Pa * n0 * inv_d;
-  if (d1_Pa) {
-    *d1_Pa = s->mu_Pa * q;
-  }
-  if (d2_Pa) {
-    /* (N/D)'' = (N'' D - N D'') / D^2 - 2 D' (N/D)' / D */
-    *d2_Pa = s->mu_Pa * ((n2 * d0 - n0 * d2) * inv_d * inv_d - 2.0 * d1 * q * inv_d);
-  }
-  return 0;
+  return vsc_gent_stress(s, a, 1.0 / a, sigma_Pa, d1_Pa, d2_Pa);
 }
 
 double vsc_i1_limit_stretch(double j) {

@@ -17,6 +17,53 @@ static inline int vsc_spring_given(double v) { return !isnan(v) && v != 0.0; }
 int vsc_spring_ogden_terms(const vsc_spring *s);
 
 /* Gent and neo-Hookean (spring_gent.c): the seed's laws. */
+
+/* The Gent family's equibiaxial stress at stretch a and its first two
+ * derivatives (as vsc_spring_eval), from a and ia = 1/a, which a caller
+ * evaluating several springs shares between them: one division, the
+ * denominator's. With N = a^2 - a^-4 and E = J - (2 a^2 + a^-4 - 3)
+ * (J times Gent's denominator), sigma = mu J f, f = N / E, and from
+ * f E = N: f' = (N' - f E') / E, f'' = (N'' - 2 f' E' - f E'') / E.
+ * Gent with J = +inf is neo-Hookean (sigma = mu N). Returns -1 at and
+ * past the Gent limit (outputs untouched); d1/d2 may be NULL. */
+static inline int vsc_gent_stress(const vsc_spring *s, double a, double ia, double *sigma_Pa, double *d1_Pa,
+                                  double *d2_Pa) {
+  const double a2 = a * a;
+  const double ia2 = ia * ia;
+  const double am4 = ia2 * ia2;
+  const double am5 = am4 * ia;
+  const double n0 = a2 - am4;
+  const double n1 = 2.0 * a + 4.0 * am5;
+  if (s->model == VSC_SPRING_NEO_HOOKEAN || isinf(s->jlim)) {
+    *sigma_Pa = s->mu_Pa * n0;
+    if (d1_Pa) {
+      *d1_Pa = s->mu_Pa * n1;
+    }
+    if (d2_Pa) {
+      *d2_Pa = s->mu_Pa * (2.0 - 20.0 * am4 * ia2);
+    }
+    return 0;
+  }
+  const double e0 = s->jlim - (2.0 * a2 + am4 - 3.0);
+  if (!(e0 > 0.0)) {
+    return -1;
+  }
+  const double ie = 1.0 / e0;
+  const double e1 = 4.0 * (am5 - a);
+  const double f = n0 * ie;
+  const double f1 = (n1 - f * e1) * ie;
+  const double g = s->mu_Pa * s->jlim;
+  *sigma_Pa = g * f;
+  if (d1_Pa) {
+    *d1_Pa = g * f1;
+  }
+  if (d2_Pa) {
+    const double am6 = am4 * ia2;
+    *d2_Pa = g * ((2.0 - 20.0 * am6) - 2.0 * f1 * e1 + f * (4.0 + 20.0 * am6)) * ie;
+  }
+  return 0;
+}
+
 int vsc_gent_eval(const vsc_spring *s, double a, double *sigma_Pa, double *d1_Pa, double *d2_Pa);
 double vsc_gent_energy(const vsc_spring *s, double a);
 int vsc_gent_eval2(const vsc_spring *s, double b1, double b2, double *w1, double *w2, double *flow);

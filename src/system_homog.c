@@ -38,7 +38,9 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
   const vsc_homog *m = &hs->m;
   double s = 0.0;
   double s1 = 0.0;
-  if (vsc_spring_eval(&m->alpha, lam, &s, &s1, NULL) != 0) {
+  /* every spring's 1/stretch from 1/lambda: lambda_p / lambda, xi_b / lambda */
+  const double il = 1.0 / lam;
+  if (vsc_spring_eval_inv(&m->alpha, lam, il, &s, &s1, NULL) != 0) {
     return -1;
   }
   double a0 = s - m->load_Pa * lam;
@@ -46,7 +48,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
   for (int b = 0; b < m->nb; b++) {
     const double inv = 1.0 / xi[b];
     const double a = lam * inv;
-    if (vsc_spring_eval(&m->beta[b], a, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->beta[b], a, xi[b] * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += s;
@@ -58,7 +60,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
     }
   }
   if (m->w > 0.0) {
-    if (vsc_spring_eval(&m->gamma, lam * hs->inv_lp, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->gamma, lam * hs->inv_lp, m->lp * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += m->w * s;
