@@ -161,10 +161,11 @@ static int h_initial(void *ctx, double *y) {
 /* Viscous dissipation rate sum_b 2 sigma_b^2 / eta_b (W/m^3) from the rates
  * xi_b' = xi_b sigma_b / eta_b. */
 static double dissipation(const vsc_homog *m, const double *xi, const double *rate) {
+  /* 2 sigma_b^2 / eta_b = 2 eta_b (xi_b' / xi_b)^2 */
   double d = 0.0;
   for (int b = 0; b < m->nb; b++) {
-    const double sigma = rate[b] * m->eta_Pa_s[b] / xi[b];
-    d += 2.0 * sigma * sigma / m->eta_Pa_s[b];
+    const double r = rate[b] / xi[b];
+    d += 2.0 * m->eta_Pa_s[b] * r * r;
   }
   return d;
 }
@@ -541,12 +542,13 @@ static int r_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
          * (to first order, from the springs' derivatives already at
          * hand): the state's drift off (1') then reaches the dashpots and
          * the energy integrands only at second order. */
-        const double dl = -r / r_lam;
+        const double ir = 1.0 / r_lam;
+        const double dl = -r * ir;
         for (int b = 0; b < m->nb; b++) {
           rate[b] += drate[b] * dl;
         }
         lam += dl;
-        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) / r_lam;
+        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) * ir;
       } else {
         reduced = 0;
       }
