@@ -1,6 +1,9 @@
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* wait4 */
 /* Whole-process wall times of the command-line tool (best of N spawns,
- * standard output to /dev/null): an empty process for scale, `viscodea
+ * standard output to /dev/null), and the best CPU time (user + system, from
+ * wait4: on a shared machine it does not count the time other processes
+ * run): an empty process for scale, `viscodea
  * --version` (start-up: the dynamic loader and the libraries), `viscodea
  * run PRESET --json` and the joint fit of examples/fit/joint.ini.
  *
@@ -10,6 +13,8 @@
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -22,8 +27,11 @@ static double now_s(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* best wall time of n runs of argv, s; NAN when a run fails */
-static double best_of(int n, char *const argv[]) {
+static double tv_s(struct timeval t) { return (double)t.tv_sec + 1e-6 * (double)t.tv_usec; }
+
+/* best wall time of n runs of argv, s, and (*cpu) the best CPU time; -1
+ * when a run fails */
+static double best_of(int n, char *const argv[], double *cpu) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
@@ -37,8 +45,11 @@ static double best_of(int n, char *const argv[]) {
       break;
     }
     int st = 0;
-    waitpid(pid, &st, 0);
+    struct rusage ru;
+    wait4(pid, &st, 0, &ru);
     const double dt = now_s() - t0;
+    const double c = tv_s(ru.ru_utime) + tv_s(ru.ru_stime);
+    *cpu = (i == 0 || c < *cpu) ? c : *cpu;
     if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
       best = -1.0;
       break;
@@ -49,11 +60,13 @@ static double best_of(int n, char *const argv[]) {
   return best;
 }
 
-static void report(const char *name, double s) {
+static void report(const char *name, int n, char *const argv[]) {
+  double cpu = 0.0;
+  const double s = best_of(n, argv, &cpu);
   if (s < 0.0) {
     printf("{\"command\":\"%s\",\"error\":\"failed\"}\n", name);
   } else {
-    printf("{\"command\":\"%s\",\"wall_seconds\":%.6g}\n", name, s);
+    printf("{\"command\":\"%s\",\"wall_seconds\":%.6g,\"cpu_seconds\":%.6g}\n", name, s, cpu);
   }
 }
 
@@ -71,10 +84,10 @@ int main(int argc, char **argv) {
   char *ver[] = {argv[1], "--version", NULL};
   char *run[] = {argv[1], "run", preset, "--json", NULL};
   char *fit[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu", NULL};
-  report("/bin/true", best_of(n, tru));
-  report("viscodea --version", best_of(n, ver));
-  report("viscodea run paper-hydrogel.ini --json", best_of(n, run));
+  report("/bin/true", n, tru);
+  report("viscodea --version", n, ver);
+  report("viscodea run paper-hydrogel.ini --json", n, run);
   report("viscodea fit fit/joint.ini --free equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
-         best_of(n > 5 ? 5 : n, fit));
+         n > 5 ? 5 : n, fit);
   return 0;
 }

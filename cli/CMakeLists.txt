@@ -33,6 +33,7 @@ add_library(viscodea_cli_core STATIC
   io/json_out.c
   io/report.c
   plot/plot.c
+  plot/plplot_dl.c
   plot/figures.c
   plot/run_plot.c
   plot/stability_plot.c
@@ -46,7 +47,25 @@ if(DEFINED VISCODEA_WARNINGS)
 else()
   target_compile_options(viscodea_cli_core PRIVATE -Wall -Wextra -Wpedantic)
 endif()
-target_link_libraries(viscodea_cli_core PUBLIC viscodea_static PkgConfig::CJSON PkgConfig::PLPLOT)
+target_link_libraries(viscodea_cli_core PUBLIC viscodea_static PkgConfig::CJSON ${CMAKE_DL_LIBS})
+# PLplot is not linked: plot/plplot_dl.c loads it (dlopen) when the first
+# plot is asked for, by its soname, read here from the library's file. Its
+# headers only are used at build time.
+target_include_directories(viscodea_cli_core PRIVATE ${PLPLOT_INCLUDE_DIRS})
+target_compile_options(viscodea_cli_core PRIVATE ${PLPLOT_CFLAGS_OTHER})
+set(VISCODEA_PLPLOT_SONAME "")
+foreach(lib IN LISTS PLPLOT_LINK_LIBRARIES)
+  if(lib MATCHES "libplplot\\.so" AND CMAKE_OBJDUMP)
+    execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${lib} OUTPUT_VARIABLE dump ERROR_QUIET)
+    if(dump MATCHES "SONAME[ \t]+([^ \t\r\n]+)")
+      set(VISCODEA_PLPLOT_SONAME "${CMAKE_MATCH_1}")
+    endif()
+  endif()
+endforeach()
+if(VISCODEA_PLPLOT_SONAME STREQUAL "")
+  message(FATAL_ERROR "cannot read the soname of PLplot's library (${PLPLOT_LINK_LIBRARIES})")
+endif()
+set_source_files_properties(plot/plplot_dl.c PROPERTIES COMPILE_DEFINITIONS CLI_PLPLOT_SONAME="${VISCODEA_PLPLOT_SONAME}")
 # With -DVISCODEA_MPI=ON the same viscodea executable is built against MPI,
 # and `mpirun -n N viscodea sweep ...` splits the cases over the ranks
 # (sweep/cmd_sweep.c).

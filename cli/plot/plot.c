@@ -11,13 +11,13 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-#include <plplot.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "io/atomic_file.h"
+#include "plot/plplot_dl.h"
 
 typedef struct series {
   char *label; /* PLplot-escaped, or NULL */
@@ -467,6 +467,11 @@ int cli_plot_check_format(const char *path, char *msg, size_t n) {
   if (f == NULL) {
     cli_msgf(msg, n, "'%s': a plot is a .png, .svg or .pdf file", path);
     return CLI_EXIT_USAGE;
+  }
+  char why[512];
+  if (cli_plplot_load(why, sizeof why) != 0) {
+    cli_msgf(msg, n, "'%s': %s", path, why);
+    return CLI_EXIT_IO;
   }
   if (!device_installed(f->device)) {
     cli_msgf(msg, n, "'%s': PLplot's %s driver is not installed (Debian: plplot-driver-cairo)", path,
@@ -1480,7 +1485,12 @@ static int copy_into(FILE *fp, const char *src) {
 int cli_plot_write(FILE *fp, const void *ctx) {
   const cli_plot_file *pf = ctx;
   const format *f = format_of(pf->path);
+  char why[512];
   if (f == NULL) {
+    return -1;
+  }
+  if (cli_plplot_load(why, sizeof why) != 0) {
+    fprintf(stderr, "viscodea: '%s': %s\n", pf->path, why);
     return -1;
   }
   /* PLplot opens (and closes) its own output file by name: it draws into
