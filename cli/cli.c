@@ -26,16 +26,112 @@ void cli_msgf(char *msg, size_t n, const char *fmt, ...) {
   va_end(ap);
 }
 
+/* snprintf's "%.*g" of a number with p (< 17) significant digits from
+ * its 17 significant digits d[0..16] (the leading one nonzero unless the
+ * number is 0) and decimal exponent x10: rounded half up, which is the
+ * correct rounding of the number itself unless the dropped digits are
+ * exactly a half at 17 digits (then the 17 digits are themselves rounded
+ * and the tie is undecided: returns 0 and the caller asks snprintf).
+ * out holds at least 32 characters. */
+static int g_from_digits(char *out, int neg, const char *d17, int x10, int p) {
+  char d[17];
+  memcpy(d, d17, sizeof d);
+  int rest = 0; /* the dropped digits after the first are not all zero */
+  for (int i = p + 1; i < 17; i++) {
+    rest |= d[i] != '0';
+  }
+  if (p < 17) {
+    if (d[p] == '5' && !rest) {
+      return 0;
+    }
+    if (d[p] >= '5') {
+      int i = p - 1;
+      while (i >= 0 && d[i] == '9') {
+        d[i--] = '0';
+      }
+      if (i >= 0) {
+        d[i]++;
+      } else {
+        d[0] = '1'; /* 9.99..9 -> 10.0 */
+        x10++;
+      }
+    }
+  }
+  int k = p; /* significant digits left after dropping trailing zeros */
+  while (k > 1 && d[k - 1] == '0') {
+    k--;
+  }
+  char *o = out;
+  if (neg) {
+    *o++ = '-';
+  }
+  if (x10 < -4 || x10 >= p) {
+    *o++ = d[0];
+    if (k > 1) {
+      *o++ = '.';
+      memcpy(o, d + 1, (size_t)(k - 1));
+      o += k - 1;
+    }
+    const int e = x10 < 0 ? -x10 : x10;
+    *o++ = 'e';
+    *o++ = x10 < 0 ? '-' : '+';
+    if (e >= 100) {
+      *o++ = (char)('0' + e / 100);
+    }
+    *o++ = (char)('0' + e / 10 % 10);
+    *o++ = (char)('0' + e % 10);
+  } else if (x10 >= 0) {
+    for (int i = 0; i <= x10; i++) {
+      *o++ = i < k ? d[i] : '0';
+    }
+    if (k > x10 + 1) {
+      *o++ = '.';
+      memcpy(o, d + x10 + 1, (size_t)(k - x10 - 1));
+      o += k - x10 - 1;
+    }
+  } else {
+    *o++ = '0';
+    *o++ = '.';
+    for (int i = 0; i < -x10 - 1; i++) {
+      *o++ = '0';
+    }
+    memcpy(o, d, (size_t)k);
+    o += k;
+  }
+  *o = '\0';
+  return 1;
+}
+
 void cli_format_double(char *buf, size_t n, double v) {
   if (!isfinite(v)) {
     snprintf(buf, n, "%s", "");
     return;
   }
+  /* One conversion to 17 digits, and the 15- and 16-digit texts rounded
+   * from its digits (as snprintf would print them: tests/cli); snprintf
+   * per precision where a tie leaves the rounding undecided. */
+  char e17[40];
+  char text[40];
+  snprintf(e17, sizeof e17, "%.16e", v);
+  const int neg = e17[0] == '-';
+  const char *m = e17 + neg; /* d.dddddddddddddddde+XX */
+  char d[17];
+  d[0] = m[0];
+  memcpy(d + 1, m + 2, 16);
+  const int x10 = atoi(m + 19);
   for (int digits = 15; digits <= 17; digits++) {
-    snprintf(buf, n, "%.*g", digits, v);
-    if (strtod(buf, NULL) == v) {
-      return;
+    if (!g_from_digits(text, neg, d, x10, digits)) {
+      snprintf(text, sizeof text, "%.*g", digits, v);
     }
+    if (digits == 17 || strtod(text, NULL) == v) {
+      break;
+    }
+  }
+  if (n > 0) {
+    const size_t len = strlen(text);
+    const size_t k = len < n ? len : n - 1;
+    memcpy(buf, text, k);
+    buf[k] = '\0';
   }
 }
 

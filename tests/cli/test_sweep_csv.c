@@ -26,6 +26,64 @@ static void test_format(void) {
   CHECK(buf[0] == '\0');
 }
 
+/* The reference: snprintf at 15, 16, 17 digits, the first that strtod
+ * reads back. */
+static void reference_format(char *buf, size_t n, double v) {
+  for (int digits = 15; digits <= 17; digits++) {
+    snprintf(buf, n, "%.*g", digits, v);
+    if (strtod(buf, NULL) == v) {
+      return;
+    }
+  }
+}
+
+static int same_as_reference(double v) {
+  char got[40];
+  char want[40];
+  cli_format_double(got, sizeof got, v);
+  reference_format(want, sizeof want, v);
+  if (strcmp(got, want) != 0) {
+    fprintf(stderr, "cli_format_double(%a): '%s', snprintf: '%s'\n", v, got, want);
+    return 0;
+  }
+  return 1;
+}
+
+/* cli_format_double rounds the 17-digit text itself: byte for byte what
+ * snprintf prints, on random bit patterns, on values of few digits, on
+ * ties at 17 digits, carries (9.99..), the ends of %g's fixed notation
+ * and the extremes. */
+static void test_format_as_snprintf(void) {
+  const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 9.5, 0.1, 0.2, 0.3, 1e15, 1e16, 1e17, 123456789012345.0,
+                            1234567890123456.0, 12345678901234567.0, 9.999999999999999, 99999.99999999999,
+                            0.0001, 0.00012345678901234, 1e-5, 9.9999999999999995e-5, 999999999999999.9,
+                            5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 4000.0, 250.0, 0.3605291069,
+                            0.30000000000000004, 1.0 / 3.0, 2.0 / 3.0, 1e100, 1e-100, 1.5e300, 0.125, 2.5e-7};
+  int bad = 0;
+  for (size_t i = 0; i < sizeof special / sizeof special[0]; i++) {
+    bad += !same_as_reference(special[i]) + !same_as_reference(-special[i]);
+  }
+  /* random bits (a fixed LCG: reproducible), and random decimals of 1 .. 17 digits */
+  unsigned long long x = 88172645463325252ULL;
+  for (int i = 0; i < 200000 && bad < 10; i++) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    double v;
+    memcpy(&v, &x, sizeof v);
+    if (isfinite(v)) {
+      bad += !same_as_reference(v);
+    }
+    char dec[40];
+    const int digits = 1 + (int)((x >> 7) % 17);
+    const int exp10 = (int)((x >> 13) % 40) - 20;
+    snprintf(dec, sizeof dec, "%.*fe%d", digits - 1, (double)(x >> 11) / 9007199254740992.0 * 9.0 + 1.0, exp10);
+    bad += !same_as_reference(strtod(dec, NULL));
+    /* a half at the 17th digit: d.ddddddddddddddd5e+X read back */
+    snprintf(dec, sizeof dec, "%.15f5e%d", (double)(x >> 11) / 9007199254740992.0 * 9.0 + 1.0, exp10);
+    bad += !same_as_reference(strtod(dec, NULL));
+  }
+  CHECK(bad == 0);
+}
+
 static void test_rows(void) {
   vsc_config base;
   vsc_config_init_seed(&base, VSC_SEED_HYDROGEL);
@@ -85,6 +143,7 @@ static void test_rows(void) {
 
 int main(void) {
   test_format();
+  test_format_as_snprintf();
   test_rows();
   VTEST_DONE();
 }
