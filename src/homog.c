@@ -41,7 +41,8 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
   double s = 0.0;
   double s1 = 0.0;
   double s2 = 0.0;
-  if (vsc_spring_eval(&m->alpha, lam, &s, &s1, A2 ? &s2 : NULL) != 0) {
+  const double il = 1.0 / lam; /* every spring's 1/stretch from it (vsc_spring_eval_inv) */
+  if (vsc_spring_eval_inv(&m->alpha, lam, il, &s, &s1, A2 ? &s2 : NULL) != 0) {
     return -1;
   }
   double a0 = s - m->load_Pa * lam;
@@ -49,7 +50,7 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
   double a2 = s2;
   for (int b = 0; b < m->nb; b++) {
     const double inv = 1.0 / xi[b];
-    if (vsc_spring_eval(&m->beta[b], lam * inv, &s, &s1, A2 ? &s2 : NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->beta[b], lam * inv, xi[b] * il, &s, &s1, A2 ? &s2 : NULL) != 0) {
       return -1;
     }
     a0 += s;
@@ -58,7 +59,7 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
   }
   if (m->w > 0.0) {
     const double inv = 1.0 / m->lp;
-    if (vsc_spring_eval(&m->gamma, lam * inv, &s, &s1, A2 ? &s2 : NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->gamma, lam * inv, m->lp * il, &s, &s1, A2 ? &s2 : NULL) != 0) {
       return -1;
     }
     a0 += m->w * s;
