@@ -92,7 +92,24 @@ target_include_directories(viscodea_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${VISCODEA_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(viscodea_static PUBLIC ${VISCODEA_LINK})
+# In the build tree (the CLI, the tests, the benchmarks) GSL and SUNDIALS are
+# linked from their static archives when they exist (Debian's -dev packages
+# ship them): a process then does not load and relocate three more shared
+# libraries at start, ~0.5 M instructions, 1-2 ms of `viscodea run --json`
+# (README, "Performance"). The installed static library's users link the
+# shared ones, as the shared library does.
+set(VISCODEA_LINK_BUILD ${VISCODEA_LINK})
+find_library(VISCODEA_GSL_A NAMES libgsl.a)
+find_library(VISCODEA_GSLCBLAS_A NAMES libgslcblas.a)
+find_library(VISCODEA_CVODES_A NAMES libsundials_cvodes.a)
+find_library(VISCODEA_NVECSERIAL_A NAMES libsundials_nvecserial.a)
+option(VISCODEA_STATIC_DEPS "link GSL and SUNDIALS statically into the build tree's programs" ON)
+if(VISCODEA_STATIC_DEPS AND VISCODEA_GSL_A AND VISCODEA_GSLCBLAS_A AND VISCODEA_CVODES_A AND VISCODEA_NVECSERIAL_A)
+  set(VISCODEA_LINK_BUILD ${VISCODEA_CVODES_A} ${VISCODEA_NVECSERIAL_A} ${VISCODEA_GSL_A} ${VISCODEA_GSLCBLAS_A}
+      Threads::Threads m)
+endif()
+target_link_libraries(viscodea_static PUBLIC "$<BUILD_INTERFACE:${VISCODEA_LINK_BUILD}>"
+                                             "$<INSTALL_INTERFACE:${VISCODEA_LINK}>")
 set_target_properties(viscodea_static PROPERTIES OUTPUT_NAME viscodea)
 
 # ---- install: libraries, headers, viscodea.pc, CMake package, Python ----
