@@ -22,8 +22,9 @@ int vsc_spring_ogden_terms(const vsc_spring *s);
  * derivatives (as vsc_spring_eval), from a and ia = 1/a, which a caller
  * evaluating several springs shares between them: one division, the
  * denominator's. With N = a^2 - a^-4 and E = J - (2 a^2 + a^-4 - 3)
- * (J times Gent's denominator), sigma = mu J f, f = N / E, and from
- * f E = N: f' = (N' - f E') / E, f'' = (N'' - 2 f' E' - f E'') / E.
+ * (J times Gent's denominator D), sigma = mu J f, f = N / E, and from
+ * f E = N: f' = (N' - f E') / E, f'' = (N'' - 2 f' E' - f E'') / E
+ * (mu J / E evaluated as mu (J / E)).
  * Gent with J = +inf is neo-Hookean (sigma = mu N). Returns -1 at and
  * past the Gent limit (outputs untouched); d1/d2 may be NULL. */
 static inline int vsc_gent_stress(const vsc_spring *s, double a, double ia, double *sigma_Pa, double *d1_Pa,
@@ -49,17 +50,17 @@ static inline int vsc_gent_stress(const vsc_spring *s, double a, double ia, doub
     return -1;
   }
   const double ie = 1.0 / e0;
+  const double jd = s->jlim * ie; /* J / E = 1 / D: mu J alone could overflow for a huge J */
   const double e1 = 4.0 * (am5 - a);
   const double f = n0 * ie;
-  const double f1 = (n1 - f * e1) * ie;
-  const double g = s->mu_Pa * s->jlim;
-  *sigma_Pa = g * f;
+  const double q1 = n1 - f * e1; /* f' = q1 / E */
+  *sigma_Pa = s->mu_Pa * n0 * jd;
   if (d1_Pa) {
-    *d1_Pa = g * f1;
+    *d1_Pa = s->mu_Pa * q1 * jd;
   }
   if (d2_Pa) {
     const double am6 = am4 * ia2;
-    *d2_Pa = g * ((2.0 - 20.0 * am6) - 2.0 * f1 * e1 + f * (4.0 + 20.0 * am6)) * ie;
+    *d2_Pa = s->mu_Pa * ((2.0 - 20.0 * am6) - 2.0 * q1 * ie * e1 + f * (4.0 + 20.0 * am6)) * jd;
   }
   return 0;
 }

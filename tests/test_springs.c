@@ -246,6 +246,26 @@ static void test_equivalences(void) {
   printf("neo-Hookean equivalences (relative): ogden alpha=2 %.1e, mooney-rivlin c01=0 %.1e, yeoh c20=c30=0 %.1e\n",
          d_og, d_mr, d_ye);
   CHECK(d_og < 1e-13 && d_mr < 1e-13 && d_ye < 1e-13);
+  /* Gent with a huge J is neo-Hookean (mu J alone overflows: the stress
+   * is evaluated as mu (J / E)) */
+  vsc_spring ge = test_law(0, mu);
+  ge.jlim = 1e306;
+  double d_ge = 0.0;
+  for (int k = 0; k < 30; k++) {
+    const double a = 0.5 + 0.12 * k;
+    double u[3];
+    double v[3];
+    double w[3];
+    CHECK(vsc_spring_eval(&ge, a, &u[0], &u[1], &u[2]) == 0 && vsc_spring_eval(&nh, a, &v[0], &v[1], &v[2]) == 0);
+    /* the inline form with 1/a given is the same law */
+    CHECK(vsc_spring_eval_inv(&ge, a, 1.0 / a, &w[0], &w[1], &w[2]) == 0);
+    for (int j = 0; j < 3; j++) {
+      d_ge = fmax(d_ge, fabs(u[j] - v[j]) / fmax(fabs(v[j]), 1e-3 * mu));
+      CHECK(w[j] == u[j]);
+    }
+  }
+  printf("gent jlim = 1e306 against neo-hookean (equibiaxial stress and derivatives): %.1e\n", d_ge);
+  CHECK(d_ge < 1e-13);
   CHECK(vsc_spring_shear_modulus_Pa(&og) == mu && vsc_spring_shear_modulus_Pa(&mr) == mu &&
         vsc_spring_shear_modulus_Pa(&ye) == mu);
   /* Ogden alpha = -2: W = (mu/2)(I2 - 3), Mooney-Rivlin c10 -> 0, c01 = mu/2
