@@ -198,7 +198,7 @@ int cli_cmd_paper(int argc, char **argv) {
   dir = dirbuf;
   p->dir = dir;
   p->progress = isatty(STDERR_FILENO);
-  p->progress_n = PAPER_N_CASES + 4;
+  p->progress_n = PAPER_N_CASES + 5;
   char msg[CLI_MSG_MAX];
   if (make_dirs(dir) != 0) {
     cli_msgf(msg, sizeof msg, "paper: cannot create the output directory '%s': %s", dir, strerror(errno));

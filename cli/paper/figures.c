@@ -35,6 +35,11 @@ const paper_figure paper_figures[PAPER_N_FIGURES] = {
      FIG_MAXIMA,
      {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250", "hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
      {0}},
+    {"fig5", "Carbon grease, 4 kV: the shift over 30 cycles against the ramp rate",
+     "cycle-30 max minus first max against the ramp rate (carbon grease, 4 kV): measured (the seed), the seed's "
+     "model, Wang et al.'s three-branch VHB model at its prestretch 4 and at the seed's 3, the seed's with a slow "
+     "finite-linear branch",
+     FIG_SHIFTS, {NULL}, {0}},
 };
 
 /* The legend label of case c in figure f: only what varies between the
@@ -93,7 +98,97 @@ static void figure_title(const paper *p, const paper_figure *f, char *out, size_
   }
 }
 
+/* fig5's series: the measured shifts, the seed's model, Wang et al.'s at
+ * each prestretch, the seed's with each slow branch. */
+#define SHIFT_SERIES (2 + PAPER_N_PUB_LP + PAPER_N_SLOW)
+
+/* Series k of fig5: its id (the CSV's), its label, its 30-cycle shifts
+ * and its shifts at the three ramp rates (the measured one has no steady
+ * shift: NaN). id and label of n bytes each. */
+static void shift_series(const paper *p, int k, char *id, char *label, size_t n, double s30[3], double shift[3]) {
+  static const char *const seed_ids[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500",
+                                          "carbon-grease-4kV-1000"};
+  if (k == 0) {
+    snprintf(id, n, "measured");
+    snprintf(label, n, "measured (the seed)");
+    for (int r = 0; r < 3; r++) {
+      s30[r] = paper_seed_cg_shift[r];
+      shift[r] = NAN;
+    }
+  } else if (k == 1) {
+    snprintf(id, n, "seed");
+    snprintf(label, n, "the seed's model");
+    for (int r = 0; r < 3; r++) {
+      const vsc_result *res = paper_result_of(p, seed_ids[r]);
+      s30[r] = vsc_result_last_max_strain(res) - vsc_result_first_max_strain(res);
+      shift[r] = vsc_result_shift(res);
+    }
+  } else if (k < 2 + PAPER_N_PUB_LP) {
+    snprintf(id, n, "wang2016-prestretch-%g", paper_pub_prestretch[k - 2]);
+    snprintf(label, n, "Wang et al. 2016, prestretch %g", paper_pub_prestretch[k - 2]);
+    paper_row_shifts(p->pub[k - 2][0], s30, shift);
+  } else {
+    const int i = k - 2 - PAPER_N_PUB_LP;
+    snprintf(id, n, "seed-slow-%g", paper_slow_tau_s[i]);
+    snprintf(label, n, "the seed's + slow branch (%g kPa, %g s)", PAPER_SLOW_MU_PA / 1e3, paper_slow_tau_s[i]);
+    paper_row_shifts(p->slow[i], s30, shift);
+  }
+}
+
+/* fig5: the 30-cycle shift of each series against the ramp rate. */
+static cli_figure *build_shifts(const paper *p, const paper_figure *f) {
+  cli_figure *fig = cli_figure_new(1);
+  if (fig == NULL) {
+    return NULL;
+  }
+  char title[256];
+  snprintf(title, sizeof title, "%s\nviscodea: homogeneous membrane, 30 cycles; nothing fitted", f->title);
+  int ok = cli_panel_labels(fig, 0, title, "Ramp rate [V/s]", "Cycle-30 max - first max [-]") == 0;
+  for (int k = 0; ok && k < SHIFT_SERIES; k++) {
+    char id[96], label[96];
+    double s30[3], shift[3];
+    shift_series(p, k, id, label, sizeof label, s30, shift);
+    ok = cli_panel_series(fig, 0, label, paper_ramps_V_per_s, s30, 3,
+                          k == 0 ? CLI_PLOT_MARKERS : CLI_PLOT_LINE | CLI_PLOT_MARKERS) >= 0;
+  }
+  cli_panel_xrange(fig, 0, 0.0, 1100.0);
+  cli_panel_legend(fig, 0, CLI_LEGEND_AUTO);
+  if (!ok) {
+    cli_figure_free(fig);
+    return NULL;
+  }
+  return fig;
+}
+
+/* A CSV field: the number, or nothing when it is not finite. */
+static void put_number(FILE *fp, double v) {
+  if (isfinite(v)) {
+    fprintf(fp, ",%.17g", v);
+  } else {
+    fputc(',', fp);
+  }
+}
+
+static int write_shifts_csv(FILE *fp, const paper *p) {
+  fprintf(fp, "series,ramp_V_per_s,cycle30_shift,shift\n");
+  for (int k = 0; k < SHIFT_SERIES; k++) {
+    char id[96], label[96];
+    double s30[3], shift[3];
+    shift_series(p, k, id, label, sizeof label, s30, shift);
+    for (int r = 0; r < 3; r++) {
+      fprintf(fp, "%s,%.17g", id, paper_ramps_V_per_s[r]);
+      put_number(fp, s30[r]);
+      put_number(fp, shift[r]);
+      fputc('\n', fp);
+    }
+  }
+  return ferror(fp) ? -1 : 0;
+}
+
 cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
+  if (f->kind == FIG_SHIFTS) {
+    return build_shifts(p, f);
+  }
   cli_figure *fig = cli_figure_new(1);
   if (fig == NULL) {
     return NULL;
@@ -138,6 +233,8 @@ cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
     ok = ok && cli_panel_hline(fig, 0, NAN, "periodic steady state", -1) == 0;
     break;
   }
+  case FIG_SHIFTS: /* build_shifts() */
+    break;
   }
   if (!ok) {
     cli_figure_free(fig);
@@ -161,6 +258,9 @@ int paper_write_figure_csv(FILE *fp, const void *ctx) {
   const fig_csv *fc = ctx;
   const paper_figure *f = fc->f;
   const paper *p = fc->p;
+  if (f->kind == FIG_SHIFTS) {
+    return write_shifts_csv(fp, p);
+  }
   const vsc_result *r0 = paper_history_of(p, f->case_ids[0]);
   const double *d = vsc_result_history_data(r0);
   const size_t cols = vsc_result_history_cols(r0);
@@ -214,6 +314,8 @@ int paper_write_figure_csv(FILE *fp, const void *ctx) {
         fputc('\n', fp);
       }
     }
+    break;
+  case FIG_SHIFTS: /* write_shifts_csv() */
     break;
   }
   return ferror(fp) ? -1 : 0;

@@ -48,7 +48,9 @@ extern const paper_case paper_cases[PAPER_N_CASES];
 typedef enum fig_kind {
   FIG_STRAIN_VOLTAGE, /* strain against voltage over the listed cycles of one case */
   FIG_STRAIN_TIME,    /* strain against time over the whole run of one case */
-  FIG_MAXIMA          /* per-cycle maximum strain against cycle number, one series per case */
+  FIG_MAXIMA,         /* per-cycle maximum strain against cycle number, one series per case */
+  FIG_SHIFTS          /* the carbon-grease shift against the ramp rate: measured, the seed's model, the
+                         published multi-branch model, the seed's with a slow branch (p->pub, p->slow) */
 } fig_kind;
 
 #define FIG_MAX_CASES 4
@@ -61,7 +63,7 @@ typedef struct paper_figure {
   int cycles[4];                       /* FIG_STRAIN_VOLTAGE: the cycles, 0-terminated */
 } paper_figure;
 
-#define PAPER_N_FIGURES 6 /* rows of paper_figures */
+#define PAPER_N_FIGURES 7 /* rows of paper_figures */
 extern const paper_figure paper_figures[PAPER_N_FIGURES];
 
 /* The seed's measured shifts (its Fig. 3(b), 3(c)), by ramp rate. */
@@ -75,6 +77,30 @@ extern const double paper_seed_hg_shift_band[2];
 #define PAPER_N_LP 5
 extern const double paper_sweep_tau_s[PAPER_N_TAU];
 extern const double paper_sweep_prestretch[PAPER_N_LP];
+
+/* A published multi-branch VHB model (report.c, fig5): Wang et al.'s VHB
+ * 4910 (2016) as Stewart & Anand's FEniCS example DV06 uses it, an
+ * Arruda-Boyce spring and three finite-linear branches
+ * (examples/vhb4910-wang2016.ini), on the seed's 4 kV triangle and 1 mm
+ * film, 30 cycles: at its own prestretch and at the seed's assumed one,
+ * carbon grease and the seed's hydrogel, at the three ramp rates; and the
+ * seed's model with one slow finite-linear branch of PAPER_SLOW_MU_PA at
+ * two times (what a shift that falls with the ramp rate would take). */
+#define PAPER_N_PUB_LP 2
+extern const double paper_pub_prestretch[PAPER_N_PUB_LP];
+#define PAPER_N_SLOW 2
+extern const double paper_slow_tau_s[PAPER_N_SLOW];
+#define PAPER_SLOW_MU_PA 10e3
+
+/* Wang et al.'s set on the seed's drive: the keys of
+ * examples/vhb4910-wang2016.ini, and the seed's hydrogel spring for its
+ * electrode (a thickness of 0 leaves it out). VSC_OK or the key's error. */
+int paper_config_wang2016(vsc_config *cfg, vsc_error *err);
+
+/* The 30-cycle shifts (cycle-30 max - first max) and the shifts (steady
+ * - first) of three sweep rows (the three ramp rates); NaN where a run
+ * failed or ended at an instability. */
+void paper_row_shifts(const vsc_sweep_row row[3], double s30[3], double shift[3]);
 
 /* ---- state ---------------------------------------------------------------- */
 
@@ -109,6 +135,10 @@ typedef struct paper {
    * summary: first-cycle and steady maximum, shift, instability) */
   vsc_sweep_row tau[PAPER_N_TAU][3];
   vsc_sweep_row lp[PAPER_N_LP][3];
+  /* the published model, 30 cycles: prestretch x electrode (carbon
+   * grease, hydrogel) x ramp; the seed's with a slow branch: its tau x ramp */
+  vsc_sweep_row pub[PAPER_N_PUB_LP][2][3];
+  vsc_sweep_row slow[PAPER_N_SLOW][3];
   int n_runs;         /* every vsc_run of the command */
   double cases_s;     /* wall time of the seed's cases */
   double compute_s;   /* wall time of every run (cases and studies) */

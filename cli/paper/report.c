@@ -423,6 +423,194 @@ static void report_circular(FILE *fp, const paper *p) {
           paper_steady_max(ch), paper_steady_max(c4));
 }
 
+/* The four metrics of a row of the published-model table: first max,
+ * cycle-30 max, steady max, shift (steady - first); from a sweep row, or
+ * from a case's result when row is NULL. 0, or -1 (with why) when the run
+ * failed or ended at an instability. */
+static int published_metrics(const vsc_sweep_row *row, const vsc_result *res, double m[4], const char **why) {
+  if (row != NULL) {
+    if (row->status < 0 || row->instability.occurred) {
+      *why = row->status < 0 ? "failed" : "instability";
+      return -1;
+    }
+    m[0] = row->summary.first_max_strain;
+    m[1] = row->summary.last_max_strain;
+    m[2] = row->summary.steady_max_strain;
+    m[3] = row->summary.shift;
+    return 0;
+  }
+  m[0] = vsc_result_first_max_strain(res);
+  m[1] = vsc_result_last_max_strain(res);
+  m[2] = paper_steady_max(res);
+  m[3] = vsc_result_shift(res);
+  return 0;
+}
+
+static void published_row(FILE *fp, const char *model, const char *electrode, double ramp, const vsc_sweep_row *row,
+                          const vsc_result *res) {
+  double m[4];
+  const char *why = "";
+  if (published_metrics(row, res, m, &why) != 0) {
+    fprintf(fp, "| %s | %s | %g | %s | | | | |\n", model, electrode, ramp, why);
+    return;
+  }
+  char b[5][32];
+  fprintf(fp, "| %s | %s | %g | %s | %s | %s | %s | %s |\n", model, electrode, ramp, fmt6(m[0], b[0], 32),
+          fmt6(m[1], b[1], 32), fmt6(m[2], b[2], 32), fmt6(m[3], b[3], 32), fmt6(m[1] - m[0], b[4], 32));
+}
+
+/* The seed's carbon-grease (e = 0) or hydrogel (e = 1) 4 kV cases. */
+static const char *const seed_ids[2][3] = {{"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000"},
+                                           {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000"}};
+static const char *const pub_electrodes[2] = {"carbon grease", "hydrogel"};
+
+static void seed_shifts(const paper *p, int e, double s30[3], double shift[3]) {
+  for (int r = 0; r < 3; r++) {
+    const vsc_result *res = paper_result_of(p, seed_ids[e][r]);
+    s30[r] = vsc_result_last_max_strain(res) - vsc_result_first_max_strain(res);
+    shift[r] = vsc_result_shift(res);
+  }
+}
+
+/* The section's table: the seed's model, Wang et al.'s at both
+ * prestretches, the measured shifts. */
+static void published_table(FILE *fp, const paper *p, const vsc_config *w) {
+  fprintf(fp, "## A published multi-branch VHB model\n\n"
+              "Claim 4 is what the seed's one-branch model cannot produce. Can a published multi-branch model of "
+              "VHB 4910? The set of Wang et al. (2016), as Stewart & Anand's FEniCS example DV06 uses it "
+              "(`examples/vhb4910-wang2016.ini`): an equilibrium spring of model `%s` (μ = %g Pa, λL = %g) and three "
+              "finite-linear branches (G = %g, %g, %g Pa; τ = %g, %g, %g s; docs/model.md), εr = %g, at its "
+              "published prestretch λp = %g and at the seed's assumed %g, on the seed's experiment: %g mm film, "
+              "%g V triangle, %d cycles, carbon grease, and the seed's hydrogel layer for the hydrogel rows. "
+              "Nothing is fitted. *Shift*: steady max − first max (the seed's definition); *cycle-30 − first*: "
+              "over the 30 cycles the seed measured.\n\n"
+              "| model | electrode | ramp [V/s] | first max | cycle-30 max | steady max | shift | cycle-30 − first |\n"
+              "|---|---|---|---|---|---|---|---|\n",
+          vsc_spring_model_name(w->equilibrium.model), w->equilibrium.mu_Pa, w->equilibrium.lambda_lock,
+          w->branch[0].spring.mu_Pa, w->branch[1].spring.mu_Pa, w->branch[2].spring.mu_Pa, w->branch[0].tau_s,
+          w->branch[1].tau_s, w->branch[2].tau_s, w->relative_permittivity, paper_pub_prestretch[0],
+          p->run[0].cfg.prestretch, 1e3 * w->thickness_m, w->voltage.peak_V, w->voltage.cycles);
+  char model[64];
+  snprintf(model, sizeof model, "seed (λp = %g)", p->run[0].cfg.prestretch);
+  for (int e = 0; e < 2; e++) {
+    for (int r = 0; r < 3; r++) {
+      published_row(fp, model, pub_electrodes[e], paper_ramps_V_per_s[r], NULL, paper_result_of(p, seed_ids[e][r]));
+    }
+  }
+  for (int l = 0; l < PAPER_N_PUB_LP; l++) {
+    snprintf(model, sizeof model, "Wang et al. (λp = %g)", paper_pub_prestretch[l]);
+    for (int e = 0; e < 2; e++) {
+      for (int r = 0; r < 3; r++) {
+        published_row(fp, model, pub_electrodes[e], paper_ramps_V_per_s[r], &p->pub[l][e][r], NULL);
+      }
+    }
+  }
+  fprintf(fp, "| **measured (seed)** | carbon grease | 250, 500, 1000 | | | | | **%.2f, %.2f, %.2f** |\n"
+              "| **measured (seed)** | hydrogel | 250, 500, 1000 | | | | | ≈ %.2f–%.2f |\n\n",
+          paper_seed_cg_shift[0], paper_seed_cg_shift[1], paper_seed_cg_shift[2], paper_seed_hg_shift_band[0],
+          paper_seed_hg_shift_band[1]);
+}
+
+/* 1 when three 30-cycle shifts reproduce the measured carbon-grease ones:
+ * falling with the ramp rate, each within 0.05 of the measured. */
+static int reproduces_cg(const double s30[3]) {
+  int close = 1;
+  for (int r = 0; r < 3; r++) {
+    close &= fabs(s30[r] - paper_seed_cg_shift[r]) <= 0.05;
+  }
+  return close && strcmp(trend_of(s30), "decreasing") == 0;
+}
+
+/* The carbon-grease trends and the verdict. */
+static void published_verdict(FILE *fp, const paper *p) {
+  double s30[3], shift[3];
+  seed_shifts(p, 0, s30, shift);
+  int any = reproduces_cg(s30);
+  fprintf(fp, "Carbon grease against the ramp rate (measured cycle-30 − first: %.2f, %.2f, %.2f, decreasing): the "
+              "seed's model: %.3f, %.3f, %.3f (%s; shift %s)",
+          paper_seed_cg_shift[0], paper_seed_cg_shift[1], paper_seed_cg_shift[2], s30[0], s30[1], s30[2],
+          trend_of(s30), trend_of(shift));
+  for (int l = 0; l < PAPER_N_PUB_LP; l++) {
+    paper_row_shifts(p->pub[l][0], s30, shift);
+    any |= reproduces_cg(s30);
+    fprintf(fp, "; Wang et al. at λp = %g: %.3f, %.3f, %.3f (%s; shift %s)", paper_pub_prestretch[l], s30[0], s30[1],
+            s30[2], trend_of(s30), trend_of(shift));
+  }
+  const vsc_sweep_row *own = p->pub[0][0], *hg = p->pub[0][1], *lp3 = p->pub[1][0];
+  paper_row_shifts(own, s30, shift);
+  fprintf(fp, ".\n\n**What it shows.** %s At its own prestretch the published model strains the film far more "
+              "than the seed's model (first max %.3f against %.3f at 250 V/s) and creeps little: its carbon-grease "
+              "shifts are %.0f%%, %.0f%%, %.0f%% of the measured ones and %s with the ramp rate; with the hydrogel "
+              "layer they go from %.3f to %.3f (the seed measured about %.2f–%.2f, roughly constant). At the "
+              "seed's assumed prestretch λp = %g its shifts are large (%.3f at 250 V/s) but on strains near the "
+              "Arruda-Boyce lock (steady max %.3f) and %s.\n\n",
+          any ? "A model here reproduces the measured carbon-grease shifts (within 0.05, falling)."
+              : "No: neither the seed's one branch nor the published three reproduces the measured carbon-grease "
+                "shifts (criterion: falling with the ramp rate and within 0.05 of each).",
+          own[0].summary.first_max_strain, vsc_result_first_max_strain(paper_result_of(p, seed_ids[0][0])),
+          100 * s30[0] / paper_seed_cg_shift[0], 100 * s30[1] / paper_seed_cg_shift[1],
+          100 * s30[2] / paper_seed_cg_shift[2], trend_of(s30), hg[0].summary.shift, hg[2].summary.shift,
+          paper_seed_hg_shift_band[0], paper_seed_hg_shift_band[1], paper_pub_prestretch[1], lp3[0].summary.shift,
+          lp3[0].summary.steady_max_strain, grid_trend(lp3));
+}
+
+/* Why, and what a falling shift would take: the seed's model with a slow
+ * branch. */
+static void published_slow(FILE *fp, const paper *p) {
+  fprintf(fp, "**Why no such model can.** At small strain a model of springs and branches is a linear viscoelastic "
+              "solid: its strain is a sum of first-order lags (retardation times θk) of the electrostatic stress. "
+              "From rest, the steady shift is then about Σ ΔJk ek(0) e^(−T/(2θk)) and the 30-cycle shift about "
+              "Σ ΔJk ek(0) (e^(−T/(2θk)) − e^(−29.5T/θk)), ek(0) ≥ 0 the limit cycle's lag at the cycle start. A "
+              "faster ramp is a shorter period T: every term of the steady shift grows, whatever the moduli and "
+              "times. The 30-cycle shift can fall only through retardation times longer than the test (θk ≳ 30T: "
+              "960 s at 250 V/s, 240 s at 1000 V/s), whose creep in 30 cycles grows in proportion to the time "
+              "since the start. The published set's retardation times are all below 100 s (docs/paper.md gives the "
+              "derivation and the times).\n\n"
+              "**What a falling shift would take.** A branch slower than the test. The seed's model with one more "
+              "finite-linear branch `[branch.slow]` of G = %g Pa (carbon grease, 4 kV, 30 cycles):\n\n"
+              "| slow branch τ [s] | cycle-30 − first: 250 V/s | 500 V/s | 1000 V/s | trend | shift: 250 V/s | "
+              "500 V/s | 1000 V/s | trend |\n|---|---|---|---|---|---|---|---|---|\n",
+          PAPER_SLOW_MU_PA);
+  double best = 0.0;
+  for (int i = 0; i < PAPER_N_SLOW; i++) {
+    double s30[3], shift[3];
+    char b[6][32];
+    paper_row_shifts(p->slow[i], s30, shift);
+    best = fmax(best, s30[0]);
+    fprintf(fp, "| %g | %s | %s | %s | %s | %s | %s | %s | %s |\n", paper_slow_tau_s[i], fmt6(s30[0], b[0], 32),
+            fmt6(s30[1], b[1], 32), fmt6(s30[2], b[2], 32), trend_of(s30), fmt6(shift[0], b[3], 32),
+            fmt6(shift[1], b[4], 32), fmt6(shift[2], b[5], 32), trend_of(shift));
+  }
+  fprintf(fp, "\nThe direction, at %.0f%% of the size at 250 V/s: the measured %.2f would need a much larger slow "
+              "compliance, which only a fit to the seed's measured curves (not available to this program) could "
+              "fix. Mechanisms outside these models (a stress-dependent viscosity, softening in the first cycles, "
+              "heating) are candidates too. fig5 draws the carbon-grease shifts. Reproduce:\n\n"
+              "```sh\nviscodea sweep examples/vhb4910-wang2016.ini --vary elastomer.prestretch=4,3 "
+              "--vary electrode.thickness=0,0.5e-3 \\\n  --vary voltage.ramp=250,500,1000 --set electrode.mu=600 "
+              "--set electrode.jlim=500\n"
+              "viscodea sweep examples/paper-carbon-grease.ini --set branch.slow.kind=finite-linear "
+              "--set branch.slow.mu=%g \\\n  --set branch.slow.tau=%g --vary branch.slow.tau=%g,%g "
+              "--vary voltage.ramp=250,500,1000\n```\n\n",
+          100 * best / paper_seed_cg_shift[0], paper_seed_cg_shift[0], PAPER_SLOW_MU_PA, paper_slow_tau_s[0],
+          paper_slow_tau_s[0], paper_slow_tau_s[1]);
+}
+
+/* The seed's open question: does a published multi-branch VHB model give
+ * the measured carbon-grease shifts? (docs/paper.md, "A published
+ * multi-branch VHB model"). */
+static void report_published(FILE *fp, const paper *p) {
+  vsc_config w;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (paper_config_wang2016(&w, &err) != VSC_OK) {
+    fprintf(fp, "## A published multi-branch VHB model\n\nNot run: %s\n\n", err.message);
+    return;
+  }
+  published_table(fp, p, &w);
+  published_verdict(fp, p);
+  published_slow(fp, p);
+}
+
 static void report_figures(FILE *fp) {
   fprintf(fp, "## Figures\n\nEach figure is a PNG, an SVG and the CSV of its data (strains dimensionless, time in "
               "s, voltage in V).\n\n");
@@ -450,6 +638,7 @@ int paper_write_report(FILE *fp, const void *ctx) {
   report_claims(fp, p);
   report_studies(fp, p);
   report_circular(fp, p);
+  report_published(fp, p);
   report_figures(fp);
   fprintf(fp, "## Reproduce\n\n```sh\nviscodea paper -d OUTDIR\n# one case, e.g. carbon grease at 4 kV, 500 V/s:\n"
               "viscodea run examples/paper-carbon-grease.ini --set voltage.ramp=500 --json\n```\n\n"

@@ -40,6 +40,45 @@ const double paper_seed_cg_shift[3] = {0.26, 0.17, 0.15};
 const double paper_seed_hg_shift_band[2] = {0.06, 0.07};
 const double paper_sweep_tau_s[PAPER_N_TAU] = {25.0, 50.0, 100.0, 200.0, 400.0, 800.0, 1600.0};
 const double paper_sweep_prestretch[PAPER_N_LP] = {2.5, 3.0, 3.5, 4.0, 5.0};
+const double paper_pub_prestretch[PAPER_N_PUB_LP] = {4.0, 3.0};
+const double paper_slow_tau_s[PAPER_N_SLOW] = {500.0, 2000.0};
+
+/* examples/vhb4910-wang2016.ini, key by key (tests/cli/test_paper.py
+ * checks the report's numbers against runs of that file) */
+static const char *const wang2016[][3] = {
+    {"elastomer", "thickness", "1e-3"},          {"elastomer", "prestretch", "4"},
+    {"elastomer", "relative_permittivity", "4.8"}, {"equilibrium", "model", "arruda-boyce"},
+    {"equilibrium", "mu", "15.36e3"},            {"equilibrium", "lambda_lock", "5.99"},
+    {"branch.b1", "kind", "finite-linear"},      {"branch.b1", "mu", "26.06e3"},
+    {"branch.b1", "tau", "0.6074"},              {"branch.b2", "kind", "finite-linear"},
+    {"branch.b2", "mu", "26.53e3"},              {"branch.b2", "tau", "6.56"},
+    {"branch.b3", "kind", "finite-linear"},      {"branch.b3", "mu", "10.83e3"},
+    {"branch.b3", "tau", "61.25"},               {"electrode", "thickness", "0"},
+    {"voltage", "waveform", "triangle"},         {"voltage", "peak", "4000"},
+    {"voltage", "ramp", "250"},                  {"voltage", "cycles", "30"},
+};
+
+int paper_config_wang2016(vsc_config *cfg, vsc_error *err) {
+  vsc_config_init(cfg);
+  for (size_t i = 0; i < sizeof wang2016 / sizeof wang2016[0]; i++) {
+    const int rc = vsc_config_set(cfg, wang2016[i][0], wang2016[i][1], wang2016[i][2], err);
+    if (rc != VSC_OK) {
+      return rc;
+    }
+  }
+  vsc_config hg;
+  vsc_config_init_seed(&hg, VSC_SEED_HYDROGEL);
+  cfg->electrode = hg.electrode; /* the seed's hydrogel, for the rows that have its thickness */
+  return vsc_config_validate(cfg, err);
+}
+
+void paper_row_shifts(const vsc_sweep_row row[3], double s30[3], double shift[3]) {
+  for (int r = 0; r < 3; r++) {
+    const int ok = row[r].status >= 0 && !row[r].instability.occurred;
+    s30[r] = ok ? row[r].summary.last_max_strain - row[r].summary.first_max_strain : NAN;
+    shift[r] = ok ? row[r].summary.shift : NAN;
+  }
+}
 
 void paper_progress(paper *p, const char *what) {
   p->progress_k++;
@@ -146,42 +185,92 @@ static double study_steady(paper *p, const vsc_config *base) {
   return steady;
 }
 
+/* Every one of n rows failed with status and why. */
+static void fail_rows(vsc_sweep_row *out, long n, int status, const char *why) {
+  memset(out, 0, (size_t)n * sizeof *out);
+  for (long i = 0; i < n; i++) {
+    out[i].status = status;
+    snprintf(out[i].error, sizeof out[i].error, "%.*s", (int)sizeof out[i].error - 1, why);
+  }
+}
+
+/* One sweep of the library over base: n_axes keys, each over its values
+ * (at most 16), the last axis fastest, into out (the product of the counts
+ * rows). A sweep that cannot be set up has every row failed with the
+ * reason. */
+static void sweep_grid(paper *p, const vsc_config *base, int n_axes, const char *const *keys,
+                       const double *const *values, const int *counts, vsc_sweep_row *out) {
+  char text[16][32];
+  const char *v[16];
+  long rows = 1;
+  vsc_sweep *sw = NULL;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  int rc = vsc_sweep_new(base, &sw, &err);
+  for (int a = 0; a < n_axes; a++) {
+    for (int i = 0; i < counts[a] && i < 16; i++) {
+      cli_format_double(text[i], sizeof text[i], values[a][i]);
+      v[i] = text[i];
+    }
+    rc = rc == VSC_OK ? vsc_sweep_add_values(sw, keys[a], v, counts[a], &err) : rc;
+    rows *= counts[a];
+  }
+  rc = rc == VSC_OK ? vsc_sweep_run(sw, NULL, 0, 1, rows, out, &err) : rc;
+  if (rc != VSC_OK) {
+    fail_rows(out, rows, rc, err.message);
+  }
+  p->n_runs += (int)rows;
+  vsc_sweep_free(sw);
+}
+
 /* A grid of the study: key over n values against the three ramp rates,
  * on the carbon-grease preset cut to one cycle (as study_steady), as one
- * sweep of the library: out[i][r] is value i at ramp r. A grid that cannot
- * be set up has every row failed with the reason. */
+ * sweep of the library: out[i][r] is value i at ramp r. */
 static void grid(paper *p, const char *key, const double *values, int n, vsc_sweep_row (*out)[3]) {
   vsc_config base;
   vsc_config_init_seed(&base, VSC_SEED_CARBON_GREASE);
   base.voltage.cycles = 1;
-  char text[16][32], ramps[3][32];
-  const char *v[16], *rv[3];
-  for (int i = 0; i < n && i < 16; i++) {
-    cli_format_double(text[i], sizeof text[i], values[i]);
-    v[i] = text[i];
-  }
-  for (int r = 0; r < 3; r++) {
-    cli_format_double(ramps[r], sizeof ramps[r], paper_ramps_V_per_s[r]);
-    rv[r] = ramps[r];
-  }
-  vsc_sweep *sw = NULL;
+  const char *const keys[2] = {key, "voltage.ramp"};
+  const double *const vals[2] = {values, paper_ramps_V_per_s};
+  const int counts[2] = {n, 3};
+  sweep_grid(p, &base, 2, keys, vals, counts, &out[0][0]);
+}
+
+/* The published model and the seed's with a slow branch, 30 cycles each
+ * (the 30-cycle shift is what the seed measured). */
+static void run_published(paper *p) {
+  vsc_config base;
   vsc_error err;
   memset(&err, 0, sizeof err);
-  int rc = vsc_sweep_new(&base, &sw, &err);
-  rc = rc == VSC_OK ? vsc_sweep_add_values(sw, key, v, n, &err) : rc;
-  rc = rc == VSC_OK ? vsc_sweep_add_values(sw, "voltage.ramp", rv, 3, &err) : rc;
-  rc = rc == VSC_OK ? vsc_sweep_run(sw, NULL, 0, 1, 3L * n, &out[0][0], &err) : rc;
-  if (rc != VSC_OK) {
-    memset(out, 0, (size_t)n * sizeof *out);
-    for (int i = 0; i < n; i++) {
-      for (int r = 0; r < 3; r++) {
-        out[i][r].status = rc;
-        snprintf(out[i][r].error, sizeof out[i][r].error, "%.*s", (int)sizeof out[i][r].error - 1, err.message);
-      }
-    }
+  const double electrode[2] = {0.0, 0.5e-3}; /* carbon grease, the seed's hydrogel */
+  if (paper_config_wang2016(&base, &err) != VSC_OK) {
+    fail_rows(&p->pub[0][0][0], PAPER_N_PUB_LP * 2 * 3, VSC_EINVAL, err.message);
+  } else {
+    const char *const keys[3] = {"elastomer.prestretch", "electrode.thickness", "voltage.ramp"};
+    const double *const vals[3] = {paper_pub_prestretch, electrode, paper_ramps_V_per_s};
+    const int counts[3] = {PAPER_N_PUB_LP, 2, 3};
+    sweep_grid(p, &base, 3, keys, vals, counts, &p->pub[0][0][0]);
   }
-  p->n_runs += 3 * n;
-  vsc_sweep_free(sw);
+  /* the seed's carbon grease with [branch.slow], as `--set branch.slow.kind=finite-linear ...` */
+  vsc_config_init_seed(&base, VSC_SEED_CARBON_GREASE);
+  char mu[32], tau[32], set[3][64];
+  cli_format_double(mu, sizeof mu, PAPER_SLOW_MU_PA);
+  cli_format_double(tau, sizeof tau, paper_slow_tau_s[0]);
+  snprintf(set[0], sizeof set[0], "branch.slow.kind=finite-linear");
+  snprintf(set[1], sizeof set[1], "branch.slow.mu=%s", mu);
+  snprintf(set[2], sizeof set[2], "branch.slow.tau=%s", tau);
+  int rc = VSC_OK;
+  for (int i = 0; i < 3 && rc == VSC_OK; i++) {
+    rc = vsc_config_override(&base, set[i], NULL, &err);
+  }
+  if (rc != VSC_OK) {
+    fail_rows(&p->slow[0][0], PAPER_N_SLOW * 3, rc, err.message);
+    return;
+  }
+  const char *const keys[2] = {"branch.slow.tau", "voltage.ramp"};
+  const double *const vals[2] = {paper_slow_tau_s, paper_ramps_V_per_s};
+  const int counts[2] = {PAPER_N_SLOW, 3};
+  sweep_grid(p, &base, 2, keys, vals, counts, &p->slow[0][0]);
 }
 
 typedef enum bisect_param { BISECT_ELECTRODE_MU, BISECT_ELECTRODE_THICKNESS } bisect_param;
@@ -261,4 +350,6 @@ void paper_run_studies(paper *p) {
   grid(p, "branch.beta.tau", paper_sweep_tau_s, PAPER_N_TAU, p->tau);
   paper_progress(p, "what it would take: prestretch");
   grid(p, "elastomer.prestretch", paper_sweep_prestretch, PAPER_N_LP, p->lp);
+  paper_progress(p, "a published multi-branch VHB model");
+  run_published(p);
 }

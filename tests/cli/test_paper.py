@@ -13,9 +13,9 @@ import zlib
 
 import pytest
 
-from cli_helpers import CARBON, HYDROGEL, VISCODEA, run, sets, strict_json
+from cli_helpers import CARBON, HYDROGEL, VISCODEA, WANG, run, sets, strict_json
 
-FIGURES = ["fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig4"]
+FIGURES = ["fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig4", "fig5"]
 # plot.h: CLI_PLOT_PNG_WIDTH x CLI_PLOT_PNG_HEIGHT (1200 x 900) for one
 # panel; the second title line (what viscodea ran) adds 4 % of the height.
 PNG_SIZE = (1200, 936)
@@ -253,3 +253,116 @@ def test_bad_usage_exits_1():
     assert proc.returncode == 1 and "frobnicate" in proc.stderr
     proc = run("paper", "-d")
     assert proc.returncode == 1
+
+
+# The section "A published multi-branch VHB model": Wang et al.'s set
+# (examples/vhb4910-wang2016.ini; paper embeds its keys) at two
+# prestretches, carbon grease and the seed's hydrogel layer, and the seed's
+# carbon grease with one slow finite-linear branch. Each row against
+# `viscodea run` of the preset file with the same keys set.
+PUB_HYDROGEL = ("electrode.thickness=0.5e-3", "electrode.mu=600", "electrode.jlim=500")
+RAMPS = (250, 500, 1000)
+MEASURED_CG = (0.26, 0.17, 0.15)
+
+
+def pub_cases():
+    out = {}
+    for lp in (4, 3):
+        for electrode, extra in (("carbon grease", ()), ("hydrogel", PUB_HYDROGEL)):
+            for ramp in RAMPS:
+                out[(f"Wang et al. (λp = {lp})", electrode, ramp)] = (
+                    WANG, (f"elastomer.prestretch={lp}", f"voltage.ramp={ramp}", *extra))
+    for tau in (500, 2000):
+        for ramp in RAMPS:
+            out[("slow", tau, ramp)] = (CARBON, ("branch.slow.kind=finite-linear", "branch.slow.mu=10e3",
+                                                 f"branch.slow.tau={tau}", f"voltage.ramp={ramp}"))
+    return out
+
+
+@pytest.fixture(scope="module")
+def pub_runs():
+    docs = {}
+    for key, (preset, assignments) in pub_cases().items():
+        proc = run("run", preset, *sets(*assignments), "--json")
+        assert proc.returncode == 0, proc.stderr
+        docs[key] = strict_json(proc.stdout)
+    return docs
+
+
+def table_after(text, header_start):
+    """The rows of the table whose header line starts with header_start, as lists of cells."""
+    lines = text.splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith(header_start))
+    rows = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip("|").split("|")])
+    return rows
+
+
+def test_published_model_rows_equal_run_of_the_preset(paper, pub_runs):
+    text = (paper[0] / "report.md").read_text()
+    rows = {(r[0], r[1], r[2]): r for r in table_after(text, "| model | electrode | ramp [V/s] |")}
+    seen = 0
+    for (model, electrode, ramp), doc in pub_runs.items():
+        if model == "slow":
+            continue
+        r = rows[(model, electrode, str(ramp))]
+        first, last = doc["first_max_strain"], doc["last_max_strain"]
+        assert r[3:8] == [f"{first:.6f}", f"{last:.6f}", f"{doc['steady_max_strain']:.6f}",
+                          f"{doc['shift']:.6f}", f"{last - first:.6f}"], (model, electrode, ramp)
+        seen += 1
+    assert seen == 12
+    slow = table_after(text, "| slow branch τ [s] |")
+    assert [r[0] for r in slow] == ["500", "2000"]
+    for r in slow:
+        docs = [pub_runs[("slow", int(r[0]), ramp)] for ramp in RAMPS]
+        assert r[1:4] == [f"{d['last_max_strain'] - d['first_max_strain']:.6f}" for d in docs]
+        assert r[5:8] == [f"{d['shift']:.6f}" for d in docs]
+
+
+def falls(values):
+    return values[0] > values[1] > values[2]
+
+
+def test_published_verdict_follows_the_numbers(paper, runs, pub_runs):
+    """The section answers No exactly when no carbon-grease series falls with
+    the ramp rate within 0.05 of each measured shift; each trend it names is
+    the numbers'."""
+    text = (paper[0] / "report.md").read_text()
+    section = text[text.index("## A published multi-branch VHB model"):text.index("## Figures")]
+    def s30(doc):
+        return doc["last_max_strain"] - doc["first_max_strain"]
+    series = [[s30(runs[f"carbon-grease-4kV-{r}"]) for r in RAMPS]]
+    series += [[s30(pub_runs[(f"Wang et al. (λp = {lp})", "carbon grease", r)]) for r in RAMPS] for lp in (4, 3)]
+    reproduces = any(falls(s) and all(abs(a - m) <= 0.05 for a, m in zip(s, MEASURED_CG)) for s in series)
+    assert ("**What it shows.** No:" in section) == (not reproduces)
+    for s in series[1:]:
+        trend = "decreasing" if falls(s) else "increasing" if s[0] < s[1] < s[2] else "not monotonic"
+        assert f"{s[0]:.3f}, {s[1]:.3f}, {s[2]:.3f} ({trend};" in section
+    slow = table_after(text, "| slow branch τ [s] |")
+    for r in slow:
+        values = [float(v) for v in r[1:4]]
+        assert r[4] == ("decreasing" if falls(values) else "increasing" if values[0] < values[1] < values[2]
+                        else "not monotonic")
+
+
+def test_shifts_csv_equal_the_runs(paper, runs, pub_runs):
+    with open(paper[0] / "fig5.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    by = {(r["series"], float(r["ramp_V_per_s"])): r for r in rows}
+    assert len(rows) == 3 * 6
+    for i, ramp in enumerate(RAMPS):
+        assert float(by[("measured", ramp)]["cycle30_shift"]) == MEASURED_CG[i]
+        assert by[("measured", ramp)]["shift"] == ""
+        doc = runs[f"carbon-grease-4kV-{ramp}"]
+        assert float(by[("seed", ramp)]["shift"]) == doc["shift"]
+        for lp in (4, 3):
+            doc = pub_runs[(f"Wang et al. (λp = {lp})", "carbon grease", ramp)]
+            row = by[(f"wang2016-prestretch-{lp}", ramp)]
+            assert float(row["shift"]) == doc["shift"]
+            assert float(row["cycle30_shift"]) == doc["last_max_strain"] - doc["first_max_strain"]
+        for tau in (500, 2000):
+            doc = pub_runs[("slow", tau, ramp)]
+            assert float(by[(f"seed-slow-{tau}", ramp)]["shift"]) == doc["shift"]
