@@ -1,6 +1,6 @@
-/* Checks shared by the model tests: the energy balance of a run's cycles
- * and a system's analytic Jacobian against differences of its
- * right-hand side. Include after vtest.h. */
+/* Checks shared by the model tests: a run that must succeed, the energy
+ * balance of a run's cycles and a system's analytic Jacobian against
+ * differences of its right-hand side. Include after vtest.h. */
 #ifndef VSC_TEST_CHECKS_H
 #define VSC_TEST_CHECKS_H
 
@@ -24,6 +24,66 @@ static inline double cycles_worst_imbalance(const vsc_result *r) {
     worst = fmax(worst, fabs(t[0] + t[1] - t[2] - t[3]) / scale);
   }
   return worst;
+}
+
+/* vsc_run() of c with the default options but these (no profiles); it
+ * must succeed (CHECK): NULL, with the reason on stderr, when it does not. */
+static inline vsc_result *checks_run(const vsc_config *c, int energy, int steady, int history) {
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  o.record_history = history;
+  o.record_profiles = 0;
+  o.compute_steady = steady;
+  o.compute_energy = energy;
+  vsc_result *r = NULL;
+  vsc_error e;
+  memset(&e, 0, sizeof e);
+  const int rc = vsc_run(c, &o, &r, &e);
+  CHECK(rc == VSC_OK);
+  if (rc != VSC_OK) {
+    fprintf(stderr, "  run of %s: status %d %s\n", vsc_spring_model_name(c->equilibrium.model), rc, e.message);
+    vsc_result_free(r);
+    return NULL;
+  }
+  return r;
+}
+
+/* Worst |We + Wm - dF - D| / largest term over the cycles of a run of c
+ * with the energy accounting (every cycle of it); INFINITY when it fails. */
+static inline double run_worst_imbalance(const vsc_config *c) {
+  vsc_result *r = checks_run(c, 1, 0, 0);
+  if (r == NULL) {
+    return INFINITY;
+  }
+  CHECK(vsc_result_n_cycles(r) == c->voltage.cycles);
+  const double worst = cycles_worst_imbalance(r);
+  vsc_result_free(r);
+  return worst;
+}
+
+/* Largest difference of two runs' per-cycle maximum and residual strains
+ * and their steady state's; INFINITY when a run is missing, their cycle
+ * counts differ, one found a steady state and the other not, or
+ * need_steady and neither found one. */
+static inline double results_distance(const vsc_result *a, const vsc_result *b, int need_steady) {
+  if (a == NULL || b == NULL || vsc_result_n_cycles(a) != vsc_result_n_cycles(b)) {
+    return INFINITY;
+  }
+  double d = 0.0;
+  for (int i = 0; i < vsc_result_n_cycles(a); i++) {
+    const vsc_cycle *x = vsc_result_cycle(a, i);
+    const vsc_cycle *y = vsc_result_cycle(b, i);
+    d = fmax(d, fmax(fabs(x->max_strain - y->max_strain), fabs(x->residual_strain - y->residual_strain)));
+  }
+  const vsc_steady *sa = vsc_result_steady(a);
+  const vsc_steady *sb = vsc_result_steady(b);
+  if (sa->found != sb->found || (need_steady && !sa->found)) {
+    return INFINITY;
+  }
+  if (sa->found) {
+    d = fmax(d, fmax(fabs(sa->max_strain - sb->max_strain), fabs(sa->residual_strain - sb->residual_strain)));
+  }
+  return d;
 }
 
 /* Worst relative difference of sys's analytic Jacobian at (y, V, dV/dt)

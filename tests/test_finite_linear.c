@@ -72,27 +72,7 @@ static void mixed(vsc_config *c, vsc_seed_case which) {
   c->voltage.cycles = 3;
 }
 
-static vsc_result *run_opt(const vsc_config *c, int energy, int steady, int history) {
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_history = history;
-  o.record_profiles = 0;
-  o.compute_steady = steady;
-  o.compute_energy = energy;
-  vsc_result *r = NULL;
-  vsc_error e;
-  memset(&e, 0, sizeof e);
-  const int rc = vsc_run(c, &o, &r, &e);
-  CHECK(rc == VSC_OK);
-  if (rc != VSC_OK) {
-    fprintf(stderr, "  run: status %d %s\n", rc, e.message);
-    vsc_result_free(r);
-    return NULL;
-  }
-  return r;
-}
-
-static vsc_result *run(const vsc_config *c, int energy, int steady) { return run_opt(c, energy, steady, 0); }
+static vsc_result *run(const vsc_config *c, int energy, int steady) { return checks_run(c, energy, steady, 0); }
 
 /* ---- the branch's physics ------------------------------------------------ */
 
@@ -495,7 +475,7 @@ static void test_rest(void) {
       if (geo) {
         circular(&c, 16);
       }
-      vsc_result *r = run_opt(&c, 1, 1, 1);
+      vsc_result *r = checks_run(&c, 1, 1, 1);
       if (r == NULL) {
         continue;
       }
@@ -622,18 +602,6 @@ static void test_limits(void) {
 
 /* ---- energy ------------------------------------------------------------------ */
 
-/* Worst |We + Wm - dF - D| / largest term over the cycles. */
-static double worst_imbalance(const vsc_config *c) {
-  vsc_result *r = run(c, 1, 0);
-  if (r == NULL) {
-    return INFINITY;
-  }
-  CHECK(vsc_result_n_cycles(r) == c->voltage.cycles);
-  const double worst = cycles_worst_imbalance(r);
-  vsc_result_free(r);
-  return worst;
-}
-
 static void test_energy_balance(void) {
   for (int geo = 0; geo < 2; geo++) {
     for (int k = 0; k < 4; k++) {
@@ -662,13 +630,13 @@ static void test_energy_balance(void) {
       for (int t = 0; t < 3; t++) {
         c.solver.rtol = rtol[t];
         c.solver.atol = 1e-3 * rtol[t];
-        w[t] = worst_imbalance(&c);
+        w[t] = run_worst_imbalance(&c);
       }
       /* the dashpot formulation under BDF at the tight tolerance */
       c.solver.method = VSC_METHOD_BDF;
       c.solver.rtol = 1e-12;
       c.solver.atol = 1e-15;
-      const double wb = worst_imbalance(&c);
+      const double wb = run_worst_imbalance(&c);
       printf("%s case %d energy balance, worst |imbalance|/max term: rtol 1e-7 %.1e, 1e-9 %.1e, %.0e %.1e; "
              "bdf 1e-12 %.1e\n",
              geo ? "circular" : "homogeneous", k, w[0], w[1], rtol[2], w[2], wb);
@@ -713,23 +681,7 @@ static void test_jacobian(void) {
 
 /* ---- convergence ------------------------------------------------------------ */
 
-static double cycles_distance(const vsc_result *a, const vsc_result *b) {
-  if (a == NULL || b == NULL || vsc_result_n_cycles(a) != vsc_result_n_cycles(b)) {
-    return INFINITY;
-  }
-  double d = 0.0;
-  for (int i = 0; i < vsc_result_n_cycles(a); i++) {
-    const vsc_cycle *x = vsc_result_cycle(a, i);
-    const vsc_cycle *y = vsc_result_cycle(b, i);
-    d = fmax(d, fmax(fabs(x->max_strain - y->max_strain), fabs(x->residual_strain - y->residual_strain)));
-  }
-  const vsc_steady *sa = vsc_result_steady(a);
-  const vsc_steady *sb = vsc_result_steady(b);
-  if (!sa->found || !sb->found) {
-    return INFINITY;
-  }
-  return fmax(d, fmax(fabs(sa->max_strain - sb->max_strain), fabs(sa->residual_strain - sb->residual_strain)));
-}
+static double cycles_distance(const vsc_result *a, const vsc_result *b) { return results_distance(a, b, 1); }
 
 static void test_tolerance(void) {
   vsc_config c;
@@ -878,7 +830,7 @@ static void test_events(void) {
     c.solver.atol = 1e-15;
     c.solver.samples_per_segment = 400;
     c.solver.method = method ? VSC_METHOD_BDF : VSC_METHOD_EXPLICIT;
-    vsc_result *r = run_opt(&c, 0, 0, 1);
+    vsc_result *r = checks_run(&c, 0, 0, 1);
     if (r == NULL) {
       return;
     }

@@ -44,47 +44,10 @@ static void circular(vsc_config *c, int elements) {
   c->geometry.elements = elements;
 }
 
-static vsc_result *run(const vsc_config *c, int energy, int steady) {
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_history = 0;
-  o.record_profiles = 0;
-  o.compute_steady = steady;
-  o.compute_energy = energy;
-  vsc_result *r = NULL;
-  vsc_error e;
-  memset(&e, 0, sizeof e);
-  const int rc = vsc_run(c, &o, &r, &e);
-  CHECK(rc == VSC_OK);
-  if (rc != VSC_OK) {
-    fprintf(stderr, "  run of %s: status %d %s\n", vsc_spring_model_name(c->equilibrium.model), rc, e.message);
-    vsc_result_free(r);
-    return NULL;
-  }
-  return r;
-}
+static vsc_result *run(const vsc_config *c, int energy, int steady) { return checks_run(c, energy, steady, 0); }
 
 /* Largest difference of the cycle metrics and the steady state. */
-static double run_distance(const vsc_result *a, const vsc_result *b) {
-  if (a == NULL || b == NULL || vsc_result_n_cycles(a) != vsc_result_n_cycles(b)) {
-    return INFINITY;
-  }
-  double d = 0.0;
-  for (int i = 0; i < vsc_result_n_cycles(a); i++) {
-    const vsc_cycle *x = vsc_result_cycle(a, i);
-    const vsc_cycle *y = vsc_result_cycle(b, i);
-    d = fmax(d, fmax(fabs(x->max_strain - y->max_strain), fabs(x->residual_strain - y->residual_strain)));
-  }
-  const vsc_steady *sa = vsc_result_steady(a);
-  const vsc_steady *sb = vsc_result_steady(b);
-  if (sa->found != sb->found) {
-    return INFINITY;
-  }
-  if (sa->found) {
-    d = fmax(d, fabs(sa->max_strain - sb->max_strain));
-  }
-  return d;
-}
+static double run_distance(const vsc_result *a, const vsc_result *b) { return results_distance(a, b, 0); }
 
 static void test_equivalent_runs(void) {
   for (int geo = 0; geo < 2; geo++) {
@@ -142,18 +105,6 @@ static void test_equivalent_runs(void) {
   }
 }
 
-/* Worst |We + Wm - dF - D| / largest term over the cycles. */
-static double worst_imbalance(const vsc_config *c) {
-  vsc_result *r = run(c, 1, 0);
-  if (r == NULL) {
-    return INFINITY;
-  }
-  CHECK(vsc_result_n_cycles(r) == c->voltage.cycles);
-  const double worst = cycles_worst_imbalance(r);
-  vsc_result_free(r);
-  return worst;
-}
-
 static void test_energy_balance(void) {
   for (int l = 0; l < N_TEST_LAWS; l++) {
     double w[4];
@@ -175,7 +126,7 @@ static void test_energy_balance(void) {
         c.solver.rtol = 1e-11;
         c.solver.atol = 1e-14;
       }
-      w[k] = worst_imbalance(&c);
+      w[k] = run_worst_imbalance(&c);
       CHECK(w[k] < 1e-8);
     }
     printf("%-13s energy balance, worst |imbalance|/max term: homogeneous %.1e %.1e, circular %.1e %.1e\n",
