@@ -521,8 +521,16 @@ static int reproduces_cg(const double s30[3]) {
   return close && strcmp(trend_of(s30), "decreasing") == 0;
 }
 
+/* λ̄/λL of the equibiaxial membrane at prestretch lp and areal strain s
+ * ((λ/λp)² − 1), λ̄ = sqrt(I1/3): how close an Arruda-Boyce spring is to
+ * locking (1). */
+static double lock_fraction(double lp, double s, double lambda_lock) {
+  const double l2 = lp * lp * (1.0 + s);
+  return sqrt((2.0 * l2 + 1.0 / (l2 * l2)) / 3.0) / lambda_lock;
+}
+
 /* The carbon-grease trends and the verdict. */
-static void published_verdict(FILE *fp, const paper *p) {
+static void published_verdict(FILE *fp, const paper *p, const vsc_config *w) {
   double s30[3], shift[3];
   seed_shifts(p, 0, s30, shift);
   int any = reproduces_cg(s30);
@@ -538,12 +546,15 @@ static void published_verdict(FILE *fp, const paper *p) {
   }
   const vsc_sweep_row *own = p->pub[0][0], *hg = p->pub[0][1], *lp3 = p->pub[1][0];
   paper_row_shifts(own, s30, shift);
+  const double lp4_max = own[0].summary.steady_max_strain, lp3_max = lp3[0].summary.steady_max_strain;
   fprintf(fp, ".\n\n**What it shows.** %s At its own prestretch the published model strains the film far more "
               "than the seed's model (first max %.3f against %.3f at 250 V/s) and creeps little: its carbon-grease "
-              "shifts are %.0f%%, %.0f%%, %.0f%% of the measured ones and %s with the ramp rate; with the hydrogel "
-              "layer they go from %.3f to %.3f (the seed measured about %.2f–%.2f, roughly constant). At the "
-              "seed's assumed prestretch λp = %g its shifts are large (%.3f at 250 V/s) but on strains near the "
-              "Arruda-Boyce lock (steady max %.3f) and %s.\n\n",
+              "30-cycle shifts are %.0f%%, %.0f%%, %.0f%% of the measured ones and %s with the ramp rate; with the "
+              "hydrogel layer its shifts go from %.3f to %.3f (the seed measured about %.2f–%.2f, roughly "
+              "constant). At the seed's assumed prestretch λp = %g its shifts are large (%.3f at 250 V/s) and %s, "
+              "on strains %.1f times the seed's model's (steady max %.3f): the film is further from the "
+              "Arruda-Boyce spring's stiffening (λ̄/λL = %.2f at that maximum, against %.2f at λp = %g) and "
+              "strains and creeps more.\n\n",
           any ? "A model here reproduces the measured carbon-grease shifts (within 0.05, falling)."
               : "No: neither the seed's one branch nor the published three reproduces the measured carbon-grease "
                 "shifts (criterion: falling with the ramp rate and within 0.05 of each).",
@@ -551,7 +562,9 @@ static void published_verdict(FILE *fp, const paper *p) {
           100 * s30[0] / paper_seed_cg_shift[0], 100 * s30[1] / paper_seed_cg_shift[1],
           100 * s30[2] / paper_seed_cg_shift[2], trend_of(s30), hg[0].summary.shift, hg[2].summary.shift,
           paper_seed_hg_shift_band[0], paper_seed_hg_shift_band[1], paper_pub_prestretch[1], lp3[0].summary.shift,
-          lp3[0].summary.steady_max_strain, grid_trend(lp3));
+          grid_trend(lp3), lp3_max / paper_steady_max(paper_result_of(p, seed_ids[0][0])), lp3_max,
+          lock_fraction(paper_pub_prestretch[1], lp3_max, w->equilibrium.lambda_lock),
+          lock_fraction(paper_pub_prestretch[0], lp4_max, w->equilibrium.lambda_lock), paper_pub_prestretch[0]);
 }
 
 /* Why, and what a falling shift would take: the seed's model with a slow
@@ -607,7 +620,7 @@ static void report_published(FILE *fp, const paper *p) {
     return;
   }
   published_table(fp, p, &w);
-  published_verdict(fp, p);
+  published_verdict(fp, p, &w);
   published_slow(fp, p);
 }
 
