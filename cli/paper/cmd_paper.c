@@ -62,6 +62,9 @@ const cli_spec cli_spec_paper = {
     "  fig3c  the same for hydrogel\n"
     "  fig4   homogeneous against circular (geometry.shape = circular; electrode\n"
     "         10 mm, ring 30 mm assumed), carbon grease and hydrogel, 4 kV\n"
+    "  fig5   carbon grease, 4 kV: the 30-cycle shift against the ramp rate,\n"
+    "         measured, the seed's model, a published multi-branch VHB model\n"
+    "         (examples/vhb4910-wang2016.ini), the seed's with a slow branch\n"
     "each as .png, .svg and .csv (the plotted data), and report.md: the\n"
     "parameters, a table per case, every claim of the seed against the model,\n"
     "and what the model would need where it disagrees.\n",
