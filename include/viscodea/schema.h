@@ -92,7 +92,7 @@ enum vsc_field_flag {
   VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
   VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
-  VSC_FIELD_PER_BRANCH = 16 /**< a column per Maxwell branch: NAME_BRANCH (xi_beta) */
+  VSC_FIELD_PER_BRANCH = 16 /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
 };
 
 /** One field of the schema (vsc_schema_field()). Static data of the
@@ -321,7 +321,10 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   COL("voltage", V, 0, "voltage", "supply voltage")                                                           \
   COL("stretch", NONE, 0, "stretch", "stretch lambda (circular: r(A)/A at the electrode edge)")              \
   COL("xi", NONE, VSC_FIELD_PER_BRANCH, "dashpot stretch",                                                     \
-    "dashpot stretch of the branch (circular: at the centre of the disc)")                                \
+    "dashpot stretch of the branch (a finite-linear branch: the in-plane stretch of A^-1; circular: at the "    \
+    "centre of the disc)")                                                                                      \
+  COL("xi3", NONE, VSC_FIELD_PER_BRANCH, "thickness viscous stretch",                                          \
+    "a finite-linear branch's thickness stretch of A^-1, after its xi (circular: at the centre of the disc)")  \
   COL("areal_strain", NONE, 0, "areal strain", "areal strain (lambda/lambda_p)^2 - 1")                       \
   COL("film_voltage", V, 0, "film voltage", "voltage across the elastomer (with circuit.resistance > 0)")    \
   COL("charge", C, 0, "charge", "charge on the electrodes (with circuit.resistance > 0)")
@@ -335,6 +338,8 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   COL("lambda2", NONE, 0, "hoop stretch", "hoop stretch")                                                     \
   COL("xi1", NONE, VSC_FIELD_PER_BRANCH, "radial dashpot stretch", "radial dashpot stretch of the branch")   \
   COL("xi2", NONE, VSC_FIELD_PER_BRANCH, "hoop dashpot stretch", "hoop dashpot stretch of the branch")       \
+  COL("xi3", NONE, VSC_FIELD_PER_BRANCH, "thickness viscous stretch",                                          \
+    "a finite-linear branch's thickness stretch of A^-1, after its xi1 and xi2")                               \
   COL("s1", PA, 0, "radial nominal stress", "total radial nominal stress, electrostatic part included")      \
   COL("s2", PA, 0, "hoop nominal stress", "total hoop nominal stress, electrostatic part included")
 

@@ -697,7 +697,8 @@ class Result:
     def history(self):
         """The time history as a dict of numpy arrays (copies), keyed by the
         schema's names without units: time [s], voltage [V], stretch,
-        xi_NAME (one per branch), areal_strain; film_voltage [V] and
+        xi_NAME (one per branch; a finite-linear branch also has xi3_NAME),
+        areal_strain; film_voltage [V] and
         charge [C] with a series resistance. Raises ViscodeaError when the
         run was made with history=False."""
         if self._history is None:
