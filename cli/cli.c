@@ -63,7 +63,7 @@ int cli_exit_for_status(int status) {
   case VSC_EUNKNOWN_SECTION:
   case VSC_EFORMAT:
     return CLI_EXIT_USAGE;
-  default: /* VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV, VSC_ESTOPPED, a newer code */
+  default: /* VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV, VSC_ELIMIT, VSC_ESTOPPED, a newer code */
     return status > 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
   }
 }

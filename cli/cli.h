@@ -36,7 +36,7 @@ struct cli_spec;
 
 /* The one map from a library status to an exit status, for every command:
  * VSC_OK 0; VSC_INSTABILITY 3; VSC_EIO 2 (an input cannot be read);
- * VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV, VSC_ESTOPPED and
+ * VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV, VSC_ELIMIT, VSC_ESTOPPED and
  * any status this map does not know 4 (the computation failed); every other failure
  * (VSC_EINVAL, VSC_ERANGE, VSC_EUNKNOWN_KEY, VSC_EMISSING,
  * VSC_EUNKNOWN_SECTION, VSC_EFORMAT: the input is wrong) 1. Documented in

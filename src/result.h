@@ -23,6 +23,7 @@ struct vsc_result {
   double *prof_data;
   size_t n_prof, prof_rows, prof_cols;
   char (*prof_names)[VSC_NAME_MAX + 16];
+  double max_true_field_V_per_m; /* largest |V_film| area_stretch / H0 at the tracked states (tracker.c) */
 };
 
 /* Values that do not exist become NaN, as the result schema promises

@@ -42,6 +42,19 @@ double vsc_spring_max_stretch(const vsc_spring *s) {
   }
 }
 
+double vsc_spring_lock_left(const vsc_spring *s, double i1, double i1_rest) {
+  double j = INFINITY;
+  if (s->model == VSC_SPRING_GENT) {
+    j = s->jlim;
+  } else if (s->model == VSC_SPRING_ARRUDA_BOYCE) {
+    j = vsc_ab_jlock(s);
+  }
+  if (!isfinite(j)) {
+    return INFINITY;
+  }
+  return (j - (i1 - 3.0)) / (j - (i1_rest - 3.0));
+}
+
 double vsc_spring_energy(const vsc_spring *s, double a) {
   if (!(a > 0.0)) {
     return NAN;

@@ -27,6 +27,21 @@ int vsc_spring_eval(const vsc_spring *s, double a, double *sigma_Pa,
  * for Arruda-Boyce; +inf for the laws without a lock. */
 double vsc_spring_max_stretch(const vsc_spring *s);
 
+/* The strain-stiffening limit (docs/model.md, "The strain-stiffening
+ * limit"). A spring that locks (Gent: I1 - 3 < J = jlim; Arruda-Boyce:
+ * I1 - 3 < J = 3 (lambda_L^2 - 1)) has the extensibility J - (I1 - 3)
+ * left; this returns the part of what it has at rest that is left,
+ *   (J - (i1 - 3)) / (J - (i1_rest - 3)),
+ * 1 at rest, 0 at the lock (negative beyond it); +inf for the laws without
+ * a lock. i1_rest is the spring's invariant in the rest state (the
+ * equilibrium spring at the prestretch, 2 lp^2 + lp^-4; a branch or the
+ * electrode spring unstretched, 3). */
+double vsc_spring_lock_left(const vsc_spring *s, double i1, double i1_rest);
+
+/* Below this lock_left a state is at the strain-stiffening limit: a
+ * failure of the model (VSC_ELIMIT), never a result. */
+#define VSC_LOCK_LEFT_MIN 1e-3
+
 /* Strain energy per unit reference volume at equibiaxial stretch a, J/m^3,
  * w(a) = W(a, a, a^-2) (Gent: -(mu J / 2) ln(1 - (2 a^2 + a^-4 - 3)/J)).
  * NaN outside the admissible range. */

@@ -66,6 +66,21 @@ typedef struct vsc_event_site {
                                margin (a fold), 0 when the solve failed for another reason */
 } vsc_event_site;
 
+/* Which spring of a state is closest to its strain-stiffening limit
+ * (vsc_extremes.lock_spring): a branch's index (>= 0), or one of these. */
+enum { VSC_LOCK_NONE = -3, VSC_LOCK_ELECTRODE = -2, VSC_LOCK_EQUILIBRIUM = -1 };
+
+/* The extremes of a state over the springs and the electroded elastomer
+ * (ops->extremes): how close a spring is to its strain-stiffening limit,
+ * and the largest thinning, for the true electric field. */
+typedef struct vsc_extremes {
+  double lock_left;     /* smallest vsc_spring_lock_left() of any spring anywhere (+inf when none locks) */
+  int lock_spring;      /* which spring (VSC_LOCK_*, or the branch index) */
+  double lock_radius_m; /* circular: the element's radius in the prestretched frame, m; NaN homogeneous */
+  double area_stretch;  /* largest in-plane area stretch lambda1 lambda2 of the electroded elastomer
+                           (homogeneous: lambda^2): the true field there is V_film area_stretch / H0 */
+} vsc_extremes;
+
 /* Largest small state: lambda, the branches, a charge, and quadratures. */
 #define VSC_MAX_QUAD 4
 #define VSC_MAX_STATES (VSC_MAX_BRANCHES + 2 + VSC_MAX_QUAD)
@@ -111,6 +126,10 @@ typedef struct vsc_system_ops {
   /* Optional: at a VSC_EVENT_SWITCH root, change formulation; the driver
    * then restarts the integrator from y at that time. 0 or -1. */
   int (*restart)(void *ctx, double voltage_V, double *y);
+  /* Optional (may be NULL: no check of the limit, no true field): the
+   * extremes of state y. Called right after observe at the same voltage
+   * and state, whose equilibrium it may reuse. 0 or -1. */
+  int (*extremes)(void *ctx, double voltage_V, const double *y, vsc_extremes *out);
   /* Optional: copy the warm start of the equilibrium solves out of / into
    * buf (warm_len doubles). */
   void (*warm_save)(const void *ctx, double *buf);

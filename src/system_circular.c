@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "spring.h"
+
 /* A failed equilibrium solve counts as a fold only when the Hessian margin
  * of the last converged solve was already this small: the margin vanishes
  * like the square root of the distance to a fold, and the root finder
@@ -234,6 +236,57 @@ static int profile_rows(vsc_circ_sys *cs, const double *xi, double voltage_V, do
   return 0;
 }
 
+/* I1 of the in-plane stretches (b1, b2), incompressible. */
+static double i1_plane(double b1, double b2) {
+  const double b3 = 1.0 / (b1 * b2);
+  return b1 * b1 + b2 * b2 + b3 * b3;
+}
+
+/* One spring at (b1, b2) of element e against the closest so far. */
+static void lock_candidate(const vsc_circ *m, vsc_extremes *x, const vsc_spring *s, double b1, double b2,
+                           double i1_rest, int which, int e) {
+  const double left = vsc_spring_lock_left(s, i1_plane(b1, b2), i1_rest);
+  if (left < x->lock_left) {
+    x->lock_left = left;
+    x->lock_spring = which;
+    x->lock_radius_m = m->rm[e] * m->lp;
+  }
+}
+
+/* ops->extremes, right after observe: at the radii in cs->r. */
+static int c_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_circ_sys *cs = ctx;
+  const vsc_circ *m = cs->m;
+  const int nb = m->nb;
+  const double *xi = y + (cs->reduced ? cs->ni : 0);
+  const double lp = m->lp;
+  const double i1_alpha = i1_plane(lp, lp);
+  x->lock_left = INFINITY;
+  x->lock_spring = VSC_LOCK_NONE;
+  x->lock_radius_m = NAN;
+  x->area_stretch = 0.0;
+  for (int e = 0; e < m->ne; e++) {
+    double l1;
+    double l2;
+    vsc_circ_stretches(m, cs->r, e, &l1, &l2);
+    lock_candidate(m, x, &m->alpha, l1, l2, i1_alpha, VSC_LOCK_EQUILIBRIUM, e);
+    const double *xe = xi + (size_t)e * 2 * nb;
+    for (int b = 0; b < nb; b++) {
+      lock_candidate(m, x, &m->beta[b], l1 / xe[2 * b], l2 / xe[2 * b + 1], 3.0, b, e);
+    }
+    if (e < m->ne_disc) {
+      if (m->w > 0.0) {
+        lock_candidate(m, x, &m->gamma, l1 / lp, l2 / lp, 3.0, VSC_LOCK_ELECTRODE, e);
+      }
+      if (l1 * l2 > x->area_stretch) {
+        x->area_stretch = l1 * l2;
+      }
+    }
+  }
+  return 0;
+}
+
 static int r_solve(vsc_circ_sys *cs, const double *y, double voltage_V, vsc_circ_eq *eq);
 static int cr_project_solve(vsc_circ_sys *cs, double voltage_V, const double *y, vsc_circ_eq *eq);
 
@@ -364,6 +417,7 @@ static const vsc_system_ops circ_ops_energy = {
     .cycle_energy = c_cycle_energy,
     .locate = c_locate,
     .profile = c_profile,
+    .extremes = c_extremes,
     .warm_save = c_warm_save,
     .warm_restore = c_warm_restore,
 };
@@ -378,6 +432,7 @@ static const vsc_system_ops circ_ops = {
     .cycle_energy = NULL, /* energy accounting off: NaN energies, no quadratures */
     .locate = c_locate,
     .profile = c_profile,
+    .extremes = c_extremes,
     .warm_save = c_warm_save,
     .warm_restore = c_warm_restore,
 };
@@ -617,6 +672,7 @@ static const vsc_system_ops circ_reduced_ops_energy = {
     .cycle_energy = c_cycle_energy,
     .locate = c_locate,
     .profile = c_profile,
+    .extremes = c_extremes,
     .project = cr_project,
     .restart = cr_restart,
 };
@@ -629,6 +685,7 @@ static const vsc_system_ops circ_reduced_ops = {
     .history_row = c_history_row,
     .locate = c_locate,
     .profile = c_profile,
+    .extremes = c_extremes,
     .project = cr_project,
     .restart = cr_restart,
 };

@@ -418,8 +418,45 @@ static int h_observe(void *ctx, double voltage_V, const double *y,
   if (vsc_homog_sys_stretch(hs, voltage_V, y, stretch, &beyond) != 0) {
     return -1;
   }
+  hs->obs_lam = *stretch;
   *strain = vsc_homog_strain(&hs->m, *stretch);
   *film_V = film_voltage(hs, voltage_V, *stretch, y);
+  return 0;
+}
+
+/* I1 of an equibiaxial stretch a. */
+static double i1_equibiaxial(double a) {
+  const double a2 = a * a;
+  return 2.0 * a2 + 1.0 / (a2 * a2);
+}
+
+/* One spring at stretch a against the closest so far. */
+static void lock_candidate(vsc_extremes *x, const vsc_spring *s, double a, double i1_rest, int which) {
+  const double left = vsc_spring_lock_left(s, i1_equibiaxial(a), i1_rest);
+  if (left < x->lock_left) {
+    x->lock_left = left;
+    x->lock_spring = which;
+  }
+}
+
+/* ops->extremes, right after h_observe: at its stretch (no second solve,
+ * so the warm start and the Newton count stay those of the run). */
+static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_homog_sys *hs = ctx;
+  const double lam = hs->obs_lam;
+  const vsc_homog *m = &hs->m;
+  x->lock_left = INFINITY;
+  x->lock_spring = VSC_LOCK_NONE;
+  x->lock_radius_m = NAN;
+  x->area_stretch = lam * lam;
+  lock_candidate(x, &m->alpha, lam, i1_equibiaxial(m->lp), VSC_LOCK_EQUILIBRIUM);
+  for (int b = 0; b < m->nb; b++) {
+    lock_candidate(x, &m->beta[b], lam / y[hs->ix + b], 3.0, b);
+  }
+  if (m->w > 0.0) {
+    lock_candidate(x, &m->gamma, lam * hs->inv_lp, 3.0, VSC_LOCK_ELECTRODE);
+  }
   return 0;
 }
 
@@ -604,6 +641,7 @@ static const vsc_system_ops reduced_ops = {
     .rhs = r_rhs,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = h_cycle_energy,
     .project = r_project,
@@ -615,6 +653,7 @@ static const vsc_system_ops reduced_ops_no_energy = {
     .rhs = r_rhs,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .project = r_project,
     .restart = r_restart,
@@ -626,6 +665,7 @@ static const vsc_system_ops homog_ops = {
     .jac = h_jac,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = h_cycle_energy,
     .warm_save = h_warm_save,
@@ -638,6 +678,7 @@ static const vsc_system_ops homog_ops_no_energy = {
     .jac = h_jac,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = NULL,
     .warm_save = h_warm_save,

@@ -41,6 +41,7 @@ typedef struct vsc_homog_sys {
   double heat_per_ohm_m3; /* 1 / (R V_ref): resistor power per unit reference volume per V^2, 1/(ohm m^3) */
   double hint;     /* last equilibrium stretch: warm start, never the answer */
   long newton;     /* Newton iterations */
+  double obs_lam;  /* the equilibrium stretch of the last observe (ops->extremes reuses it) */
   int ix;          /* index of xi_1: 0, or 1 in the index-reduced formulation (y[0] = lambda) */
   int newton_mode; /* index-reduced: 1 near a fold (lambda solved in every evaluation) */
   double margin_switch; /* index-reduced: Newton mode below this stability margin */

@@ -4,7 +4,10 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
+
+#include "spring.h"
 
 static int fail(vsc_error *err, int status, const char *msg) {
   return vsc_error_set(err, status, NULL, "%s", msg);
@@ -155,6 +158,64 @@ static int push_profile(vsc_tracker *t, int cycle, int at_end, double time_s, do
   return VSC_OK;
 }
 
+/* The name of the spring vsc_extremes.lock_spring names, into buf. */
+static const char *spring_name(const vsc_config *cfg, int which, char *buf, size_t n) {
+  if (which == VSC_LOCK_EQUILIBRIUM) {
+    return "equilibrium";
+  }
+  if (which == VSC_LOCK_ELECTRODE) {
+    return "electrode";
+  }
+  snprintf(buf, n, "branch.%s", which >= 0 && which < cfg->n_branches ? cfg->branch[which].name : "?");
+  return buf;
+}
+
+static const vsc_spring *spring_of(const vsc_config *cfg, int which) {
+  if (which == VSC_LOCK_EQUILIBRIUM) {
+    return &cfg->equilibrium;
+  }
+  if (which == VSC_LOCK_ELECTRODE) {
+    return &cfg->electrode;
+  }
+  return &cfg->branch[which].spring;
+}
+
+/* The run's checks of a state (tracked states of the run only, not the
+ * limit cycle's trial cycles): the true field, and the strain-stiffening
+ * limit, a failure of the model (docs/model.md). */
+static int check_state(vsc_tracker *t, int k, double time_s, double v, double film, const double *y,
+                       vsc_error *err) {
+  vsc_extremes x;
+  if (t->res == NULL || t->sys->ops->extremes == NULL) {
+    return VSC_OK;
+  }
+  if (t->sys->ops->extremes(t->sys->ctx, v, y, &x) != 0) {
+    return fail(err, VSC_ENOEQUIL, "equilibrium solve failed");
+  }
+  vsc_result *r = t->res;
+  const double field = fabs(film) * x.area_stretch / r->cfg.thickness_m;
+  if (field > r->max_true_field_V_per_m) {
+    r->max_true_field_V_per_m = field;
+  }
+  if (!(x.lock_left < VSC_LOCK_LEFT_MIN)) {
+    return VSC_OK;
+  }
+  char name[VSC_NAME_MAX + 16];
+  const vsc_spring *s = spring_of(&r->cfg, x.lock_spring);
+  const int gent = s->model == VSC_SPRING_GENT;
+  char where[64] = "";
+  if (isfinite(x.lock_radius_m)) {
+    snprintf(where, sizeof where, " at r = %.4g mm", 1e3 * x.lock_radius_m);
+  }
+  return vsc_error_set(err, VSC_ELIMIT, NULL,
+                       "at t = %.6g s (V = %.6g V, cycle %d) the %s spring (%s, %s = %.6g)%s has %.2g of "
+                       "its extensibility at rest left (the limit is %g, docs/model.md); a real membrane "
+                       "breaks down or ruptures before this: is the voltage (or another value) in its unit?",
+                       time_s, v, vsc_waveform_piece(t->wf, k).cycle + 1, spring_name(&r->cfg, x.lock_spring, name, sizeof name),
+                       vsc_spring_model_name(s->model), gent ? "jlim" : "lambda_lock",
+                       gent ? s->jlim : s->lambda_lock, where, x.lock_left, VSC_LOCK_LEFT_MIN);
+}
+
 /* Observe the state y at time_s and take it as a candidate maximum;
  * reset: the start of a cycle. */
 static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int reset, double *stretch,
@@ -163,6 +224,10 @@ static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int 
   const double v = volts(t, k, time_s);
   if (t->sys->ops->observe(t->sys->ctx, v, y, stretch, strain, &film) != 0) {
     return fail(err, VSC_ENOEQUIL, "equilibrium solve failed");
+  }
+  const int rc = check_state(t, k, time_s, v, film, y, err);
+  if (rc != VSC_OK) {
+    return rc;
   }
   if (reset || *strain > t->max_strain) {
     t->max_strain = *strain;

@@ -14,6 +14,9 @@
  *   ramp 1e6 V/s            instantaneous, error O(period / tau)
  *   10 branches             10 identical branches of mu/10 = one branch
  *   step limit              solver.max_steps exceeded: VSC_ESOLVER, no result
+ *   stiffening limit        a state with less than 1e-3 of a spring's
+ *                           extensibility left: VSC_ELIMIT, no result; just
+ *                           above it, the elastic closed form
  */
 #define _XOPEN_SOURCE 700 /* mkstemp, fdopen, unlink */
 #include <math.h>
@@ -676,6 +679,82 @@ static void test_ten_branches(void) {
   }
 }
 
+/* The stretch a > 1 with 2 a^2 + a^-4 = i1 (bisection). */
+static double equibiaxial_stretch(double i1) {
+  double lo = 1.0;
+  double hi = sqrt(i1);
+  for (int i = 0; i < 200; i++) {
+    const double mid = 0.5 * (lo + hi);
+    if (2.0 * mid * mid + pow(mid, -4.0) < i1) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+static void test_stiffening_limit(void) {
+  /* docs/model.md, "The strain-stiffening limit". A purely elastic
+   * membrane (no branch, no electrode layer): at the peak the stretch is
+   * the closed-form equilibrium, so the voltage that leaves a given part
+   * `left` of the equilibrium spring's extensibility is known here. At
+   * left = 2e-3 the run is a result (its peak stretch that of the closed
+   * form); at 5e-4 it is VSC_ELIMIT with no result. */
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+  c.n_branches = 0;
+  c.voltage.cycles = 1;
+  const double lp = c.prestretch;
+  const double jl = c.equilibrium.jlim;
+  const double rest = 2.0 * lp * lp + pow(lp, -4.0) - 3.0;
+  const double lefts[] = {2e-3, 5e-4};
+  for (int i = 0; i < 2; i++) {
+    const double lam = equibiaxial_stretch(3.0 + jl - lefts[i] * (jl - rest));
+    const double v = volts(&c, lam, 0.0);
+    /* the voltage-stretch curve rises all the way (no fold before lam),
+     * so the peak reaches lam on the branch continuous with the rest */
+    int monotone = 1;
+    double prev = 0.0;
+    for (double a = lp + 1e-3; a < lam; a += 1e-3) {
+      const double va = volts(&c, a, 0.0);
+      monotone = monotone && va > prev;
+      prev = va;
+    }
+    CHECK(monotone);
+    c.voltage.peak_V = v;
+    int rc = 0;
+    vsc_error err;
+    vsc_result *r = run(&c, &rc, &err);
+    printf("left %.0e of the extensibility at V = %.6g V: status %d\n", lefts[i], v, rc);
+    if (i == 0) {
+      CHECK(rc == VSC_OK);
+      CHECK(r != NULL);
+      if (r != NULL) {
+        CHECK_CLOSE(vsc_result_cycle(r, 0)->max_stretch, lam, 1e-9, 0.0);
+      }
+    } else {
+      CHECK(rc == VSC_ELIMIT);
+      CHECK(r == NULL);
+      CHECK(strstr(err.message, "equilibrium spring") != NULL);
+      CHECK(strstr(err.message, "jlim = 110") != NULL);
+    }
+    vsc_result_free(r);
+  }
+  /* The seed preset at 1e9 V (a unit slip far past breakdown): the branch
+   * and the equilibrium spring pinned at the lock, a failure in cycle 1. */
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.peak_V = 1e9;
+  int rc = 0;
+  vsc_error err;
+  vsc_result *r = run(&c, &rc, &err);
+  CHECK(rc == VSC_ELIMIT);
+  CHECK(r == NULL);
+  CHECK(strstr(err.message, "cycle 1)") != NULL);
+  CHECK(strcmp(vsc_status_name(VSC_ELIMIT), "VSC_ELIMIT") == 0);
+  vsc_result_free(r);
+}
+
 int main(void) {
   test_tau_tiny_stiff();
   test_stiff_adams_hits_step_limit();
@@ -688,5 +767,6 @@ int main(void) {
   test_ten_thousand_cycles();
   test_ramp_extremes();
   test_ten_branches();
+  test_stiffening_limit();
   VTEST_DONE();
 }

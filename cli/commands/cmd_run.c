@@ -102,7 +102,8 @@ const cli_spec cli_spec_run = {
     "     trace, --data) or write an output\n"
     "  3  the run ended at an electromechanical instability; the report,\n"
     "     the JSON and the output files are still produced\n"
-    "  4  numerical failure of the simulation (or out of memory)\n",
+    "  4  numerical failure of the simulation, a spring at its stiffening limit\n"
+    "     (the model does not hold there: docs/model.md), or out of memory\n",
     sizeof(run_args),
     NULL,
 };

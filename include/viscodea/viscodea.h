@@ -65,7 +65,10 @@ VSC_API int vsc_version_number(void);
   X(VSC_EUNKNOWN_SECTION, -9, "unknown configuration section")                \
   X(VSC_EIO, -10, "an input file cannot be read")                             \
   X(VSC_EFORMAT, -11, "malformed input text (INI or CSV grammar)")          \
-  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")
+  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")          \
+  X(VSC_ELIMIT, -13,                                                          \
+    "a spring reached its strain-stiffening limit: the model does not hold "  \
+    "there")
 
 /** @cond VSC_INTERNAL */
 #define VSC_STATUS_ENUM_(name, value, text) name = value,

@@ -3,7 +3,7 @@ message naming the file, the line and the key, and nothing written."""
 
 import pytest
 
-from cli_helpers import (HYDROGEL, delete_line, insert_after, key_line, preset, replace_line,
+from cli_helpers import (CARBON, HYDROGEL, delete_line, insert_after, key_line, preset, replace_line,
                          replace_value, run, section_line, sets)
 
 BASE = preset(HYDROGEL)
@@ -247,3 +247,18 @@ def test_numerical_failure_exits_4(tmp_path):
                "--cycles-csv", tmp_path / "cycles.csv")
     assert_failed_cleanly(proc, tmp_path, code=4)
     assert proc.stderr.startswith("viscodea: run failed: "), proc.stderr
+
+
+
+@pytest.mark.parametrize("ini", [HYDROGEL, CARBON])
+def test_stiffening_limit_is_a_failure_not_a_result(tmp_path, ini):
+    """A peak of 1e9 V (a unit slip far past breakdown) pins the membrane at
+    the springs' lock: a failure of the model (docs/model.md, "The
+    strain-stiffening limit"), status 4, nothing written, the message naming
+    the spring and what to check. Before: exit 0 and a table of strains."""
+    (tmp_path / "cycles.csv").write_text("old\n")
+    proc = run("run", ini, *sets("voltage.peak=1e9"), "--json", "-o", tmp_path / "history.csv",
+               "--cycles-csv", tmp_path / "cycles.csv")
+    assert_failed_cleanly(proc, tmp_path, code=4)
+    assert "strain-stiffening limit" in proc.stderr, proc.stderr
+    assert "spring (gent, jlim = " in proc.stderr and "in its unit" in proc.stderr

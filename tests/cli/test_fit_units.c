@@ -22,7 +22,7 @@ static void test_exit_map(void) {
     } else if (name == VSC_EIO) {                                                                                 \
       want = CLI_EXIT_IO;                                                                                         \
     } else if (name == VSC_ENOMEM || name == VSC_ESOLVER || name == VSC_ENOEQUIL || name == VSC_ENOCONV ||        \
-               name == VSC_ESTOPPED) {                                                                            \
+               name == VSC_ESTOPPED || name == VSC_ELIMIT) {                                                                            \
       want = CLI_EXIT_NUMERIC;                                                                                    \
     }                                                                                                             \
     CHECK(code == want);                                                                                          \

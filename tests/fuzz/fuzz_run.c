@@ -131,7 +131,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   memset(&err, 0, sizeof err);
   const int run_rc = vsc_run(&cfg, &opt, &r, &err);
   FUZZ_ASSERT(run_rc == VSC_OK || run_rc == VSC_INSTABILITY || run_rc == VSC_EINVAL || run_rc == VSC_ENOMEM ||
-              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV);
+              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV ||
+              run_rc == VSC_ELIMIT);
   if (run_rc < 0) {
     FUZZ_ASSERT(r == NULL);
     FUZZ_ASSERT(err.status == run_rc && err.message[0] != '\0');
