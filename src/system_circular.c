@@ -300,7 +300,14 @@ static int c_profile(void *ctx, double voltage_V, const double *y, double *rows)
   vsc_circ_sys *cs = ctx;
   vsc_circ_eq eq;
   if (solve_either(cs, y, voltage_V, &eq) != 0) {
-    return -1;
+    /* at a pull-in (the state just past the fold): the equilibrium the
+     * observation reports there, the last one before the fold */
+    double stretch = 0.0;
+    double strain = 0.0;
+    double film = 0.0;
+    if ((cs->reduced ? cr_observe : c_observe)(ctx, voltage_V, y, &stretch, &strain, &film) != 0) {
+      return -1;
+    }
   }
   return profile_rows(cs, y + (cs->reduced ? cs->ni : 0), voltage_V, rows);
 }

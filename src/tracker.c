@@ -338,6 +338,11 @@ int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, con
   in->radius_m = site->radius_m;
   in->deformed_radius_m = site->deformed_radius_m;
   in->direction = event == VSC_EVENT_WRINKLE ? site->direction : 0;
+  /* the profile at the instability, the one a user wants (after a fold:
+   * of the last equilibrium, as the observation above) */
+  if (t->record_profiles) {
+    return push_profile(t, in->cycle - 1, VSC_PROFILE_AT_INSTABILITY, time_s, v, NULL, y, err);
+  }
   return VSC_OK;
 }
 

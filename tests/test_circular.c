@@ -310,6 +310,70 @@ static void test_events(void) {
   vsc_result_free(r);
 }
 
+/* A run that ends at an instability in cycle 1 still has the profile a
+ * user wants: the one at the instability (before: none, and a profiles
+ * file of a header without rows). */
+static void check_instability_profile(const vsc_result *r) {
+  const vsc_instability *in = vsc_result_instability(r);
+  CHECK(vsc_result_n_cycles(r) == 0);
+  CHECK(vsc_result_n_profiles(r) == 1);
+  const vsc_profile *pr = vsc_result_profile(r, 0);
+  if (pr == NULL) {
+    return;
+  }
+  CHECK(pr->at_end == VSC_PROFILE_AT_INSTABILITY && pr->cycle == 1);
+  CHECK(pr->time_s == in->time_s && pr->voltage_V == in->voltage_V);
+  const size_t rows = vsc_result_profile_rows(r);
+  const size_t cols = vsc_result_profile_cols(r);
+  const size_t cR = vsc_result_profile_column(r, "R_m");
+  const size_t c2 = vsc_result_profile_column(r, "lambda2");
+  const size_t cs1 = vsc_result_profile_column(r, "s1_Pa");
+  const size_t cs2 = vsc_result_profile_column(r, "s2_Pa");
+  CHECK(rows > 0 && cR < cols && c2 < cols && cs1 < cols && cs2 < cols);
+  /* the hoop stretch of the last element inside the electrode against the
+   * reported stretch r(A)/A at its edge; the smallest principal stress */
+  double hoop_edge = NAN;
+  double smin = INFINITY;
+  double smax = 0.0;
+  for (size_t i = 0; i < rows; i++) {
+    const double *row = pr->data + i * cols;
+    if (row[cR] < 0.010 / 3.0) { /* R in the prestretched frame / lambda_p: the reference radius */
+      hoop_edge = row[c2];
+    }
+    smin = fmin(smin, fmin(row[cs1], row[cs2]));
+    smax = fmax(smax, fmax(fabs(row[cs1]), fabs(row[cs2])));
+  }
+  CHECK_CLOSE(hoop_edge, in->stretch, 0.03, 0.0);
+  if (in->kind == VSC_INSTAB_WRINKLING) {
+    CHECK(fabs(smin) < 1e-6 * smax); /* a principal stress reached zero */
+  }
+}
+
+static void test_instability_profiles(void) {
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  o.record_profiles = 1;
+  vsc_config c;
+  seed_circular(&c, VSC_SEED_CARBON_GREASE, 24);
+  c.voltage.peak_V = 9000.0;
+  vsc_result *r = NULL;
+  CHECK(vsc_run(&c, &o, &r, NULL) == VSC_INSTABILITY);
+  CHECK(vsc_result_instability(r)->kind == VSC_INSTAB_WRINKLING);
+  check_instability_profile(r);
+  vsc_result_free(r);
+
+  seed_circular(&c, VSC_SEED_CARBON_GREASE, 48);
+  c.equilibrium.model = VSC_SPRING_NEO_HOOKEAN;
+  c.branch[0].spring.model = VSC_SPRING_NEO_HOOKEAN;
+  c.geometry.ring_radius_m = 0.1;
+  c.voltage.peak_V = 7000.0;
+  r = NULL;
+  CHECK(vsc_run(&c, &o, &r, NULL) == VSC_INSTABILITY);
+  CHECK(vsc_result_instability(r)->kind == VSC_INSTAB_PULL_IN);
+  check_instability_profile(r);
+  vsc_result_free(r);
+}
+
 int main(void) {
   test_stresses();
   test_rest();
@@ -318,5 +382,6 @@ int main(void) {
   test_steady();
   test_errors();
   test_events();
+  test_instability_profiles();
   VTEST_DONE();
 }

@@ -63,11 +63,13 @@ static const cli_opt run_opts[] = {
      "marked with its time and voltage"},
     {"--profiles", NULL, CLI_OPT_TEXT, "FILE", A_(profiles), 0, 0,
      "geometry.shape = circular: radial profiles at every\n"
-     "cycle's strain maximum (at = peak) and end (at = end):\n"
-     "cycle, at, time_s, voltage_V, R_m (reference radius),\n"
-     "r_m, lambda1, lambda2, xi1_NAME, xi2_NAME, s1_Pa,\n"
-     "s2_Pa, one row per radial element; with --plot, two\n"
-     "more panels show the last cycle's profiles"},
+     "cycle's strain maximum (at = peak) and end (at = end),\n"
+     "and at the instability that ended the run (at =\n"
+     "instability): cycle, at, time_s, voltage_V, R_m\n"
+     "(reference radius), r_m, lambda1, lambda2, xi1_NAME,\n"
+     "xi2_NAME, s1_Pa, s2_Pa, one row per radial element;\n"
+     "with --plot, two more panels show the last cycle's\n"
+     "profiles"},
     {"--data", NULL, CLI_OPT_TEXT, "MEASURED.csv", A_(data), 0, 0,
      "overlay measured areal strain on the plot: a CSV\n"
      "with the columns time,areal_strain (a history) or\n"

@@ -209,6 +209,14 @@ static int strain_voltage_panel(cli_figure *fig, int p, const vsc_result *res) {
  * maximum and its end) against the radius in the prestretched state, mm,
  * from the centre to the ring: the stretches, and the total nominal
  * stresses; a dotted line at the electrode's edge. */
+/* What a snapshot is at, for a title or a legend. */
+static const char *profile_at(const vsc_profile *pr) {
+  if (pr->at_end == VSC_PROFILE_AT_INSTABILITY) {
+    return "instability";
+  }
+  return pr->at_end ? "end" : "maximum";
+}
+
 static int profile_panels(cli_figure *fig, int p0, const vsc_config *cfg, const vsc_result *res) {
   const size_t np = vsc_result_n_profiles(res);
   const size_t rows = vsc_result_profile_rows(res);
@@ -230,7 +238,7 @@ static int profile_panels(cli_figure *fig, int p0, const vsc_config *cfg, const 
   for (size_t k = k0; k < np && used < sizeof title; k++) {
     const vsc_profile *pr = vsc_result_profile(res, k);
     used += (size_t)snprintf(title + used, sizeof title - used, "%s%s: t = %.4g s", k > k0 ? ", " : "",
-                             pr->at_end ? "end" : "maximum", pr->time_s);
+                             profile_at(pr), pr->time_s);
   }
   if (used < sizeof title) {
     snprintf(title + used, sizeof title - used, ")");
@@ -243,7 +251,7 @@ static int profile_panels(cli_figure *fig, int p0, const vsc_config *cfg, const 
            cli_panel_labels(fig, p0 + 1, NULL, "Radius, prestretched state [mm]", "Nominal stress [kPa]") == 0;
   for (size_t k = k0; ok && k < np; k++) {
     const vsc_profile *pr = vsc_result_profile(res, k);
-    const char *at = pr->at_end ? "end" : "maximum";
+    const char *at = profile_at(pr);
     for (size_t i = 0; i < rows; i++) {
       const double *row = pr->data + i * cols;
       x[i] = 1e3 * cfg->prestretch * row[c_r];

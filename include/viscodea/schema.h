@@ -277,8 +277,9 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
 /** vsc_profile: the leading columns of the --profiles CSV. */
 #define VSC_PROFILE_FIELDS(X, T)                                                                            \
   X(T, "cycle", cycle, INT, NONE, NULL, 0, "cycle", "1-based cycle of the snapshot")                        \
-  X(T, "at", at_end, ENUM, NONE, "peak|end", 0, "at",                                                       \
-    "peak: at the cycle's strain maximum; end: at the end of the cycle (V = 0)")                          \
+  X(T, "at", at_end, ENUM, NONE, "peak|end|instability", 0, "at",                                           \
+    "peak: at the cycle's strain maximum; end: at the end of the cycle (V = 0); instability: where the "  \
+    "run ended (the last equilibrium before a fold, or the wrinkled state)")                               \
   X(T, "time", time_s, REAL, S, NULL, 0, "time", "time of the snapshot")                                    \
   X(T, "voltage", voltage_V, REAL, V, NULL, 0, "voltage", "supply voltage then")
 

@@ -611,14 +611,19 @@ VSC_API const double *vsc_result_sample_data(const vsc_result *res);
 /** A radial profile of the circular actuator (shape = circular). */
 typedef struct vsc_profile {
   int cycle;          /**< 1-based cycle */
-  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0) */
+  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0);
+                           2: at the instability that ended the run (VSC_PROFILE_AT_INSTABILITY) */
   double time_s;      /**< time of the snapshot, s */
   double voltage_V;   /**< voltage then, V */
   const double *data; /**< rows x cols, row-major (see vsc_result_profile_name); owned by the result */
 } vsc_profile;
 
+/** vsc_profile.at_end of the snapshot at the instability that ended a run. */
+#define VSC_PROFILE_AT_INSTABILITY 2
+
 /** Number of profile snapshots: two per completed cycle (maximum, end) for
- *  shape = circular with record_profiles; 0 otherwise. */
+ *  shape = circular with record_profiles, and one more at the instability
+ *  when the run ended at one; 0 otherwise. */
 VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
 /** Snapshot i, 0-based in time order; NULL out of range. Owned by res. */
 VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);

@@ -95,3 +95,22 @@ def test_energy_per_cycle_balances_and_joules_are_reported(circular):
     assert "J for the whole membrane" in line
     joules = float(line.split("J/m^3 (")[1].split()[0])
     assert joules == pytest.approx(st["dissipation"] * vol, rel=1e-4)
+
+
+def test_profiles_at_an_instability_in_cycle_1(tmp_path):
+    """A run that ends at an instability before its first cycle completes
+    writes the profile at the instability (before: a header without rows)."""
+    prof = tmp_path / "p.csv"
+    proc = run("run", CARBON, *sets(*CIRCULAR, "voltage.peak=9000", "voltage.cycles=1",
+                                   "geometry.elements=16"), "--json", "--profiles", prof)
+    assert proc.returncode == 3, proc.stderr
+    inst = strict_json(proc.stdout)["instability"]
+    with open(prof, newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 16
+    assert {r["at"] for r in rows} == {"instability"} and {r["cycle"] for r in rows} == {"1"}
+    assert float(rows[0]["time_s"]) == inst["time"] and float(rows[0]["voltage_V"]) == inst["voltage"]
+    # wrinkled: a principal stress is zero (to the event's tolerance) somewhere
+    smin = min(min(abs(float(r["s1_Pa"])), abs(float(r["s2_Pa"]))) for r in rows)
+    smax = max(max(abs(float(r["s1_Pa"])), abs(float(r["s2_Pa"]))) for r in rows)
+    assert smin < 1e-6 * smax
