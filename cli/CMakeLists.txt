@@ -31,6 +31,8 @@ add_library(viscodea_cli_core STATIC
   io/atomic_file.c
   io/csv_out.c
   io/json_out.c
+  io/plausible.c
+  io/progress.c
   io/report.c
   plot/plot.c
   plot/figures.c

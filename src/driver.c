@@ -566,7 +566,8 @@ static int one_piece(vsc_driver *d, int k, int first, double *y, double scale, v
     }
   }
   while (vsc_integ_t(d->in) < pc.t1_s) {
-    if ((rc = one_step(d, tr, pc.t1_s, y, scale, ga, err)) != VSC_OK) {
+    if ((rc = one_step(d, tr, pc.t1_s, y, scale, ga, err)) != VSC_OK ||
+        (tr != NULL && (rc = vsc_tracker_step(tr, k, vsc_integ_t(d->in), err)) != VSC_OK)) {
       return rc;
     }
   }

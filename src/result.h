@@ -24,6 +24,8 @@ struct vsc_result {
   size_t n_prof, prof_rows, prof_cols;
   char (*prof_names)[VSC_NAME_MAX + 16];
   double max_true_field_V_per_m; /* largest |V_film| area_stretch / H0 at the tracked states (tracker.c) */
+  double max_supply_V;           /* largest |supply voltage| at the tracked states, V (tracker.c) */
+  int planned_cycles;            /* cycles of the waveform (run.c) */
 };
 
 /* Values that do not exist become NaN, as the result schema promises

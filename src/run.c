@@ -42,6 +42,8 @@ void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_profiles = 1;
   opt->sample_times_s = NULL;
   opt->n_sample_times = 0;
+  opt->progress = NULL;
+  opt->user = NULL;
 }
 
 int vsc_config_run_span(const vsc_config *cfg, double *end_s, int *cycles, vsc_error *err) {
@@ -230,6 +232,7 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *o, const vsc
   }
   double *y_prev = y + sys->n;
   res->cfg = *cfg;
+  res->planned_cycles = vsc_waveform_n_cycles(wf);
   vsc_driver *d = NULL;
   vsc_tracker tr;
   int rc = vsc_driver_new(sys, wf, &cfg->solver, kind, &d, err);
@@ -257,7 +260,13 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *o, const vsc
                vsc_waveform_name(cfg->voltage.waveform));
     } else if (o->compute_steady) {
       const double scale = kind == VSC_INTEG_RK8PD ? STEADY_TOL_SCALE_EXPLICIT : STEADY_TOL_SCALE_CVODE;
-      rc = vsc_steady_solve(d, sys, wf, y, res->n_cycles > 0 ? y_prev : NULL, scale, &res->steady, err);
+      const double end_s = vsc_waveform_piece(wf, vsc_waveform_n_pieces(wf) - 1).t1_s;
+      const vsc_run_progress p = {VSC_PROGRESS_STEADY, end_s, end_s, res->planned_cycles, res->planned_cycles};
+      if (o->progress != NULL && o->progress(&p, o->user) != 0) {
+        rc = fail(err, VSC_ESTOPPED, "stopped by the progress callback");
+      } else {
+        rc = vsc_steady_solve(d, sys, wf, y, res->n_cycles > 0 ? y_prev : NULL, scale, &res->steady, err);
+      }
     } else {
       snprintf(res->steady.note, sizeof res->steady.note, "not requested");
     }

@@ -320,6 +320,9 @@ int vsc_result_summary(const vsc_result *res, vsc_summary *out) {
   snprintf(out->version, sizeof out->version, "%s", vsc_version());
   out->period_s = res ? vsc_config_period_s(&res->cfg) : NAN;
   out->active_volume_m3 = res ? vsc_config_active_volume_m3(&res->cfg) : NAN;
+  out->planned_cycles = res ? res->planned_cycles : 0;
+  out->nominal_field_V_per_m = res ? res->max_supply_V / res->cfg.thickness_m : NAN;
+  out->true_field_V_per_m = res ? res->max_true_field_V_per_m : NAN;
   return VSC_OK;
 }
 

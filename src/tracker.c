@@ -34,6 +34,9 @@ int vsc_tracker_init(vsc_tracker *t, const vsc_system *sys, const vsc_waveform *
     return rc;
   }
   t->res = res;
+  t->progress = opt->progress;
+  t->user = opt->user;
+  t->end_s = vsc_waveform_piece(wf, vsc_waveform_n_pieces(wf) - 1).t1_s;
   t->record_history = opt->record_history;
   t->per_piece = per_piece > 1 ? per_piece : 1;
   res->cols = (size_t)(2 + sys->n_hist);
@@ -181,12 +184,18 @@ static const vsc_spring *spring_of(const vsc_config *cfg, int which) {
 }
 
 /* The run's checks of a state (tracked states of the run only, not the
- * limit cycle's trial cycles): the true field, and the strain-stiffening
- * limit, a failure of the model (docs/model.md). */
+ * limit cycle's trial cycles): the largest supply voltage and true field,
+ * and the strain-stiffening limit, a failure of the model (docs/model.md). */
 static int check_state(vsc_tracker *t, int k, double time_s, double v, double film, const double *y,
                        vsc_error *err) {
   vsc_extremes x;
-  if (t->res == NULL || t->sys->ops->extremes == NULL) {
+  if (t->res == NULL) {
+    return VSC_OK;
+  }
+  if (fabs(v) > t->res->max_supply_V) {
+    t->res->max_supply_V = fabs(v);
+  }
+  if (t->sys->ops->extremes == NULL) {
     return VSC_OK;
   }
   if (t->sys->ops->extremes(t->sys->ctx, v, y, &x) != 0) {
@@ -297,6 +306,15 @@ int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vs
     t->grid_i++;
   }
   return rc;
+}
+
+int vsc_tracker_step(vsc_tracker *t, int k, double time_s, vsc_error *err) {
+  if (t->progress == NULL || t->res == NULL) {
+    return VSC_OK;
+  }
+  const vsc_run_progress p = {VSC_PROGRESS_RUN, time_s, t->end_s, vsc_waveform_piece(t->wf, k).cycle + 1,
+                              t->res->planned_cycles};
+  return t->progress(&p, t->user) != 0 ? fail(err, VSC_ESTOPPED, "stopped by the progress callback") : VSC_OK;
 }
 
 int vsc_tracker_event(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err) {

@@ -40,6 +40,9 @@ typedef struct vsc_tracker {
   double v0, lam0;
   double *y0;        /* state at the cycle's start (n values) */
   double quad[VSC_MAX_QUAD];
+  vsc_run_callback progress; /* the run's (res mode only), or NULL */
+  double end_s;              /* the run's end time, s */
+  void *user;
 } vsc_tracker;
 
 /* Track into res (its arrays grow as needed and stay res's): history when
@@ -66,6 +69,9 @@ int vsc_tracker_event(vsc_tracker *t, int k, double time_s, const double *y, vsc
 /* A terminal event (pull-in or wrinkling) at time_s: the run ends. */
 int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, const double *y,
                             const vsc_event_site *site, vsc_error *err);
+/* A step of piece k reached time_s: the progress callback. VSC_OK, or
+ * VSC_ESTOPPED when it said stop. */
+int vsc_tracker_step(vsc_tracker *t, int k, double time_s, vsc_error *err);
 /* The end of piece k (state y, quadratures over the piece in y's last
  * n_quad values): cycle metrics and profiles at a cycle's end. */
 int vsc_tracker_piece_end(vsc_tracker *t, int k, const double *y, vsc_error *err);

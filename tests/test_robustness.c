@@ -755,6 +755,64 @@ static void test_stiffening_limit(void) {
   vsc_result_free(r);
 }
 
+/* The run's progress callback: monotone times up to the run's end, the
+ * cycle of each, one call for the steady state; a non-zero return stops
+ * the run with VSC_ESTOPPED and no result. */
+typedef struct progress_log {
+  long calls, steady_calls, backwards;
+  double last_s, end_s;
+  int last_cycle, n_cycles;
+  long stop_after; /* stop at this call (0: never) */
+} progress_log;
+
+static int log_progress(const vsc_run_progress *p, void *user) {
+  progress_log *l = user;
+  if (p->phase == VSC_PROGRESS_STEADY) {
+    l->steady_calls++;
+    return 0;
+  }
+  l->calls++;
+  l->backwards += p->time_s < l->last_s;
+  l->last_s = p->time_s;
+  l->end_s = p->end_s;
+  l->last_cycle = p->cycle;
+  l->n_cycles = p->n_cycles;
+  return l->stop_after > 0 && l->calls >= l->stop_after;
+}
+
+static void test_progress_callback(void) {
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.cycles = 4;
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  CHECK(o.progress == NULL && o.user == NULL);
+  progress_log l;
+  memset(&l, 0, sizeof l);
+  o.progress = log_progress;
+  o.user = &l;
+  vsc_result *r = NULL;
+  vsc_error err;
+  CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+  const double end = 4.0 * 2.0 * c.voltage.peak_V / c.voltage.ramp_V_per_s;
+  CHECK(r != NULL && l.calls > 4 && l.calls < vsc_result_stats(r)->steps); /* the steady state steps too */
+  CHECK(l.backwards == 0 && l.last_s == end && l.end_s == end);
+  CHECK(l.last_cycle == 4 && l.n_cycles == 4 && l.steady_calls == 1);
+  /* the same cycles as without the callback, bit for bit */
+  vsc_result *plain = NULL;
+  CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
+  for (int k = 0; r && plain && k < 4; k++) {
+    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
+  }
+  vsc_result_free(plain);
+  vsc_result_free(r);
+  memset(&l, 0, sizeof l);
+  l.stop_after = 10;
+  r = NULL;
+  CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
+  CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
+}
+
 int main(void) {
   test_tau_tiny_stiff();
   test_stiff_adams_hits_step_limit();
@@ -768,5 +826,6 @@ int main(void) {
   test_ramp_extremes();
   test_ten_branches();
   test_stiffening_limit();
+  test_progress_callback();
   VTEST_DONE();
 }

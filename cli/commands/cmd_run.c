@@ -6,6 +6,7 @@
  * Order of work, so that a failure leaves nothing behind: read and check
  * every input, check the output paths, run, build every output in memory,
  * write the files atomically, and only then print to stdout. */
+#include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,8 @@
 #include "io/atomic_file.h"
 #include "io/csv_out.h"
 #include "io/json_out.h"
+#include "io/plausible.h"
+#include "io/progress.h"
 #include "io/report.h"
 #include "plot/figures.h"
 #include "plot/plot.h"
@@ -205,6 +208,20 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
   return rc;
 }
 
+/* vsc_run_callback: the run's progress on a terminal (io/progress.h). */
+static int run_progress(const vsc_run_progress *rp, void *user) {
+  cli_progress *p = user;
+  char detail[96];
+  if (rp->phase == VSC_PROGRESS_STEADY) {
+    cli_progress_force(p, NAN, "cycles done, solving for the periodic steady state");
+    return 0;
+  }
+  snprintf(detail, sizeof detail, "cycle %d of %d, t = %.4g of %.4g s", rp->cycle, rp->n_cycles, rp->time_s,
+           rp->end_s);
+  cli_progress_update(p, rp->end_s > 0.0 ? rp->time_s / rp->end_s : 0.0, detail);
+  return 0;
+}
+
 int cli_cmd_run(int argc, char **argv) {
   run_args a;
   int rc = parse_args(argc, argv, &a);
@@ -239,9 +256,14 @@ int cli_cmd_run(int argc, char **argv) {
     vsc_run_options_default(&opt);
     opt.record_history = a.history != NULL || a.plot != NULL;
     opt.compute_energy = 1; /* the report, the JSON and the cycles CSV show the energy per cycle */
+    cli_progress prog;
+    cli_progress_start(&prog, "run", 1);
+    opt.progress = prog.on ? run_progress : NULL;
+    opt.user = &prog;
     vsc_error err;
     memset(&err, 0, sizeof err);
     status = vsc_run(&cfg, &opt, &res, &err);
+    cli_progress_end(&prog);
     if (status < 0) {
       /* an error about a key (a voltage trace that cannot be read) points
        * at the line that set it; a numerical failure has none */
@@ -252,6 +274,11 @@ int cli_cmd_run(int argc, char **argv) {
   }
   if (rc == CLI_EXIT_OK) {
     rc = emit(&a, &cfg, res, a.data ? &measured : NULL);
+  }
+  if (rc == CLI_EXIT_OK) {
+    vsc_summary sum;
+    vsc_result_summary(res, &sum);
+    cli_warn_fields(&cfg, &sum); /* a unit slip runs, with a warning */
   }
   if (rc == CLI_EXIT_OK && status == VSC_INSTABILITY) {
     const vsc_instability *in = vsc_result_instability(res);

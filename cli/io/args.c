@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "io/plausible.h"
 
 /* The column at which an option's help starts in cli_help(). */
 #define HELP_COLUMN 27
@@ -224,6 +225,7 @@ int cli_load_config(const char *path, int flags, const cli_list *sets, int valid
     vsc_ini_free(doc);
     return exit_status;
   }
+  cli_warn_config(cfg, doc); /* a unit slip runs, with a warning */
   *ini = doc;
   return CLI_EXIT_OK;
 }

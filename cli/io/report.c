@@ -137,6 +137,15 @@ static void strain_line(FILE *out, const char *label, double v, const char *note
   }
 }
 
+/* An electric field in MV/m, "n/a" when it does not exist. */
+static void field_line(FILE *out, const char *name, double v_per_m, const char *note) {
+  if (isfinite(v_per_m)) {
+    fprintf(out, "  %-26s %10.4g MV/m  %s\n", summary_label(name), 1e-6 * v_per_m, note);
+  } else {
+    fprintf(out, "  %-26s %10s\n", summary_label(name), "n/a");
+  }
+}
+
 /* "123.456 J/m^3 (1.23e-03 J)" with the joules when the volume is known.
  * The energies are per unit reference volume of the electroded elastomer;
  * for shape = circular they are integrals over the whole membrane (disc
@@ -183,7 +192,7 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   char note[224];
   fputs("\nsummary\n", out);
   strain_line(out, summary_label("first_max_strain"), sum.first_max_strain, NULL);
-  snprintf(note, sizeof note, "(cycle %d of %d)", n, cfg->voltage.cycles);
+  snprintf(note, sizeof note, "(cycle %d of %d)", n, sum.planned_cycles);
   strain_line(out, summary_label("last_max_strain"), sum.last_max_strain, n > 0 ? note : NULL);
   strain_line(out, summary_label("last_residual_strain"), sum.last_residual_strain, NULL);
   if (st->found) {
@@ -196,6 +205,8 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
   strain_line(out, summary_label("steady_residual_strain"), sum.steady_residual_strain, NULL);
   strain_line(out, summary_label("shift"), sum.shift, NULL);
   energy(out, cfg, res);
+  field_line(out, "nominal_field", sum.nominal_field_V_per_m, "(peak supply voltage / H0)");
+  field_line(out, "true_field", sum.true_field_V_per_m, "(in the deformed elastomer: V lambda1 lambda2 / H0)");
   const vsc_instability *in = vsc_result_instability(res);
   if (in->occurred && in->kind == VSC_INSTAB_WRINKLING) {
     fprintf(out,

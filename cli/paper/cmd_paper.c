@@ -19,17 +19,12 @@
 #include "cli.h"
 #include "io/args.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "paper/paper.h"
 #include "plot/plot.h"
 #include "viscodea/viscodea.h"
 
 CLI_COMMAND(paper);
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Processor time of the process, s: on a shared machine the wall time
  * measures the other users as well. */
@@ -205,21 +200,21 @@ int cli_cmd_paper(int argc, char **argv) {
     rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK) {
-    const double t0 = now_s(), c0 = cpu_s();
+    const double t0 = cli_now_s(), c0 = cpu_s();
     rc = paper_run_cases(p, msg, sizeof msg);
-    p->cases_s = now_s() - t0;
+    p->cases_s = cli_now_s() - t0;
     p->cases_cpu_s = cpu_s() - c0;
     if (rc == CLI_EXIT_OK) {
       paper_run_studies(p);
     }
-    p->compute_s = now_s() - t0;
+    p->compute_s = cli_now_s() - t0;
     p->compute_cpu_s = cpu_s() - c0;
   }
   if (rc == CLI_EXIT_OK) {
     paper_progress(p, "figures and report");
-    const double t1 = now_s(), c1 = cpu_s();
+    const double t1 = cli_now_s(), c1 = cpu_s();
     rc = write_all(p, msg, sizeof msg);
-    p->plot_s = now_s() - t1;
+    p->plot_s = cli_now_s() - t1;
     p->plot_cpu_s = cpu_s() - c1;
   }
   paper_progress_done(p);

@@ -23,6 +23,7 @@
 #include "cli.h"
 #include "io/args.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "plot/plot.h"
 #include "plot/sweep_plot.h"
 #include "sweep/sweep_csv.h"
@@ -195,12 +196,6 @@ static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
 
 /* ---- progress on stderr -------------------------------------------------- */
 
-static double now_s(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 typedef struct progress {
   int on;          /* stderr is a terminal (and this is rank 0) */
   double start_s;  /* monotonic clock at the start */
@@ -215,7 +210,7 @@ static int show_progress(long done_in_chunk, long chunk_total, void *ctx) {
   progress *p = ctx;
   (void)chunk_total;
   const long done = p->done_before + done_in_chunk;
-  const double t = now_s();
+  const double t = cli_now_s();
   if (!p->on || (done < p->mine && t - p->last_s < 0.25)) {
     return 0;
   }
@@ -413,7 +408,7 @@ static int sweep_rank0(const sweep_args *a, sweep_job *j) {
   }
   if (j->ran) {
     fprintf(stderr, "sweep: %ld cases in %.2f s: %ld ok, %ld ended at an instability, %ld failed%s%s%s%s\n",
-            vsc_sweep_n_cases(j->sweep), now_s() - j->prog.start_s, j->n_ok, j->n_inst, j->n_err,
+            vsc_sweep_n_cases(j->sweep), cli_now_s() - j->prog.start_s, j->n_ok, j->n_inst, j->n_err,
             csv_written ? "; wrote " : "", csv_written ? a->output : "",
             plotted ? (csv_written ? " and " : "; wrote ") : "", plotted ? a->plot : "");
   }
@@ -470,7 +465,7 @@ static long chunk_cases(long chunk, int size) {
 static int run_job(const sweep_args *a, sweep_job *j) {
   const long n = vsc_sweep_n_cases(j->sweep);
   const int rank = j->rank, size = j->size;
-  j->prog = (progress){isatty(STDERR_FILENO) && rank == 0, now_s(), 0.0, 0,
+  j->prog = (progress){isatty(STDERR_FILENO) && rank == 0, cli_now_s(), 0.0, 0,
                        n > rank ? (n - rank + size - 1) / size : 1, n};
   if (j->prog.mine < 1) {
     j->prog.mine = 1;

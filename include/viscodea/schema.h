@@ -68,6 +68,8 @@ extern "C" {
 #define VSC_UNIT_TOKEN_HZ "_Hz"
 #define VSC_UNIT_TEXT_DEG "deg"
 #define VSC_UNIT_TOKEN_DEG "_deg"
+#define VSC_UNIT_TEXT_V_PER_M "V/m"
+#define VSC_UNIT_TOKEN_V_PER_M "_V_per_m"
 /** @endcond */
 
 // clang-format on
@@ -195,7 +197,14 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "period", period_s, REAL, S, NULL, 0, "period", "duration of one voltage cycle")                     \
   X(T, "active_volume", active_volume_m3, REAL, M3, NULL, 0, "active volume",                               \
     "reference volume of the electroded elastomer (null without geometry.electrode_radius): an energy in "  \
-    "J/m^3 times it is joules")
+    "J/m^3 times it is joules")                                                                            \
+  X(T, "planned_cycles", planned_cycles, INT, NONE, NULL, 0, "planned cycles",                              \
+    "cycles the voltage waveform has (voltage.cycles; 1 for step; the trace's for csv)")                  \
+  X(T, "nominal_field", nominal_field_V_per_m, REAL, V_PER_M, NULL, 0, "nominal field at the peak",         \
+    "largest supply voltage over the reference thickness H0 (elastomer.thickness)")                       \
+  X(T, "true_field", true_field_V_per_m, REAL, V_PER_M, NULL, 0, "true field at the peak",                  \
+    "largest field in the deformed electroded elastomer, film voltage x lambda1 lambda2 / H0, over the "   \
+    "run's tracked states (every voltage peak and strain maximum); compare with breakdown strengths")
 
 /** vsc_cycle: one object of "cycles". */
 #define VSC_CYCLE_FIELDS(X, T)                                                                              \

@@ -427,6 +427,24 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * Running a simulation.
  * ------------------------------------------------------------------------ */
 
+/** What a run reports to its progress callback (vsc_run_options.progress). */
+typedef struct vsc_run_progress {
+  int phase;        /**< VSC_PROGRESS_RUN: the cycles; VSC_PROGRESS_STEADY: the periodic steady state
+                         (one call as it starts; its duration is a few cycles' worth) */
+  double time_s;    /**< simulated time reached, s (VSC_PROGRESS_RUN) */
+  double end_s;     /**< the run's end time, s */
+  int cycle;        /**< 1-based cycle time_s is in */
+  int n_cycles;     /**< cycles of the waveform */
+} vsc_run_progress;
+
+#define VSC_PROGRESS_RUN 0    /**< vsc_run_progress.phase: integrating the cycles */
+#define VSC_PROGRESS_STEADY 1 /**< vsc_run_progress.phase: solving for the periodic steady state */
+
+/** Called after every integration step of a run and once as the steady
+ *  state starts, never concurrently; non-zero stops the run (VSC_ESTOPPED,
+ *  no result). Cheap calls: the caller throttles what it shows. */
+typedef int (*vsc_run_callback)(const vsc_run_progress *progress, void *user);
+
 /** What vsc_run() computes besides the per-cycle metrics. */
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
@@ -446,6 +464,8 @@ typedef struct vsc_run_options {
   size_t n_sample_times; /**< length of sample_times_s (default 0) */
   int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum
                             and end (default 1; see vsc_result_profile()) */
+  vsc_run_callback progress; /**< default NULL: none */
+  void *user;                /**< passed to progress */
 } vsc_run_options;
 
 /** Fill opt with the defaults: history recorded, steady state computed,
@@ -573,6 +593,12 @@ typedef struct vsc_summary {
   char version[16];              /**< vsc_version() of the library that computed it */
   double period_s;               /**< duration of one voltage cycle, s (vsc_config_period_s()) */
   double active_volume_m3;       /**< vsc_config_active_volume_m3(), m^3; NaN without geometry.electrode_radius */
+  int planned_cycles;            /**< cycles the voltage waveform has: voltage.cycles (triangle, sine,
+                                      trapezoid), 1 (step), the trace's (csv); 0 for res NULL */
+  double nominal_field_V_per_m;  /**< largest |supply voltage| of the run / H0 (the reference thickness), V/m */
+  double true_field_V_per_m;     /**< largest true field in the electroded elastomer, |film voltage|
+                                      lambda1 lambda2 / H0, at the run's tracked states (piece ends, which
+                                      hold every voltage peak, and strain maxima), V/m */
 } vsc_summary;
 
 /** Fill *out from a result (NaN-filled, status VSC_OK, for res NULL).

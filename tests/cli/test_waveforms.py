@@ -143,3 +143,20 @@ def test_energy_from_the_history(tmp_path):
         d = np.trapz(rate[m], t[m])
         assert abs(we - c["electrical_work"]) < 1e-4 * c["electrical_work"], (we, c["electrical_work"])
         assert abs(d - c["dissipation"]) < 1e-5 * c["dissipation"], (d, c["dissipation"])
+
+
+def test_step_summary_counts_its_own_cycle(tmp_path):
+    """The step waveform has one cycle: the summary said "cycle 1 of 30"
+    (30 from voltage.cycles, a key step ignores)."""
+    cfg = write_config(tmp_path, "waveform = step\npeak = 3000\nrise = 5\nhold = 100\ncycles = 30\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 0, proc.stderr
+    assert "(cycle 1 of 1)" in proc.stdout and "of 30" not in proc.stdout
+    doc = strict_json(run("run", cfg, "--json").stdout)
+    assert doc["planned_cycles"] == 1 and doc["n_cycles"] == 1
+    # a csv trace cut into cycles: the trace's number of cycles
+    (tmp_path / "sub" / "t.csv").write_text("time,voltage\n0,0\n10,1000\n20,0\n30,1000\n40,0\n")
+    cfg = write_config(tmp_path, "waveform = csv\nfile = t.csv\nperiod = 20\ncycles = 7\n")
+    proc = run("run", cfg)
+    assert proc.returncode == 0, proc.stderr
+    assert "(cycle 2 of 2)" in proc.stdout
