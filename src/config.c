@@ -608,9 +608,10 @@ static int unknown_section(const char *section, const char *key, vsc_error *err)
     snprintf(hint, sizeof hint, " (a branch section is [branch.NAME], e.g. [branch.beta])");
   } else if (strncmp(section, "dataset.", 8) == 0 && section[8] != '\0') {
     snprintf(hint, sizeof hint,
-             ": a fit's dataset, read by `viscodea fit` (vsc_ini_config() with VSC_INI_DATASETS); a "
-             "configuration to simulate has no [dataset.*] sections (`viscodea fit -o` writes the fitted one "
-             "without them)");
+             ": a fit's dataset, read by `viscodea fit` only; a configuration to simulate has no "
+             "[dataset.*] sections (`viscodea fit -o` writes the fitted one without them, or drop them "
+             "with --unset %s)",
+             section);
   } else if (dot != NULL && dot != section && dot[1] != '\0') {
     /* [datset.x]: a misspelt prefix of a section with a name */
     static const char *const named[] = {"branch", "dataset"};

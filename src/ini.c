@@ -530,6 +530,80 @@ int vsc_ini_override(vsc_ini *ini, const char *assignment, const char *label, vs
   return VSC_OK;
 }
 
+static int split_dotted(const char *dotted, char *section, char *key);
+
+/* Removes entry i (its strings freed), keeping the order. */
+static void drop_entry(vsc_ini *ini, size_t i) {
+  free(ini->e[i].section);
+  free(ini->e[i].key);
+  free(ini->e[i].value);
+  memmove(ini->e + i, ini->e + i + 1, (ini->n - i - 1) * sizeof *ini->e);
+  ini->n--;
+}
+
+int vsc_ini_unset(vsc_ini *ini, const char *name, const char *label, vsc_error *err) {
+  vsc_error scratch_err;
+  err = err ? err : &scratch_err;
+  if (ini == NULL || name == NULL) {
+    return vsc_error_set(err, VSC_EINVAL, "", "vsc_ini_unset: NULL argument");
+  }
+  char buf[64 + 2 * NAME_MAX_LEN];
+  if (label == NULL) {
+    snprintf(buf, sizeof buf, "--unset %s", name);
+    label = buf;
+  }
+  char want[2 * NAME_MAX_LEN + 2];
+  const char *p = name;
+  while (*p == ' ' || *p == '\t') {
+    p++;
+  }
+  snprintf(want, sizeof want, "%s", p);
+  for (size_t len = strlen(want); len > 0 && (want[len - 1] == ' ' || want[len - 1] == '\t'); len--) {
+    want[len - 1] = '\0';
+  }
+  size_t dropped = 0;
+  for (size_t i = ini->n; i-- > 0;) {
+    if (strcmp(ini->e[i].section, want) == 0) {
+      drop_entry(ini, i);
+      dropped++;
+    }
+  }
+  if (dropped > 0) {
+    for (int d = ini->n_ds; d-- > 0;) {
+      if (is_dataset(want) && strcmp(ini->ds[d].name, want + DATASET_PREFIX_LEN) == 0) {
+        free(ini->ds[d].name);
+        free(ini->ds[d].file);
+        memmove(ini->ds + d, ini->ds + d + 1, (size_t)(ini->n_ds - d - 1) * sizeof *ini->ds);
+        ini->n_ds--;
+      }
+    }
+    return VSC_OK;
+  }
+  char section[NAME_MAX_LEN + 1];
+  char key[NAME_MAX_LEN + 1];
+  if (split_dotted(want, section, key) == 0) {
+    for (size_t i = ini->n; i-- > 0;) {
+      if (ini->e[i].key != NULL && strcmp(ini->e[i].section, section) == 0 && strcmp(ini->e[i].key, key) == 0) {
+        drop_entry(ini, i);
+        dropped++;
+      }
+    }
+  }
+  if (dropped > 0) {
+    return VSC_OK;
+  }
+  char list[400];
+  size_t used = 0;
+  list[0] = '\0';
+  for (size_t i = 0; i < ini->n && used < sizeof list; i++) {
+    if (ini->e[i].key == NULL) {
+      used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", used ? ", " : "", ini->e[i].section);
+    }
+  }
+  return vsc_error_set(err, VSC_EINVAL, "", "%s: %s has no section [%s] and no such key; its sections: %s", label,
+                       ini->file, want, list[0] ? list : "none");
+}
+
 /* ---- entries -> configuration ------------------------------------------- */
 
 static int valid_dataset_name(const char *name) {

@@ -29,6 +29,7 @@ CLI_COMMAND(run);
 typedef struct run_args {
   cli_list config;        /* the positional CONFIG.ini */
   cli_list sets;          /* --set, in order */
+  cli_list unsets;        /* --unset, in order */
   int json;
   int help;
   const char *history;    /* -o */
@@ -40,6 +41,10 @@ typedef struct run_args {
 
 #define A_(member) offsetof(run_args, member)
 static const cli_opt run_opts[] = {
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0,
      "override one key of CONFIG.ini, after the file;\n"
      "the last dot separates the key:\n"
@@ -154,6 +159,10 @@ static int check_outputs(const run_args *a) {
       }
     }
   }
+  if (a->json && cli_outputs_stdout(outs, 4)) {
+    cli_errorf("run: --json and an output '-' would both write to standard output");
+    return CLI_EXIT_USAGE;
+  }
   return CLI_EXIT_OK;
 }
 
@@ -197,8 +206,8 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
       cli_errorf("out of memory printing the JSON output");
       rc = CLI_EXIT_NUMERIC;
     }
-  } else {
-    cli_report_run(stdout, a->config.items[0], cfg, res);
+  } else if (!cli_outputs_stdout((const char *const[]){a->history, a->cycles_csv, a->plot, a->profiles}, 4)) {
+    cli_report_run(stdout, a->config.items[0], cfg, res); /* unless an output took stdout */
   }
   cJSON_Delete(json);
   cli_figure_free(fig);
@@ -235,7 +244,7 @@ int cli_cmd_run(int argc, char **argv) {
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
   if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
     cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
                "e.g. --set geometry.shape=circular");

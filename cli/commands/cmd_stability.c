@@ -13,6 +13,7 @@
 #include "io/args.h"
 #include "io/atomic_file.h"
 #include "io/csv_out.h"
+#include "io/json_out.h"
 #include "plot/stability_plot.h"
 #include "viscodea/viscodea.h"
 
@@ -21,7 +22,9 @@ CLI_COMMAND(stability);
 typedef struct stab_args {
   cli_list config;
   cli_list sets;
+  cli_list unsets;
   int help;
+  int json;
   long points;
   const char *csv;
   const char *plot;
@@ -33,6 +36,10 @@ static void stab_defaults(void *args) { ((stab_args *)args)->points = DEFAULT_PO
 
 #define A_(member) offsetof(stab_args, member)
 static const cli_opt stab_opts[] = {
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override one key of CONFIG.ini"},
     {"--output", "-o", CLI_OPT_TEXT, "FILE", A_(csv), 0, 0,
      "write the curves as CSV: stretch, areal_strain,\n"
@@ -43,6 +50,10 @@ static const cli_opt stab_opts[] = {
      "configured peak voltage (.png, .svg or .pdf); a\n"
      "pull-in far from the stiffening limit gets a panel\n"
      "of its own above the whole range"},
+    {"--json", NULL, CLI_OPT_FLAG, NULL, A_(json), 0, 0,
+     "print JSON instead of text: \"parameters\" (as run\n"
+     "--json), \"peak_voltage\" (V) and \"curves\", one object\n"
+     "per limit (docs/output.md, group stability_curve)"},
     {"--points", NULL, CLI_OPT_LONG, "N", A_(points), 2, 10000000L,
      "grid points from lambda_p to the stiffening\n"
      "limit (default 400)"},
@@ -52,7 +63,7 @@ static const cli_opt stab_opts[] = {
 const cli_spec cli_spec_stability = {
     "stability",
     "CONFIG.ini [--set SECTION.KEY=VALUE]...\n"
-    "[-o CURVES.csv] [--plot FILE] [--points N]",
+    "[-o CURVES.csv] [--plot FILE] [--points N] [--json]",
     "Quasi-static voltage-stretch curves of the electroded membrane, from the\n"
     "closed form of the force balance solved for the voltage:\n"
     "  instantaneous  dashpots frozen at the prestretch (xi = lambda_p): a ramp\n"
@@ -105,6 +116,30 @@ static int write_csv(FILE *fp, const void *ctx) {
   return bad ? -1 : 0;
 }
 
+/* --json: the parameters, the configured peak and both curves. */
+static int print_json(const vsc_stability *d, const vsc_config *cfg) {
+  cJSON *root = cJSON_CreateObject();
+  cJSON *params = cli_json_parameters(cfg);
+  int ok = root != NULL && params != NULL && cJSON_AddItemToObject(root, "parameters", params);
+  if (!ok) {
+    cJSON_Delete(params);
+  }
+  ok = ok && cli_json_add_number(root, "peak_voltage", cfg->voltage.peak_V) == 0;
+  cJSON *arr = ok ? cJSON_AddArrayToObject(root, "curves") : NULL;
+  ok = arr != NULL;
+  for (int m = 0; ok && m < 2; m++) {
+    cJSON *o = cJSON_CreateObject();
+    ok = o != NULL && cJSON_AddItemToArray(arr, o);
+    if (!ok) {
+      cJSON_Delete(o);
+    }
+    ok = ok && cli_json_add_fields(o, VSC_GROUP_STABILITY_CURVE, vsc_stability_curve_of(d, m)) == 0;
+  }
+  ok = ok && cli_json_print(stdout, root) == 0;
+  cJSON_Delete(root);
+  return ok ? 0 : -1;
+}
+
 /* The critical voltages, one line per curve, and the configured peak. */
 static void summary(FILE *f, const vsc_stability *d, const vsc_config *cfg) {
   static const char *const what[2] = {"instantaneous (dashpots frozen at the prestretch)",
@@ -140,6 +175,10 @@ static int check_outputs(const stab_args *a) {
       return rc;
     }
   }
+  if (a->json && cli_is_stdout(a->csv)) {
+    cli_errorf("stability: --json and -o - would both write to standard output");
+    return CLI_EXIT_USAGE;
+  }
   if (a->csv && a->plot && cli_same_file(a->csv, a->plot)) {
     cli_errorf("-o and --plot name the same file '%s'", a->csv);
     return CLI_EXIT_USAGE;
@@ -160,11 +199,20 @@ int cli_cmd_stability(int argc, char **argv) {
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);
   }
   vsc_stability *d = NULL;
+  if (rc == CLI_EXIT_OK && cfg.geometry.shape == VSC_SHAPE_CIRCULAR) {
+    /* the library's message names its C functions; this one the commands */
+    vsc_error err;
+    vsc_error_set(&err, VSC_EINVAL, "geometry.shape",
+                  "stability computes the curves of the homogeneous membrane only (geometry.shape = "
+                  "homogeneous); for a circular membrane, 'viscodea run' stops at its pull-in or wrinkling "
+                  "and reports where (docs/circular.md)");
+    rc = cli_config_failure(ini, NULL, &err, VSC_EINVAL);
+  }
   if (rc == CLI_EXIT_OK) {
     vsc_error err;
     memset(&err, 0, sizeof err);
@@ -193,7 +241,12 @@ int cli_cmd_stability(int argc, char **argv) {
     } else if ((rc = cli_write_outputs(outs, n_outs, msg, sizeof msg)) != CLI_EXIT_OK) {
       cli_errorf("%s", msg);
     } else {
-      summary(stdout, d, &cfg);
+      if (a.json && print_json(d, &cfg) != 0) {
+        cli_errorf("stability: out of memory printing the JSON output");
+        rc = CLI_EXIT_NUMERIC;
+      } else if (!a.json && !cli_is_stdout(a.csv)) { /* -o - took stdout */
+        summary(stdout, d, &cfg);
+      }
       rc = cli_finish_stdout();
     }
     cli_figure_free(fig);

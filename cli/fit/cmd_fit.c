@@ -53,6 +53,10 @@ static const cli_opt fit_opts[] = {
     {"--linear", NULL, CLI_OPT_LIST, "KEY[,KEY...]", A_(linears), 0, 0,
      "fit KEY in linear space (default: log space for\n"
      "a positive start, which keeps it positive)"},
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override a key of CONFIG.ini (all datasets)"},
     {"--starts", NULL, CLI_OPT_LONG, "N", A_(starts), 1, 10000,
      "N starts: the configured values, then N-1 random\n"
@@ -336,7 +340,7 @@ static int ini_datasets(fit_state *s) {
 }
 
 static int load_config(fit_state *s) {
-  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, 1, &s->base, &s->ini);
+  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, &s->a.unsets, 1, &s->base, &s->ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -480,6 +484,10 @@ static int check_outputs(const fit_state *s) {
         rc = CLI_EXIT_USAGE;
       }
     }
+  }
+  if (rc == CLI_EXIT_OK && s->a.json && cli_outputs_stdout(outs, 3)) {
+    cli_errorf("fit: --json and an output '-' would both write to standard output");
+    rc = CLI_EXIT_USAGE;
   }
   if (rc == CLI_EXIT_OK && s->a.plot &&
       (rc = cli_plot_check_format(s->a.plot, msg, sizeof msg)) != CLI_EXIT_OK) {
@@ -634,6 +642,8 @@ static int emit(fit_state *s, int write_config) {
       cli_errorf("out of memory printing the JSON output");
       rc = CLI_EXIT_NUMERIC;
     }
+  } else if (cli_outputs_stdout((const char *const[]){s->a.output, s->a.plot, s->a.residuals}, 3)) {
+    /* an output took stdout: no report */
   } else {
     cli_fit_report_text(stdout, s);
     if (s->a.output && write_config) {

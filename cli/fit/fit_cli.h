@@ -46,6 +46,7 @@ typedef struct fit_args {
   const char *const *data; /* the data files: positional.items + 1 */
   int n_data;
   cli_list sets;        /* --set */
+  cli_list unsets;      /* --unset */
   cli_list frees;       /* --free arguments (comma lists) */
   cli_list bounds;      /* --bound KEY=LO:HI */
   cli_list linears;     /* --linear KEY[,KEY] */

@@ -134,6 +134,17 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, void *args) {
       }
       value = argv[++i];
     }
+    /* an assignment without '=' ("--set voltage.peak 3000"): the next
+     * word would be taken for a configuration file */
+    if (o->metavar != NULL && strchr(o->metavar, '=') != NULL && strchr(value, '=') == NULL) {
+      if (i + 1 < argc && argv[i + 1][0] != '-') {
+        cli_errorf("%s: %s %s: expected %s, with '='; did you mean '%s %s=%s'?", spec->command, name, value,
+                   o->metavar, name, value, argv[i + 1]);
+      } else {
+        cli_errorf("%s: %s %s: expected %s, with '='", spec->command, name, value, o->metavar);
+      }
+      return CLI_EXIT_USAGE;
+    }
     if ((rc = store(spec, o, name, value, args, argc)) != CLI_EXIT_OK) {
       return rc;
     }
@@ -204,13 +215,17 @@ void cli_help(FILE *out, const cli_spec *spec) {
   }
 }
 
-int cli_load_config(const char *path, int flags, const cli_list *sets, int validate, vsc_config *cfg, vsc_ini **ini) {
+int cli_load_config(const char *path, int flags, const cli_list *sets, const cli_list *unsets, int validate,
+                    vsc_config *cfg, vsc_ini **ini) {
   vsc_error err;
   memset(&err, 0, sizeof err);
   vsc_config_init(cfg);
   *ini = NULL;
   vsc_ini *doc = NULL;
   int rc = vsc_ini_read(path, &doc, &err);
+  for (int i = 0; unsets != NULL && i < unsets->n && rc == VSC_OK; i++) {
+    rc = vsc_ini_unset(doc, unsets->items[i], NULL, &err);
+  }
   for (int i = 0; sets != NULL && i < sets->n && rc == VSC_OK; i++) {
     rc = vsc_ini_override(doc, sets->items[i], NULL, &err);
   }

@@ -59,7 +59,21 @@ static char *resolve(const char *path) {
   return joined;
 }
 
+int cli_is_stdout(const char *path) { return path != NULL && strcmp(path, CLI_STDOUT) == 0; }
+
+int cli_outputs_stdout(const char *const *paths, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    if (cli_is_stdout(paths[i])) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
 int cli_same_file(const char *a, const char *b) {
+  if (cli_is_stdout(a) || cli_is_stdout(b)) {
+    return cli_is_stdout(a) && cli_is_stdout(b);
+  }
   struct stat sa;
   struct stat sb;
   if (stat(a, &sa) == 0 && stat(b, &sb) == 0) {
@@ -74,6 +88,9 @@ int cli_same_file(const char *a, const char *b) {
 }
 
 int cli_output_check(const char *path, const char *const *inputs, size_t n_inputs, char *msg, size_t n) {
+  if (cli_is_stdout(path)) {
+    return CLI_EXIT_OK;
+  }
   if (path[0] == '\0' || path[strlen(path) - 1] == '/') {
     cli_msgf(msg, n, "cannot write '%s': expected a file name", path);
     return CLI_EXIT_IO;
@@ -186,13 +203,16 @@ int cli_write_outputs(cli_output *outs, size_t n_outs, char *msg, size_t n) {
     outs[i].tmp_ = NULL;
   }
   for (size_t i = 0; i < n_outs; i++) {
-    if (write_temp(&outs[i], mode, msg, n) != 0) {
+    if (!cli_is_stdout(outs[i].path) && write_temp(&outs[i], mode, msg, n) != 0) {
       remove_temps(outs, n_outs);
       return CLI_EXIT_IO;
     }
   }
   /* Every output is complete on disk: only now replace the targets. */
   for (size_t i = 0; i < n_outs; i++) {
+    if (cli_is_stdout(outs[i].path)) {
+      continue;
+    }
     if (rename(outs[i].tmp_, outs[i].path) != 0) {
       cli_msgf(msg, n, "cannot write '%s': %s", outs[i].path, strerror(errno));
       remove_temps(outs, n_outs);
@@ -201,6 +221,13 @@ int cli_write_outputs(cli_output *outs, size_t n_outs, char *msg, size_t n) {
     free(outs[i].tmp_);
     outs[i].tmp_ = NULL;
     sync_dir(outs[i].path);
+  }
+  errno = 0;
+  for (size_t i = 0; i < n_outs; i++) {
+    if (cli_is_stdout(outs[i].path) && (outs[i].write(stdout, outs[i].ctx) != 0 || fflush(stdout) != 0)) {
+      cli_msgf(msg, n, "cannot write to standard output: %s", errno ? strerror(errno) : "write error");
+      return CLI_EXIT_IO;
+    }
   }
   return CLI_EXIT_OK;
 }

@@ -14,6 +14,15 @@
  * error flag is checked as well, so a writer may ignore fprintf's result). */
 typedef int (*cli_write_fn)(FILE *fp, const void *ctx);
 
+/* The path "-" is standard output, for every output of every command: it
+ * is written after every file has been renamed into place (so a failed
+ * file leaves stdout empty), directly (no temporary). A command whose
+ * output goes there prints no report (cli_outputs_stdout()). */
+#define CLI_STDOUT "-"
+int cli_is_stdout(const char *path);
+/* 1 when one of the n paths (NULL entries skipped) is "-". */
+int cli_outputs_stdout(const char *const *paths, size_t n);
+
 typedef struct cli_output {
   const char *path;   /* the target */
   cli_write_fn write; /* fills it */

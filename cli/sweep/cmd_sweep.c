@@ -34,6 +34,7 @@ CLI_COMMAND(sweep);
 typedef struct sweep_args {
   cli_list config;
   cli_list sets;
+  cli_list unsets;
   cli_list varies;
   long threads; /* 0: default */
   long chunk;   /* --chunk; 0: default */
@@ -53,6 +54,10 @@ static const cli_opt sweep_opts[] = {
      "KEY=start:stop:count: count numbers evenly spaced\n"
      "from start to stop (both included). Repeatable:\n"
      "the last --vary varies fastest."},
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override one key of CONFIG.ini for every case"},
     {"--threads", "-j", CLI_OPT_LONG, "N", A_(threads), 1, 4096,
      "run N cases at a time (default: OMP_NUM_THREADS,\n"
@@ -165,7 +170,7 @@ static int default_threads(void) {
  * key fails only the cases that have it. */
 static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
   vsc_config base;
-  int rc = cli_load_config(a->config.items[0], 0, &a->sets, 0, &base, ini);
+  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, 0, &base, ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -365,7 +370,7 @@ static int write_sweep_go(FILE *fp, const void *ctx) {
 /* Rank 0: the output (file or stdout) and the summary. */
 static int sweep_rank0(const sweep_args *a, sweep_job *j) {
   int rc = CLI_EXIT_OK;
-  if (a->output) {
+  if (a->output && !cli_is_stdout(a->output)) {
     sweep_job *const ref = j;
     cli_output out = {a->output, write_sweep_go, &ref, NULL};
     char msg[CLI_MSG_MAX];
@@ -391,7 +396,7 @@ static int sweep_rank0(const sweep_args *a, sweep_job *j) {
     }
   }
   /* the plot, from the finished cases, after the CSV */
-  const int csv_written = a->output != NULL && rc == CLI_EXIT_OK;
+  const int csv_written = a->output != NULL && !cli_is_stdout(a->output) && rc == CLI_EXIT_OK;
   int plotted = 0;
   if (rc == CLI_EXIT_OK && j->ran && j->plot != NULL) {
     cli_figure *fig = sweep_plot_figure(j->plot, a->config.items[0], a->sets.items, a->sets.n);

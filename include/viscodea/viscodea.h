@@ -1181,6 +1181,16 @@ VSC_API void vsc_ini_free(vsc_ini *ini);
  *  VSC_OK, VSC_EINVAL, VSC_EUNKNOWN_SECTION, VSC_EUNKNOWN_KEY, VSC_ENOMEM. */
 VSC_API int vsc_ini_override(vsc_ini *ini, const char *assignment, const char *label, vsc_error *err);
 
+/** Drops part of the file (the CLI's --unset NAME): the section [NAME]
+ *  with all its keys when the file has one (blanks around NAME ignored:
+ *  "branch.beta", "dataset.grease", "electrode"), else the key KEY of
+ *  section SECTION for NAME = SECTION.KEY (the last dot separates them), as
+ *  if those lines were not in the file; the overrides are not touched.
+ *  What is then missing is reported by vsc_ini_config() or validation as
+ *  usual. label names it in messages (NULL: "--unset NAME"). VSC_OK, or
+ *  VSC_EINVAL when the file has neither (the message lists its sections). */
+VSC_API int vsc_ini_unset(vsc_ini *ini, const char *name, const char *label, vsc_error *err);
+
 /** The same override applied to a configuration at once (no INI file:
  *  the Python binding's run_config(set=...)): vsc_config_set() of the
  *  assignment's key and value; messages "LABEL: reason". */

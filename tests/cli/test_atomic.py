@@ -125,3 +125,26 @@ def test_killed_run_leaves_the_old_target_or_the_complete_new_one(tmp_path, cfg)
                 leftover.name
             if leftover.name.startswith(".history.csv."):
                 leftover.unlink()
+
+
+def test_dash_is_standard_output(tmp_path):
+    """`-` is stdout for every output (issue 16: `-o -` made a file named
+    `-`): the CSV alone on stdout, no report, no file; --json with it and
+    two outputs `-` are refused."""
+    from cli_helpers import sets
+    proc = run("run", HYDROGEL, *sets("voltage.cycles=2"), "--cycles-csv", "-", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[0].startswith("cycle,max_strain,") and len(lines) == 3
+    assert not (tmp_path / "-").exists()
+    proc = run("stability", HYDROGEL, "-o", "-", cwd=tmp_path)
+    assert proc.returncode == 0 and proc.stdout.startswith("stretch,areal_strain,")
+    assert "critical" not in proc.stdout
+    proc = run("sweep", HYDROGEL, "--vary", "voltage.peak=1000,2000", *sets("voltage.cycles=2"), "-o", "-",
+               cwd=tmp_path)
+    assert proc.returncode == 0 and len(proc.stdout.splitlines()) == 3
+    proc = run("run", HYDROGEL, "--json", "-o", "-", cwd=tmp_path)
+    assert proc.returncode == 1 and proc.stdout == "" and "standard output" in proc.stderr
+    proc = run("run", HYDROGEL, "-o", "-", "--cycles-csv", "-", cwd=tmp_path)
+    assert proc.returncode == 1 and proc.stdout == ""
+    assert list(tmp_path.iterdir()) == []
