@@ -2,7 +2,7 @@
  * docs/robustness.md). Each case either gives a result that agrees with an
  * independent closed form or limit computed here, or a clear error status;
  * never a NaN reported as a result. The closed forms are written again
- * here from MODEL.md, independently of src/.
+ * here from docs/model.md, independently of src/.
  *
  *   tau = 1e-3 s (stiff)    the fully relaxed closed form, to O(tau)
  *   tau = 1e9 s             the instantaneous (frozen dashpot) closed form;
@@ -28,7 +28,7 @@
 #include "viscodea/viscodea.h"
 #include "vtest.h"
 
-/* ---- independent closed forms (MODEL.md) --------------------------------- */
+/* ---- independent closed forms (docs/model.md) --------------------------------- */
 
 /* Gent equibiaxial Cauchy stress, Pa, at stretch a; NaN outside the Gent
  * limit (in tension or in compression). */

@@ -41,7 +41,7 @@ FOLD_TIME_TOL = 1e-3    # s, absolute
 FOLD_TIME_RTOL = 1e-6   # relative
 FOLD_STRETCH_TOL = 1e-4
 
-# The seed paper's parameters (MODEL.md; lambda_p = 3 is the project's
+# The seed paper's parameters (docs/model.md; lambda_p = 3 is the project's
 # assumption), to check that the shipped examples really are the presets.
 SEED_COMMON = {
     ("elastomer", "thickness"): 1e-3, ("elastomer", "prestretch"): 3.0,

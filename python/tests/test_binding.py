@@ -86,7 +86,7 @@ def test_history(hydrogel_ini):
     expect = np.where(phase <= 16.0, 250.0 * phase, 4000.0 - 250.0 * (phase - 16.0))
     expect[np.isclose(t, 96.0)] = 0.0
     assert np.max(np.abs(v - expect)) <= 1e-9 * 4000.0
-    # Areal strain relative to the prestretched state (MODEL.md): (lam/lp)^2 - 1.
+    # Areal strain relative to the prestretched state (docs/model.md): (lam/lp)^2 - 1.
     assert np.max(np.abs(eps - ((lam / 3.0) ** 2 - 1.0))) <= 1e-14
     # Samples lie on the continuous solution: none above a cycle's maximum.
     for c in res.cycles:

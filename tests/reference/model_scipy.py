@@ -4,7 +4,7 @@
 """Independent Python/scipy reference model of viscodea.
 
 Homogeneous equibiaxial viscoelastic dielectric-elastomer membrane under a
-triangular voltage, as fixed by /work/shared/MODEL.md. This file shares no
+triangular voltage, as fixed by docs/model.md. This file shares no
 code with the C library: it exists to cross-check it (tests/test_scipy_reference.py)
 and to benchmark it (bench/bench_scipy.py). SI units throughout.
 
@@ -24,7 +24,7 @@ initial shear modulus of a branch's spring (its viscosity is tau times
 it) is sigma'(1)/6 of that stress. Nothing here comes from the C code's
 derivations (docs/model.md).
 
-Force balance (MODEL.md eq. 1', divided by phi1; phi2/phi1 = H2 lp^2 / H0):
+Force balance (docs/model.md eq. 1', divided by phi1; phi2/phi1 = H2 lp^2 / H0):
 
     R(lam; xi, V) = A(lam; xi) - c V^2 lam^4 = 0,          c = eps / H0^2  [F/m^3]
     A(lam; xi)    = sigma_a(lam) + sum_b sigma_b(lam/xi_b)
