@@ -47,6 +47,10 @@ string(REGEX REPLACE "/$" "" VISCODEA_PC_TO_PREFIX "${VISCODEA_PC_TO_PREFIX}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/viscodea.pc.in ${PROJECT_BINARY_DIR}/viscodea.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/viscodea.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+# The example configurations, data and programs (the presets the docs run).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples
+  PATTERN "__pycache__" EXCLUDE PATTERN "*.pyc" EXCLUDE)
+
 # Man pages of the command-line tool, as docs/ provides them.
 file(GLOB VISCODEA_MAN1 CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.1)
 if(VISCODEA_MAN1)
