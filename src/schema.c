@@ -74,6 +74,9 @@ static const sweep_part sweep_parts[] = {
     PART_(VSC_GROUP_SUMMARY, summary, "", "", ""),
     PART_(VSC_GROUP_INSTABILITY, instability, "instability_", "instability ", "of the instability: "),
     PART_(VSC_GROUP_CYCLE, last_cycle, "last_", "last-cycle ", "of the last completed cycle: "),
+    PART_(VSC_GROUP_STABILITY_CURVE, stability_instantaneous, "instantaneous_", "instantaneous ",
+          "quasi-static, dashpots frozen: "),
+    PART_(VSC_GROUP_STABILITY_CURVE, stability_relaxed, "relaxed_", "relaxed ", "quasi-static, dashpots relaxed: "),
 };
 #undef PART_
 
@@ -107,8 +110,9 @@ static group_entry groups[VSC_N_GROUPS] = {
      profile_fields},
     {{"sweep", NULL, "vsc_sweep_row", sizeof(vsc_sweep_row), 0,
       "one case of `viscodea sweep`: its CSV row after the case number and the varied keys; the fields of "
-      "the summary, the instability (prefix instability_) and the last cycle (prefix last_) that the schema "
-      "marks as sweep columns, between status and error"},
+      "the summary, the instability (prefix instability_), the last cycle (prefix last_) and, with "
+      "--stability, the two quasi-static limits (prefixes instantaneous_, relaxed_) that the schema marks as "
+      "sweep columns, between status and error"},
      sweep_fields},
     {{"stability_curve", NULL, "vsc_stability_curve", sizeof(vsc_stability_curve), N_(curve_fields),
       "one quasi-static limit of `viscodea stability` and its fold"},

@@ -366,6 +366,26 @@ static void row_clear(vsc_sweep_row *row, int status) {
   c->max_strain = c->time_of_max_s = c->max_stretch = c->residual_strain = c->residual_stretch = NAN;
   c->end_time_s = c->electrical_work_J_per_m3 = c->dissipation_J_per_m3 = c->mechanical_work_J_per_m3 = NAN;
   c->stored_energy_change_J_per_m3 = c->resistor_heat_J_per_m3 = c->film_peak_V = NAN;
+  vsc_stability_curve *q[2] = {&row->stability_instantaneous, &row->stability_relaxed};
+  for (int m = 0; m < 2; m++) {
+    q[m]->mode = m;
+    q[m]->critical_voltage_V = q[m]->critical_stretch = q[m]->critical_strain = q[m]->stretch_limit = NAN;
+  }
+}
+
+/* The case's quasi-static limits into the row (NaN where they cannot be
+ * computed: a circular membrane, a failed solve). */
+#define SWEEP_STABILITY_POINTS 400
+static void case_stability(const vsc_config *cfg, vsc_sweep_row *row) {
+  vsc_stability *st = NULL;
+  if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS ||
+      vsc_stability_compute(cfg, SWEEP_STABILITY_POINTS, &st, NULL) != VSC_OK) {
+    vsc_stability_free(st);
+    return;
+  }
+  vsc_schema_copy(VSC_GROUP_STABILITY_CURVE, &row->stability_instantaneous, vsc_stability_curve_of(st, 0));
+  vsc_schema_copy(VSC_GROUP_STABILITY_CURVE, &row->stability_relaxed, vsc_stability_curve_of(st, 1));
+  vsc_stability_free(st);
 }
 
 /* One case: its values applied to the base, run without a history and
@@ -376,6 +396,7 @@ static void run_case(const vsc_sweep *s, const vsc_sweep_options *o, long c, vsc
   memset(&err, 0, sizeof err);
   vsc_result *res = NULL;
   int rc = vsc_sweep_case_config(s, c, &cfg, &err);
+  const int cfg_ok = rc == VSC_OK;
   if (rc == VSC_OK) {
     vsc_run_options opt;
     vsc_run_options_default(&opt);
@@ -385,6 +406,9 @@ static void run_case(const vsc_sweep *s, const vsc_sweep_options *o, long c, vsc
     rc = vsc_run(&cfg, &opt, &res, &err);
   }
   row_clear(row, rc);
+  if (o->compute_stability && cfg_ok) {
+    case_stability(&cfg, row);
+  }
   if (rc < 0 || res == NULL) {
     /* the library's message names its key (and its file and line) */
     snprintf(row->error, sizeof row->error, "%.*s", (int)sizeof row->error - 1,

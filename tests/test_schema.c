@@ -152,7 +152,8 @@ static void test_names(void) {
 }
 
 /* The sweep's row: status, the sweep fields of summary, instability (the
- * occurred int its presence) and last cycle, error. */
+ * occurred int its presence), last cycle and the two quasi-static limits,
+ * error. */
 static void test_sweep_group(void) {
   static const char *const columns[] = {"status",
                                         "first_max_strain",
@@ -168,6 +169,10 @@ static void test_sweep_group(void) {
                                         "last_mechanical_work_J_per_m3",
                                         "last_stored_energy_change_J_per_m3",
                                         "last_resistor_heat_J_per_m3",
+                                        "instantaneous_critical_voltage_V",
+                                        "instantaneous_critical_strain",
+                                        "relaxed_critical_voltage_V",
+                                        "relaxed_critical_strain",
                                         "error"};
   const int n = (int)(sizeof columns / sizeof columns[0]);
   CHECK(vsc_schema_n_fields(VSC_GROUP_SWEEP) == n);

@@ -29,9 +29,11 @@ static int axis_numeric(const vsc_sweep *sw, int a) {
 }
 
 /* A numeric column of the sweep's CSV: a number or a whole number of
- * VSC_GROUP_SWEEP, the energies only with energy accounting. */
-static int plottable(const vsc_field_desc *f, int energy) {
-  return (f->type == VSC_TYPE_REAL || f->type == VSC_TYPE_COUNT) && (energy || !(f->flags & VSC_FIELD_ENERGY));
+ * VSC_GROUP_SWEEP, the optional ones (energies, critical voltages) only
+ * when in extras. */
+static int plottable(const vsc_field_desc *f, int extras) {
+  return (f->type == VSC_TYPE_REAL || f->type == VSC_TYPE_COUNT) &&
+         !(f->flags & (VSC_FIELD_ENERGY | VSC_FIELD_STABILITY) & ~extras);
 }
 
 /* The axes: x_key (NULL: the first varied key with two or more values, a
@@ -83,7 +85,7 @@ static int choose_axes(sweep_plot *pl, const vsc_sweep *sw, const char *x_key, c
   return 0;
 }
 
-int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int energy, const char *y_name, const char *x_key,
+int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key,
                     char *msg, size_t n) {
   memset(pl, 0, sizeof *pl);
   pl->sweep = sw;
@@ -93,7 +95,7 @@ int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int energy, const char 
   size_t used = 0;
   for (int k = 0; k < vsc_schema_n_fields(VSC_GROUP_SWEEP); k++) {
     const vsc_field_desc *f = vsc_schema_field(VSC_GROUP_SWEEP, k);
-    if (!plottable(f, energy)) {
+    if (!plottable(f, extras)) {
       continue;
     }
     if (strcmp(f->column, want) == 0) {

@@ -32,12 +32,13 @@ typedef struct sweep_plot {
 } sweep_plot;
 
 /* Chooses what to draw: the column y_name (NULL: the default; a numeric
- * column of the sweep's CSV, the energies only with energy), against the
+ * column of the sweep's CSV, the optional ones only in extras, as
+ * sweep_csv_header()), against the
  * varied key x_key (NULL: the first varied key with two or more values, a
  * numeric one before names). Returns 0, or -1 with msg saying what is
  * wrong (an unknown column or key, more than two keys with several
  * values, too many cases, out of memory). */
-int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int energy, const char *y_name, const char *x_key,
+int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key,
                     char *msg, size_t n);
 void sweep_plot_free(sweep_plot *pl);
 

@@ -39,6 +39,7 @@ typedef struct sweep_args {
   long threads; /* 0: default */
   long chunk;   /* --chunk; 0: default */
   int energy;   /* --energy */
+  int stability; /* --stability */
   int help;
   const char *output;
   const char *plot;   /* --plot */
@@ -64,6 +65,13 @@ static const cli_opt sweep_opts[] = {
      "else the number of cores; 1 per MPI rank under\n"
      "mpirun). The output does not depend on N."},
     {"--output", "-o", CLI_OPT_TEXT, "FILE", A_(output), 0, 0, "write the CSV to FILE (default: standard output)"},
+    {"--stability", NULL, CLI_OPT_FLAG, NULL, A_(stability), 0, 0,
+     "add each case's quasi-static critical (pull-in)\n"
+     "voltages and strains, as 'viscodea stability' gives\n"
+     "them: instantaneous_critical_voltage_V,\n"
+     "instantaneous_critical_strain,\n"
+     "relaxed_critical_voltage_V, relaxed_critical_strain\n"
+     "(empty without a pull-in; homogeneous membrane only)"},
     {"--energy", NULL, CLI_OPT_FLAG, NULL, A_(energy), 0, 0,
      "account energy as 'viscodea run' does (about 1.75x\n"
      "the cost) and add the last cycle's energies, J/m^3:\n"
@@ -96,7 +104,7 @@ static const cli_opt sweep_opts[] = {
 const cli_spec cli_spec_sweep = {
     "sweep",
     "CONFIG.ini --vary KEY=VALUES [--vary KEY=VALUES]...\n"
-    "[--set SECTION.KEY=VALUE]... [-j THREADS] [--energy]\n"
+    "[--set SECTION.KEY=VALUE]... [-j THREADS] [--energy] [--stability]\n"
     "[--chunk N] [-o SWEEP.csv]\n"
     "[--plot FILE [--plot-y COLUMN] [--plot-x KEY]]",
     "Run every combination (the Cartesian product) of the --vary values on the\n"
@@ -276,7 +284,7 @@ static int gather_rows(vsc_sweep_row *all, const vsc_sweep_row *mine, vsc_sweep_
 
 typedef struct sweep_job {
   const vsc_sweep *sweep;
-  int energy;
+  int extras; /* the optional columns: VSC_FIELD_ENERGY, VSC_FIELD_STABILITY */
   int rank, size, threads;
   long chunk;      /* cases per chunk, a multiple of size */
   vsc_sweep_row *rows; /* this rank's rows of one chunk */
@@ -295,14 +303,15 @@ typedef struct sweep_job {
 static int run_chunks(sweep_job *j, FILE *fp) {
   j->ran = 1;
   int bad = 0;
-  if (fp && sweep_csv_header(fp, j->sweep, j->energy) != 0) {
+  if (fp && sweep_csv_header(fp, j->sweep, j->extras) != 0) {
     bad = 1;
   }
   const long n = vsc_sweep_n_cases(j->sweep);
   vsc_sweep_options opt;
   vsc_sweep_options_default(&opt);
   opt.jobs = j->threads;
-  opt.compute_energy = j->energy;
+  opt.compute_energy = (j->extras & VSC_FIELD_ENERGY) != 0;
+  opt.compute_stability = (j->extras & VSC_FIELD_STABILITY) != 0;
   opt.progress = show_progress;
   opt.user = &j->prog;
   for (long c0 = 0; c0 < n; c0 += j->chunk) {
@@ -332,7 +341,7 @@ static int run_chunks(sweep_job *j, FILE *fp) {
       if (j->plot != NULL) {
         sweep_plot_record(j->plot, c0 + k, &rows[k]);
       }
-      if (fp && !bad && sweep_csv_row(fp, j->sweep, j->energy, c0 + k, &rows[k]) != 0) {
+      if (fp && !bad && sweep_csv_row(fp, j->sweep, j->extras, c0 + k, &rows[k]) != 0) {
         bad = 1;
       }
     }
@@ -507,7 +516,8 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   memset(&plot, 0, sizeof plot);
   if (rc == CLI_EXIT_OK && a.plot) {
     char msg[CLI_MSG_MAX];
-    if (sweep_plot_init(&plot, sw, a.energy, a.plot_y, a.plot_x, msg, sizeof msg) != 0) {
+    const int extras = (a.energy ? VSC_FIELD_ENERGY : 0) | (a.stability ? VSC_FIELD_STABILITY : 0);
+    if (sweep_plot_init(&plot, sw, extras, a.plot_y, a.plot_x, msg, sizeof msg) != 0) {
       cli_errorf("sweep: %s", msg);
       rc = strstr(msg, "out of memory") ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
     } else if (rank != 0) {
@@ -517,7 +527,7 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   sweep_job j;
   memset(&j, 0, sizeof j);
   j.sweep = sw;
-  j.energy = a.energy;
+  j.extras = (a.energy ? VSC_FIELD_ENERGY : 0) | (a.stability ? VSC_FIELD_STABILITY : 0);
   j.plot = (rank == 0 && plot.value != NULL) ? &plot : NULL;
   j.rank = rank;
   j.size = size;

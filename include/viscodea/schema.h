@@ -94,7 +94,9 @@ enum vsc_field_flag {
   VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
   VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
-  VSC_FIELD_PER_BRANCH = 16 /**< a column per Maxwell branch: NAME_BRANCH (xi_beta) */
+  VSC_FIELD_PER_BRANCH = 16, /**< a column per Maxwell branch: NAME_BRANCH (xi_beta) */
+  VSC_FIELD_STABILITY = 32   /**< a sweep column computed with vsc_sweep_options.compute_stability only
+                                  (`viscodea sweep --stability`) */
 };
 
 /** One field of the schema (vsc_schema_field()). Static data of the
@@ -307,10 +309,11 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "mode", mode, ENUM, NONE, "instantaneous|relaxed", 0, "limit",                                       \
     "instantaneous: dashpots frozen at the prestretch; relaxed: dashpots fully relaxed")                  \
   X(T, "exists", exists, BOOL, NONE, NULL, 0, "pull-in", "true when V(lambda) folds below the stiffening limit") \
-  X(T, "critical_voltage", critical_voltage_V, REAL, V, NULL, 0, "critical voltage",                        \
-    "the voltage of the fold (null when none)")                                                            \
+  X(T, "critical_voltage", critical_voltage_V, REAL, V, NULL, VSC_FIELD_SWEEP | VSC_FIELD_STABILITY,         \
+    "critical voltage", "the voltage of the fold (null when none)")                                        \
   X(T, "critical_stretch", critical_stretch, REAL, NONE, NULL, 0, "critical stretch", "lambda at the fold") \
-  X(T, "critical_strain", critical_strain, REAL, NONE, NULL, 0, "critical strain",                          \
+  X(T, "critical_strain", critical_strain, REAL, NONE, NULL, VSC_FIELD_SWEEP | VSC_FIELD_STABILITY,          \
+    "critical strain",                                                                                     \
     "areal strain (lambda/lambda_p)^2 - 1 at the fold")                                                    \
   X(T, "stretch_limit", stretch_limit, REAL, NONE, NULL, 0, "stretch limit",                                \
     "supremum of the admissible stretch, the strain-stiffening limit (null when no spring locks)")

@@ -780,6 +780,10 @@ typedef struct vsc_sweep_row {
   vsc_instability instability;  /**< occurred 0 when none */
   vsc_cycle last_cycle;         /**< the last completed cycle; cycle 0 and NaN values when none */
   char error[VSC_SWEEP_ERROR_MAX]; /**< the library's message (naming its key) when status < 0, else "" */
+  vsc_stability_curve stability_instantaneous; /**< with vsc_sweep_options.compute_stability: the case's
+                                                    quasi-static limit with the dashpots frozen (as
+                                                    vsc_stability_compute() on 400 points); NaN otherwise */
+  vsc_stability_curve stability_relaxed;       /**< the same, dashpots fully relaxed */
 } vsc_sweep_row;
 
 /** A sweep: a base configuration and the varied keys. Opaque; read only
@@ -836,6 +840,8 @@ typedef struct vsc_sweep_options {
                                     energies are NaN, at about 1/1.75 of the cost) */
   vsc_sweep_callback progress; /**< default NULL */
   void *user;                  /**< passed to progress */
+  int compute_stability;       /**< also each case's critical (pull-in) voltages (default 0; the
+                                    homogeneous membrane only, NaN for a circular one) */
 } vsc_sweep_options;
 
 /** Fill o with the defaults. */

@@ -249,3 +249,26 @@ def test_trace_file_beside_the_ini(tmp_path):
         doc = strict_json(run("run", ini, "--json", *sets(f"branch.beta.tau={tau}"), cwd=tmp_path).stdout)
         for k in METRICS:
             assert num(row[k]) == doc[k], k
+
+
+def test_stability_columns_are_the_stability_commands():
+    """sweep --stability: each case's critical voltages and strains, equal to
+    `viscodea stability --json` for that case; empty without a pull-in; the
+    columns absent without the flag."""
+    import csv as _csv
+    import io
+    from cli_helpers import CARBON, run as _run, sets as _sets, strict_json as _json
+    args = ["sweep", CARBON, "--vary", "elastomer.prestretch=1.5,2,3", *_sets("voltage.cycles=1")]
+    rows = list(_csv.DictReader(io.StringIO(_run(*args, "--stability").stdout)))
+    assert len(rows) == 3
+    for r in rows:
+        doc = _json(_run("stability", CARBON, *_sets(f"elastomer.prestretch={r['elastomer.prestretch']}"),
+                         "--json").stdout)
+        for c in doc["curves"]:
+            v, e = r[f"{c['mode']}_critical_voltage_V"], r[f"{c['mode']}_critical_strain"]
+            if c["exists"]:
+                assert float(v) == c["critical_voltage"] and float(e) == c["critical_strain"]
+            else:
+                assert v == "" and e == ""
+    plain = _run(*args).stdout.splitlines()[0]
+    assert "critical" not in plain

@@ -64,8 +64,8 @@ static void test_rows(void) {
     CHECK(sweep_csv_header(f, s, 0) == 0);
     CHECK(sweep_csv_row(f, s, 0, 1, &row) == 0);
     CHECK(sweep_csv_row(f, s, 0, 0, &ok) == 0);
-    CHECK(sweep_csv_header(f, s, 1) == 0);
-    CHECK(sweep_csv_row(f, s, 1, 0, &ok) == 0);
+    CHECK(sweep_csv_header(f, s, VSC_FIELD_ENERGY) == 0);
+    CHECK(sweep_csv_row(f, s, VSC_FIELD_ENERGY, 0, &ok) == 0);
     fclose(f);
   }
   CHECK(strcmp(text, "case,voltage.peak,status,first_max_strain,last_max_strain,steady_max_strain,"
