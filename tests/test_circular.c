@@ -278,38 +278,6 @@ static void test_errors(void) {
   vsc_result_free(r);
 }
 
-/* Wrinkling of the disc (the seed's membrane at 9 kV) and pull-in of a
- * neo-Hookean membrane on a wide ring: both stop the run and say where.
- * Their voltages are checked against the shooting solution in
- * circular_shooting.py; here the report itself. */
-static void test_events(void) {
-  vsc_config c;
-  seed_circular(&c, VSC_SEED_CARBON_GREASE, 24);
-  c.voltage.peak_V = 9000.0;
-  vsc_result *r = NULL;
-  CHECK(vsc_run(&c, NULL, &r, NULL) == VSC_INSTABILITY);
-  const vsc_instability *in = vsc_result_instability(r);
-  CHECK(in->occurred && in->kind == VSC_INSTAB_WRINKLING && in->cycle == 1);
-  /* The disc deforms homogeneously: it slackens as a whole, inside it. */
-  CHECK(in->radius_m > 0.0 && in->radius_m < 0.010);
-  CHECK(in->direction == 1 || in->direction == 2);
-  CHECK(!vsc_result_steady(r)->found);
-  vsc_result_free(r);
-
-  seed_circular(&c, VSC_SEED_CARBON_GREASE, 48);
-  c.equilibrium.model = VSC_SPRING_NEO_HOOKEAN;
-  c.branch[0].spring.model = VSC_SPRING_NEO_HOOKEAN;
-  c.geometry.ring_radius_m = 0.1;
-  c.voltage.peak_V = 7000.0;
-  CHECK(vsc_run(&c, NULL, &r, NULL) == VSC_INSTABILITY);
-  in = vsc_result_instability(r);
-  CHECK(in->occurred && in->kind == VSC_INSTAB_PULL_IN);
-  /* The critical mode is largest at the electrode edge. */
-  CHECK_CLOSE(in->radius_m, 0.010, 0.0, 1e-9);
-  CHECK(in->voltage_V > 4000.0 && in->voltage_V < 7000.0);
-  vsc_result_free(r);
-}
-
 /* A run that ends at an instability in cycle 1 still has the profile a
  * user wants: the one at the instability (before: none, and a profiles
  * file of a header without rows). */
@@ -349,17 +317,24 @@ static void check_instability_profile(const vsc_result *r) {
   }
 }
 
-static void test_instability_profiles(void) {
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_profiles = 1;
+
+/* Wrinkling of the disc (the seed's membrane at 9 kV) and pull-in of a
+ * neo-Hookean membrane on a wide ring: both stop the run and say where.
+ * Their voltages are checked against the shooting solution in
+ * circular_shooting.py; here the report itself. */
+static void test_events(void) {
   vsc_config c;
   seed_circular(&c, VSC_SEED_CARBON_GREASE, 24);
   c.voltage.peak_V = 9000.0;
   vsc_result *r = NULL;
-  CHECK(vsc_run(&c, &o, &r, NULL) == VSC_INSTABILITY);
-  CHECK(vsc_result_instability(r)->kind == VSC_INSTAB_WRINKLING);
-  check_instability_profile(r);
+  CHECK(vsc_run(&c, NULL, &r, NULL) == VSC_INSTABILITY);
+  const vsc_instability *in = vsc_result_instability(r);
+  CHECK(in->occurred && in->kind == VSC_INSTAB_WRINKLING && in->cycle == 1);
+  /* The disc deforms homogeneously: it slackens as a whole, inside it. */
+  CHECK(in->radius_m > 0.0 && in->radius_m < 0.010);
+  CHECK(in->direction == 1 || in->direction == 2);
+  CHECK(!vsc_result_steady(r)->found);
+  check_instability_profile(r); /* the default options record profiles */
   vsc_result_free(r);
 
   seed_circular(&c, VSC_SEED_CARBON_GREASE, 48);
@@ -367,9 +342,12 @@ static void test_instability_profiles(void) {
   c.branch[0].spring.model = VSC_SPRING_NEO_HOOKEAN;
   c.geometry.ring_radius_m = 0.1;
   c.voltage.peak_V = 7000.0;
-  r = NULL;
-  CHECK(vsc_run(&c, &o, &r, NULL) == VSC_INSTABILITY);
-  CHECK(vsc_result_instability(r)->kind == VSC_INSTAB_PULL_IN);
+  CHECK(vsc_run(&c, NULL, &r, NULL) == VSC_INSTABILITY);
+  in = vsc_result_instability(r);
+  CHECK(in->occurred && in->kind == VSC_INSTAB_PULL_IN);
+  /* The critical mode is largest at the electrode edge. */
+  CHECK_CLOSE(in->radius_m, 0.010, 0.0, 1e-9);
+  CHECK(in->voltage_V > 4000.0 && in->voltage_V < 7000.0);
   check_instability_profile(r);
   vsc_result_free(r);
 }
@@ -382,6 +360,5 @@ int main(void) {
   test_steady();
   test_errors();
   test_events();
-  test_instability_profiles();
   VTEST_DONE();
 }

@@ -29,6 +29,29 @@ def run(*args, cwd=None, preexec_fn=None):
                           timeout=600, preexec_fn=preexec_fn)
 
 
+def run_on_a_terminal(*args, env=None):
+    """Runs `viscodea ARGS...` with stderr a pseudo-terminal (stdout a
+    pipe); returns (returncode, what it drew on the terminal, as text)."""
+    import pty
+    master, slave = pty.openpty()
+    try:
+        proc = subprocess.run([VISCODEA, *map(str, args)], stdout=subprocess.PIPE, stderr=slave, timeout=600,
+                              env=env)
+        os.close(slave)
+        chunks = []
+        while True:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            chunks.append(chunk)
+    finally:
+        os.close(master)
+    return proc.returncode, b"".join(chunks).decode()
+
+
 def sets(*assignments):
     """["--set", "a.b=1", "--set", ...] for run()."""
     out = []

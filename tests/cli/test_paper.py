@@ -3,17 +3,14 @@ well-formed SVGs, CSVs and a report whose numbers are those of `viscodea run
 --json` on the presets; progress only on a terminal."""
 
 import csv
-import os
-import pty
 import re
 import struct
-import subprocess
 import xml.etree.ElementTree as ET
 import zlib
 
 import pytest
 
-from cli_helpers import CARBON, HYDROGEL, VISCODEA, WANG, run, sets, strict_json
+from cli_helpers import CARBON, HYDROGEL, WANG, run, run_on_a_terminal, sets, strict_json
 
 FIGURES = ["fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig4", "fig5"]
 # plot.h: CLI_PLOT_PNG_WIDTH x CLI_PLOT_PNG_HEIGHT (1200 x 900) for one
@@ -88,22 +85,8 @@ def test_quiet_when_stderr_is_not_a_terminal(paper):
 
 
 def test_progress_on_a_terminal(tmp_path):
-    master, slave = pty.openpty()
-    proc = subprocess.run([VISCODEA, "paper", "-d", str(tmp_path)], stdout=subprocess.PIPE, stderr=slave,
-                          timeout=600)
-    os.close(slave)
-    chunks = []
-    while True:
-        try:
-            chunk = os.read(master, 65536)
-        except OSError:
-            break
-        if not chunk:
-            break
-        chunks.append(chunk)
-    os.close(master)
-    assert proc.returncode == 0
-    text = b"".join(chunks).decode()
+    returncode, text = run_on_a_terminal("paper", "-d", tmp_path)
+    assert returncode == 0
     assert re.search(r"case 1 of \d+", text) and "case 7 of" in text
 
 

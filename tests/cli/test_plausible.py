@@ -5,7 +5,7 @@ run as given, exit status unchanged, one warning naming the value."""
 
 import pytest
 
-from cli_helpers import HYDROGEL, run, sets, strict_json
+from cli_helpers import HYDROGEL, run, run_on_a_terminal, sets, strict_json
 
 
 def test_seed_run_reports_its_fields_without_a_warning():
@@ -74,30 +74,13 @@ def test_expected_cost_warning(tmp_path):
 
 def test_progress_on_a_terminal_only():
     """`run` draws its progress (percentage, cycle, ETA) on stderr when it is
-    a terminal and clears it at the end; in a pipe it prints nothing."""
+    a terminal and clears it at the end; in a pipe it prints nothing (every
+    other test)."""
     import os
-    import subprocess
-    from cli_helpers import VISCODEA
     circ = ["geometry.shape=circular", "geometry.electrode_radius=0.01", "geometry.ring_radius=0.03",
             "voltage.cycles=300"]
-    master, slave = os.openpty()
-    try:
-        proc = subprocess.run([VISCODEA, "run", str(HYDROGEL), *sets(*circ)], stdout=subprocess.PIPE,
-                              stderr=slave, timeout=600,
-                              env={**os.environ, "VISCODEA_PROGRESS_AFTER": "0"})
-        os.close(slave)
-        out = b""
-        while True:
-            try:
-                chunk = os.read(master, 65536)
-            except OSError:
-                break
-            if not chunk:
-                break
-            out += chunk
-    finally:
-        os.close(master)
-    assert proc.returncode == 0
-    text = out.decode()
+    returncode, text = run_on_a_terminal("run", HYDROGEL, *sets(*circ),
+                                         env={**os.environ, "VISCODEA_PROGRESS_AFTER": "0"})
+    assert returncode == 0
     assert "run: " in text and "ETA" in text and "cycle " in text and " of 300" in text, text
     assert text.endswith("\r\x1b[K"), repr(text[-40:])
