@@ -74,6 +74,9 @@ static const sweep_part sweep_parts[] = {
     PART_(VSC_GROUP_SUMMARY, summary, "", "", ""),
     PART_(VSC_GROUP_INSTABILITY, instability, "instability_", "instability ", "of the instability: "),
     PART_(VSC_GROUP_CYCLE, last_cycle, "last_", "last-cycle ", "of the last completed cycle: "),
+    PART_(VSC_GROUP_STABILITY_CURVE, stability_instantaneous, "instantaneous_", "instantaneous ",
+          "quasi-static, dashpots frozen: "),
+    PART_(VSC_GROUP_STABILITY_CURVE, stability_relaxed, "relaxed_", "relaxed ", "quasi-static, dashpots relaxed: "),
 };
 #undef PART_
 
@@ -107,8 +110,9 @@ static group_entry groups[VSC_N_GROUPS] = {
      profile_fields},
     {{"sweep", NULL, "vsc_sweep_row", sizeof(vsc_sweep_row), 0,
       "one case of `viscodea sweep`: its CSV row after the case number and the varied keys; the fields of "
-      "the summary, the instability (prefix instability_) and the last cycle (prefix last_) that the schema "
-      "marks as sweep columns, between status and error"},
+      "the summary, the instability (prefix instability_), the last cycle (prefix last_) and, with "
+      "--stability, the two quasi-static limits (prefixes instantaneous_, relaxed_) that the schema marks as "
+      "sweep columns, between status and error"},
      sweep_fields},
     {{"stability_curve", NULL, "vsc_stability_curve", sizeof(vsc_stability_curve), N_(curve_fields),
       "one quasi-static limit of `viscodea stability` and its fold"},
@@ -320,6 +324,9 @@ int vsc_result_summary(const vsc_result *res, vsc_summary *out) {
   snprintf(out->version, sizeof out->version, "%s", vsc_version());
   out->period_s = res ? vsc_config_period_s(&res->cfg) : NAN;
   out->active_volume_m3 = res ? vsc_config_active_volume_m3(&res->cfg) : NAN;
+  out->planned_cycles = res ? res->planned_cycles : 0;
+  out->nominal_field_V_per_m = res ? res->max_supply_V / res->cfg.thickness_m : NAN;
+  out->true_field_V_per_m = res ? res->max_true_field_V_per_m : NAN;
   return VSC_OK;
 }
 

@@ -278,6 +278,46 @@ static void test_errors(void) {
   vsc_result_free(r);
 }
 
+/* A run that ends at an instability in cycle 1 still has the profile a
+ * user wants: the one at the instability (before: none, and a profiles
+ * file of a header without rows). */
+static void check_instability_profile(const vsc_result *r) {
+  const vsc_instability *in = vsc_result_instability(r);
+  CHECK(vsc_result_n_cycles(r) == 0);
+  CHECK(vsc_result_n_profiles(r) == 1);
+  const vsc_profile *pr = vsc_result_profile(r, 0);
+  if (pr == NULL) {
+    return;
+  }
+  CHECK(pr->at_end == VSC_PROFILE_AT_INSTABILITY && pr->cycle == 1);
+  CHECK(pr->time_s == in->time_s && pr->voltage_V == in->voltage_V);
+  const size_t rows = vsc_result_profile_rows(r);
+  const size_t cols = vsc_result_profile_cols(r);
+  const size_t cR = vsc_result_profile_column(r, "R_m");
+  const size_t c2 = vsc_result_profile_column(r, "lambda2");
+  const size_t cs1 = vsc_result_profile_column(r, "s1_Pa");
+  const size_t cs2 = vsc_result_profile_column(r, "s2_Pa");
+  CHECK(rows > 0 && cR < cols && c2 < cols && cs1 < cols && cs2 < cols);
+  /* the hoop stretch of the last element inside the electrode against the
+   * reported stretch r(A)/A at its edge; the smallest principal stress */
+  double hoop_edge = NAN;
+  double smin = INFINITY;
+  double smax = 0.0;
+  for (size_t i = 0; i < rows; i++) {
+    const double *row = pr->data + i * cols;
+    if (row[cR] < 0.010 / 3.0) { /* R in the prestretched frame / lambda_p: the reference radius */
+      hoop_edge = row[c2];
+    }
+    smin = fmin(smin, fmin(row[cs1], row[cs2]));
+    smax = fmax(smax, fmax(fabs(row[cs1]), fabs(row[cs2])));
+  }
+  CHECK_CLOSE(hoop_edge, in->stretch, 0.03, 0.0);
+  if (in->kind == VSC_INSTAB_WRINKLING) {
+    CHECK(fabs(smin) < 1e-6 * smax); /* a principal stress reached zero */
+  }
+}
+
+
 /* Wrinkling of the disc (the seed's membrane at 9 kV) and pull-in of a
  * neo-Hookean membrane on a wide ring: both stop the run and say where.
  * Their voltages are checked against the shooting solution in
@@ -294,6 +334,7 @@ static void test_events(void) {
   CHECK(in->radius_m > 0.0 && in->radius_m < 0.010);
   CHECK(in->direction == 1 || in->direction == 2);
   CHECK(!vsc_result_steady(r)->found);
+  check_instability_profile(r); /* the default options record profiles */
   vsc_result_free(r);
 
   seed_circular(&c, VSC_SEED_CARBON_GREASE, 48);
@@ -307,6 +348,7 @@ static void test_events(void) {
   /* The critical mode is largest at the electrode edge. */
   CHECK_CLOSE(in->radius_m, 0.010, 0.0, 1e-9);
   CHECK(in->voltage_V > 4000.0 && in->voltage_V < 7000.0);
+  check_instability_profile(r);
   vsc_result_free(r);
 }
 

@@ -2,7 +2,7 @@
  * docs/robustness.md). Each case either gives a result that agrees with an
  * independent closed form or limit computed here, or a clear error status;
  * never a NaN reported as a result. The closed forms are written again
- * here from MODEL.md, independently of src/.
+ * here from docs/model.md, independently of src/.
  *
  *   tau = 1e-3 s (stiff)    the fully relaxed closed form, to O(tau)
  *   tau = 1e9 s             the instantaneous (frozen dashpot) closed form;
@@ -14,6 +14,9 @@
  *   ramp 1e6 V/s            instantaneous, error O(period / tau)
  *   10 branches             10 identical branches of mu/10 = one branch
  *   step limit              solver.max_steps exceeded: VSC_ESOLVER, no result
+ *   stiffening limit        a state with less than 1e-3 of a spring's
+ *                           extensibility left: VSC_ELIMIT, no result; just
+ *                           above it, the elastic closed form
  */
 #define _XOPEN_SOURCE 700 /* mkstemp, fdopen, unlink */
 #include <math.h>
@@ -25,7 +28,7 @@
 #include "viscodea/viscodea.h"
 #include "vtest.h"
 
-/* ---- independent closed forms (MODEL.md) --------------------------------- */
+/* ---- independent closed forms (docs/model.md) --------------------------------- */
 
 /* Gent equibiaxial Cauchy stress, Pa, at stretch a; NaN outside the Gent
  * limit (in tension or in compression). */
@@ -676,6 +679,140 @@ static void test_ten_branches(void) {
   }
 }
 
+/* The stretch a > 1 with 2 a^2 + a^-4 = i1 (bisection). */
+static double equibiaxial_stretch(double i1) {
+  double lo = 1.0;
+  double hi = sqrt(i1);
+  for (int i = 0; i < 200; i++) {
+    const double mid = 0.5 * (lo + hi);
+    if (2.0 * mid * mid + pow(mid, -4.0) < i1) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+static void test_stiffening_limit(void) {
+  /* docs/model.md, "The strain-stiffening limit". A purely elastic
+   * membrane (no branch, no electrode layer): at the peak the stretch is
+   * the closed-form equilibrium, so the voltage that leaves a given part
+   * `left` of the equilibrium spring's extensibility is known here. At
+   * left = 2e-3 the run is a result (its peak stretch that of the closed
+   * form); at 5e-4 it is VSC_ELIMIT with no result. */
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+  c.n_branches = 0;
+  c.voltage.cycles = 1;
+  const double lp = c.prestretch;
+  const double jl = c.equilibrium.jlim;
+  const double rest = 2.0 * lp * lp + pow(lp, -4.0) - 3.0;
+  const double lefts[] = {2e-3, 5e-4};
+  for (int i = 0; i < 2; i++) {
+    const double lam = equibiaxial_stretch(3.0 + jl - lefts[i] * (jl - rest));
+    const double v = volts(&c, lam, 0.0);
+    /* the voltage-stretch curve rises all the way (no fold before lam),
+     * so the peak reaches lam on the branch continuous with the rest */
+    int monotone = 1;
+    double prev = 0.0;
+    for (double a = lp + 1e-3; a < lam; a += 1e-3) {
+      const double va = volts(&c, a, 0.0);
+      monotone = monotone && va > prev;
+      prev = va;
+    }
+    CHECK(monotone);
+    c.voltage.peak_V = v;
+    int rc = 0;
+    vsc_error err;
+    vsc_result *r = run(&c, &rc, &err);
+    printf("left %.0e of the extensibility at V = %.6g V: status %d\n", lefts[i], v, rc);
+    if (i == 0) {
+      CHECK(rc == VSC_OK);
+      CHECK(r != NULL);
+      if (r != NULL) {
+        CHECK_CLOSE(vsc_result_cycle(r, 0)->max_stretch, lam, 1e-9, 0.0);
+      }
+    } else {
+      CHECK(rc == VSC_ELIMIT);
+      CHECK(r == NULL);
+      CHECK(strstr(err.message, "equilibrium spring") != NULL);
+      CHECK(strstr(err.message, "jlim = 110") != NULL);
+    }
+    vsc_result_free(r);
+  }
+  /* The seed preset at 1e9 V (a unit slip far past breakdown): the branch
+   * and the equilibrium spring pinned at the lock, a failure in cycle 1. */
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.peak_V = 1e9;
+  int rc = 0;
+  vsc_error err;
+  vsc_result *r = run(&c, &rc, &err);
+  CHECK(rc == VSC_ELIMIT);
+  CHECK(r == NULL);
+  CHECK(strstr(err.message, "cycle 1)") != NULL);
+  CHECK(strcmp(vsc_status_name(VSC_ELIMIT), "VSC_ELIMIT") == 0);
+  vsc_result_free(r);
+}
+
+/* The run's progress callback: monotone times up to the run's end, the
+ * cycle of each, one call for the steady state; a non-zero return stops
+ * the run with VSC_ESTOPPED and no result. */
+typedef struct progress_log {
+  long calls, steady_calls, backwards;
+  double last_s, end_s;
+  int last_cycle, n_cycles;
+  long stop_after; /* stop at this call (0: never) */
+} progress_log;
+
+static int log_progress(const vsc_run_progress *p, void *user) {
+  progress_log *l = user;
+  if (p->phase == VSC_PROGRESS_STEADY) {
+    l->steady_calls++;
+    return 0;
+  }
+  l->calls++;
+  l->backwards += p->time_s < l->last_s;
+  l->last_s = p->time_s;
+  l->end_s = p->end_s;
+  l->last_cycle = p->cycle;
+  l->n_cycles = p->n_cycles;
+  return l->stop_after > 0 && l->calls >= l->stop_after;
+}
+
+static void test_progress_callback(void) {
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.cycles = 4;
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  CHECK(o.progress == NULL && o.user == NULL);
+  progress_log l;
+  memset(&l, 0, sizeof l);
+  o.progress = log_progress;
+  o.user = &l;
+  vsc_result *r = NULL;
+  vsc_error err;
+  CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+  const double end = 4.0 * 2.0 * c.voltage.peak_V / c.voltage.ramp_V_per_s;
+  CHECK(r != NULL && l.calls > 4 && l.calls < vsc_result_stats(r)->steps); /* the steady state steps too */
+  CHECK(l.backwards == 0 && l.last_s == end && l.end_s == end);
+  CHECK(l.last_cycle == 4 && l.n_cycles == 4 && l.steady_calls == 1);
+  /* the same cycles as without the callback, bit for bit */
+  vsc_result *plain = NULL;
+  CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
+  for (int k = 0; r && plain && k < 4; k++) {
+    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
+  }
+  vsc_result_free(plain);
+  vsc_result_free(r);
+  memset(&l, 0, sizeof l);
+  l.stop_after = 10;
+  r = NULL;
+  CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
+  CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
+}
+
 int main(void) {
   test_tau_tiny_stiff();
   test_stiff_adams_hits_step_limit();
@@ -688,5 +825,7 @@ int main(void) {
   test_ten_thousand_cycles();
   test_ramp_extremes();
   test_ten_branches();
+  test_stiffening_limit();
+  test_progress_callback();
   VTEST_DONE();
 }

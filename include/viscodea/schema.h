@@ -68,6 +68,8 @@ extern "C" {
 #define VSC_UNIT_TOKEN_HZ "_Hz"
 #define VSC_UNIT_TEXT_DEG "deg"
 #define VSC_UNIT_TOKEN_DEG "_deg"
+#define VSC_UNIT_TEXT_V_PER_M "V/m"
+#define VSC_UNIT_TOKEN_V_PER_M "_V_per_m"
 /** @endcond */
 
 // clang-format on
@@ -92,7 +94,9 @@ enum vsc_field_flag {
   VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
   VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
-  VSC_FIELD_PER_BRANCH = 16 /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
+  VSC_FIELD_PER_BRANCH = 16, /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
+  VSC_FIELD_STABILITY = 32   /**< a sweep column computed with vsc_sweep_options.compute_stability only
+                                  (`viscodea sweep --stability`) */
 };
 
 /** One field of the schema (vsc_schema_field()). Static data of the
@@ -195,7 +199,14 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "period", period_s, REAL, S, NULL, 0, "period", "duration of one voltage cycle")                     \
   X(T, "active_volume", active_volume_m3, REAL, M3, NULL, 0, "active volume",                               \
     "reference volume of the electroded elastomer (null without geometry.electrode_radius): an energy in "  \
-    "J/m^3 times it is joules")
+    "J/m^3 times it is joules")                                                                            \
+  X(T, "planned_cycles", planned_cycles, INT, NONE, NULL, 0, "planned cycles",                              \
+    "cycles the voltage waveform has (voltage.cycles; 1 for step; the trace's for csv)")                  \
+  X(T, "nominal_field", nominal_field_V_per_m, REAL, V_PER_M, NULL, 0, "nominal field at the peak",         \
+    "largest supply voltage over the reference thickness H0 (elastomer.thickness)")                       \
+  X(T, "true_field", true_field_V_per_m, REAL, V_PER_M, NULL, 0, "true field at the peak",                  \
+    "largest field in the deformed electroded elastomer, film voltage x lambda1 lambda2 / H0, over the "   \
+    "run's tracked states (every voltage peak and strain maximum); compare with breakdown strengths")
 
 /** vsc_cycle: one object of "cycles". */
 #define VSC_CYCLE_FIELDS(X, T)                                                                              \
@@ -277,8 +288,9 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
 /** vsc_profile: the leading columns of the --profiles CSV. */
 #define VSC_PROFILE_FIELDS(X, T)                                                                            \
   X(T, "cycle", cycle, INT, NONE, NULL, 0, "cycle", "1-based cycle of the snapshot")                        \
-  X(T, "at", at_end, ENUM, NONE, "peak|end", 0, "at",                                                       \
-    "peak: at the cycle's strain maximum; end: at the end of the cycle (V = 0)")                          \
+  X(T, "at", at_end, ENUM, NONE, "peak|end|instability", 0, "at",                                           \
+    "peak: at the cycle's strain maximum; end: at the end of the cycle (V = 0); instability: where the "  \
+    "run ended (the last equilibrium before a fold, or the wrinkled state)")                               \
   X(T, "time", time_s, REAL, S, NULL, 0, "time", "time of the snapshot")                                    \
   X(T, "voltage", voltage_V, REAL, V, NULL, 0, "voltage", "supply voltage then")
 
@@ -297,10 +309,11 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "mode", mode, ENUM, NONE, "instantaneous|relaxed", 0, "limit",                                       \
     "instantaneous: dashpots frozen at the prestretch; relaxed: dashpots fully relaxed")                  \
   X(T, "exists", exists, BOOL, NONE, NULL, 0, "pull-in", "true when V(lambda) folds below the stiffening limit") \
-  X(T, "critical_voltage", critical_voltage_V, REAL, V, NULL, 0, "critical voltage",                        \
-    "the voltage of the fold (null when none)")                                                            \
+  X(T, "critical_voltage", critical_voltage_V, REAL, V, NULL, VSC_FIELD_SWEEP | VSC_FIELD_STABILITY,         \
+    "critical voltage", "the voltage of the fold (null when none)")                                        \
   X(T, "critical_stretch", critical_stretch, REAL, NONE, NULL, 0, "critical stretch", "lambda at the fold") \
-  X(T, "critical_strain", critical_strain, REAL, NONE, NULL, 0, "critical strain",                          \
+  X(T, "critical_strain", critical_strain, REAL, NONE, NULL, VSC_FIELD_SWEEP | VSC_FIELD_STABILITY,          \
+    "critical strain",                                                                                     \
     "areal strain (lambda/lambda_p)^2 - 1 at the fold")                                                    \
   X(T, "stretch_limit", stretch_limit, REAL, NONE, NULL, 0, "stretch limit",                                \
     "supremum of the admissible stretch, the strain-stiffening limit (null when no spring locks)")
