@@ -65,7 +65,10 @@ VSC_API int vsc_version_number(void);
   X(VSC_EUNKNOWN_SECTION, -9, "unknown configuration section")                \
   X(VSC_EIO, -10, "an input file cannot be read")                             \
   X(VSC_EFORMAT, -11, "malformed input text (INI or CSV grammar)")          \
-  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")
+  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")          \
+  X(VSC_ELIMIT, -13,                                                          \
+    "a spring reached its strain-stiffening limit: the model does not hold "  \
+    "there")
 
 /** @cond VSC_INTERNAL */
 #define VSC_STATUS_ENUM_(name, value, text) name = value,
@@ -446,6 +449,24 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * Running a simulation.
  * ------------------------------------------------------------------------ */
 
+/** What a run reports to its progress callback (vsc_run_options.progress). */
+typedef struct vsc_run_progress {
+  int phase;        /**< VSC_PROGRESS_RUN: the cycles; VSC_PROGRESS_STEADY: the periodic steady state
+                         (one call as it starts; its duration is a few cycles' worth) */
+  double time_s;    /**< simulated time reached, s (VSC_PROGRESS_RUN) */
+  double end_s;     /**< the run's end time, s */
+  int cycle;        /**< 1-based cycle time_s is in */
+  int n_cycles;     /**< cycles of the waveform */
+} vsc_run_progress;
+
+#define VSC_PROGRESS_RUN 0    /**< vsc_run_progress.phase: integrating the cycles */
+#define VSC_PROGRESS_STEADY 1 /**< vsc_run_progress.phase: solving for the periodic steady state */
+
+/** Called after every integration step of a run and once as the steady
+ *  state starts, never concurrently; non-zero stops the run (VSC_ESTOPPED,
+ *  no result). Cheap calls: the caller throttles what it shows. */
+typedef int (*vsc_run_callback)(const vsc_run_progress *progress, void *user);
+
 /** What vsc_run() computes besides the per-cycle metrics. */
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
@@ -465,6 +486,8 @@ typedef struct vsc_run_options {
   size_t n_sample_times; /**< length of sample_times_s (default 0) */
   int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum
                             and end (default 1; see vsc_result_profile()) */
+  vsc_run_callback progress; /**< default NULL: none */
+  void *user;                /**< passed to progress */
 } vsc_run_options;
 
 /** Fill opt with the defaults: history recorded, steady state computed,
@@ -594,6 +617,12 @@ typedef struct vsc_summary {
   char version[16];              /**< vsc_version() of the library that computed it */
   double period_s;               /**< duration of one voltage cycle, s (vsc_config_period_s()) */
   double active_volume_m3;       /**< vsc_config_active_volume_m3(), m^3; NaN without geometry.electrode_radius */
+  int planned_cycles;            /**< cycles the voltage waveform has: voltage.cycles (triangle, sine,
+                                      trapezoid), 1 (step), the trace's (csv); 0 for res NULL */
+  double nominal_field_V_per_m;  /**< largest |supply voltage| of the run / H0 (the reference thickness), V/m */
+  double true_field_V_per_m;     /**< largest true field in the electroded elastomer, |film voltage|
+                                      lambda1 lambda2 / H0, at the run's tracked states (piece ends, which
+                                      hold every voltage peak, and strain maxima), V/m */
 } vsc_summary;
 
 /** Fill *out from a result (NaN-filled, status VSC_OK, for res NULL).
@@ -634,14 +663,19 @@ VSC_API const double *vsc_result_sample_data(const vsc_result *res);
 /** A radial profile of the circular actuator (shape = circular). */
 typedef struct vsc_profile {
   int cycle;          /**< 1-based cycle */
-  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0) */
+  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0);
+                           2: at the instability that ended the run (VSC_PROFILE_AT_INSTABILITY) */
   double time_s;      /**< time of the snapshot, s */
   double voltage_V;   /**< voltage then, V */
   const double *data; /**< rows x cols, row-major (see vsc_result_profile_name); owned by the result */
 } vsc_profile;
 
+/** vsc_profile.at_end of the snapshot at the instability that ended a run. */
+#define VSC_PROFILE_AT_INSTABILITY 2
+
 /** Number of profile snapshots: two per completed cycle (maximum, end) for
- *  shape = circular with record_profiles; 0 otherwise. */
+ *  shape = circular with record_profiles, and one more at the instability
+ *  when the run ended at one; 0 otherwise. */
 VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
 /** Snapshot i, 0-based in time order; NULL out of range. Owned by res. */
 VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);
@@ -774,6 +808,10 @@ typedef struct vsc_sweep_row {
   vsc_instability instability;  /**< occurred 0 when none */
   vsc_cycle last_cycle;         /**< the last completed cycle; cycle 0 and NaN values when none */
   char error[VSC_SWEEP_ERROR_MAX]; /**< the library's message (naming its key) when status < 0, else "" */
+  vsc_stability_curve stability_instantaneous; /**< with vsc_sweep_options.compute_stability: the case's
+                                                    quasi-static limit with the dashpots frozen (as
+                                                    vsc_stability_compute() on 400 points); NaN otherwise */
+  vsc_stability_curve stability_relaxed;       /**< the same, dashpots fully relaxed */
 } vsc_sweep_row;
 
 /** A sweep: a base configuration and the varied keys. Opaque; read only
@@ -830,6 +868,8 @@ typedef struct vsc_sweep_options {
                                     energies are NaN, at about 1/1.75 of the cost) */
   vsc_sweep_callback progress; /**< default NULL */
   void *user;                  /**< passed to progress */
+  int compute_stability;       /**< also each case's critical (pull-in) voltages (default 0; the
+                                    homogeneous membrane only, NaN for a circular one) */
 } vsc_sweep_options;
 
 /** Fill o with the defaults. */
@@ -1174,6 +1214,16 @@ VSC_API void vsc_ini_free(vsc_ini *ini);
  *  vsc_config_set()) now, for an immediate message "LABEL: reason".
  *  VSC_OK, VSC_EINVAL, VSC_EUNKNOWN_SECTION, VSC_EUNKNOWN_KEY, VSC_ENOMEM. */
 VSC_API int vsc_ini_override(vsc_ini *ini, const char *assignment, const char *label, vsc_error *err);
+
+/** Drops part of the file (the CLI's --unset NAME): the section [NAME]
+ *  with all its keys when the file has one (blanks around NAME ignored:
+ *  "branch.beta", "dataset.grease", "electrode"), else the key KEY of
+ *  section SECTION for NAME = SECTION.KEY (the last dot separates them), as
+ *  if those lines were not in the file; the overrides are not touched.
+ *  What is then missing is reported by vsc_ini_config() or validation as
+ *  usual. label names it in messages (NULL: "--unset NAME"). VSC_OK, or
+ *  VSC_EINVAL when the file has neither (the message lists its sections). */
+VSC_API int vsc_ini_unset(vsc_ini *ini, const char *name, const char *label, vsc_error *err);
 
 /** The same override applied to a configuration at once (no INI file:
  *  the Python binding's run_config(set=...)): vsc_config_set() of the
