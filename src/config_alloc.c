@@ -47,8 +47,30 @@ static const field_def field_table[] = {
     F(vsc_run_options, compute_steady, VSC_FIELD_INT),
     F(vsc_run_options, compute_energy, VSC_FIELD_INT),
     F(vsc_run_options, record_profiles, VSC_FIELD_INT),
+    F(vsc_run_options, sample_times_s, VSC_FIELD_POINTER),
+    F(vsc_run_options, n_sample_times, VSC_FIELD_SIZE),
     F(vsc_sweep_options, jobs, VSC_FIELD_INT),
     F(vsc_sweep_options, compute_energy, VSC_FIELD_INT),
+    F(vsc_sweep_options, progress, VSC_FIELD_POINTER),
+    F(vsc_sweep_options, user, VSC_FIELD_POINTER),
+    F(vsc_profile, data, VSC_FIELD_POINTER),
+    F(vsc_fit_params, max_iterations, VSC_FIELD_INT),
+    F(vsc_fit_params, xtol, VSC_FIELD_DOUBLE),
+    F(vsc_fit_params, gtol, VSC_FIELD_DOUBLE),
+    F(vsc_fit_params, fd_step, VSC_FIELD_DOUBLE),
+    F(vsc_fit_params, starts, VSC_FIELD_INT),
+    F(vsc_fit_params, start_spread, VSC_FIELD_DOUBLE),
+    F(vsc_fit_params, seed, VSC_FIELD_LONG), /* unsigned long: the size and alignment of long */
+    F(vsc_fit_progress, start, VSC_FIELD_INT),
+    F(vsc_fit_progress, iteration, VSC_FIELD_INT),
+    F(vsc_fit_progress, rms, VSC_FIELD_DOUBLE),
+    F(vsc_fit_progress, n_params, VSC_FIELD_INT),
+    F(vsc_fit_progress, values, VSC_FIELD_POINTER),
+    F(vsc_fit_progress, keys, VSC_FIELD_POINTER),
+    F(vsc_fit_report, n_params, VSC_FIELD_INT),
+    F(vsc_fit_report, correlation, VSC_FIELD_DOUBLE), /* n_params x n_params of VSC_FIT_MAX_PARAMS^2 */
+    F(vsc_fit_report, n_singular, VSC_FIELD_INT),
+    F(vsc_fit_report, singular_value, VSC_FIELD_DOUBLE), /* n_singular of VSC_FIT_MAX_PARAMS */
     F(vsc_field_desc, name, VSC_FIELD_STRING),
     F(vsc_field_desc, column, VSC_FIELD_STRING),
     F(vsc_field_desc, member, VSC_FIELD_STRING),
@@ -68,6 +90,7 @@ static const field_def field_table[] = {
     F(vsc_group_desc, size, VSC_FIELD_SIZE),
     F(vsc_group_desc, n_fields, VSC_FIELD_INT),
     F(vsc_group_desc, meaning, VSC_FIELD_STRING),
+    F(vsc_group_desc, command, VSC_FIELD_STRING),
 };
 #undef F
 #define N_FIELDS (sizeof field_table / sizeof field_table[0])
@@ -81,6 +104,8 @@ static const type_def type_table[] = {
     {"vsc_config", sizeof(vsc_config)},         {"vsc_error", sizeof(vsc_error)},
     {"vsc_run_options", sizeof(vsc_run_options)}, {"vsc_sweep_options", sizeof(vsc_sweep_options)},
     {"vsc_field_desc", sizeof(vsc_field_desc)}, {"vsc_group_desc", sizeof(vsc_group_desc)},
+    {"vsc_fit_params", sizeof(vsc_fit_params)}, {"vsc_fit_progress", sizeof(vsc_fit_progress)},
+    {"vsc_fit_report", sizeof(vsc_fit_report)},
 };
 #define N_TYPES (sizeof type_table / sizeof type_table[0])
 

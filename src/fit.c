@@ -1405,3 +1405,166 @@ int vsc_fit_combination_string(const vsc_fit *fit, const double *coef, char *buf
   }
   return (int)used;
 }
+
+/* ---- the results as schema records ---------------------------------------- */
+
+/* 1 when there is nothing to report: no fit, no output, or not run yet. */
+static int not_run(const vsc_fit *fit, const void *out) {
+  return fit == NULL || out == NULL || fit->rep.reason == VSC_FIT_NOT_RUN;
+}
+
+int vsc_fit_get_summary(const vsc_fit *fit, vsc_fit_summary *out) {
+  if (not_run(fit, out)) {
+    return VSC_EINVAL;
+  }
+  const vsc_fit_report *r = &fit->rep;
+  memset(out, 0, sizeof *out);
+  out->converged = r->converged;
+  snprintf(out->reason, sizeof out->reason, "%s", vsc_fit_reason_string(r->reason));
+  out->identified = r->identified;
+  snprintf(out->note, sizeof out->note, "%s", r->note);
+  out->iterations = r->iterations;
+  out->evaluations = r->evaluations;
+  out->failed_evaluations = r->failed_evaluations;
+  out->starts = r->starts;
+  out->starts_converged = r->starts_converged;
+  out->best_start = r->best_start + 1;
+  out->points = (long)r->n_points;
+  out->dof = r->dof;
+  out->rms = r->rms;
+  out->sigma = r->sigma;
+  out->t_quantile = r->t_quantile;
+  out->rank = r->rank;
+  out->rank_rtol = VSC_FIT_RANK_RTOL;
+  out->halfwidth_max = VSC_FIT_HALFWIDTH_MAX;
+  return VSC_OK;
+}
+
+int vsc_fit_get_parameter(const vsc_fit *fit, int j, vsc_fit_parameter *out) {
+  if (not_run(fit, out) || j < 0 || j >= fit->n_par) {
+    return VSC_EINVAL;
+  }
+  const vsc_fit_report *r = &fit->rep;
+  const fit_param *fp = &fit->par[j];
+  memset(out, 0, sizeof *out);
+  snprintf(out->key, sizeof out->key, "%s", fp->key);
+  out->space = r->space[j];
+  out->start = fp->p0;
+  out->value = r->value[j];
+  out->std_error = r->std_error[j];
+  out->ci_low = r->ci_low[j];
+  out->ci_high = r->ci_high[j];
+  out->ci_low_clipped = (r->ci_clipped[j] & 1) != 0;
+  out->ci_high_clipped = (r->ci_clipped[j] & 2) != 0;
+  out->identifiable = r->identifiable[j];
+  out->determination = (int)r->determination[j];
+  out->halfwidth_g = r->halfwidth_g[j];
+  out->lower_bound = fp->lower;
+  out->upper_bound = fp->upper;
+  return VSC_OK;
+}
+
+/* coef without the terms below 1e-3 of the largest (and NaN ones): the
+ * terms a combination's text and its coefficients show. */
+static void leading_terms(const vsc_fit *fit, const double *coef, double *out) {
+  double cmax = 0.0;
+  for (int j = 0; j < fit->n_par; j++) {
+    cmax = fmax(cmax, fabs(coef[j]));
+  }
+  for (int j = 0; j < VSC_FIT_MAX_PARAMS; j++) {
+    out[j] = (j < fit->n_par && fabs(coef[j]) >= 1e-3 * cmax) ? coef[j] : 0.0;
+  }
+}
+
+int vsc_fit_n_directions(const vsc_fit *fit) {
+  return (fit && fit->rep.reason != VSC_FIT_NOT_RUN) ? fit->rep.n_undetermined : 0;
+}
+
+int vsc_fit_get_direction(const vsc_fit *fit, int k, vsc_fit_direction *out) {
+  if (not_run(fit, out) || k < 0 || k >= vsc_fit_n_directions(fit)) {
+    return VSC_EINVAL;
+  }
+  const vsc_fit_report *r = &fit->rep;
+  const int i = r->n_singular - r->n_undetermined + k;
+  const double *v = r->singular_vector + (size_t)i * (size_t)r->n_params;
+  memset(out, 0, sizeof *out);
+  out->singular_value = r->singular_value[i];
+  out->rank_deficient = !(out->singular_value > VSC_FIT_RANK_RTOL * r->singular_value[0]);
+  out->halfwidth = out->singular_value > 0.0 ? r->t_quantile * r->sigma / out->singular_value : INFINITY;
+  leading_terms(fit, v, out->coefficients);
+  vsc_fit_combination_string(fit, v, out->text, sizeof out->text);
+  return VSC_OK;
+}
+
+int vsc_fit_n_combinations(const vsc_fit *fit) {
+  return (fit && fit->rep.reason != VSC_FIT_NOT_RUN) ? fit->rep.n_combinations : 0;
+}
+
+/* The product prod_j p_j^c_j that a combination of log-space parameters
+ * (sum_j c_j ln p_j) stands for, into buf; 0 when a linear-space parameter
+ * takes part (no product form) or it does not fit. */
+static int product_form(const vsc_fit *fit, const double *c, char *buf, size_t n) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int j = 0; j < fit->n_par; j++) {
+    if (c[j] == 0.0) {
+      continue;
+    }
+    if (fit->rep.space[j] != VSC_FIT_LOG) {
+      buf[0] = '\0';
+      return 0;
+    }
+    char power[32] = "";
+    snprintf(power, sizeof power, "^%.3g", c[j]);
+    if (strcmp(power, "^1") == 0) {
+      power[0] = '\0';
+    }
+    if (used < n) {
+      used += (size_t)snprintf(buf + used, n - used, "%s%s%s", used ? " * " : "", fit->par[j].key, power);
+    }
+  }
+  if (!(used > 0 && used < n)) {
+    buf[0] = '\0';
+    return 0;
+  }
+  return 1;
+}
+
+int vsc_fit_get_combination(const vsc_fit *fit, int i, vsc_fit_combination *out) {
+  if (not_run(fit, out) || i < 0 || i >= vsc_fit_n_combinations(fit)) {
+    return VSC_EINVAL;
+  }
+  const vsc_fit_report *r = &fit->rep;
+  const double *c = r->combination + (size_t)i * (size_t)r->n_params;
+  memset(out, 0, sizeof *out);
+  leading_terms(fit, c, out->coefficients);
+  vsc_fit_combination_string(fit, c, out->text, sizeof out->text);
+  out->value = r->combination_value[i];
+  out->halfwidth = r->combination_halfwidth[i];
+  out->has_product = product_form(fit, out->coefficients, out->product_text, sizeof out->product_text);
+  out->product_value = out->has_product ? exp(out->value) : NAN;
+  out->product_low = out->has_product ? exp(out->value - out->halfwidth) : NAN;
+  out->product_high = out->has_product ? exp(out->value + out->halfwidth) : NAN;
+  return VSC_OK;
+}
+
+int vsc_fit_get_dataset(const vsc_fit *fit, int d, vsc_fit_dataset_result *out) {
+  if (not_run(fit, out) || d < 0 || d >= fit->n_ds) {
+    return VSC_EINVAL;
+  }
+  const fit_dataset *ds = &fit->ds[d];
+  memset(out, 0, sizeof *out);
+  snprintf(out->name, sizeof out->name, "%s", ds->name);
+  out->kind = (int)ds->kind;
+  out->points = (long)ds->n;
+  out->rms = NAN;
+  if (fit->have_model && ds->n > 0) {
+    double ss = 0.0;
+    for (size_t k = 0; k < ds->n; k++) {
+      const double e = ds->model[k] - ds->y[k];
+      ss += e * e;
+    }
+    out->rms = sqrt(ss / (double)ds->n);
+  }
+  return VSC_OK;
+}

@@ -22,6 +22,7 @@
 #define KIND_ENUM VSC_FIELD_INT
 #define KIND_STATUS VSC_FIELD_INT
 #define KIND_TEXT VSC_FIELD_CHARS
+#define KIND_TERMS VSC_FIELD_DOUBLE
 #define TYPE_REAL VSC_TYPE_REAL
 #define TYPE_INT VSC_TYPE_COUNT
 #define TYPE_LONG VSC_TYPE_COUNT
@@ -29,6 +30,7 @@
 #define TYPE_ENUM VSC_TYPE_ENUM
 #define TYPE_STATUS VSC_TYPE_STATUS
 #define TYPE_TEXT VSC_TYPE_TEXT
+#define TYPE_TERMS VSC_TYPE_TERMS
 #define NO_PRESENCE ((size_t)-1)
 
 /* A row of a table, one field. */
@@ -51,6 +53,11 @@ static vsc_field_desc curve_fields[] = {VSC_STABILITY_CURVE_FIELDS(ROW_, vsc_sta
 static vsc_field_desc point_fields[] = {VSC_STABILITY_POINT_FIELDS(ROW_, vsc_stability_point)};
 static vsc_field_desc history_fields[] = {VSC_HISTORY_COLUMNS(COL_)};
 static vsc_field_desc profile_column_fields[] = {VSC_PROFILE_COLUMNS(COL_)};
+static vsc_field_desc fit_fields[] = {VSC_FIT_FIELDS(ROW_, vsc_fit_summary)};
+static vsc_field_desc fit_parameter_fields[] = {VSC_FIT_PARAMETER_FIELDS(ROW_, vsc_fit_parameter)};
+static vsc_field_desc fit_direction_fields[] = {VSC_FIT_DIRECTION_FIELDS(ROW_, vsc_fit_direction)};
+static vsc_field_desc fit_combination_fields[] = {VSC_FIT_COMBINATION_FIELDS(ROW_, vsc_fit_combination)};
+static vsc_field_desc fit_dataset_fields[] = {VSC_FIT_DATASET_FIELDS(ROW_, vsc_fit_dataset_result)};
 // clang-format on
 #undef ROW_
 #undef COL_
@@ -86,43 +93,62 @@ typedef struct group_entry {
 
 /* In vsc_group order. */
 static group_entry groups[VSC_N_GROUPS] = {
-    {{"summary", "", "vsc_summary", sizeof(vsc_summary), N_(summary_fields), "the run as a whole"}, summary_fields},
+    {{"summary", "", "vsc_summary", sizeof(vsc_summary), N_(summary_fields), "the run as a whole", "run"}, summary_fields},
     {{"cycle", "cycles", "vsc_cycle", sizeof(vsc_cycle), N_(cycle_fields),
       "one completed voltage cycle; energies per unit reference (unstretched) volume of the electroded "
       "elastomer, balanced as electrical_work + mechanical_work = stored_energy_change + dissipation "
-      "(docs/energy.md)"},
+      "(docs/energy.md)", "run"},
      cycle_fields},
     {{"instability", "instability", "vsc_instability", sizeof(vsc_instability), N_(instability_fields),
-      "where the run stopped at an instability; null when it ended without one"},
+      "where the run stopped at an instability; null when it ended without one", "run"},
      instability_fields},
     {{"steady", "steady", "vsc_steady", sizeof(vsc_steady), N_(steady_fields),
       "the periodic steady state (limit cycle) of the cycle map, computed directly; its values are null "
-      "when it was not found"},
+      "when it was not found", "run"},
      steady_fields},
     {{"stats", "stats", "vsc_stats", sizeof(vsc_stats), N_(stats_fields),
-      "solver statistics summed over the run, the steady state included"},
+      "solver statistics summed over the run, the steady state included", "run"},
      stats_fields},
     {{"profile", NULL, "vsc_profile", sizeof(vsc_profile), N_(profile_fields),
-      "one radial snapshot of the circular actuator: the leading columns of each row of `run --profiles`"},
+      "one radial snapshot of the circular actuator: the leading columns of each row of `run --profiles`", NULL},
      profile_fields},
     {{"sweep", NULL, "vsc_sweep_row", sizeof(vsc_sweep_row), 0,
       "one case of `viscodea sweep`: its CSV row after the case number and the varied keys; the fields of "
       "the summary, the instability (prefix instability_) and the last cycle (prefix last_) that the schema "
-      "marks as sweep columns, between status and error"},
+      "marks as sweep columns, between status and error", NULL},
      sweep_fields},
     {{"stability_curve", NULL, "vsc_stability_curve", sizeof(vsc_stability_curve), N_(curve_fields),
-      "one quasi-static limit of `viscodea stability` and its fold"},
+      "one quasi-static limit of `viscodea stability` and its fold", NULL},
      curve_fields},
     {{"stability_point", NULL, "vsc_stability_point", sizeof(vsc_stability_point), N_(point_fields),
-      "one stretch of the stability curves: a row of `viscodea stability -o`"},
+      "one stretch of the stability curves: a row of `viscodea stability -o`", NULL},
      point_fields},
     {{"history", NULL, NULL, 0, N_(history_fields),
       "the columns of the time history (`run -o`), in this order; the resistance's only with "
-      "circuit.resistance > 0"},
+      "circuit.resistance > 0", NULL},
      history_fields},
     {{"profile_column", NULL, NULL, 0, N_(profile_column_fields),
-      "the columns of a radial profile (`run --profiles`), per element from the centre to the ring"},
+      "the columns of a radial profile (`run --profiles`), per element from the centre to the ring", NULL},
      profile_column_fields},
+    {{"fit", "", "vsc_fit_summary", sizeof(vsc_fit_summary), N_(fit_fields),
+      "a fit as a whole, for its best start (docs/fit.md)", "fit"},
+     fit_fields},
+    {{"fit_parameter", "parameters", "vsc_fit_parameter", sizeof(vsc_fit_parameter), N_(fit_parameter_fields),
+      "one free parameter of a fit: its value, uncertainty and how well the data determine it", "fit"},
+     fit_parameter_fields},
+    {{"fit_direction", "identifiability.undetermined_directions", "vsc_fit_direction", sizeof(vsc_fit_direction),
+      N_(fit_direction_fields),
+      "a direction in the fitted parameters that the data do not determine (a singular vector of the scaled "
+      "Jacobian)",
+      "fit"},
+     fit_direction_fields},
+    {{"fit_combination", "identifiability.determined_combinations", "vsc_fit_combination",
+      sizeof(vsc_fit_combination), N_(fit_combination_fields),
+      "a combination of parameters that the data determine although its terms are not determined alone", "fit"},
+     fit_combination_fields},
+    {{"fit_dataset", "datasets", "vsc_fit_dataset_result", sizeof(vsc_fit_dataset_result), N_(fit_dataset_fields),
+      "one dataset of a fit; its JSON object also names its file and overrides", "fit"},
+     fit_dataset_fields},
 };
 
 static pthread_once_t schema_once = PTHREAD_ONCE_INIT;
@@ -146,16 +172,47 @@ static void sweep_field(int k, const sweep_part *p, const vsc_field_desc *f, siz
   d->presence = presence == NO_PRESENCE ? NO_PRESENCE : presence + p->offset;
 }
 
+/* 1 when name is "prefix.SOMETHING". */
+static int nested_in(const char *name, const char *prefix) {
+  const size_t n = strlen(prefix);
+  return strncmp(name, prefix, n) == 0 && name[n] == '.';
+}
+
+/* The fields a presence field p of e governs: those named "P.KEY" after its
+ * name, or, when there are none, every field of the record. */
+static void set_presence(group_entry *e, const vsc_field_desc *p) {
+  int nested = 0;
+  for (int j = 0; j < e->desc.n_fields; j++) {
+    nested |= nested_in(e->fields[j].name, p->name);
+  }
+  for (int j = 0; j < e->desc.n_fields; j++) {
+    if (!nested || nested_in(e->fields[j].name, p->name) || &e->fields[j] == p) {
+      e->fields[j].presence = p->offset;
+    }
+  }
+}
+
+/* The names of the vsc_fit_determination values, '|'-separated. */
+static char determination_names[256];
+
 static void build(void) {
-  /* a group with a presence field: every field of a record depends on it */
+  /* a group with a presence field: the fields it governs depend on it */
   for (int g = 0; g < VSC_N_GROUPS; g++) {
     group_entry *e = &groups[g];
     for (int i = 0; e->fields != sweep_fields && i < e->desc.n_fields; i++) {
       if (e->fields[i].flags & VSC_FIELD_PRESENCE) {
-        for (int j = 0; j < e->desc.n_fields; j++) {
-          e->fields[j].presence = e->fields[i].offset;
-        }
+        set_presence(e, &e->fields[i]);
       }
+    }
+  }
+  size_t used = 0;
+  for (int d = VSC_FIT_DETERMINED; d <= VSC_FIT_NO_ERRORS && used < sizeof determination_names; d++) {
+    used += (size_t)snprintf(determination_names + used, sizeof determination_names - used, "%s%s", d ? "|" : "",
+                             vsc_fit_determination_name((vsc_fit_determination)d));
+  }
+  for (int i = 0; i < N_(fit_parameter_fields); i++) {
+    if (strcmp(fit_parameter_fields[i].name, "determination") == 0) {
+      fit_parameter_fields[i].values = determination_names;
     }
   }
   int k = 0;

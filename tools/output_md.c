@@ -87,6 +87,9 @@ static void type_text(const vsc_field_desc *f, char *out, size_t n) {
   case VSC_TYPE_TEXT:
     snprintf(out, n, "text");
     return;
+  case VSC_TYPE_TERMS:
+    snprintf(out, n, "object {parameter: number}");
+    return;
   case VSC_TYPE_ENUM: {
     size_t used = (size_t)snprintf(out, n, "one of");
     char buf[64];
@@ -140,9 +143,9 @@ static void group(FILE *out, int g) {
   fprintf(out, "\n\n%c%s", d->meaning[0] >= 'a' && d->meaning[0] <= 'z' ? d->meaning[0] - 'a' + 'A' : d->meaning[0],
           d->meaning + 1);
   if (d->key != NULL && d->key[0]) {
-    fprintf(out, "; in `run --json`: `\"%s\"`", d->key);
+    fprintf(out, "; in `%s --json`: `\"%s\"`", d->command, d->key);
   } else if (d->key != NULL) {
-    fputs("; in `run --json`: the top level", out);
+    fprintf(out, "; in `%s --json`: the top level", d->command);
   }
   fputs(".\n\n", out);
   const int structs = d->type != NULL;

@@ -81,13 +81,18 @@ typedef enum vsc_value_type {
                             is null */
   VSC_TYPE_STATUS = 4, /**< an int, a vsc_status: "ok" (VSC_OK), "instability" (VSC_INSTABILITY), "error"
                             (any failure) */
-  VSC_TYPE_TEXT = 5    /**< a NUL-terminated char array: a string */
+  VSC_TYPE_TEXT = 5,   /**< a NUL-terminated char array: a string */
+  VSC_TYPE_TERMS = 6   /**< a double array over a fit's free parameters (VSC_FIT_MAX_PARAMS, in their
+                            order): an object {KEY: coefficient} of its non-zero entries, KEY the
+                            parameter's dotted key (vsc_fit_param_key()); not a CSV column */
 } vsc_value_type;
 
 /** Field flags (vsc_field_desc.flags). */
 enum vsc_field_flag {
   VSC_FIELD_PRESENCE = 1,   /**< not an output: the record holds values only when this int is non-zero
-                                 (vsc_instability.occurred); otherwise the record is written as null */
+                                 (vsc_instability.occurred); otherwise the record is written as null. When
+                                 fields are named "NAME.KEY" after this field's NAME, it is theirs alone: the
+                                 object NAME is null without it (vsc_fit_combination's "product") */
   VSC_FIELD_SWEEP = 2,      /**< a result column of `viscodea sweep` (VSC_GROUP_SWEEP) */
   VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
@@ -98,7 +103,8 @@ enum vsc_field_flag {
 /** One field of the schema (vsc_schema_field()). Static data of the
  *  library: never freed, the same for every thread. */
 typedef struct vsc_field_desc {
-  const char *name;    /**< output name: JSON key, Python key or attribute ("time_of_max") */
+  const char *name;    /**< output name: JSON key, Python key or attribute ("time_of_max"); a dot nests it
+                            in an object of the record ("ci95.low": {"ci95": {"low": ...}}) */
   const char *column;  /**< CSV column: name and unit token ("time_of_max_s"); with VSC_FIELD_PER_BRANCH
                             the prefix of "COLUMN_BRANCH" */
   const char *member;  /**< the C struct member ("time_of_max_s"; a nested one for the sweep's row:
@@ -129,18 +135,25 @@ typedef enum vsc_group {
   VSC_GROUP_STABILITY_POINT = 8, /**< vsc_stability_point: one stretch of the stability curves */
   VSC_GROUP_HISTORY = 9,         /**< columns of the time history (vsc_result_history_name()) */
   VSC_GROUP_PROFILE_COLUMN = 10, /**< columns of a radial profile (vsc_result_profile_name()) */
-  VSC_N_GROUPS = 11              /**< number of groups */
+  VSC_GROUP_FIT = 11,            /**< vsc_fit_summary: a fit as a whole (top level of fit --json) */
+  VSC_GROUP_FIT_PARAMETER = 12,  /**< vsc_fit_parameter: one free parameter ("parameters") */
+  VSC_GROUP_FIT_DIRECTION = 13,  /**< vsc_fit_direction: an undetermined direction */
+  VSC_GROUP_FIT_COMBINATION = 14, /**< vsc_fit_combination: a determined combination */
+  VSC_GROUP_FIT_DATASET = 15,    /**< vsc_fit_dataset_result: one dataset ("datasets") */
+  VSC_N_GROUPS = 16              /**< number of groups */
 } vsc_group;
 
 /** A group (vsc_schema_group()). Static data of the library. */
 typedef struct vsc_group_desc {
   const char *name;    /**< "cycle" */
-  const char *key;     /**< its key in run --json ("cycles", an array; "" for the top level); NULL when
-                            run --json does not write it */
+  const char *key;     /**< its key in the JSON of its command ("cycles", an array; "" for the top level;
+                            a dot nests it: "identifiability.undetermined_directions"); NULL when no JSON
+                            writes it */
   const char *type;    /**< the C struct ("vsc_cycle"); NULL for a column group */
   size_t size;         /**< sizeof the struct; 0 for a column group */
   int n_fields;        /**< its fields, vsc_schema_field(group, 0 .. n_fields - 1) */
   const char *meaning; /**< one sentence */
+  const char *command; /**< the command whose --json writes it ("run", "fit"); NULL when none */
 } vsc_group_desc;
 
 /** The group's description; NULL out of range. */
@@ -313,6 +326,96 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "voltage holding lambda with the dashpots frozen at the prestretch (null where none does)")            \
   X(T, "voltage_relaxed", voltage_relaxed_V, REAL, V, NULL, 0, "relaxed voltage",                           \
     "voltage holding lambda with the dashpots fully relaxed (null where none does)")
+
+/** vsc_fit_summary: the top level of `fit --json` (after "config"). */
+#define VSC_FIT_FIELDS(X, T)                                                                                \
+  X(T, "converged", converged, BOOL, NONE, NULL, 0, "converged",                                           \
+    "true when the best start passed a convergence test")                                                 \
+  X(T, "reason", reason, TEXT, NONE, NULL, 0, "reason", "why the best start stopped")                       \
+  X(T, "identified", identified, BOOL, NONE, NULL, 0, "identified",                                         \
+    "true when the data determine every free parameter")                                                  \
+  X(T, "note", note, TEXT, NONE, NULL, 0, "note",                                                           \
+    "details: a failed simulation's message, the parameters not determined (empty if none)")              \
+  X(T, "iterations", iterations, INT, NONE, NULL, 0, "iterations", "Levenberg-Marquardt iterations of the best start") \
+  X(T, "evaluations", evaluations, LONG, NONE, NULL, 0, "evaluations",                                      \
+    "residual evaluations over all starts, one simulation per dataset each")                              \
+  X(T, "failed_evaluations", failed_evaluations, LONG, NONE, NULL, 0, "failed evaluations",                 \
+    "evaluations where a simulation failed or ended at an instability (penalised)")                       \
+  X(T, "starts", starts, INT, NONE, NULL, 0, "starts", "starts run")                                        \
+  X(T, "starts_converged", starts_converged, INT, NONE, NULL, 0, "starts converged", "starts that converged") \
+  X(T, "best_start", best_start, INT, NONE, NULL, 0, "best start", "the start with the lowest residual, 1-based") \
+  X(T, "points", points, LONG, NONE, NULL, 0, "points", "data points of all datasets")                       \
+  X(T, "dof", dof, INT, NONE, NULL, 0, "degrees of freedom", "points minus free parameters")                \
+  X(T, "rms", rms, REAL, NONE, NULL, 0, "rms", "residual root mean square at the best point (areal strain)")  \
+  X(T, "sigma", sigma, REAL, NONE, NULL, 0, "sigma",                                                        \
+    "sqrt(ssr / dof): the noise level the errors are scaled by (areal strain)")                           \
+  X(T, "t_quantile", t_quantile, REAL, NONE, NULL, 0, "t quantile",                                         \
+    "Student t quantile 0.975 at dof: a 95 % half-width is t times a standard error")                     \
+  X(T, "identifiability.rank", rank, INT, NONE, NULL, 0, "rank",                                            \
+    "rank of the scaled Jacobian J_g (singular values above rank_rtol times the largest)")               \
+  X(T, "identifiability.rank_rtol", rank_rtol, REAL, NONE, NULL, 0, "rank threshold",                       \
+    "singular values below this fraction of the largest count as zero")                                   \
+  X(T, "identifiability.halfwidth_max", halfwidth_max, REAL, NONE, NULL, 0, "largest half-width",          \
+    "largest 95 % half-width in g of a parameter or combination that counts as determined")
+
+/** vsc_fit_parameter: one object of "parameters" of `fit --json`. Values in the unit of each key. */
+#define VSC_FIT_PARAMETER_FIELDS(X, T)                                                                      \
+  X(T, "key", key, TEXT, NONE, NULL, 0, "parameter", "its dotted key (section.key)")                        \
+  X(T, "space", space, ENUM, NONE, "auto|log|linear", 0, "space",                                           \
+    "where it was fitted: log (g = ln p) or linear (g = p / |p0|)")                                       \
+  X(T, "start", start, REAL, NONE, NULL, 0, "start", "starting value, in the key's unit")                   \
+  X(T, "value", value, REAL, NONE, NULL, 0, "value", "fitted value (the last iterate when not converged)")  \
+  X(T, "std_error", std_error, REAL, NONE, NULL, 0, "std error",                                            \
+    "linearised standard error (null when not determined)")                                              \
+  X(T, "ci95.low", ci_low, REAL, NONE, NULL, 0, "95 % low", "low end of the 95 % interval (null when not determined)") \
+  X(T, "ci95.high", ci_high, REAL, NONE, NULL, 0, "95 % high", "high end of the 95 % interval")             \
+  X(T, "ci95.low_clipped", ci_low_clipped, BOOL, NONE, NULL, 0, "low clipped",                               \
+    "true when the low end was moved in to the key's admissible range (or its bound)")                   \
+  X(T, "ci95.high_clipped", ci_high_clipped, BOOL, NONE, NULL, 0, "high clipped",                            \
+    "true when the high end was moved in")                                                                \
+  X(T, "identifiable", identifiable, BOOL, NONE, NULL, 0, "identifiable",                                   \
+    "true when the data determine it (determination is determined)")                                      \
+  X(T, "determination", determination, ENUM, NONE, NULL, 0, "determination",                                \
+    "how well the data determine it (docs/fit.md, Identifiability)")                                     \
+  X(T, "halfwidth_g", halfwidth_g, REAL, NONE, NULL, 0, "half-width in g",                                  \
+    "95 % half-width in the fitted space g (null when infinite or at a bound)")                           \
+  X(T, "lower_bound", lower_bound, REAL, NONE, NULL, 0, "lower bound", "its lower bound (null for none)")   \
+  X(T, "upper_bound", upper_bound, REAL, NONE, NULL, 0, "upper bound", "its upper bound (null for none)")
+
+/** vsc_fit_direction: one object of "identifiability.undetermined_directions". */
+#define VSC_FIT_DIRECTION_FIELDS(X, T)                                                                      \
+  X(T, "singular_value", singular_value, REAL, NONE, NULL, 0, "singular value",                             \
+    "its singular value of J_g, strain per unit of g")                                                    \
+  X(T, "rank_deficient", rank_deficient, BOOL, NONE, NULL, 0, "rank deficient",                             \
+    "true when the singular value is below rank_rtol times the largest: the fit does not change along it") \
+  X(T, "halfwidth", halfwidth, REAL, NONE, NULL, 0, "half-width",                                           \
+    "95 % half-width along it, t sigma / singular value (null when infinite)")                            \
+  X(T, "coefficients", coefficients, TERMS, NONE, NULL, 0, "coefficients",                                  \
+    "the direction's components on the parameters' g (below 1e-3 of the largest left out)")              \
+  X(T, "text", text, TEXT, NONE, NULL, 0, "direction", "the direction as a sum of terms")
+
+/** vsc_fit_combination: one object of "identifiability.determined_combinations". */
+#define VSC_FIT_COMBINATION_FIELDS(X, T)                                                                    \
+  X(T, "coefficients", coefficients, TERMS, NONE, NULL, 0, "coefficients",                                  \
+    "coefficients on the parameters' g, the smallest non-zero one 1 in magnitude")                        \
+  X(T, "text", text, TEXT, NONE, NULL, 0, "combination", "the combination as a sum of terms")               \
+  X(T, "value", value, REAL, NONE, NULL, 0, "value", "its value at the fit")                                \
+  X(T, "halfwidth", halfwidth, REAL, NONE, NULL, 0, "half-width", "its 95 % half-width")                    \
+  X(T, "product", has_product, BOOL, NONE, NULL, VSC_FIELD_PRESENCE, "product",                              \
+    "1 when every term is a log-space parameter (not an output: product is null otherwise)")              \
+  X(T, "product.text", product_text, TEXT, NONE, NULL, 0, "product",                                        \
+    "the product of powers of the parameters the combination stands for")                                 \
+  X(T, "product.value", product_value, REAL, NONE, NULL, 0, "product value", "the product's value, exp(value)") \
+  X(T, "product.low", product_low, REAL, NONE, NULL, 0, "product low", "low end of its 95 % interval")       \
+  X(T, "product.high", product_high, REAL, NONE, NULL, 0, "product high", "high end of its 95 % interval")
+
+/** vsc_fit_dataset_result: one object of "datasets" of `fit --json` (before its "file" and "overrides"). */
+#define VSC_FIT_DATASET_FIELDS(X, T)                                                                        \
+  X(T, "name", name, TEXT, NONE, NULL, 0, "dataset", "its name")                                            \
+  X(T, "kind", kind, ENUM, NONE, "history|cycle_max", 0, "kind",                                            \
+    "history (areal strain against time) or cycle_max (per-cycle maxima)")                                \
+  X(T, "points", points, LONG, NONE, NULL, 0, "points", "its data points")                                   \
+  X(T, "rms", rms, REAL, NONE, NULL, 0, "rms", "residual root mean square of this dataset at the fit (areal strain)")
 
 /** Columns of the time history, in the order a result has them (the
  *  resistance columns only with circuit.resistance > 0). */

@@ -1065,6 +1065,110 @@ VSC_API int vsc_fit_dataset_config(const vsc_fit *fit, int d, vsc_config *out, v
  *  or out of range. */
 VSC_API const double *vsc_fit_dataset_model(const vsc_fit *fit, int d, size_t *n);
 
+/* ---- the fit's results as schema records ------------------------------------
+ *
+ * What vsc_fit_run() found, as records of the result schema (schema.h:
+ * VSC_GROUP_FIT, _FIT_PARAMETER, _FIT_DIRECTION, _FIT_COMBINATION,
+ * _FIT_DATASET), from which `viscodea fit --json` and the Python binding's
+ * fit result are written. They restate vsc_fit_report per parameter, per
+ * undetermined direction, per determined combination and per dataset, with
+ * the texts the report prints. Each getter fills *out (NaN and "" for what
+ * does not exist) and returns VSC_OK, or VSC_EINVAL before a run, out of
+ * range or for a NULL argument.
+ * ------------------------------------------------------------------------ */
+
+/** The fit as a whole (schema group VSC_GROUP_FIT): the top level of
+ *  `viscodea fit --json`. */
+typedef struct vsc_fit_summary {
+  int converged;           /**< 1 when the best start passed a convergence test */
+  char reason[96];         /**< vsc_fit_reason_string() of the best start's reason */
+  int identified;          /**< 1 when the data determine every free parameter */
+  char note[384];          /**< vsc_fit_report.note */
+  int iterations;          /**< LM iterations of the best start */
+  long evaluations;        /**< residual evaluations over all starts */
+  long failed_evaluations; /**< of which a simulation failed or ended at an instability */
+  int starts;              /**< starts run */
+  int starts_converged;    /**< of which converged */
+  int best_start;          /**< the best start, 1-based (vsc_fit_report.best_start + 1) */
+  long points;             /**< data points of all datasets */
+  int dof;                 /**< points - free parameters */
+  double rms;              /**< residual RMS, areal strain */
+  double sigma;            /**< sqrt(ssr / dof) */
+  double t_quantile;       /**< Student t quantile 0.975 at dof */
+  int rank;                /**< rank of the scaled Jacobian J_g */
+  double rank_rtol;        /**< VSC_FIT_RANK_RTOL */
+  double halfwidth_max;    /**< VSC_FIT_HALFWIDTH_MAX */
+} vsc_fit_summary;
+
+/** One free parameter's outcome (schema group VSC_GROUP_FIT_PARAMETER). */
+typedef struct vsc_fit_parameter {
+  char key[96];          /**< its dotted key */
+  int space;             /**< a vsc_fit_space, resolved (log or linear) after a run */
+  double start;          /**< starting value (the first dataset's), physical units */
+  double value;          /**< fitted value */
+  double std_error;      /**< linearised standard error; NaN when not identifiable */
+  double ci_low;         /**< 95 % interval, low end; NaN when not identifiable */
+  double ci_high;        /**< 95 % interval, high end */
+  int ci_low_clipped;    /**< 1: ci_low was moved in to the admissible range (or a bound) */
+  int ci_high_clipped;   /**< 1: ci_high was */
+  int identifiable;      /**< 1 when determination is VSC_FIT_DETERMINED */
+  int determination;     /**< a vsc_fit_determination */
+  double halfwidth_g;    /**< 95 % half-width in the fitted space g */
+  double lower_bound;    /**< the bound it was given; NaN for none */
+  double upper_bound;    /**< the bound it was given; NaN for none */
+} vsc_fit_parameter;
+
+/** An undetermined direction of the parameters (schema group
+ *  VSC_GROUP_FIT_DIRECTION): a right singular vector of J_g whose singular
+ *  value is below the rank threshold or too small for a 95 % half-width
+ *  within VSC_FIT_HALFWIDTH_MAX. */
+typedef struct vsc_fit_direction {
+  double singular_value; /**< of J_g, strain per unit of g */
+  int rank_deficient;    /**< 1 when the singular value is at most VSC_FIT_RANK_RTOL times the largest */
+  double halfwidth;      /**< t sigma / singular value (+inf for a zero one) */
+  double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g, in the order of the parameters; those
+                                                below 1e-3 of the largest are 0 */
+  char text[1024];       /**< vsc_fit_combination_string() of the coefficients */
+} vsc_fit_direction;
+
+/** A combination of parameters the data determine although its terms are
+ *  not determined alone (schema group VSC_GROUP_FIT_COMBINATION). */
+typedef struct vsc_fit_combination {
+  double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g (as vsc_fit_direction's) */
+  char text[1024];       /**< vsc_fit_combination_string() */
+  double value;          /**< sum_j coefficients[j] g_j at the fit */
+  double halfwidth;      /**< its 95 % half-width */
+  int has_product;       /**< 1 when every term is a log-space parameter: the combination is a product */
+  char product_text[512]; /**< the product prod_j p_j^c_j ("equilibrium.mu * elastomer.thickness^-2") */
+  double product_value;  /**< exp(value) */
+  double product_low;    /**< exp(value - halfwidth) */
+  double product_high;   /**< exp(value + halfwidth) */
+} vsc_fit_combination;
+
+/** One dataset's fit (schema group VSC_GROUP_FIT_DATASET). */
+typedef struct vsc_fit_dataset_result {
+  char name[VSC_NAME_MAX]; /**< its name */
+  int kind;                /**< a vsc_fit_data_kind */
+  long points;             /**< its data points */
+  double rms;              /**< RMS of model - data at the fitted values (NaN without a model) */
+} vsc_fit_dataset_result;
+
+/** The fit as a whole. */
+VSC_API int vsc_fit_get_summary(const vsc_fit *fit, vsc_fit_summary *out);
+/** Free parameter j (0-based, in the order added). */
+VSC_API int vsc_fit_get_parameter(const vsc_fit *fit, int j, vsc_fit_parameter *out);
+/** Number of undetermined directions (vsc_fit_report.n_undetermined). */
+VSC_API int vsc_fit_n_directions(const vsc_fit *fit);
+/** Undetermined direction k (0-based: the singular vector of the
+ *  (n_singular - n_undetermined + k)-th singular value). */
+VSC_API int vsc_fit_get_direction(const vsc_fit *fit, int k, vsc_fit_direction *out);
+/** Number of determined combinations (vsc_fit_report.n_combinations). */
+VSC_API int vsc_fit_n_combinations(const vsc_fit *fit);
+/** Determined combination i (0-based). */
+VSC_API int vsc_fit_get_combination(const vsc_fit *fit, int i, vsc_fit_combination *out);
+/** Dataset d (0-based, in the order added). */
+VSC_API int vsc_fit_get_dataset(const vsc_fit *fit, int d, vsc_fit_dataset_result *out);
+
 /* ------------------------------------------------------------------------
  * Input: INI configuration files and CSV tables.
  *
@@ -1340,13 +1444,15 @@ typedef enum vsc_field_kind {
   VSC_FIELD_DOUBLE = 2, /**< double */
   VSC_FIELD_CHARS = 3,  /**< NUL-terminated char array of the reported size */
   VSC_FIELD_STRING = 4, /**< const char *: a NUL-terminated string or NULL (vsc_field_desc) */
-  VSC_FIELD_SIZE = 5    /**< size_t */
+  VSC_FIELD_SIZE = 5,   /**< size_t */
+  VSC_FIELD_POINTER = 6 /**< a pointer (data or function), sizeof(void *) (vsc_struct_field() only) */
 } vsc_field_kind;
 
 /** sizeof a public struct given by its C name: every struct of a schema
  *  group (vsc_group_desc.type: "vsc_summary", "vsc_cycle", ...) and
  *  "vsc_config", "vsc_error", "vsc_run_options", "vsc_sweep_options",
- *  "vsc_field_desc", "vsc_group_desc"; in bytes; 0 for any other name or
+ *  "vsc_field_desc", "vsc_group_desc", "vsc_fit_params",
+ *  "vsc_fit_progress", "vsc_fit_report"; in bytes; 0 for any other name or
  *  NULL. */
 VSC_API size_t vsc_struct_size(const char *type);
 
