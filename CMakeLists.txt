@@ -31,6 +31,7 @@ set(VISCODEA_SOURCES
   src/config.c
   src/input.c
   src/ini.c
+  src/ini_rewrite.c
   src/table.c
   src/spring.c
   src/spring_gent.c

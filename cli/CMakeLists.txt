@@ -18,7 +18,6 @@ add_library(viscodea_cli_core STATIC
   commands/cmd_stability.c
   fit/cmd_fit.c
   fit/fit_data.c
-  fit/fit_ini.c
   fit/fit_report.c
   fit/fit_state.c
   sweep/cmd_sweep.c

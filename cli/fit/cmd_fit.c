@@ -442,7 +442,7 @@ static int setup_fit(fit_state *s) {
 
 /* ---- outputs ------------------------------------------------------------------------ */
 
-/* The fitted configuration as text (see fit_ini.h). */
+/* The fitted configuration as text (vsc_ini_rewrite). */
 typedef struct text_out {
   const char *text;
 } text_out;

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "fit/fit_cli.h"
-#include "fit/fit_ini.h"
 #include "io/json_out.h"
 
 static const char *space_name(vsc_fit_space sp) {
@@ -373,7 +372,7 @@ cJSON *cli_fit_report_json(const fit_state *s) {
 char *cli_fit_ini(const fit_state *s) {
   const vsc_fit_report *r = vsc_fit_get_report(s->fit);
   const int nv = r->n_params + s->a.sets.n;
-  cli_ini_value *vals = calloc((size_t)nv + 1, sizeof *vals);
+  vsc_ini_value *vals = calloc((size_t)nv + 1, sizeof *vals);
   char(*secs)[96] = calloc((size_t)nv + 1, sizeof *secs);
   char(*keys)[96] = calloc((size_t)nv + 1, sizeof *keys);
   char(*texts)[40] = calloc((size_t)nv + 1, sizeof *texts);
@@ -404,7 +403,7 @@ char *cli_fit_ini(const fit_state *s) {
     }
     snprintf(texts[k], sizeof texts[k], "%.39s", eq + 1);
     snprintf(notes[k], sizeof notes[k], "from --set %.150s", arg);
-    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
+    vals[k] = (vsc_ini_value){secs[k], keys[k], texts[k], notes[k]};
     k++;
   }
   for (int j = 0; j < r->n_params; j++) {
@@ -420,7 +419,7 @@ char *cli_fit_ini(const fit_state *s) {
       snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g",
                s->fp[j].start);
     }
-    vals[k] = (cli_ini_value){secs[k], keys[k], texts[k], notes[k]};
+    vals[k] = (vsc_ini_value){secs[k], keys[k], texts[k], notes[k]};
     k++;
   }
   size_t used = (size_t)snprintf(preamble, sizeof preamble,
@@ -437,9 +436,13 @@ char *cli_fit_ini(const fit_state *s) {
              "\nThe [dataset.*] sections are left out: this is the shared base configuration;\n"
              "a dataset's own keys are given with --set (viscodea run FILE --set KEY=VALUE).");
   }
-  if (cli_ini_rewrite(s->ini, DATASET_PREFIX, vals, (size_t)k, preamble, &out) != 0) {
-    out = NULL;
+  char *text = NULL;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  if (vsc_ini_rewrite(s->ini, DATASET_PREFIX, vals, (size_t)k, preamble, &text, &err) == VSC_OK) {
+    out = strdup(text); /* the caller frees it with free() */
   }
+  vsc_free(text);
 done:
   free(vals);
   free(secs);

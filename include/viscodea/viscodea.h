@@ -1328,6 +1328,31 @@ VSC_API const char *vsc_ini_dataset_file(const vsc_ini *ini, int d);
 VSC_API int vsc_ini_dataset_config(const vsc_ini *ini, int d, const vsc_config *base, vsc_config *cfg,
                                    vsc_error *err);
 
+/** One value for vsc_ini_rewrite(). */
+typedef struct vsc_ini_value {
+  const char *section; /**< "branch.beta" */
+  const char *key;     /**< "tau" */
+  const char *value;   /**< the new text of the value */
+  const char *comment; /**< written after it as "; comment", or NULL */
+} vsc_ini_value;
+
+/** The text of ini (its bytes as read) with new values written in: each
+ *  of the n_vals values replaces the line of its key, keeping the
+ *  indentation, or, when the key is absent, is added after the last key of
+ *  its section, or in a new section at the end; sections whose name starts
+ *  with drop_prefix (if not NULL) are left out, header and keys; every
+ *  other line is kept byte for byte; preamble (if not NULL) comes first,
+ *  each of its lines as a "; " comment. The lines are classified by this
+ *  library's INI reader. The writer of `viscodea fit -o` and of the Python
+ *  binding's Config.write(). VSC_OK and *out (NUL-terminated; free it with
+ *  vsc_free()), VSC_EINVAL or VSC_ENOMEM. */
+VSC_API int vsc_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const vsc_ini_value *vals, size_t n_vals,
+                            const char *preamble, char **out, vsc_error *err);
+
+/** Free memory the library allocated for the caller (vsc_ini_rewrite());
+ *  NULL is accepted. */
+VSC_API void vsc_free(void *p);
+
 /* ---- CSV tables ------------------------------------------------------------
  *
  * One grammar for every table the project reads: a voltage trace

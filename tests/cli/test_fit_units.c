@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "fit/fit_ini.h"
 #include "vtest.h"
 
 /* Every status of the library's table has its documented exit status. */
@@ -39,17 +38,19 @@ static void test_exit_map(void) {
 }
 
 /* The rewrite of text, or NULL. */
-static char *rewrite(const char *text, const char *drop, const cli_ini_value *vals, size_t n, const char *pre) {
+static char *rewrite(const char *text, const char *drop, const vsc_ini_value *vals, size_t n, const char *pre) {
   vsc_ini *ini = NULL;
   vsc_error err;
   if (vsc_ini_parse(text, strlen(text), "t.ini", NULL, &ini, &err) != VSC_OK) {
     fprintf(stderr, "parse: %s\n", err.message);
     return NULL;
   }
+  char *buf = NULL;
   char *out = NULL;
-  if (cli_ini_rewrite(ini, drop, vals, n, pre, &out) != 0) {
-    out = NULL;
+  if (vsc_ini_rewrite(ini, drop, vals, n, pre, &buf, &err) == VSC_OK) {
+    out = strdup(buf);
   }
+  vsc_free(buf);
   vsc_ini_free(ini);
   return out;
 }
@@ -69,7 +70,7 @@ static void test_ini_rewrite(void) {
                      "electrode.thickness = 0\n"
                      "[voltage]\n"
                      "peak = 4000";
-  const cli_ini_value vals[] = {
+  const vsc_ini_value vals[] = {
       {"branch.beta", "mu", "41000", "fitted"},
       {"branch.beta", "tau", "399", NULL},
       {"equilibrium", "mu", "24500", "new"},
@@ -108,7 +109,7 @@ static void test_ini_rewrite(void) {
    * BOM and the other lines are kept byte for byte (CRLF included), the
    * replaced line ends in LF */
   const char *crlf = "\xEF\xBB\xBF[a]\r\nx = 1;2\r\n";
-  const cli_ini_value one[] = {{"a", "x", "3", NULL}};
+  const vsc_ini_value one[] = {{"a", "x", "3", NULL}};
   out = rewrite(crlf, NULL, one, 1, NULL);
   CHECK(out != NULL && strcmp(out, "\xEF\xBB\xBF[a]\r\nx = 3\n") == 0);
   free(out);

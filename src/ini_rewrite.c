@@ -1,5 +1,8 @@
-/* Rewriting an INI file with new values: see fit_ini.h. */
-#include "fit/fit_ini.h"
+/* Rewriting an INI text with new values (vsc_ini_rewrite, viscodea.h): the
+ * writer of `viscodea fit -o` and of the Python binding's Config.write().
+ * A pure function on text; its lines are classified by the library's INI
+ * reader, so that this writer and the reader agree on what each line is. */
+#include "viscodea/viscodea.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -79,7 +82,7 @@ static void classify(ini_line *l, const vsc_ini *ini, const long *entry_of_line,
   l->key = key;
 }
 
-static void put_value(sbuf *b, size_t indent, const char *indent_text, const cli_ini_value *v) {
+static void put_value(sbuf *b, size_t indent, const char *indent_text, const vsc_ini_value *v) {
   put(b, indent_text, indent);
   putf(b, "%s = %s", v->key, v->value);
   if (v->comment) {
@@ -88,8 +91,11 @@ static void put_value(sbuf *b, size_t indent, const char *indent_text, const cli
   put(b, "\n", 1);
 }
 
-int cli_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const cli_ini_value *vals, size_t n_vals,
-                    const char *preamble, char **out) {
+int vsc_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const vsc_ini_value *vals, size_t n_vals,
+                    const char *preamble, char **out, vsc_error *err) {
+  if (out == NULL || ini == NULL || (n_vals > 0 && vals == NULL)) {
+    return vsc_error_set(err, VSC_EINVAL, "", "vsc_ini_rewrite: NULL argument");
+  }
   *out = NULL;
   size_t len = 0;
   const char *text = vsc_ini_text(ini, &len);
@@ -100,7 +106,7 @@ int cli_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const cli_ini_v
   }
   long *entry_of_line = malloc((n_lines + 1) * sizeof *entry_of_line);
   if (entry_of_line == NULL) {
-    return -1;
+    return vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
   }
   for (size_t k = 0; k <= n_lines; k++) {
     entry_of_line[k] = -1;
@@ -118,7 +124,8 @@ int cli_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const cli_ini_v
   char *done = calloc(n_vals ? n_vals : 1, 1);
   if (done == NULL) {
     free(entry_of_line);
-    return -1;
+    free(b.p);
+    return vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
   }
   if (preamble) {
     const char *p = preamble;
@@ -226,8 +233,12 @@ int cli_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const cli_ini_v
   free(entry_of_line);
   if (b.oom) {
     free(b.p);
-    return -1;
+    return vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
   }
   *out = b.p;
-  return 0;
+  return VSC_OK;
+}
+
+void vsc_free(void *p) {
+  free(p);
 }
