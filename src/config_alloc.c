@@ -105,7 +105,7 @@ static const type_def type_table[] = {
     {"vsc_run_options", sizeof(vsc_run_options)}, {"vsc_sweep_options", sizeof(vsc_sweep_options)},
     {"vsc_field_desc", sizeof(vsc_field_desc)}, {"vsc_group_desc", sizeof(vsc_group_desc)},
     {"vsc_fit_params", sizeof(vsc_fit_params)}, {"vsc_fit_progress", sizeof(vsc_fit_progress)},
-    {"vsc_fit_report", sizeof(vsc_fit_report)},
+    {"vsc_fit_report", sizeof(vsc_fit_report)}, {"vsc_ini_value", sizeof(vsc_ini_value)},
 };
 #define N_TYPES (sizeof type_table / sizeof type_table[0])
 

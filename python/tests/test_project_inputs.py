@@ -40,13 +40,13 @@ def parse(text, name):
     L.vsc_ini_parse.restype = ctypes.c_int
     L.vsc_ini_parse.argtypes = [ctypes.c_char_p, ctypes.c_size_t, ctypes.c_char_p, ctypes.c_char_p,
                                 ctypes.POINTER(ctypes.c_void_p), ctypes.c_void_p]
-    err = viscodea._Error(lib)
+    err = viscodea._core.Error(lib)
     ini = ctypes.c_void_p()
     data = text.encode("utf-8") if isinstance(text, str) else text
     rc = L.vsc_ini_parse(data, len(data), name.encode(), None, ctypes.byref(ini), err.ptr)
     msg = err.message()
     if rc == 0:
-        cfg = viscodea._Config(lib)
+        cfg = viscodea.config._CConfig(lib)
         rc = L.vsc_ini_config(ini.value, cfg.ptr, 1, err.ptr)  # VSC_INI_DATASETS
         msg = err.message()
         L.vsc_ini_free(ini.value)
