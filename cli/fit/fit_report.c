@@ -13,48 +13,8 @@ static const char *space_name(vsc_fit_space sp) {
 }
 
 double cli_fit_dataset_rms(const fit_state *s, int i) {
-  size_t n = 0;
-  const double *m = vsc_fit_dataset_model(s->fit, i, &n);
-  if (m == NULL || n == 0) {
-    return NAN;
-  }
-  double ss = 0.0;
-  for (size_t k = 0; k < n; k++) {
-    const double r = m[k] - s->ds[i].y[k];
-    ss += r * r;
-  }
-  return sqrt(ss / (double)n);
-}
-
-/* The product prod_j p_j^c_j that a combination of log-space parameters
- * (sum_j c_j ln p_j) stands for, into buf; 0 when a linear-space parameter
- * takes part (no product form). */
-static int product_form(const fit_state *s, const double *c, char *buf, size_t n) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  double cmax = 0.0;
-  for (int j = 0; j < r->n_params; j++) {
-    cmax = fmax(cmax, fabs(c[j]));
-  }
-  size_t used = 0;
-  buf[0] = '\0';
-  for (int j = 0; j < r->n_params; j++) {
-    if (!(fabs(c[j]) >= 1e-3 * cmax) || c[j] == 0.0) {
-      continue;
-    }
-    if (r->space[j] != VSC_FIT_LOG) {
-      return 0;
-    }
-    char power[32] = "";
-    snprintf(power, sizeof power, "^%.3g", c[j]);
-    if (strcmp(power, "^1") == 0) {
-      power[0] = '\0';
-    }
-    if (used < n) {
-      used += (size_t)snprintf(buf + used, n - used, "%s%s%s", used ? " * " : "", vsc_fit_param_key(s->fit, j),
-                               power);
-    }
-  }
-  return used > 0 && used < n;
+  vsc_fit_dataset_result d;
+  return vsc_fit_get_dataset(s->fit, i, &d) == VSC_OK ? d.rms : NAN;
 }
 
 /* What the data say about parameter j, when they do not determine it. */
@@ -120,9 +80,10 @@ static void identifiability_text(FILE *out, const fit_state *s) {
     const double v = r->combination_value[i], hw = r->combination_halfwidth[i];
     fprintf(out, "    %s: %s = %.6g +- %.3g (95 %%)\n",
             hw <= VSC_FIT_HALFWIDTH_MAX ? "determined" : "best determined, but still poorly", text, v, hw);
-    char prod[512];
-    if (product_form(s, c, prod, sizeof prod)) {
-      fprintf(out, "      that is %s = %.6g, 95 %% interval [%.6g, %.6g]\n", prod, exp(v), exp(v - hw), exp(v + hw));
+    vsc_fit_combination comb;
+    if (vsc_fit_get_combination(s->fit, i, &comb) == VSC_OK && comb.has_product) {
+      fprintf(out, "      that is %s = %.6g, 95 %% interval [%.6g, %.6g]\n", comb.product_text, comb.product_value,
+              comb.product_low, comb.product_high);
     }
   }
   int listed = 0;
@@ -221,116 +182,60 @@ void cli_fit_report_text(FILE *out, const fit_state *s) {
   }
 }
 
-/* {"key": coefficient} over the parameters a combination involves, and its text. */
-static int add_combination(cJSON *obj, const fit_state *s, const double *c) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  cJSON *co = cJSON_AddObjectToObject(obj, "coefficients");
-  int ok = co != NULL;
-  double cmax = 0.0;
-  for (int j = 0; j < r->n_params; j++) {
-    cmax = fmax(cmax, fabs(c[j]));
-  }
-  for (int j = 0; ok && j < r->n_params; j++) {
-    if (fabs(c[j]) >= 1e-3 * cmax && c[j] != 0.0) {
-      ok = cli_json_add_number(co, vsc_fit_param_key(s->fit, j), c[j]) == 0;
+/* An array under the group's key ("parameters", or nested:
+ * "identifiability.undetermined_directions" in o's object
+ * "identifiability"), of the n records get(fit, i, record) of the group,
+ * each with its fields (fit_terms naming the coefficients). NULL when out
+ * of memory. */
+typedef int (*fit_getter)(const vsc_fit *, int, void *);
+
+static cJSON *add_records(cJSON *o, int group, int n, fit_getter get, const fit_state *s,
+                          const char *const *terms) {
+  const vsc_group_desc *g = vsc_schema_group(group);
+  const char *dot = strchr(g->key, '.');
+  cJSON *parent = o;
+  if (dot != NULL) {
+    char prefix[96];
+    snprintf(prefix, sizeof prefix, "%.*s", (int)(dot - g->key), g->key);
+    parent = cJSON_GetObjectItemCaseSensitive(o, prefix);
+    if (parent == NULL && (parent = cJSON_AddObjectToObject(o, prefix)) == NULL) {
+      return NULL;
     }
   }
-  char text[1024];
-  vsc_fit_combination_string(s->fit, c, text, sizeof text);
-  return ok && cJSON_AddStringToObject(obj, "text", text) != NULL;
+  cJSON *arr = cJSON_AddArrayToObject(parent, dot ? dot + 1 : g->key);
+  void *rec = malloc(g->size);
+  int ok = arr != NULL && rec != NULL;
+  for (int i = 0; ok && i < n; i++) {
+    cJSON *item = cJSON_CreateObject();
+    ok = item != NULL && cJSON_AddItemToArray(arr, item) && get(s->fit, i, rec) == VSC_OK &&
+         cli_json_add_fields_terms(item, group, rec, terms, vsc_fit_n_params(s->fit)) == 0;
+  }
+  free(rec);
+  return ok ? arr : NULL;
 }
 
-/* "identifiability": the singular values, the undetermined directions and
- * the determined combinations (docs/fit.md). */
-static int add_identifiability(cJSON *o, const fit_state *s) {
-  const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  const int np = r->n_params;
-  cJSON *id = cJSON_AddObjectToObject(o, "identifiability");
-  int ok = id != NULL;
-  ok = ok && cJSON_AddNumberToObject(id, "rank", r->rank) != NULL;
-  ok = ok && cli_json_add_number(id, "rank_rtol", VSC_FIT_RANK_RTOL) == 0;
-  ok = ok && cli_json_add_number(id, "halfwidth_max", VSC_FIT_HALFWIDTH_MAX) == 0;
-  cJSON *sv = ok ? cJSON_AddArrayToObject(id, "singular_values") : NULL;
-  ok = ok && sv != NULL;
-  for (int k = 0; ok && k < r->n_singular; k++) {
-    cJSON *v = cJSON_CreateNumber(r->singular_value[k]);
-    ok = v != NULL && cJSON_AddItemToArray(sv, v);
-  }
-  cJSON *dirs = ok ? cJSON_AddArrayToObject(id, "undetermined_directions") : NULL;
-  ok = ok && dirs != NULL;
-  for (int k = r->n_singular - r->n_undetermined; ok && k < r->n_singular; k++) {
-    cJSON *d = cJSON_CreateObject();
-    ok = d != NULL && cJSON_AddItemToArray(dirs, d);
-    const double sk = r->singular_value[k];
-    ok = ok && cli_json_add_number(d, "singular_value", sk) == 0;
-    ok = ok && cJSON_AddBoolToObject(d, "rank_deficient", !(sk > VSC_FIT_RANK_RTOL * r->singular_value[0])) != NULL;
-    ok = ok && cli_json_add_number(d, "halfwidth", sk > 0.0 ? r->t_quantile * r->sigma / sk : INFINITY) == 0;
-    ok = ok && add_combination(d, s, r->singular_vector + k * np);
-  }
-  cJSON *combs = ok ? cJSON_AddArrayToObject(id, "determined_combinations") : NULL;
-  ok = ok && combs != NULL;
-  for (int i = 0; ok && i < r->n_combinations; i++) {
-    cJSON *c = cJSON_CreateObject();
-    ok = c != NULL && cJSON_AddItemToArray(combs, c);
-    ok = ok && add_combination(c, s, r->combination + i * np);
-    ok = ok && cli_json_add_number(c, "value", r->combination_value[i]) == 0;
-    ok = ok && cli_json_add_number(c, "halfwidth", r->combination_halfwidth[i]) == 0;
-    char prod[512];
-    if (ok && product_form(s, r->combination + i * np, prod, sizeof prod)) {
-      cJSON *pr = cJSON_AddObjectToObject(c, "product");
-      const double v = r->combination_value[i], hw = r->combination_halfwidth[i];
-      ok = pr != NULL && cJSON_AddStringToObject(pr, "text", prod) != NULL &&
-           cli_json_add_number(pr, "value", exp(v)) == 0 && cli_json_add_number(pr, "low", exp(v - hw)) == 0 &&
-           cli_json_add_number(pr, "high", exp(v + hw)) == 0;
-    } else if (ok) {
-      ok = cJSON_AddNullToObject(c, "product") != NULL;
-    }
-  }
-  return ok;
-}
+static int get_parameter(const vsc_fit *f, int i, void *out) { return vsc_fit_get_parameter(f, i, out); }
+static int get_direction(const vsc_fit *f, int i, void *out) { return vsc_fit_get_direction(f, i, out); }
+static int get_combination(const vsc_fit *f, int i, void *out) { return vsc_fit_get_combination(f, i, out); }
+static int get_dataset(const vsc_fit *f, int i, void *out) { return vsc_fit_get_dataset(f, i, out); }
 
+/* The fit --json object, from the result schema (docs/output.md: groups
+ * fit, fit_parameter, fit_direction, fit_combination, fit_dataset), with
+ * the arrays the schema has no record for: the correlation matrix, the
+ * singular values, and each dataset's file and overrides. */
 cJSON *cli_fit_report_json(const fit_state *s) {
   const vsc_fit_report *r = vsc_fit_get_report(s->fit);
-  int ok = 1;
-  cJSON *o = cJSON_CreateObject();
-  ok = ok && cJSON_AddStringToObject(o, "config", s->a.config) != NULL;
-  ok = ok && cJSON_AddBoolToObject(o, "converged", r->converged) != NULL;
-  ok = ok && cJSON_AddStringToObject(o, "reason", vsc_fit_reason_string(r->reason)) != NULL;
-  ok = ok && cJSON_AddBoolToObject(o, "identified", r->identified) != NULL;
-  ok = ok && cJSON_AddStringToObject(o, "note", r->note) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "iterations", r->iterations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "evaluations", (double)r->evaluations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "failed_evaluations", (double)r->failed_evaluations) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "starts", r->starts) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "starts_converged", r->starts_converged) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "best_start", r->best_start + 1) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "points", (double)r->n_points) != NULL;
-  ok = ok && cJSON_AddNumberToObject(o, "dof", r->dof) != NULL;
-  ok = ok && cli_json_add_number(o, "rms", r->rms) == 0;
-  ok = ok && cli_json_add_number(o, "sigma", r->sigma) == 0;
-  ok = ok && cli_json_add_number(o, "t_quantile", r->t_quantile) == 0;
-  cJSON *ps = cJSON_AddArrayToObject(o, "parameters");
-  ok = ok && ps != NULL;
-  for (int j = 0; ok && j < r->n_params; j++) {
-    cJSON *p = cJSON_CreateObject();
-    ok = p != NULL && cJSON_AddItemToArray(ps, p);
-    ok = ok && cJSON_AddStringToObject(p, "key", vsc_fit_param_key(s->fit, j)) != NULL;
-    ok = ok && cJSON_AddStringToObject(p, "space", space_name(r->space[j])) != NULL;
-    ok = ok && cli_json_add_number(p, "start", s->fp[j].start) == 0;
-    ok = ok && cli_json_add_number(p, "value", r->value[j]) == 0;
-    ok = ok && cli_json_add_number(p, "std_error", r->std_error[j]) == 0;
-    cJSON *ci = cJSON_AddObjectToObject(p, "ci95");
-    ok = ok && ci != NULL && cli_json_add_number(ci, "low", r->ci_low[j]) == 0 &&
-         cli_json_add_number(ci, "high", r->ci_high[j]) == 0 &&
-         cJSON_AddBoolToObject(ci, "low_clipped", (r->ci_clipped[j] & 1) != 0) != NULL &&
-         cJSON_AddBoolToObject(ci, "high_clipped", (r->ci_clipped[j] & 2) != 0) != NULL;
-    ok = ok && cJSON_AddBoolToObject(p, "identifiable", r->identifiable[j]) != NULL;
-    ok = ok && cJSON_AddStringToObject(p, "determination", vsc_fit_determination_name(r->determination[j])) != NULL;
-    ok = ok && cli_json_add_number(p, "halfwidth_g", r->halfwidth_g[j]) == 0;
-    ok = ok && cli_json_add_number(p, "lower_bound", s->fp[j].lower) == 0 &&
-         cli_json_add_number(p, "upper_bound", s->fp[j].upper) == 0;
+  const char *terms[VSC_FIT_MAX_PARAMS];
+  for (int j = 0; j < r->n_params; j++) {
+    terms[j] = vsc_fit_param_key(s->fit, j);
   }
-  cJSON *cm = cJSON_AddArrayToObject(o, "correlation");
+  cJSON *o = cJSON_CreateObject();
+  int ok = o != NULL && cJSON_AddStringToObject(o, "config", s->a.config) != NULL;
+  vsc_fit_summary sum;
+  ok = ok && vsc_fit_get_summary(s->fit, &sum) == VSC_OK &&
+       cli_json_add_fields_terms(o, VSC_GROUP_FIT, &sum, terms, r->n_params) == 0;
+  ok = ok && add_records(o, VSC_GROUP_FIT_PARAMETER, r->n_params, get_parameter, s, terms) != NULL;
+  cJSON *cm = ok ? cJSON_AddArrayToObject(o, "correlation") : NULL;
   ok = ok && cm != NULL;
   for (int i = 0; ok && i < r->n_params; i++) {
     cJSON *row = cJSON_CreateArray();
@@ -341,20 +246,23 @@ cJSON *cli_fit_report_json(const fit_state *s) {
       ok = v != NULL && cJSON_AddItemToArray(row, v);
     }
   }
-  ok = ok && add_identifiability(o, s);
-  cJSON *ds = cJSON_AddArrayToObject(o, "datasets");
+  cJSON *id = ok ? cJSON_GetObjectItemCaseSensitive(o, "identifiability") : NULL;
+  cJSON *sv = id ? cJSON_AddArrayToObject(id, "singular_values") : NULL;
+  ok = ok && sv != NULL;
+  for (int k = 0; ok && k < r->n_singular; k++) {
+    cJSON *v = cJSON_CreateNumber(r->singular_value[k]);
+    ok = v != NULL && cJSON_AddItemToArray(sv, v);
+  }
+  ok = ok && add_records(o, VSC_GROUP_FIT_DIRECTION, vsc_fit_n_directions(s->fit), get_direction, s, terms) != NULL;
+  ok = ok &&
+       add_records(o, VSC_GROUP_FIT_COMBINATION, vsc_fit_n_combinations(s->fit), get_combination, s, terms) != NULL;
+  cJSON *ds = ok ? add_records(o, VSC_GROUP_FIT_DATASET, s->n_ds, get_dataset, s, terms) : NULL;
   ok = ok && ds != NULL;
   for (int i = 0; ok && i < s->n_ds; i++) {
     const dataset *d = &s->ds[i];
-    cJSON *dj = cJSON_CreateObject();
-    ok = dj != NULL && cJSON_AddItemToArray(ds, dj);
-    ok = ok && cJSON_AddStringToObject(dj, "name", d->name) != NULL;
-    ok = ok && cJSON_AddStringToObject(dj, "file", d->path) != NULL;
-    ok = ok &&
-         cJSON_AddStringToObject(dj, "kind", d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max") != NULL;
-    ok = ok && cJSON_AddNumberToObject(dj, "points", (double)d->n) != NULL;
-    ok = ok && cli_json_add_number(dj, "rms", cli_fit_dataset_rms(s, i)) == 0;
-    cJSON *ov = cJSON_AddObjectToObject(dj, "overrides");
+    cJSON *dj = cJSON_GetArrayItem(ds, i);
+    ok = cJSON_AddStringToObject(dj, "file", d->path) != NULL;
+    cJSON *ov = ok ? cJSON_AddObjectToObject(dj, "overrides") : NULL;
     ok = ok && ov != NULL;
     for (int k = 0; ok && k < d->n_ovs; k++) {
       char dotted[200];

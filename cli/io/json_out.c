@@ -29,43 +29,102 @@ static int cli_json_add_chars(cJSON *obj, const char *name, const char *chars, s
   return ok ? 0 : -1;
 }
 
-int cli_json_add_field(cJSON *obj, const vsc_field_desc *f, const void *record) {
+/* Field f of record under name (its name, or the part after the dot of a
+ * nested one). */
+static int add_named(cJSON *obj, const char *name, const vsc_field_desc *f, const void *record,
+                     const char *const *terms, int n_terms) {
   const char *at = (const char *)record + f->offset;
   if (!vsc_schema_present(f, record)) {
-    return cJSON_AddNullToObject(obj, f->name) ? 0 : -1;
+    return cJSON_AddNullToObject(obj, name) ? 0 : -1;
   }
   int i = 0;
   if (f->kind == VSC_FIELD_INT) {
     memcpy(&i, at, sizeof i);
   }
   char buf[64];
-  const char *name = NULL;
+  const char *vname = NULL;
   switch (f->type) {
   case VSC_TYPE_REAL:
-    return cli_json_add_number(obj, f->name, vsc_schema_number(f, record));
+    return cli_json_add_number(obj, name, vsc_schema_number(f, record));
   case VSC_TYPE_COUNT:
     /* exact in a double below 2^53 */
-    return cJSON_AddNumberToObject(obj, f->name, vsc_schema_number(f, record)) ? 0 : -1;
+    return cJSON_AddNumberToObject(obj, name, vsc_schema_number(f, record)) ? 0 : -1;
   case VSC_TYPE_BOOL:
-    return cJSON_AddBoolToObject(obj, f->name, i != 0) ? 0 : -1;
+    return cJSON_AddBoolToObject(obj, name, i != 0) ? 0 : -1;
   case VSC_TYPE_ENUM:
   case VSC_TYPE_STATUS:
-    name = vsc_schema_value_name(f, i, buf, sizeof buf);
-    return (name ? cJSON_AddStringToObject(obj, f->name, name) : cJSON_AddNullToObject(obj, f->name)) ? 0 : -1;
+    vname = vsc_schema_value_name(f, i, buf, sizeof buf);
+    return (vname ? cJSON_AddStringToObject(obj, name, vname) : cJSON_AddNullToObject(obj, name)) ? 0 : -1;
   case VSC_TYPE_TEXT:
-    return cli_json_add_chars(obj, f->name, at, f->size);
+    return cli_json_add_chars(obj, name, at, f->size);
+  case VSC_TYPE_TERMS: {
+    cJSON *o = cJSON_AddObjectToObject(obj, name);
+    int ok = o != NULL;
+    for (int j = 0; ok && j < n_terms && (size_t)(j + 1) * sizeof(double) <= f->size; j++) {
+      double c = 0.0;
+      memcpy(&c, at + (size_t)j * sizeof c, sizeof c);
+      if (c != 0.0) {
+        ok = cli_json_add_number(o, terms[j], c) == 0;
+      }
+    }
+    return ok ? 0 : -1;
+  }
   }
   return -1;
 }
 
-int cli_json_add_fields(cJSON *obj, int group, const void *record) {
+int cli_json_add_field(cJSON *obj, const vsc_field_desc *f, const void *record) {
+  return add_named(obj, f->name, f, record, NULL, 0);
+}
+
+/* 1 when a field of group is named "NAME.KEY" after f's name. */
+static int governs_nested(int group, const vsc_field_desc *f) {
+  const size_t n = strlen(f->name);
+  for (int i = 0; i < vsc_schema_n_fields(group); i++) {
+    const char *name = vsc_schema_field(group, i)->name;
+    if (strncmp(name, f->name, n) == 0 && name[n] == '.') {
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int cli_json_add_fields_terms(cJSON *obj, int group, const void *record, const char *const *terms, int n_terms) {
   for (int i = 0; i < vsc_schema_n_fields(group); i++) {
     const vsc_field_desc *f = vsc_schema_field(group, i);
-    if (!(f->flags & VSC_FIELD_PRESENCE) && cli_json_add_field(obj, f, record) != 0) {
+    if (f->flags & VSC_FIELD_PRESENCE) {
+      /* a presence of its own nested fields: the object is null without it */
+      if (governs_nested(group, f) && !vsc_schema_present(f, record) && !cJSON_AddNullToObject(obj, f->name)) {
+        return -1;
+      }
+      continue;
+    }
+    cJSON *where = obj;
+    const char *name = f->name;
+    const char *dot = strchr(name, '.');
+    if (dot != NULL) {
+      char prefix[96];
+      snprintf(prefix, sizeof prefix, "%.*s", (int)(dot - name), name);
+      where = cJSON_GetObjectItemCaseSensitive(obj, prefix);
+      if (where == NULL) {
+        where = cJSON_AddObjectToObject(obj, prefix);
+      } else if (cJSON_IsNull(where)) {
+        continue; /* its presence is off: null */
+      }
+      if (where == NULL) {
+        return -1;
+      }
+      name = dot + 1;
+    }
+    if (add_named(where, name, f, record, terms, n_terms) != 0) {
       return -1;
     }
   }
   return 0;
+}
+
+int cli_json_add_fields(cJSON *obj, int group, const void *record) {
+  return cli_json_add_fields_terms(obj, group, record, NULL, 0);
 }
 
 int cli_json_add_record(cJSON *obj, const char *key, int group, const void *record) {

@@ -23,8 +23,15 @@ int cli_json_add_number(cJSON *obj, const char *name, double v);
 int cli_json_add_field(cJSON *obj, const vsc_field_desc *f, const void *record);
 
 /* Adds every output field of a group's record to obj (the PRESENCE field
- * is none). 0 or -1. */
+ * is none). A dotted name nests the field in an object ("ci95.low":
+ * {"ci95": {"low": ...}}), null when a presence field of that name is off
+ * ("product"). 0 or -1. */
 int cli_json_add_fields(cJSON *obj, int group, const void *record);
+
+/* The same for a record with a TERMS field (a fit's): terms[j] names its
+ * entry j, n_terms of them (the fit's parameters); an object of the
+ * non-zero ones. */
+int cli_json_add_fields_terms(cJSON *obj, int group, const void *record, const char *const *terms, int n_terms);
 
 /* Adds the record under key: an object with its fields, or null when the
  * record holds no values (an instability that did not occur) or is NULL.
