@@ -242,7 +242,7 @@ cJSON *cli_fit_report_json(const fit_state *s) {
     ok = row != NULL && cJSON_AddItemToArray(cm, row);
     for (int j = 0; ok && j < r->n_params; j++) {
       const double c = r->correlation[i * r->n_params + j];
-      cJSON *v = isfinite(c) ? cJSON_CreateNumber(c) : cJSON_CreateNull();
+      cJSON *v = cli_json_create_number(c);
       ok = v != NULL && cJSON_AddItemToArray(row, v);
     }
   }
@@ -250,7 +250,7 @@ cJSON *cli_fit_report_json(const fit_state *s) {
   cJSON *sv = id ? cJSON_AddArrayToObject(id, "singular_values") : NULL;
   ok = ok && sv != NULL;
   for (int k = 0; ok && k < r->n_singular; k++) {
-    cJSON *v = cJSON_CreateNumber(r->singular_value[k]);
+    cJSON *v = cli_json_create_number(r->singular_value[k]);
     ok = v != NULL && cJSON_AddItemToArray(sv, v);
   }
   ok = ok && add_records(o, VSC_GROUP_FIT_DIRECTION, vsc_fit_n_directions(s->fit), get_direction, s, terms) != NULL;

@@ -16,6 +16,15 @@ int cli_json_add_number(cJSON *obj, const char *name, double v) {
   return cJSON_AddRawToObject(obj, name, text) ? 0 : -1;
 }
 
+cJSON *cli_json_create_number(double v) {
+  if (!isfinite(v)) {
+    return cJSON_CreateNull();
+  }
+  char text[40];
+  cli_format_double(text, sizeof text, v);
+  return cJSON_CreateRaw(text);
+}
+
 /* A char array of size bytes, terminated within it, as a string. */
 static int cli_json_add_chars(cJSON *obj, const char *name, const char *chars, size_t size) {
   char *text = malloc(size + 1);

@@ -15,6 +15,9 @@
  * memory. */
 int cli_json_add_number(cJSON *obj, const char *name, double v);
 
+/* The same number as an item (of an array), NULL when out of memory. */
+cJSON *cli_json_create_number(double v);
+
 /* Adds field f of record (a struct of its schema group) under its name:
  * a number (null when not finite), an integer, true/false, the name of an
  * enum's value (null for an empty one) or a string, by f->type; null when
