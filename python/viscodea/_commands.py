@@ -428,13 +428,26 @@ class FitResult(Record):
     identifiability.singular_values as numpy arrays. Also:
 
     values          {key: fitted value}
-    config_fitted   a Config with the fitted values (the base configuration, edited)
+    config_fitted   a Config with the fitted values: the base configuration (without
+                    [dataset.*] sections, as `fit -o` writes it), edited
+    dataset_config(name)  dataset NAME's configuration at the fitted values
     models          {dataset: (x, measured, fitted)} numpy arrays at the data points
     frame()         the parameters as a pandas DataFrame
     """
 
     def frame(self):
         return Table(self["parameters"]).frame()
+
+    def dataset_config(self, name):
+        """Dataset NAME's configuration (its [dataset.NAME] keys, or the
+        base for a data file) at the fitted values."""
+        names = [d["name"] for d in self["datasets"]]
+        if name not in names:
+            raise error("no dataset '%s' in this fit; its datasets are: %s" % (name, ", ".join(names)))
+        own = {n for n, _, _ in self._config.datasets}
+        out = self._config.dataset(name) if name in own else self._config.without_datasets()
+        out.update({k: v for k, v in self.values.items() if v is not None})
+        return out
 
     to_pandas = frame
 
@@ -643,7 +656,10 @@ def _fit_result(lib, f, cfg, datasets, points, free):
     out["datasets"] = dsets
     # not keys of the JSON: attributes
     out.__dict__["values"] = {p["key"]: p["value"] for p in out["parameters"]}
-    out.__dict__["config_fitted"] = type(cfg)(cfg, set={k: v for k, v in out.values.items() if v is not None})
+    # as `fit -o` writes it: the base configuration with the fitted values
+    out.__dict__["config_fitted"] = cfg.without_datasets()
+    out.config_fitted.update({k: v for k, v in out.values.items() if v is not None})
+    out.__dict__["_config"] = cfg
     out.__dict__["models"] = models
     return out
 

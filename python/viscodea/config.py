@@ -106,8 +106,9 @@ class _Ini:
             out.append((dec(sec.value), dec(key.value), dec(val.value), line.value))
         return out
 
-    def rewrite(self, values):
-        """vsc_ini_rewrite: the text with values [(section, key, text)] in place."""
+    def rewrite(self, values, drop_prefix=None):
+        """vsc_ini_rewrite: the text with values [(section, key, text)] in
+        place, without the sections whose name starts with drop_prefix."""
         lib = self.lib
 
         class V(ctypes.Structure):
@@ -123,8 +124,8 @@ class _Ini:
             keep.append(b)
             arr[k] = V(b[0], b[1], b[2], None)
         out = ctypes.c_void_p()
-        call(lib, lib.L.vsc_ini_rewrite, self.ptr, None, ctypes.addressof(arr), len(values), None,
-             ctypes.byref(out))
+        call(lib, lib.L.vsc_ini_rewrite, self.ptr, drop_prefix.encode() if drop_prefix else None,
+             ctypes.addressof(arr), len(values), None, ctypes.byref(out))
         try:
             return ctypes.string_at(out.value).decode("utf-8")
         finally:
@@ -316,6 +317,26 @@ class Config:
             ovs = {k: v for s, k, v, _ in entries if s == section and k is not None and "." in k}
             out.append((name, L.vsc_ini_dataset_file(ini.ptr, d).decode(), ovs))
         return out
+
+    def without_datasets(self):
+        """A copy without the [dataset.NAME] sections: the shared base
+        configuration of a fit, which runs as it is."""
+        out = Config(self)
+        if self._dict is None:
+            out._source = self._ini(edits=False).rewrite([], drop_prefix="dataset.").encode("utf-8")
+        return out
+
+    def dataset(self, name):
+        """Dataset NAME's configuration: the base (without_datasets()) with
+        the keys its [dataset.NAME] section sets, as edits."""
+        for dname, _, ovs in self.datasets:
+            if dname == name:
+                out = self.without_datasets()
+                for dotted, text in ovs.items():
+                    out[dotted] = text
+                return out
+        raise error("no [dataset.%s] section; the datasets are: %s"
+                    % (name, ", ".join(d[0] for d in self.datasets) or "none"))
 
     # ---- writing ----------------------------------------------------------
 
