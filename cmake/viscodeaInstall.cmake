@@ -4,11 +4,15 @@ include(CMakePackageConfigHelpers)
 
 set(VISCODEA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/viscodea CACHE STRING
   "Where the CMake package files are installed, relative to the prefix")
-# Debian's python3 reads /usr/lib/python3/dist-packages; for another prefix
-# put PREFIX/<this> on PYTHONPATH (docs/library.md).
-set(VISCODEA_PYTHON_DIR lib/python3/dist-packages CACHE STRING
-  "Where the Python package viscodea is installed, relative to the prefix")
-mark_as_advanced(VISCODEA_CMAKE_DIR VISCODEA_PYTHON_DIR)
+# Where the Python package goes, relative to the prefix. Empty (the
+# default): where Debian's python3 looks for that prefix, decided at
+# install time (`cmake --install --prefix P` may differ from the configured
+# one): lib/python3/dist-packages for /usr, lib/python3.X/dist-packages for
+# any other (/usr/local: on Debian's sys.path; another: put it on
+# PYTHONPATH). docs/python.md.
+set(VISCODEA_PYTHON_SITE "" CACHE STRING
+  "Where the Python package viscodea is installed, relative to the prefix (empty: Debian's python3's)")
+mark_as_advanced(VISCODEA_CMAKE_DIR VISCODEA_PYTHON_SITE)
 
 install(TARGETS viscodea viscodea_static EXPORT viscodeaTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -53,11 +57,29 @@ if(VISCODEA_MAN1)
   install(FILES ${VISCODEA_MAN1} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
 
-# Python binding: the package plus _paths.py telling it where the library is.
-viscodea_relative(VISCODEA_PY_TO_LIBDIR "${VISCODEA_PYTHON_DIR}/viscodea" "${CMAKE_INSTALL_LIBDIR}")
-file(WRITE ${PROJECT_BINARY_DIR}/python/_paths.py
-  "# Written by cmake --install: the library directory, relative to this package.\n"
-  "LIBDIR = \"${VISCODEA_PY_TO_LIBDIR}\"\n")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/viscodea DESTINATION ${VISCODEA_PYTHON_DIR}
-  PATTERN "__pycache__" EXCLUDE PATTERN "*.pyc" EXCLUDE)
-install(FILES ${PROJECT_BINARY_DIR}/python/_paths.py DESTINATION ${VISCODEA_PYTHON_DIR}/viscodea)
+# Python binding: the package plus _paths.py telling it where the library
+# is, relative to the package (the prefix can move).
+set(VISCODEA_PYTHON_VERSION 3)
+if(EXISTS /usr/bin/python3)
+  execute_process(COMMAND /usr/bin/python3 -c "import sys; print('%d.%d' % sys.version_info[:2])"
+    OUTPUT_VARIABLE VISCODEA_PYTHON_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _py_rc)
+  if(NOT _py_rc EQUAL 0)
+    set(VISCODEA_PYTHON_VERSION 3)
+  endif()
+endif()
+install(CODE "
+  set(_prefix \"\${CMAKE_INSTALL_PREFIX}\")
+  if(NOT \"${VISCODEA_PYTHON_SITE}\" STREQUAL \"\")
+    set(_py \"${VISCODEA_PYTHON_SITE}\")
+  elseif(_prefix STREQUAL \"/usr\")
+    set(_py lib/python3/dist-packages)
+  else()
+    set(_py lib/python${VISCODEA_PYTHON_VERSION}/dist-packages)
+  endif()
+  file(RELATIVE_PATH _rel \"\${_prefix}/\${_py}/viscodea\" \"\${_prefix}/${CMAKE_INSTALL_LIBDIR}\")
+  file(WRITE \"${PROJECT_BINARY_DIR}/python/_paths.py\"
+    \"# Written by cmake --install: the library directory, relative to this package.\\nLIBDIR = \\\"\${_rel}\\\"\\n\")
+  file(INSTALL DESTINATION \"\${_prefix}/\${_py}\" TYPE DIRECTORY FILES \"${PROJECT_SOURCE_DIR}/python/viscodea\"
+    PATTERN __pycache__ EXCLUDE PATTERN *.pyc EXCLUDE)
+  file(INSTALL DESTINATION \"\${_prefix}/\${_py}/viscodea\" TYPE FILE FILES \"${PROJECT_BINARY_DIR}/python/_paths.py\")
+")

@@ -52,7 +52,8 @@ def _candidates():
     if found:
         out.append((found, "system search path"))
     # the dynamic loader's own search (LD_LIBRARY_PATH, ld.so.cache) by soname
-    out.append((_SONAME, "dynamic loader search path"))
+    if all(p != _SONAME for p, _ in out):
+        out.append((_SONAME, "dynamic loader search path"))
     return out
 
 
@@ -198,6 +199,8 @@ class _Lib:
                 ) from None
             fn.restype = res
             fn.argtypes = args
+        if os.sep not in path:
+            self.path = _file_of(L.vsc_version) or path  # found by name: the file the loader chose
         self.version = L.vsc_version().decode()
         self._fields = {}
         self.error_size = self.size("vsc_error")
@@ -245,6 +248,24 @@ class _Lib:
         if n * 8 > size:
             raise ViscodeaError("%s.%s holds %d bytes, not %d doubles" % (type_name, field, size, n))
         return list((ctypes.c_double * n).from_address(ptr + off))
+
+
+def _file_of(fn):
+    """The file of the shared object that holds function fn (dladdr), or None."""
+
+    class DlInfo(ctypes.Structure):
+        _fields_ = [("dli_fname", ctypes.c_char_p), ("dli_fbase", ctypes.c_void_p), ("dli_sname", ctypes.c_char_p),
+                    ("dli_saddr", ctypes.c_void_p)]
+
+    try:
+        dladdr = ctypes.CDLL(None).dladdr
+    except (OSError, AttributeError):
+        return None
+    dladdr.argtypes = [ctypes.c_void_p, ctypes.POINTER(DlInfo)]
+    info = DlInfo()
+    if dladdr(ctypes.cast(fn, ctypes.c_void_p), ctypes.byref(info)) == 0 or not info.dli_fname:
+        return None
+    return os.fsdecode(info.dli_fname)
 
 
 class Struct:

@@ -38,7 +38,7 @@ want_soname=libviscodea.so.$major
 [ "$major" = 0 ] && want_soname=libviscodea.so.$major.$minor
 soname=$(readelf -d "$libdir/libviscodea.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 [ "$soname" = "$want_soname" ] || fail "soname '$soname', expected $want_soname"
-grep -q "^_SONAME = \"$want_soname\"" "$src/python/viscodea/__init__.py" \
+grep -q "^_SONAME = \"$want_soname\"" "$src/python/viscodea/_core.py" \
   || fail "the Python binding does not load $want_soname"
 [ -e "$libdir/$soname" ] || fail "no $libdir/$soname"
 # Only the public vsc_ API is exported.
@@ -113,4 +113,38 @@ cli_bin=""; [ -x "$prefix/bin/viscodea" ] && cli_bin="$prefix/bin/viscodea"
 ( cd "$tmp" && PYTHONPATH="$pydir" VISCODEA_EXPECT_PREFIX="$prefix" PYTHONDONTWRITEBYTECODE=1 \
     VISCODEA_BIN="$cli_bin" VISCODEA_EXAMPLES="$src/examples" \
     /usr/bin/python3 -m pytest -q -p no:cacheprovider "$src/python/tests" ) || fail "Python tests from the installed prefix"
-echo "test_install: ok ($n examples, pkg-config shared + static, CMake shared + static, Python)"
+# Debian's python3 finds the package cmake --install put in the prefix
+# (/usr/local: lib/python3.X/dist-packages, on its sys.path).
+pyver=$(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+[ "$pydir" = "$prefix/lib/python$pyver/dist-packages" ] || fail "the package is in $pydir, not where python3 looks"
+/usr/bin/python3 -c "import site, sys; p = site.getsitepackages(['$prefix']); sys.exit('$pydir' not in p)" \
+  || fail "$pydir is not a site directory of python3 for the prefix $prefix"
+
+# pip install ./python (a copy, no index, no network) into a venv, against
+# the installed library: found by the dynamic loader (LD_LIBRARY_PATH) or
+# VISCODEA_LIBRARY; nothing of the build or source tree on the path.
+pipnote=""
+if /usr/bin/python3 -m pip --version >/dev/null 2>&1 && /usr/bin/python3 -c "import venv, setuptools, wheel" 2>/dev/null; then
+  mkdir "$tmp/pysrc"
+  cp -r "$src/python/pyproject.toml" "$src/python/viscodea" "$tmp/pysrc/"
+  /usr/bin/python3 -m venv --system-site-packages "$tmp/venv"
+  "$tmp/venv/bin/python" -m pip install --no-index --no-build-isolation --no-cache-dir "$tmp/pysrc" \
+    >"$tmp/pip.log" 2>&1 || fail "pip install ./python: $(tail -5 "$tmp/pip.log")"
+  check='import os, sys, viscodea
+venv, libdir = sys.argv[1], sys.argv[2]
+assert viscodea.__file__.startswith(venv), viscodea.__file__
+assert os.path.realpath(viscodea.library_path()).startswith(os.path.realpath(libdir)), viscodea.library_path()
+r = viscodea.run(sys.argv[3], history=False, set={"voltage.cycles": 2})
+print(repr(r.first_max_strain))'
+  a=$(cd "$tmp" && LD_LIBRARY_PATH="$libdir" "$tmp/venv/bin/python" -c "$check" "$tmp/venv" "$libdir" \
+      "$src/examples/paper-hydrogel.ini") || fail "the pip-installed package with LD_LIBRARY_PATH"
+  b=$(cd "$tmp" && VISCODEA_LIBRARY="$libdir/$soname" "$tmp/venv/bin/python" -c "$check" "$tmp/venv" "$libdir" \
+      "$src/examples/paper-hydrogel.ini") || fail "the pip-installed package with VISCODEA_LIBRARY"
+  c=$(cd "$tmp" && PYTHONPATH="$pydir" /usr/bin/python3 -c "$check" "$pydir" "$libdir" \
+      "$src/examples/paper-hydrogel.ini") || fail "the cmake-installed package"
+  [ "$a" = "$b" ] && [ "$a" = "$c" ] || fail "pip and cmake installs differ: $a $b $c"
+  pipnote=", pip install ./python"
+else
+  echo "test_install: python3-pip, python3-venv or python3-wheel missing: pip install ./python not tested" >&2
+fi
+echo "test_install: ok ($n examples, pkg-config shared + static, CMake shared + static, Python$pipnote)"
