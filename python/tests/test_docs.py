@@ -1,4 +1,4 @@
-"""docs/python.md runs as written: its ```python blocks as one session,
+"""docs/python.md (and the README's Python lines) run as written: its ```python blocks as one session,
 its ```sh blocks in a shell (the build tree's library in place of
 $PWD/build/libviscodea.so when the tests run on another build)."""
 import os
@@ -14,8 +14,8 @@ ROOT = os.path.dirname(os.path.abspath(EXAMPLES))
 DOC = os.path.join(ROOT, "docs", "python.md")
 
 
-def blocks(lang):
-    text = open(DOC, encoding="utf-8").read()
+def blocks(lang, doc=DOC):
+    text = open(doc, encoding="utf-8").read()
     return [m.group(1) for m in re.finditer(r"^```%s\n(.*?)^```" % lang, text, flags=re.S | re.M)]
 
 
@@ -26,6 +26,15 @@ def test_python_blocks(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=str(tmp_path))
     assert out.returncode == 0, out.stderr
     assert "branch.beta.taux -7" in out.stdout and "True" in out.stdout
+
+
+def test_readme_python_block(tmp_path):
+    """The README's Python lines (every ```python block of README.md)."""
+    code = "\n".join(blocks("python", os.path.join(ROOT, "README.md")))
+    assert "viscodea.fit(" in code and "viscodea.sweep(" in code
+    os.symlink(os.path.join(ROOT, "examples"), tmp_path / "examples")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=str(tmp_path))
+    assert out.returncode == 0, out.stderr
 
 
 def test_sh_blocks(tmp_path):
