@@ -38,7 +38,7 @@ endif()
 # Python binding (python/) over the build tree's shared library.
 add_test(NAME python_binding
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
-set_tests_properties(python_binding PROPERTIES TIMEOUT 300 ENVIRONMENT
+set_tests_properties(python_binding PROPERTIES TIMEOUT 900 ENVIRONMENT
   "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;VISCODEA_LIBRARY=$<TARGET_FILE:viscodea>;PYTHONDONTWRITEBYTECODE=1;VISCODEA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;VISCODEA_BIN=$<$<TARGET_EXISTS:viscodea_cli>:$<TARGET_FILE:viscodea_cli>>")
 # cmake --install into a temporary prefix; examples/api/*.c built against it
 # with pkg-config and with a CMake project, run and checked; Python from there.

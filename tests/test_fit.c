@@ -648,6 +648,50 @@ static vsc_fit *keys_fit(const vsc_config *cfg, const double *t, const double *y
   return f;
 }
 
+/* The schema records of a rank-deficient fit of (eps, H0) (getters of
+ * viscodea.h: what `fit --json` and the Python binding write) against the
+ * report and what the test below knows of the answer. */
+static void check_records(const vsc_fit *f, size_t n_points) {
+  const vsc_fit_report *r = vsc_fit_get_report(f);
+  vsc_fit_summary sum;
+  CHECK(vsc_fit_get_summary(f, &sum) == VSC_OK);
+  CHECK(sum.converged == 1 && sum.identified == 0 && sum.rank == 1 && sum.best_start == r->best_start + 1);
+  CHECK(strcmp(sum.reason, vsc_fit_reason_string(r->reason)) == 0 && sum.points == (long)n_points);
+  CHECK(sum.rms == r->rms && sum.rank_rtol == VSC_FIT_RANK_RTOL && sum.halfwidth_max == VSC_FIT_HALFWIDTH_MAX);
+  for (int j = 0; j < 2; j++) {
+    vsc_fit_parameter p;
+    CHECK(vsc_fit_get_parameter(f, j, &p) == VSC_OK);
+    CHECK(strcmp(p.key, vsc_fit_param_key(f, j)) == 0 && p.value == r->value[j] && p.space == VSC_FIT_LOG);
+    CHECK(p.determination == VSC_FIT_COMBINATION && !p.identifiable && isnan(p.std_error) && isnan(p.ci_low));
+    CHECK(isnan(p.lower_bound) && isnan(p.upper_bound) && !p.ci_low_clipped && !p.ci_high_clipped);
+  }
+  vsc_fit_parameter p;
+  CHECK(vsc_fit_get_parameter(f, 2, &p) == VSC_EINVAL && vsc_fit_get_parameter(f, -1, &p) == VSC_EINVAL);
+  CHECK(vsc_fit_n_directions(f) == 1);
+  vsc_fit_direction d;
+  CHECK(vsc_fit_get_direction(f, 0, &d) == VSC_OK && vsc_fit_get_direction(f, 1, &d) == VSC_EINVAL);
+  CHECK(vsc_fit_get_direction(f, 0, &d) == VSC_OK);
+  CHECK(d.singular_value == r->singular_value[1] && d.rank_deficient == 1);
+  CHECK(fabs(fabs(d.coefficients[0]) - 2.0 / sqrt(5.0)) < 1e-4 && fabs(fabs(d.coefficients[1]) - 1.0 / sqrt(5.0)) < 1e-4);
+  CHECK(d.coefficients[2] == 0.0 && strstr(d.text, "ln(elastomer.permittivity)") != NULL);
+  CHECK(vsc_fit_n_combinations(f) == 1);
+  vsc_fit_combination c;
+  CHECK(vsc_fit_get_combination(f, 0, &c) == VSC_OK && vsc_fit_get_combination(f, 1, &c) == VSC_EINVAL);
+  CHECK(c.coefficients[0] == 1.0 && fabs(c.coefficients[1] + 2.0) < 1e-4 && c.value == r->combination_value[0]);
+  CHECK(strcmp(c.text, "ln(elastomer.permittivity) - 2 ln(elastomer.thickness)") == 0);
+  /* both terms in log space: the product eps H0^-2 */
+  CHECK(c.has_product == 1 && strcmp(c.product_text, "elastomer.permittivity * elastomer.thickness^-2") == 0);
+  CHECK(c.product_value == exp(c.value) && c.product_low == exp(c.value - c.halfwidth) &&
+        c.product_high == exp(c.value + c.halfwidth));
+  vsc_fit_dataset_result ds;
+  CHECK(vsc_fit_get_dataset(f, 0, &ds) == VSC_OK && vsc_fit_get_dataset(f, 1, &ds) == VSC_EINVAL);
+  size_t n = 0;
+  const double *m = vsc_fit_dataset_model(f, 0, &n);
+  CHECK(strcmp(ds.name, "d") == 0 && ds.kind == VSC_FIT_HISTORY && ds.points == (long)n_points && n == n_points);
+  /* one dataset: its rms is the fit's */
+  CHECK(m != NULL && fabs(ds.rms - r->rms) <= 1e-12 * r->rms);
+}
+
 static void test_rank_deficient(void) {
   /* With compliant electrodes the data depend on the permittivity and the
    * thickness only through eps V^2 / h^2 = eps V^2 lambda^4 / H0^2: the
@@ -701,6 +745,7 @@ static void test_rank_deficient(void) {
     char small[8];
     CHECK(vsc_fit_combination_string(f, r->combination, small, sizeof small) == (int)strlen(text) &&
           strlen(small) == 7);
+    check_records(f, N);
     vsc_fit_free(f);
   }
 }
@@ -931,6 +976,8 @@ static void test_bad_input(void) {
   CHECK(vsc_fit_set_params(f, &p, &e) == VSC_EINVAL && strcmp(e.key, "fd_step") == 0);
   CHECK(vsc_fit_apply(f, &c, &e) == VSC_EINVAL); /* not run yet */
   CHECK(vsc_fit_get_report(f)->reason == VSC_FIT_NOT_RUN);
+  vsc_fit_summary sum;
+  CHECK(vsc_fit_get_summary(f, &sum) == VSC_EINVAL && vsc_fit_n_directions(f) == 0 && vsc_fit_n_combinations(f) == 0);
   vsc_fit_free(f);
   vsc_fit_free(NULL);
 }
