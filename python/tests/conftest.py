@@ -17,6 +17,16 @@ HYDROGEL = {
     "voltage": {"waveform": "triangle", "peak": 4000, "ramp": 250, "cycles": 3},
 }
 
+# Neo-Hookean springs at a low prestretch: the membrane pulls in (a fold of
+# the equilibrium branch below 12 kV).
+PULL_IN = {
+    "elastomer": {"thickness": 1e-3, "prestretch": 1.5, "permittivity": 4.11e-11},
+    "equilibrium": {"model": "neo-hookean", "mu": 24.5e3},
+    "branch.beta": {"model": "neo-hookean", "mu": 40e3, "tau": 400},
+    "electrode": {"thickness": 0, "mu": 0.6e3, "jlim": 500},
+    "voltage": {"peak": 12000, "ramp": 250, "cycles": 2},
+}
+
 # First-cycle maximum areal strain of the seed cases from the independent
 # scipy implementation (tests/reference/model_scipy.py), and the accuracy
 # the library's default tolerances are set for (docs/numerics.md).

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import viscodea
-from conftest import REF_FIRST_MAX, REF_TOL, ini_text
+from conftest import PULL_IN, REF_FIRST_MAX, REF_TOL, ini_text
 
 
 def test_library_location():
@@ -292,14 +292,7 @@ def test_read_ini_round_trip(hydrogel_ini):
 def test_instability():
     """Neo-Hookean springs at a low prestretch pull in: the run stops at
     the fold with a result, not an exception."""
-    cfg = {
-        "elastomer": {"thickness": 1e-3, "prestretch": 1.5, "permittivity": 4.11e-11},
-        "equilibrium": {"model": "neo-hookean", "mu": 24.5e3},
-        "branch.beta": {"model": "neo-hookean", "mu": 40e3, "tau": 400},
-        "electrode": {"thickness": 0, "mu": 0.6e3, "jlim": 500},
-        "voltage": {"peak": 12000, "ramp": 250, "cycles": 2},
-    }
-    res = viscodea.run_config(cfg)
+    res = viscodea.run_config(PULL_IN)
     assert res.status == "instability"
     inst = res.instability
     # every field of the schema's instability (radius_m, deformed_radius_m

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import viscodea
-from conftest import HYDROGEL, ini_text
+from conftest import HYDROGEL, PULL_IN, ini_text
 
 CLI = os.environ.get("VISCODEA_BIN", "")
 EXAMPLES = os.environ.get("VISCODEA_EXAMPLES", "")
@@ -215,15 +215,6 @@ def test_sweep_refuses_a_bad_key():
 
 
 # ---- stability ---------------------------------------------------------------
-
-PULL_IN = {
-    "elastomer": {"thickness": 1e-3, "prestretch": 1.5, "permittivity": 4.11e-11},
-    "equilibrium": {"model": "neo-hookean", "mu": 24.5e3},
-    "branch.beta": {"model": "neo-hookean", "mu": 40e3, "tau": 400},
-    "electrode": {"thickness": 0, "mu": 0.6e3, "jlim": 500},
-    "voltage": {"peak": 12000, "ramp": 250, "cycles": 2},
-}
-
 
 @needs_cli
 @pytest.mark.parametrize("which", ["hydrogel", "pull-in"])
