@@ -32,6 +32,7 @@ set(VISCODEA_SOURCES
   src/input.c
   src/ini.c
   src/ini_rewrite.c
+  src/fit_data.c
   src/table.c
   src/spring.c
   src/spring_gent.c

@@ -274,7 +274,6 @@ static dataset *new_dataset(fit_state *s) {
   }
   dataset *d = &s->ds[s->n_ds++];
   memset(d, 0, sizeof *d);
-  d->vcol = -1;
   return d;
 }
 
@@ -737,9 +736,6 @@ int cli_cmd_fit(int argc, char **argv) {
   }
   for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
     rc = cli_fit_read_data(&s.ds[i], s.a.config);
-  }
-  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
-    rc = cli_fit_check_voltage(&s.ds[i]);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&s);

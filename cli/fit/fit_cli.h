@@ -11,9 +11,6 @@
 #include "cJSON.h"
 #include "io/args.h"
 #include "viscodea/viscodea.h"
-/* A voltage column must follow the configured waveform to this fraction
- * of the peak voltage (a measured ramp is not perfectly linear). */
-#define VOLTAGE_TOLERANCE 0.02
 #define DATASET_PREFIX "dataset."
 
 typedef struct override {
@@ -37,7 +34,6 @@ typedef struct dataset {
   vsc_fit_data_kind kind;
   double *x, *y; /* x: time (s) or cycle number; y: areal strain (SI, as the table reader converts) */
   size_t n;
-  int vcol; /* voltage column, -1: none */
 } dataset;
 
 typedef struct fit_args {
@@ -81,13 +77,13 @@ typedef struct fit_state {
 free_param *cli_fit_find_free(const fit_state *s, const char *key);
 
 
-/* fit_data.c: reads d->path into d->x, d->y (the library's table reader
- * and its rule for measured strain), checking every bad-data class with
- * "FILE:LINE: ..." on stderr (a data file that cannot be read is named
- * with the line of config that names it); then the voltage column against
- * the configured waveform. CLI_EXIT_OK or the exit status. */
+/* fit_data.c: reads d->path into d->x, d->y with the library's table
+ * reader and vsc_fit_table_points() (its rule for measured strain, every
+ * bad-data class and the voltage column checked against d->cfg), the
+ * error as "FILE:LINE: ..." on stderr (a data file that cannot be read is
+ * named with the line of config that names it). CLI_EXIT_OK or the exit
+ * status. */
 int cli_fit_read_data(dataset *d, const char *config);
-int cli_fit_check_voltage(const dataset *d);
 const char *cli_fit_kind_name(vsc_fit_data_kind k);
 
 /* fit_report.c, after vsc_fit_run(). */

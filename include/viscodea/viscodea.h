@@ -1443,6 +1443,26 @@ VSC_API int vsc_table_find(const vsc_table *t, const char *quantity, size_t *col
 VSC_API int vsc_table_strain_columns(const vsc_table *t, vsc_fit_data_kind *kind, size_t *x_col,
                                      size_t *y_col, size_t *voltage_col, vsc_error *err);
 
+/** A history's voltage column must follow the configured waveform to this
+ *  fraction of the peak voltage (a measured ramp is not perfectly linear):
+ *  vsc_fit_table_points(). */
+#define VSC_FIT_VOLTAGE_TOLERANCE 0.02
+
+/** A fit's measured points from table t (the rule of
+ *  vsc_table_strain_columns()) into x[0 .. rows), y[0 .. rows) (the
+ *  caller's, rows = vsc_table_rows(t)) and *kind, checked against cfg (the
+ *  dataset's configuration) as `viscodea fit` checks them, every error
+ *  naming the table's "FILE:LINE: ...": times strictly increasing inside
+ *  the configured run [0, cycles * period], cycle numbers whole and
+ *  increasing in 1 .. voltage.cycles; a history's voltage column within
+ *  VSC_FIT_VOLTAGE_TOLERANCE of the peak of the waveform a run at cfg's
+ *  values gives at the data times. name names the dataset in the other
+ *  messages ("dataset 'NAME': ..."). VSC_OK; VSC_EFORMAT for the columns;
+ *  VSC_EINVAL for a point, the voltage, or a simulation that fails. Then
+ *  vsc_fit_add_dataset(fit, name, cfg, *kind, x, y, rows, err). */
+VSC_API int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc_config *cfg,
+                                 vsc_fit_data_kind *kind, double *x, double *y, vsc_error *err);
+
 /* ------------------------------------------------------------------------
  * Language bindings: heap configurations and struct layouts.
  *

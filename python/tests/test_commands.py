@@ -115,6 +115,26 @@ def test_fit_progress_and_stop():
         viscodea.fit(example("fit", "joint.ini"), free=["equilibrium.mu"], progress=boom)
 
 
+@needs_cli
+@pytest.mark.parametrize("text, line", [
+    ("time,areal_strain\n0,0\n2,0.1\n1,0.2\n", 4),               # not increasing
+    ("time,areal_strain\n0,0\n2000,0.1\n", 3),                    # after the run (30 cycles of 32 s)
+    ("time,areal_strain,voltage\n0,0,0\n16,0.2,1000\n", 3),       # the waveform gives 4 kV at 16 s
+    ("cycle,max_strain\n1,0.3\n2.5,0.31\n", 3),                   # not a whole cycle
+])
+def test_fit_data_checks_name_file_and_line_as_the_cli(tmp_path, text, line):
+    """The checks of the points are the library's (vsc_fit_table_points):
+    the same message, file and line from Python as from the CLI."""
+    bad = tmp_path / "bad.csv"
+    bad.write_text(text)
+    cfg = example("paper-hydrogel.ini")
+    with pytest.raises(viscodea.ConfigError) as e:
+        viscodea.fit(cfg, data=[bad], free=["equilibrium.mu"])
+    assert (e.value.file, e.value.line) == (str(bad), line)
+    err = cli("fit", cfg, bad, "--free", "equilibrium.mu", expect=(1,)).stderr
+    assert err.strip() == str(e.value)
+
+
 def test_fit_data_errors_name_file_and_line(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("time,areal_strain\n1,0.1\n2,zero\n")

@@ -491,20 +491,28 @@ def _dataset_name(path, taken):
     return unique
 
 
-def _read_points(lib, path):
-    """(kind, x, y) of a data file, read by the library's table reader and
-    its rule for measured strain (vsc_table_strain_columns)."""
+def _read_points(lib, path, name, cfg, where=None):
+    """(kind, x, y) of a data file: the library's table reader, then
+    vsc_fit_table_points (its rule for measured strain and the checks of
+    `viscodea fit` against the dataset's configuration cfg, errors naming
+    FILE:LINE). where: (config, line, name) of the "file = " that names
+    it, for a file that cannot be read."""
     np = _np()
     L = lib.L
     t = ctypes.c_void_p()
-    call(lib, L.vsc_table_read, os.fsencode(path), ctypes.byref(t))
+    err = Error(lib)
+    rc = L.vsc_table_read(os.fsencode(path), ctypes.byref(t), err.ptr)
+    if rc != _OK:
+        if not err.file() and where and where[1] > 0:
+            raise err.exception(rc, "%s:%d: [dataset.%s] file: %s" % (where[0], where[1], where[2], err.message()))
+        raise err.exception(rc)
     try:
-        kind, xc, yc, vc = ctypes.c_int(), ctypes.c_size_t(), ctypes.c_size_t(), ctypes.c_size_t()
-        call(lib, L.vsc_table_strain_columns, t.value, ctypes.byref(kind), ctypes.byref(xc), ctypes.byref(yc),
-             ctypes.byref(vc))
-        rows, cols = L.vsc_table_rows(t.value), L.vsc_table_cols(t.value)
-        data = np.ctypeslib.as_array(L.vsc_table_data(t.value), shape=(rows, cols)) if rows else np.empty((0, cols))
-        return kind.value, np.ascontiguousarray(data[:, xc.value]), np.ascontiguousarray(data[:, yc.value])
+        n = L.vsc_table_rows(t.value)
+        x, y = np.empty(n), np.empty(n)
+        kind = ctypes.c_int()
+        call(lib, L.vsc_fit_table_points, t.value, name.encode(), cfg.ptr, ctypes.byref(kind),
+             x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), y.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+        return kind.value, x, y
     finally:
         L.vsc_table_free(t.value)
 
@@ -574,7 +582,8 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
     try:
         points = []
         for name, file, _, dc in datasets:
-            kind, x, y = _read_points(lib, file)
+            line = L.vsc_ini_line(ini.ptr, ("dataset." + name).encode(), b"file") if ini is not None else 0
+            kind, x, y = _read_points(lib, file, name, dc, (cfg.path, line, name))
             points.append((kind, x, y))
             err = Error(lib)
             rc = L.vsc_fit_add_dataset(f.value, name.encode(), dc.ptr, kind,

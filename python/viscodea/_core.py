@@ -108,6 +108,7 @@ _PROTOTYPES = {
     "vsc_table_cols": (sz, [vp]),
     "vsc_table_data": (P(d_), [vp]),
     "vsc_table_strain_columns": (i_, [vp, P(i_), P(sz), P(sz), P(sz), vp]),
+    "vsc_fit_table_points": (i_, [vp, cp, vp, P(i_), P(d_), P(d_), vp]),
     # run
     "vsc_run_options_default": (None, [vp]),
     "vsc_run": (i_, [vp, vp, P(vp), vp]),
