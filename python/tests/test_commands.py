@@ -278,7 +278,7 @@ def test_profiles_equal_cli(tmp_path):
     assert got.to_dict() == {k: v for k, v in want_json.items() if k != "parameters"}
     rows = sweep_rows(out)
     sc = viscodea._core.schema()
-    head = {f.name: f.column for f in sc.group("profile").fields}
+    assert len(list(rows[0])[4:]) == len(got.profiles[0].columns) == 8
     k = 0
     assert len(got.profiles) == 2
     for p in got.profiles:
@@ -286,9 +286,8 @@ def test_profiles_equal_cli(tmp_path):
         for i in range(n):
             row = rows[k + i]
             assert int(row["cycle"]) == p.cycle and row["at"] == p.at and float(row["time_s"]) == p.time
-            for name, values in p.columns.items():
-                col = name + "_m" if name in ("R", "r") else (name + "_Pa" if name in ("s1", "s2") else name)
-                assert float(row[col]) == values[i], (name, i)
+            for col in list(row)[4:]:  # the CSV's radial columns, named by the schema
+                assert float(row[col]) == p.columns[sc.key("profile_column", col)][i], (col, i)
         k += n
     assert k == len(rows)
 

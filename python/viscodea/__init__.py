@@ -39,7 +39,8 @@ so independent runs may be made from several threads at once.
 import collections.abc
 
 from . import errors
-from ._core import _CHARS, _DOUBLE, _INT, _LONG, _SIZE, _SONAME, _STRING, Record, _lib
+# the private names the tests use (layout checks)
+from ._core import _CHARS, _DOUBLE, _INT, _LONG, _SIZE, _SONAME, _STRING, Record, _lib  # noqa: F401
 from ._commands import (COMMANDS, FitResult, Result, StabilityResult, SweepResult, Table, fit, run, run_config,
                         stability, sweep)
 from .config import Config

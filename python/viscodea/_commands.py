@@ -13,7 +13,7 @@ import ctypes
 import os
 
 from . import _core
-from ._core import _DOUBLE, _INT, _LONG, _OK, _POINTER, _INSTABILITY, Error, Record, Struct, call, error, to_plain
+from ._core import _DOUBLE, _INT, _LONG, _OK, _POINTER, Error, Record, Struct, call, error, to_plain
 from .config import _INI_DATASETS, as_config, _text
 
 _FIELD_ENERGY = 4
@@ -533,7 +533,6 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
     Returns a FitResult, also when the fit did not converge or the data do
     not determine every key (converged / identified say so, as the JSON).
     """
-    np = _np()
     lib = _core._lib()
     L = lib.L
     cfg = as_config(config, set)
