@@ -182,30 +182,52 @@ VSC_API int vsc_spring_key(const vsc_spring *spring, int i, const char **key, do
 #define VSC_MAX_BRANCHES 16 /**< most Maxwell branches a configuration holds */
 #define VSC_NAME_MAX 48     /**< size of a branch name buffer, NUL included */
 
-/** How a branch relaxes. */
+/** How a branch relaxes (key kind of [branch.NAME]; docs/model.md). */
 typedef enum vsc_branch_kind {
-  VSC_BRANCH_MAXWELL = 0 /**< spring in series with a Newtonian dashpot (the seed's law, and its 2-D form) */
+  VSC_BRANCH_MAXWELL = 0,       /**< "maxwell": spring in series with a Newtonian dashpot (the seed's law, and
+                                     its 2-D form) */
+  VSC_BRANCH_FINITE_LINEAR = 1  /**< "finite-linear" (Linder, Tkachuk & Miehe 2011): an internal tensor A
+                                     with dA/dt = (C^-1 - A)/tau and Cauchy stress G (F A F^T - (A:C)/3 I),
+                                     free energy (G/2)(tr(A C) - 3 - ln det A); relaxed at the prestretch */
 } vsc_branch_kind;
 
-/** A Maxwell branch: spring in series with a Newtonian dashpot of
- *  viscosity eta = viscosity_Pa_s, or tau_s times the spring's initial
- *  shear modulus (vsc_branch_viscosity_Pa_s()). A configuration gives
- *  exactly one of tau and viscosity. */
+#define VSC_BRANCH_N_KINDS 2 /**< number of vsc_branch_kind values */
+
+/** A branch of the rheology.
+ *
+ *  kind maxwell (the default): spring in series with a Newtonian dashpot
+ *  of viscosity eta = viscosity_Pa_s, or tau_s times the spring's initial
+ *  shear modulus (vsc_branch_viscosity_Pa_s()); a configuration gives
+ *  exactly one of tau and viscosity.
+ *
+ *  kind finite-linear: keys mu (its modulus G, stored in spring.mu_Pa)
+ *  and tau (tau_s) only; spring.model is VSC_SPRING_NEO_HOOKEAN (or the
+ *  unset default VSC_SPRING_GENT), the law of its instantaneous response
+ *  from the relaxed prestretched state, and no other spring key, nor a
+ *  viscosity, may be given. */
 typedef struct vsc_branch {
   char name[VSC_NAME_MAX]; /**< the NAME of its [branch.NAME] section */
-  vsc_spring spring; /**< the branch's spring, sees lambda / xi */
+  vsc_spring spring; /**< the branch's spring, sees lambda / xi (finite-linear: mu_Pa is G, Pa) */
   double tau_s; /**< key tau: relaxation time, s (> 0); NaN (or 0) when viscosity_Pa_s is given */
-  double viscosity_Pa_s; /**< key viscosity: dashpot viscosity eta, Pa s (> 0); NaN or 0 when tau_s is given */
-  vsc_branch_kind kind;  /**< VSC_BRANCH_MAXWELL (0, the default) */
+  double viscosity_Pa_s; /**< key viscosity: dashpot viscosity eta, Pa s (> 0); NaN or 0 when tau_s is given
+                              (maxwell only) */
+  vsc_branch_kind kind;  /**< key kind: VSC_BRANCH_MAXWELL (0, the default) or VSC_BRANCH_FINITE_LINEAR */
 } vsc_branch;
 
-/** Dashpot viscosity of a branch, Pa s: viscosity_Pa_s when given, else
- *  tau_s x vsc_spring_shear_modulus_Pa(&branch->spring). */
+/** Dashpot viscosity of a maxwell branch, Pa s: viscosity_Pa_s when
+ *  given, else tau_s x vsc_spring_shear_modulus_Pa(&branch->spring).
+ *  A finite-linear branch has no dashpot: NaN. */
 VSC_API double vsc_branch_viscosity_Pa_s(const vsc_branch *branch);
 
 /** Relaxation time of a branch, s: tau_s when given, else viscosity /
- *  initial shear modulus. */
+ *  initial shear modulus. (A finite-linear branch of time tau has, at
+ *  small strain, the response of a maxwell branch of the same modulus and
+ *  time 6 tau: docs/model.md.) */
 VSC_API double vsc_branch_tau_s(const vsc_branch *branch);
+
+/** Name of a branch kind as used in config files ("maxwell",
+ *  "finite-linear"). */
+VSC_API const char *vsc_branch_kind_name(vsc_branch_kind kind);
 
 /** Voltage waveforms of [voltage] waveform = NAME. */
 typedef enum vsc_waveform_kind {
@@ -467,7 +489,8 @@ typedef struct vsc_cycle {
    * q = eps V lambda1^2 lambda2^2 / H0^2 on the disc, the 2-D dashpot
    * dissipation, no mechanical work (the ring is fixed). */
   double electrical_work_J_per_m3;  /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
-  double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt */
+  double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt over the maxwell
+                                         branches, plus -dpsi/dA : dA/dt of the finite-linear ones */
   double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda;
                                          0 for shape = circular */
   double stored_energy_change_J_per_m3; /**< change of springs + hydrogel + electrostatic energy */
@@ -508,7 +531,8 @@ typedef struct vsc_steady {
   double time_of_max_s;   /**< time of that maximum within the cycle, s from the cycle start */
   double residual_strain; /**< areal strain at the end of the limit cycle */
   int iterations;         /**< root-finder iterations */
-  double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution */
+  double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution (over the free states: dashpot
+                               stretches, finite-linear branches' internal tensors in the prestretched frame) */
   double dissipation_J_per_m3;     /**< viscous heat per limit cycle, J/m^3 of reference elastomer */
   double electrical_work_J_per_m3; /**< electrical work per limit cycle, J/m^3 (equals the heat there) */
   double resistor_heat_J_per_m3;   /**< series-resistance heat per limit cycle, J/m^3 */
@@ -577,7 +601,9 @@ typedef struct vsc_summary {
 VSC_API int vsc_result_summary(const vsc_result *res, vsc_summary *out);
 
 /** Time history, row-major: rows x cols doubles, owned by res. Columns:
- *  time_s, voltage_V (the supply), stretch, one xi per branch,
+ *  time_s, voltage_V (the supply), stretch, one xi per branch (xi_NAME;
+ *  a finite-linear branch has two, xi_NAME and xi3_NAME: the in-plane and
+ *  thickness stretches of its intermediate configuration A^-1),
  *  areal_strain; with circuit.resistance > 0 also film_voltage_V (across
  *  the elastomer) and charge_C (on the electrodes).
  *  shape = circular: stretch is r(A)/A at the electrode edge, and xi is the
@@ -621,10 +647,11 @@ VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
 VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);
 /** Rows per snapshot: one per radial element, centre to ring (element midpoints). */
 VSC_API size_t vsc_result_profile_rows(const vsc_result *res);
-/** Columns per profile row (6 + 2 per branch; see vsc_result_profile_name()). */
+/** Columns per profile row (6 + 2 per maxwell branch + 3 per finite-linear one; see vsc_result_profile_name()). */
 VSC_API size_t vsc_result_profile_cols(const vsc_result *res);
 /** Column name with unit: "R_m" (reference radius), "r_m" (current radius),
- *  "lambda1" (radial), "lambda2" (hoop), "xi1_NAME", "xi2_NAME" per branch,
+ *  "lambda1" (radial), "lambda2" (hoop), "xi1_NAME", "xi2_NAME" per branch
+ *  (and "xi3_NAME" for a finite-linear one),
  *  "s1_Pa", "s2_Pa" (total nominal stresses, per unit reference area,
  *  electrostatic part included). NULL out of range. */
 VSC_API const char *vsc_result_profile_name(const vsc_result *res, size_t col);
@@ -638,8 +665,9 @@ VSC_API size_t vsc_result_profile_column(const vsc_result *res, const char *colu
 
 /** Which quasi-static limit of the viscoelastic model. */
 typedef enum vsc_quasistatic {
-  VSC_QS_INSTANTANEOUS = 0, /**< dashpots frozen at the prestretch: xi = lambda_p */
-  VSC_QS_RELAXED = 1        /**< dashpots fully relaxed: xi = lambda, branches carry no stress */
+  VSC_QS_INSTANTANEOUS = 0, /**< branches frozen as at rest: xi = lambda_p (a finite-linear branch's
+                                 A = C^-1 of the prestretch: a neo-Hookean spring of modulus G at lambda/lambda_p) */
+  VSC_QS_RELAXED = 1        /**< branches fully relaxed: xi = lambda, A = C^-1; they carry no stress */
 } vsc_quasistatic;
 
 /** Closed form of (1') solved for V: the voltage (V) that holds the
