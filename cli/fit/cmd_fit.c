@@ -278,7 +278,6 @@ static dataset *new_dataset(fit_state *s) {
   }
   dataset *d = &s->ds[s->n_ds++];
   memset(d, 0, sizeof *d);
-  d->vcol = -1;
   return d;
 }
 
@@ -446,7 +445,7 @@ static int setup_fit(fit_state *s) {
 
 /* ---- outputs ------------------------------------------------------------------------ */
 
-/* The fitted configuration as text (see fit_ini.h). */
+/* The fitted configuration as text (vsc_ini_rewrite). */
 typedef struct text_out {
   const char *text;
 } text_out;
@@ -747,9 +746,6 @@ int cli_cmd_fit(int argc, char **argv) {
   }
   for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
     rc = cli_fit_read_data(&s.ds[i], s.a.config);
-  }
-  for (int i = 0; i < s.n_ds && rc == CLI_EXIT_OK; i++) {
-    rc = cli_fit_check_voltage(&s.ds[i]);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&s);
