@@ -31,6 +31,8 @@ set(VISCODEA_SOURCES
   src/config.c
   src/input.c
   src/ini.c
+  src/ini_rewrite.c
+  src/fit_data.c
   src/table.c
   src/spring.c
   src/spring_gent.c
