@@ -98,7 +98,7 @@ struct vsc_fit {
   size_t n_points;
   long evals, failed;
   char fail_msg[384]; /* first failure of the current run */
-  double *scratch;    /* 4 n_points: the Jacobian's residuals, the cached one (eval_ctx) */
+  double *scratch;    /* n_points, for the Jacobian */
 };
 
 
@@ -482,18 +482,9 @@ static fit_param resolved_param(const vsc_fit *fit, int j) {
 
 /* ---- residuals ----------------------------------------------------------- */
 
-/* The Jacobian: forward differences from the residual at the position
- * while Levenberg-Marquardt iterates (GSL evaluates J only where it has
- * just evaluated the residuals: the cached ones), central differences for
- * the Jacobian the errors and the identifiability are computed from (the
- * truncation error ~h^2 there: docs/fit.md). */
 typedef struct eval_ctx {
   vsc_fit *fit;
-  int stop;    /* the callback asked to stop */
-  int central; /* 1: central differences */
-  int cached;  /* 1: fit->scratch + 3 n holds the residuals at cache_u */
-  int cache_rc;
-  double cache_u[VSC_FIT_MAX_PARAMS];
+  int stop; /* the callback asked to stop */
 } eval_ctx;
 
 /* Simulate dataset ds with the parameters p (physical); model[i] gets the
@@ -616,37 +607,12 @@ static int residuals(vsc_fit *fit, const double *u, double *r, vsc_error *err) {
   return VSC_OK;
 }
 
-/* The residuals at u, from the cache when they were the last computed
- * there (the start's check and GSL's first evaluation; J after f). */
-static int cached_residuals(eval_ctx *ec, const double *u, double *r, vsc_error *err) {
-  vsc_fit *fit = ec->fit;
-  const size_t n = fit->n_points;
-  const size_t pb = (size_t)fit->n_par * sizeof *u;
-  double *cache = fit->scratch + 3 * n;
-  if (ec->cached && memcmp(ec->cache_u, u, pb) == 0) {
-    if (r != cache) {
-      memcpy(r, cache, n * sizeof *r);
-    }
-    if (ec->cache_rc != VSC_OK) {
-      vsc_error_set(err, ec->cache_rc, "", "%s", fit->fail_msg);
-    }
-    return ec->cache_rc;
-  }
-  ec->cache_rc = residuals(fit, u, cache, err);
-  memcpy(ec->cache_u, u, pb);
-  ec->cached = 1;
-  if (r != cache) {
-    memcpy(r, cache, n * sizeof *r);
-  }
-  return ec->cache_rc;
-}
-
 static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
   eval_ctx *ec = params;
   vsc_error err;
   memset(&err, 0, sizeof err);
   /* A failure is a (bad) value, not an error: see FAIL_RESIDUAL. */
-  cached_residuals(ec, gsl_vector_const_ptr(x, 0), gsl_vector_ptr(f, 0), &err);
+  residuals(ec->fit, gsl_vector_const_ptr(x, 0), gsl_vector_ptr(f, 0), &err);
   return GSL_SUCCESS;
 }
 
@@ -659,15 +625,6 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
   double *rp = fit->scratch;
   double *rm = fit->scratch + n;
   vsc_error err;
-  /* forward differences: from the residuals at x (cached: GSL has just
-   * evaluated them), which cannot fail there */
-  double *rx = NULL;
-  if (!ec->central) {
-    rx = fit->scratch + 2 * n;
-    if (cached_residuals(ec, u, rx, &err) != VSC_OK) {
-      return GSL_EBADFUNC;
-    }
-  }
   for (int j = 0; j < fit->n_par; j++) {
     /* In log space without bounds u = ln p, whose size is the key's unit
      * (ln 4e-11 F/m = -24), not a scale: the step is fd_step itself, a
@@ -680,22 +637,6 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
     const double uj = u[j];
     u[j] = uj + h;
     const int okp = residuals(fit, u, rp, &err) == VSC_OK;
-    if (!ec->central) {
-      /* towards -h when +h cannot be simulated */
-      int okm = okp;
-      if (!okp) {
-        u[j] = uj - h;
-        okm = residuals(fit, u, rm, &err) == VSC_OK;
-      }
-      u[j] = uj;
-      if (!okm) {
-        return GSL_EBADFUNC;
-      }
-      for (size_t i = 0; i < n; i++) {
-        gsl_matrix_set(J, i, (size_t)j, okp ? (rp[i] - rx[i]) / h : (rx[i] - rm[i]) / h);
-      }
-      continue;
-    }
     u[j] = uj - h;
     const int okm = residuals(fit, u, rm, &err) == VSC_OK;
     u[j] = uj;
@@ -813,12 +754,7 @@ static int one_start(vsc_fit *fit, int start, const double *u0, gsl_multifit_nli
    * call succeeded (GSL evaluates J after accepting a step). */
   out->jac_ok = out->reason != VSC_FIT_FAILED;
   if (out->jac_ok) {
-    /* the iterations' J is a forward difference: the reported errors and
-     * the identifiability want the central one */
-    gsl_vector_const_view xu = gsl_vector_const_view_array(out->u, p);
-    ec->central = 1;
-    out->jac_ok = df_cb(&xu.vector, ec, out->J) == GSL_SUCCESS;
-    ec->central = 0;
+    gsl_matrix_memcpy(out->J, gsl_multifit_nlinear_jac(w));
   }
   return GSL_SUCCESS;
 }
@@ -1257,21 +1193,20 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   r->dof = (int)(n - p);
 
   free(fit->scratch);
-  fit->scratch = malloc(4 * n * sizeof *fit->scratch);
+  fit->scratch = malloc(3 * n * sizeof *fit->scratch);
   double u0[VSC_FIT_MAX_PARAMS];
   for (size_t j = 0; j < p; j++) {
     const fit_param fp = resolved_param(fit, (int)j);
     u0[j] = u_of_g(&fp, g_of_p(&fp, fp.p0));
   }
-  eval_ctx ec = {fit, 0, 0, 0, VSC_OK, {0}};
-  /* The starting point must simulate: otherwise say why, now (kept for
-   * GSL's first evaluation, there too). */
-  if (fit->scratch != NULL && (rc = cached_residuals(&ec, u0, fit->scratch, err)) != VSC_OK) {
+  /* The starting point must simulate: otherwise say why, now. */
+  if (fit->scratch != NULL && (rc = residuals(fit, u0, fit->scratch, err)) != VSC_OK) {
     char msg[sizeof err->message];
     snprintf(msg, sizeof msg, "%s", fit->fail_msg);
     return vsc_error_set(err, VSC_EINVAL, "", "the simulation fails at the starting values: %s", msg);
   }
 
+  eval_ctx ec = {fit, 0};
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = f_cb;
   fdf.df = df_cb;

@@ -949,7 +949,7 @@ typedef struct vsc_fit_params {
   int max_iterations;  /**< accepted LM iterations per start (default 100) */
   double xtol;         /**< small-step test of gsl_multifit_nlinear_test on the transformed parameters (default 1e-8) */
   double gtol;         /**< small-gradient test, ditto (default 1e-10; the residuals are strains, O(0.01-1)) */
-  double fd_step;      /**< finite-difference step of the Jacobian in the transformed parameter u, times max(1, |u|), or
+  double fd_step;      /**< central-difference step of the Jacobian in the transformed parameter u, times max(1, |u|), or
                             itself for a log-space parameter without bounds (u = ln p; default 1e-4) */
   int starts;          /**< number of starts (default 1): start 0 is the configured values, the others random (see start_spread) */
   double start_spread; /**< random starts: the transformed value g plus start_spread * N(0,1) (default 0.5: a factor e^0.5 in log space), or uniform inside two bounds */
