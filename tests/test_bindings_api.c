@@ -63,6 +63,10 @@ int main(void) {
   check_field("vsc_stats", "steps", offsetof(vsc_stats, steps), VSC_FIELD_LONG, sizeof(long));
   check_field("vsc_run_options", "compute_steady", offsetof(vsc_run_options, compute_steady), VSC_FIELD_INT,
               sizeof(int));
+  check_field("vsc_sweep_options", "compute_stability", offsetof(vsc_sweep_options, compute_stability),
+              VSC_FIELD_INT, sizeof(int));
+  check_field("vsc_run_options", "progress", offsetof(vsc_run_options, progress), VSC_FIELD_POINTER,
+              sizeof(void *));
   /* Optional outputs may be NULL. */
   CHECK(vsc_struct_field("vsc_cycle", "max_strain", NULL, NULL, NULL) == VSC_OK);
 

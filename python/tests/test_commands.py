@@ -159,16 +159,16 @@ def sweep_rows(path):
 
 
 @needs_cli
-@pytest.mark.parametrize("energy", [False, True])
-def test_sweep_equals_cli_csv(tmp_path, energy):
+@pytest.mark.parametrize("energy,stability", [(False, False), (True, False), (False, True)])
+def test_sweep_equals_cli_csv(tmp_path, energy, stability):
     path = example("paper-hydrogel.ini")
     out = tmp_path / "sweep.csv"
     args = ["sweep", path, "--vary", "voltage.peak=2000,3000", "--vary", "voltage.ramp=250:1000:3",
-            "--set", "voltage.cycles=3", "-o", out] + (["--energy"] if energy else [])
+            "--set", "voltage.cycles=3", "-o", out] + (["--energy"] if energy else []) + (["--stability"] if stability else [])
     cli(*args)
     want = sweep_rows(out)
     got = viscodea.sweep(path, vary={"voltage.peak": [2000, 3000], "voltage.ramp": "250:1000:3"},
-                         set={"voltage.cycles": 3}, energy=energy)
+                         set={"voltage.cycles": 3}, energy=energy, stability=stability)
     sc = viscodea._core.schema()
     column = {f.name: f.column for f in sc.group("sweep").fields}
     assert len(got) == len(want) == 6

@@ -17,6 +17,7 @@ from ._core import _DOUBLE, _INT, _LONG, _OK, _POINTER, Error, Record, Struct, c
 from .config import _INI_DATASETS, as_config, _text
 
 _FIELD_ENERGY = 4
+_FIELD_STABILITY = 32
 _ENOCONV = -5
 
 
@@ -353,12 +354,13 @@ def _progress_state(progress):
     return state, (_core.SWEEP_CALLBACK(cb) if progress is not None else None)
 
 
-def sweep(config, vary, set=None, jobs=1, energy=False, progress=None):
+def sweep(config, vary, set=None, jobs=1, energy=False, stability=False, progress=None):
     """Run the Cartesian product of vary's values (`viscodea sweep CONFIG
     --vary KEY=v1,v2,...`): vary is {key: values} (a list of numbers or
     names, or "start:stop:count" as the CLI takes it). jobs threads of the
     library's own; the rows do not depend on their number. energy: the
-    last cycle's energies (`--energy`). progress(done, total) is called
+    last cycle's energies (`--energy`). stability: each case's quasi-static
+    critical voltages and strains (`--stability`). progress(done, total) is called
     after each case (never concurrently, in a thread of the library: the
     GIL is taken for it); a true return value stops the sweep
     (StoppedError)."""
@@ -388,6 +390,7 @@ def sweep(config, vary, set=None, jobs=1, energy=False, progress=None):
         L.vsc_sweep_options_default(opt.ptr)
         opt["jobs"] = int(jobs)
         opt["compute_energy"] = 1 if energy else 0
+        opt["compute_stability"] = 1 if stability else 0
         state, cb = _progress_state(progress)
         if cb is not None:
             opt["progress"] = (_POINTER, ctypes.cast(cb, ctypes.c_void_p).value)
@@ -401,7 +404,7 @@ def sweep(config, vary, set=None, jobs=1, energy=False, progress=None):
         sc = _core.schema()
         idx = (ctypes.c_int * max(1, len(axes)))()
         out = []
-        skip = 0 if energy else _FIELD_ENERGY
+        skip = (0 if energy else _FIELD_ENERGY) | (0 if stability else _FIELD_STABILITY)
         fields = [f.name for f in sc.group("sweep").fields if not (f.flags & skip)]
         for k in range(n):
             L.vsc_sweep_case_indices(sw.value, k, idx)
