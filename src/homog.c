@@ -72,7 +72,8 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
   double s = 0.0;
   double s1 = 0.0;
   double s2 = 0.0;
-  if (vsc_spring_eval(&m->alpha, lam, &s, &s1, A2 ? &s2 : NULL) != 0) {
+  const double il = 1.0 / lam; /* every spring's 1/stretch from it (vsc_spring_eval_inv) */
+  if (vsc_spring_eval_inv(&m->alpha, lam, il, &s, &s1, A2 ? &s2 : NULL) != 0) {
     return -1;
   }
   double a0 = s - m->load_Pa * lam;
@@ -90,7 +91,7 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
       continue;
     }
     const double inv = 1.0 / x[0];
-    if (vsc_spring_eval(&m->beta[b], lam * inv, &s, &s1, A2 ? &s2 : NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->beta[b], lam * inv, x[0] * il, &s, &s1, A2 ? &s2 : NULL) != 0) {
       return -1;
     }
     a0 += s;
@@ -99,7 +100,7 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
   }
   if (m->w > 0.0) {
     const double inv = 1.0 / m->lp;
-    if (vsc_spring_eval(&m->gamma, lam * inv, &s, &s1, A2 ? &s2 : NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->gamma, lam * inv, m->lp * il, &s, &s1, A2 ? &s2 : NULL) != 0) {
       return -1;
     }
     a0 += m->w * s;
@@ -177,9 +178,9 @@ double vsc_homog_dissipation(const vsc_homog *m, double lam, const double *xi, c
       d += vsc_fl_dissipation(&m->flb[b], lam, xi + k, NULL, NULL);
       continue;
     }
-    /* xi_b' = xi_b sigma_b / eta_b: 2 sigma_b^2 / eta_b */
-    const double sigma = rate[k] * m->eta_Pa_s[b] / xi[k];
-    d += 2.0 * sigma * sigma / m->eta_Pa_s[b];
+    /* xi_b' = xi_b sigma_b / eta_b: 2 sigma_b^2 / eta_b = 2 eta_b (xi_b' / xi_b)^2 */
+    const double r = rate[k] / xi[k];
+    d += 2.0 * m->eta_Pa_s[b] * r * r;
   }
   return d;
 }

@@ -39,7 +39,9 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
   const vsc_homog *m = &hs->m;
   double s = 0.0;
   double s1 = 0.0;
-  if (vsc_spring_eval(&m->alpha, lam, &s, &s1, NULL) != 0) {
+  /* every spring's 1/stretch from 1/lambda: lambda_p / lambda, xi_b / lambda */
+  const double il = 1.0 / lam;
+  if (vsc_spring_eval_inv(&m->alpha, lam, il, &s, &s1, NULL) != 0) {
     return -1;
   }
   double a0 = s - m->load_Pa * lam;
@@ -58,7 +60,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
     }
     const double inv = 1.0 / xi[k];
     const double a = lam * inv;
-    if (vsc_spring_eval(&m->beta[b], a, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->beta[b], a, xi[k] * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += s;
@@ -70,7 +72,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
     }
   }
   if (m->w > 0.0) {
-    if (vsc_spring_eval(&m->gamma, lam * hs->inv_lp, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->gamma, lam * hs->inv_lp, m->lp * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += m->w * s;
@@ -580,12 +582,13 @@ static int r_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
          * (to first order, from the springs' derivatives already at
          * hand): the state's drift off (1') then reaches the dashpots and
          * the energy integrands only at second order. */
-        const double dl = -r / r_lam;
+        const double ir = 1.0 / r_lam;
+        const double dl = -r * ir;
         for (int k = 0; k < m->nv; k++) {
           rate[k] += drate[k] * dl;
         }
         lam += dl;
-        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) / r_lam;
+        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) * ir;
       } else {
         reduced = 0;
       }
