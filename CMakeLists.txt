@@ -40,6 +40,7 @@ set(VISCODEA_SOURCES
   src/equilibrium.c
   src/waveform.c
   src/system_homog.c
+  src/system_inertial.c
   src/circular.c
   src/system_circular.c
   src/integrator.c

@@ -61,6 +61,10 @@ void vsc_config_init(vsc_config *cfg) {
   cfg->voltage.hold_s = NAN;
   cfg->voltage.file[0] = '\0';
   cfg->voltage.period_s = NAN;
+  cfg->voltage.offset_V = NAN;
+  cfg->voltage.amplitude_V = NAN;
+  cfg->electrode_density_kg_per_m3 = NAN;
+  cfg->inertia.density_kg_per_m3 = NAN;
   cfg->solver.rtol = 1e-9;
   cfg->solver.atol = 1e-11;
   cfg->solver.max_steps = 5000000;
@@ -218,6 +222,8 @@ static const key_def key_table[] = {
     /* the alternative to tau (exactly one); 0 is unset, as in a zero-initialised branch */
     NUM("branch", "viscosity", K_DOUBLE, BR(viscosity_Pa_s), 0, INF, OPEN_LO, ZERO_UNSET, "dashpot viscosity, Pa s"),
     NUM("electrode", "thickness", K_DOUBLE, CFG(electrode_thickness_m), 0, INF, 0, 0, "m; 0 for a compliant electrode"),
+    NUM("electrode", "density", K_DOUBLE, CFG(electrode_density_kg_per_m3), 0, INF, OPEN_LO, 0,
+        "kg/m^3, of the electrode layers (with [inertia])"),
     ENUM("voltage", "waveform", CFG(voltage.waveform), waveforms),
     NUM("voltage", "peak", K_DOUBLE, CFG(voltage.peak_V), 0, INF, 0, 0, "V"),
     NUM("voltage", "ramp", K_DOUBLE, CFG(voltage.ramp_V_per_s), 0, INF, OPEN_LO, 0, "V/s"),
@@ -230,6 +236,9 @@ static const key_def key_table[] = {
     NUM("voltage", "hold", K_DOUBLE, CFG(voltage.hold_s), 0, INF, 0, 0, "s"),
     NUM("voltage", "file", K_STRING, CFG(voltage.file), 0, VSC_PATH_MAX, 0, 0, NULL),
     NUM("voltage", "period", K_DOUBLE, CFG(voltage.period_s), 0, INF, OPEN_LO, 0, "s"),
+    /* sine, the bias-plus-signal form: V = offset + amplitude sin(2 pi f t) */
+    NUM("voltage", "offset", K_DOUBLE, CFG(voltage.offset_V), -INF, INF, 0, 0, "V, the bias of a sine"),
+    NUM("voltage", "amplitude", K_DOUBLE, CFG(voltage.amplitude_V), 0, INF, 0, 0, "V, the signal of a sine"),
     ENUM("solver", "method", CFG(solver.method), methods),
     NUM("solver", "rtol", K_DOUBLE, CFG(solver.rtol), 1e-14, 1e-2, 0, 0, NULL),
     NUM("solver", "atol", K_DOUBLE, CFG(solver.atol), 0, 1e-2, OPEN_LO, 0, "stretch"),
@@ -242,6 +251,9 @@ static const key_def key_table[] = {
     /* 0: the model's default mesh */
     NUM("geometry", "elements", K_INT, CFG(geometry.elements), 2, 100000, 0, ZERO_UNSET, NULL),
     NUM("circuit", "resistance", K_DOUBLE, CFG(circuit.resistance_ohm), 0, INF, 0, 0, "ohm"),
+    /* absent: the quasi-static model, unchanged */
+    NUM("inertia", "density", K_DOUBLE, CFG(inertia.density_kg_per_m3), 0, INF, OPEN_LO, 0,
+        "kg/m^3, of the elastomer (VHB about 960)"),
 };
 #define N_KEYS (sizeof key_table / sizeof key_table[0])
 
@@ -317,7 +329,7 @@ static int spring_section(const char *table_section, size_t *offset) {
 }
 
 static const char *const section_names[] = {"elastomer", "equilibrium", "branch.NAME", "electrode", "voltage",
-                                            "solver",    "geometry",    "circuit",     NULL};
+                                            "solver",    "geometry",    "circuit",     "inertia",   NULL};
 #define N_SECTIONS (sizeof section_names / sizeof section_names[0] - 1)
 
 static void join(const char *const *words, size_t n_words, char *buf, size_t n) {
@@ -948,7 +960,7 @@ static int check_rows(const char *table_section, const char *prefix, const void 
 
 static int check_ranges(const vsc_config *cfg, vsc_error *err) {
   static const char *const plain[] = {"elastomer", "equilibrium", "electrode", "voltage",
-                                      "solver",    "geometry",    "circuit"};
+                                      "solver",    "geometry",    "circuit",     "inertia"};
   for (size_t i = 0; i < sizeof plain / sizeof plain[0]; i++) {
     const int rc = check_rows(plain[i], plain[i], cfg, err);
     if (rc != VSC_OK) {
@@ -1151,13 +1163,38 @@ static int need_cycles(const vsc_voltage_params *v, vsc_error *err) {
   return VSC_OK;
 }
 
+int vsc_config_inertial(const vsc_config *cfg) { return !isnan(cfg->inertia.density_kg_per_m3); }
+
+int vsc_voltage_biased(const vsc_voltage_params *v) {
+  return v->waveform == VSC_WAVE_SINE && (!isnan(v->amplitude_V) || !isnan(v->offset_V));
+}
+
+/* A sine is given in one of two forms: peak (with bipolar), or offset and
+ * amplitude. Mixing them is refused: which one was meant is not clear. */
+static int check_sine_form(const vsc_voltage_params *v, vsc_error *err) {
+  if (!vsc_voltage_biased(v)) {
+    return VSC_OK;
+  }
+  const char *key = !isnan(v->amplitude_V) ? "voltage.amplitude" : "voltage.offset";
+  if (!isnan(v->peak_V) || v->bipolar) {
+    return vsc_error_set(err, VSC_EINVAL, key,
+                         "%s: a sine is given either by peak (and bipolar) or by offset and amplitude "
+                         "(V = offset + amplitude sin 2 pi f t), not both: remove voltage.%s",
+                         key, !isnan(v->peak_V) ? "peak" : "bipolar");
+  }
+  return need(v->amplitude_V, "voltage.amplitude", err);
+}
+
 /* Keys a waveform needs (their ranges are checked with every key's); keys
  * it does not use are not required, so that --set voltage.waveform=...
  * works on any preset. The csv trace itself is read (and checked line by
  * line) by vsc_run(). */
 static int check_voltage(const vsc_voltage_params *v, vsc_error *err) {
   int rc = VSC_OK;
-  if (v->waveform != VSC_WAVE_CSV && (rc = need(v->peak_V, "voltage.peak", err)) != VSC_OK) {
+  if (v->waveform == VSC_WAVE_SINE && (rc = check_sine_form(v, err)) != VSC_OK) {
+    return rc;
+  }
+  if (v->waveform != VSC_WAVE_CSV && !vsc_voltage_biased(v) && (rc = need(v->peak_V, "voltage.peak", err)) != VSC_OK) {
     return rc;
   }
   switch (v->waveform) {
@@ -1246,6 +1283,21 @@ int vsc_config_validate(const vsc_config *cfg, vsc_error *err) {
       return vsc_error_set(err, VSC_EINVAL, "geometry.ring_radius",
                            "geometry.ring_radius = %g: must be > geometry.electrode_radius = %g (m)",
                            cfg->geometry.ring_radius_m, cfg->geometry.electrode_radius_m);
+    }
+  }
+  if (!isnan(cfg->inertia.density_kg_per_m3)) {
+    /* the kinetic energy of the disc needs its radius (homogeneous: of the
+     * electroded disc; circular: the mesh has it), and the electrode layers
+     * move with the elastomer */
+    if (isnan(cfg->geometry.electrode_radius_m)) {
+      return vsc_error_set(err, VSC_EMISSING, "geometry.electrode_radius",
+                           "missing required key geometry.electrode_radius: [inertia] needs the radius of the "
+                           "electroded disc for its kinetic energy (m, prestretched state)");
+    }
+    if (cfg->electrode_thickness_m > 0.0 && isnan(cfg->electrode_density_kg_per_m3)) {
+      return vsc_error_set(err, VSC_EMISSING, "electrode.density",
+                           "missing required key electrode.density: with [inertia] a solid electrode layer "
+                           "(electrode.thickness > 0) moves with the elastomer (kg/m^3)");
     }
   }
   if (cfg->circuit.resistance_ohm > 0.0 && isnan(cfg->geometry.electrode_radius_m)) {

@@ -29,7 +29,9 @@
 enum { EV_TERMINAL = VSC_EVENT_ROLE_STOP, EV_REPORT = VSC_EVENT_ROLE_REPORT, EV_SWITCH = VSC_EVENT_ROLE_RESTART };
 static const int default_role[VSC_MAX_EVENTS] = {
     [VSC_EVENT_MARGIN] = EV_TERMINAL, [VSC_EVENT_DSTRAIN] = EV_REPORT, [VSC_EVENT_DFILM] = EV_REPORT,
-    [VSC_EVENT_WRINKLE] = EV_TERMINAL, [VSC_EVENT_SWITCH] = EV_SWITCH};
+    [VSC_EVENT_WRINKLE] = EV_TERMINAL, [VSC_EVENT_SWITCH] = EV_SWITCH, [VSC_EVENT_RUNAWAY] = EV_TERMINAL};
+/* reported events of one step: each event at most once, and a minimum */
+#define MAX_REPORTS (VSC_MAX_EVENTS + 1)
 
 struct vsc_driver {
   const vsc_system *sys;
@@ -386,8 +388,9 @@ static int instability(vsc_driver *d, vsc_tracker *tr, int ev, double t, double 
   return VSC_INSTABILITY;
 }
 
-/* Outputs and reported events inside (ta, t_end], in time order. */
-static int report(vsc_driver *d, vsc_tracker *tr, const double *t_ev, int n_ev, double t_end, vsc_error *err) {
+/* Outputs and reported events (e_ev: which) inside (ta, t_end], in time order. */
+static int report(vsc_driver *d, vsc_tracker *tr, const double *t_ev, const int *e_ev, int n_ev, double t_end,
+                  vsc_error *err) {
   int i = 0;
   for (;;) {
     const double te = i < n_ev ? t_ev[i] : INFINITY;
@@ -404,7 +407,7 @@ static int report(vsc_driver *d, vsc_tracker *tr, const double *t_ev, int n_ev, 
     if (to <= te) {
       rc = vsc_tracker_output(tr, d->piece, t, d->ybuf + d->off, err);
     } else {
-      rc = vsc_tracker_event(tr, d->piece, t, d->ybuf + d->off, err);
+      rc = vsc_tracker_event(tr, d->piece, e_ev[i], t, d->ybuf + d->off, err);
       i++;
     }
     warm_restore(d);
@@ -414,12 +417,16 @@ static int report(vsc_driver *d, vsc_tracker *tr, const double *t_ev, int n_ev, 
   }
 }
 
-static void sort_times(double *t, int n) {
+/* Sort the times t (and their events e alike). */
+static void sort_times(double *t, int *e, int n) {
   for (int i = 1; i < n; i++) {
     for (int j = i; j > 0 && t[j] < t[j - 1]; j--) {
       const double x = t[j];
       t[j] = t[j - 1];
       t[j - 1] = x;
+      const int k = e[j];
+      e[j] = e[j - 1];
+      e[j - 1] = k;
     }
   }
 }
@@ -431,16 +438,21 @@ static void sort_times(double *t, int n) {
  * event (a failed equilibrium solve past a fold reports the other
  * functions as +1): the functions are evaluated again just before the
  * stop, and what changed sign before it is located there. */
-static int find_events(vsc_driver *d, int report, double ta, double tb, const double *ga, const double *gb,
-                       double *t_stop, double *t_before, int *ev_stop, double *t_rep, int *n_rep, vsc_error *err) {
+static int find_events(vsc_driver *d, const vsc_tracker *tr, double ta, double tb, const double *ga,
+                       const double *gb, double *t_stop, double *t_before, int *ev_stop, double *t_rep, int *e_rep,
+                       int *n_rep, vsc_error *err) {
   int located[VSC_MAX_EVENTS] = {0};
   double g_mid[VSC_MAX_EVENTS];
   double t_hi = tb;
   const double *g_hi = gb;
+  const int report = tr != NULL;
+  /* the minima (the strain rate rising through 0) when the tracker wants them */
+  const int minima = tr != NULL && tr->track_minima;
   for (int pass = 0; pass <= d->n_ev; pass++) {
     int found = 0;
     for (int e = 0; e < d->n_ev; e++) {
-      if (located[e] || !(ga[e] > 0.0 && g_hi[e] <= 0.0) || (d->role[e] == EV_REPORT && !report)) {
+      const int rising = minima && e == VSC_EVENT_DSTRAIN && ga[e] < 0.0 && g_hi[e] >= 0.0;
+      if (located[e] || (!(ga[e] > 0.0 && g_hi[e] <= 0.0) && !rising) || (d->role[e] == EV_REPORT && !report)) {
         continue;
       }
       double t_root = t_hi;
@@ -452,6 +464,7 @@ static int find_events(vsc_driver *d, int report, double ta, double tb, const do
       located[e] = 1;
       found = 1;
       if (d->role[e] == EV_REPORT) {
+        e_rep[*n_rep] = rising ? VSC_TRACK_MINIMUM : e;
         t_rep[(*n_rep)++] = t_root;
       } else if (t_root < *t_stop) {
         *t_stop = t_root;
@@ -496,17 +509,18 @@ static int one_step(vsc_driver *d, vsc_tracker *tr, double t1, double *y, double
   double t_stop = INFINITY;
   double t_stop_before = ta;
   int ev_stop = -1;
-  double t_rep[VSC_MAX_EVENTS];
+  double t_rep[MAX_REPORTS];
+  int e_rep[MAX_REPORTS];
   int n_rep = 0;
-  if ((rc = find_events(d, tr != NULL, ta, tb, ga, gb, &t_stop, &t_stop_before, &ev_stop, t_rep, &n_rep, err)) !=
+  if ((rc = find_events(d, tr, ta, tb, ga, gb, &t_stop, &t_stop_before, &ev_stop, t_rep, e_rep, &n_rep, err)) !=
       VSC_OK) {
     return rc;
   }
-  sort_times(t_rep, n_rep);
+  sort_times(t_rep, e_rep, n_rep);
   while (n_rep > 0 && t_rep[n_rep - 1] > t_stop) {
     n_rep--;
   }
-  if (tr != NULL && (rc = report(d, tr, t_rep, n_rep, ev_stop >= 0 ? t_stop : tb, err)) != VSC_OK) {
+  if (tr != NULL && (rc = report(d, tr, t_rep, e_rep, n_rep, ev_stop >= 0 ? t_stop : tb, err)) != VSC_OK) {
     return rc;
   }
   if (ev_stop >= 0 && d->role[ev_stop] == EV_TERMINAL) {

@@ -104,3 +104,24 @@ double vsc_homog_strain(const vsc_homog *m, double lam) {
   const double r = lam / m->lp;
   return r * r - 1.0;
 }
+
+double vsc_homog_free_energy(const vsc_homog *m, double lam, const double *xi, double film_V) {
+  double f = vsc_spring_energy(&m->alpha, lam);
+  for (int b = 0; b < m->nb; b++) {
+    f += vsc_spring_energy(&m->beta[b], lam / xi[b]);
+  }
+  if (m->w > 0.0) {
+    f += m->w * vsc_spring_energy(&m->gamma, lam / m->lp);
+  }
+  const double l2 = lam * lam;
+  return f + 0.5 * m->c_F_per_m3 * film_V * film_V * l2 * l2;
+}
+
+double vsc_homog_dissipation(const vsc_homog *m, const double *xi, const double *rate) {
+  double d = 0.0;
+  for (int b = 0; b < m->nb; b++) {
+    const double sigma = rate[b] * m->eta_Pa_s[b] / xi[b];
+    d += 2.0 * sigma * sigma / m->eta_Pa_s[b];
+  }
+  return d;
+}

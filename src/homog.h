@@ -50,6 +50,16 @@ int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi,
                        double *rate, double *dF_dlam, double *dF_dxi,
                        double *dR_dxi);
 
+/* Stored free energy per unit reference volume, J/m^3, at stretch lambda,
+ * dashpot stretches xi and film voltage V_f: the springs, the electrode
+ * weighted by w, and the electrostatic energy q V_f / 2 = c V_f^2 lambda^4 / 2
+ * (docs/energy.md). */
+double vsc_homog_free_energy(const vsc_homog *m, double lam, const double *xi, double film_V);
+
+/* Viscous dissipation rate sum_b 2 sigma_b^2 / eta_b (W/m^3) from the
+ * dashpot rates xi_b' = xi_b sigma_b / eta_b. */
+double vsc_homog_dissipation(const vsc_homog *m, const double *xi, const double *rate);
+
 /* Areal strain (lambda/lambda_p)^2 - 1. */
 double vsc_homog_strain(const vsc_homog *m, double lam);
 

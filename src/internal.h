@@ -12,4 +12,11 @@ void vsc_gsl_quiet_once(void);
  * not an integer), whether or not a configuration holds it. config.c. */
 int vsc_config_key_is_real(const char *dotted_key);
 
+/* 1 when a sine is given in its bias-plus-signal form (voltage.offset or
+ * voltage.amplitude set): V = offset + amplitude sin(2 pi f t). config.c. */
+int vsc_voltage_biased(const vsc_voltage_params *v);
+
+/* 1 when the configuration has inertia ([inertia] density set). config.c. */
+int vsc_config_inertial(const vsc_config *cfg);
+
 #endif

@@ -21,6 +21,9 @@ struct vsc_result {
   double *prof_data;
   size_t n_prof, prof_rows, prof_cols;
   char (*prof_names)[VSC_NAME_MAX + 16];
+  /* snap-throughs of an inertial model, in time order */
+  vsc_snap_through *snaps;
+  size_t n_snaps;
 };
 
 #endif

@@ -8,12 +8,11 @@
 #include <string.h>
 
 #include "driver.h"
-#include "tracker.h"
 #include "internal.h"
+#include "model.h"
 #include "result.h"
 #include "steady.h"
-#include "system_circular.h"
-#include "system_homog.h"
+#include "tracker.h"
 #include "viscodea/viscodea.h"
 #include "waveform.h"
 
@@ -98,7 +97,7 @@ static int check_samples(const vsc_run_options *o, double t_end_s, vsc_error *er
 #define STIFF_RC_FRACTION 0.0002
 #define STIFF_TAU_FRACTION_CIRCULAR 0.001
 
-static vsc_integ_kind choose_integrator(const vsc_config *cfg, const vsc_waveform *wf) {
+vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *wf) {
   switch (cfg->solver.method) {
   case VSC_METHOD_EXPLICIT:
     return VSC_INTEG_RK8PD;
@@ -136,6 +135,30 @@ static vsc_integ_kind choose_integrator(const vsc_config *cfg, const vsc_wavefor
 static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wf,
                       const vsc_system *sys, vsc_integ_kind kind, vsc_result **out, vsc_error *err);
 
+int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf, int energy, vsc_error *err) {
+  memset(m, 0, sizeof *m);
+  m->kind = vsc_model_integrator(cfg, wf);
+  int rc = VSC_OK;
+  if (vsc_config_inertial(cfg) && cfg->geometry.shape == VSC_SHAPE_HOMOGENEOUS) {
+    /* one formulation for both integrators: lambda and its rate are states */
+    double dv = 0.0;
+    const double v0 = vsc_waveform_n_pieces(wf) > 0 ? vsc_waveform_eval(wf, 0, 0.0, &dv) : 0.0;
+    vsc_inertial_system(&m->is, cfg, energy, v0, &m->sys);
+  } else if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    /* the explicit method integrates the index-reduced formulation */
+    rc = m->kind == VSC_INTEG_RK8PD ? vsc_circ_system_reduced(&m->cs, cfg, energy, &m->sys, err)
+                                    : vsc_circ_system(&m->cs, cfg, energy, &m->sys, err);
+  } else if (m->kind == VSC_INTEG_RK8PD) {
+    /* the explicit method integrates the index-reduced formulation */
+    vsc_homog_system_reduced(&m->hs, cfg, energy, &m->sys);
+  } else {
+    vsc_homog_system(&m->hs, cfg, energy, &m->sys);
+  }
+  return rc;
+}
+
+void vsc_model_free(vsc_model *m) { vsc_circ_system_free(&m->cs); }
+
 int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err) {
   vsc_error local;
   if (err == NULL) {
@@ -169,27 +192,12 @@ int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out,
     vsc_waveform_free(&wf);
     return rc;
   }
-  const vsc_integ_kind kind = choose_integrator(cfg, &wf);
-  const int energy = o.compute_energy != 0;
-  vsc_homog_sys hs;
-  vsc_circ_sys cs;
-  vsc_system sys;
-  memset(&cs, 0, sizeof cs);
-  memset(&sys, 0, sizeof sys);
-  if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
-    /* the explicit method integrates the index-reduced formulation */
-    rc = kind == VSC_INTEG_RK8PD ? vsc_circ_system_reduced(&cs, cfg, energy, &sys, err)
-                                 : vsc_circ_system(&cs, cfg, energy, &sys, err);
-  } else if (kind == VSC_INTEG_RK8PD) {
-    /* the explicit method integrates the index-reduced formulation */
-    vsc_homog_system_reduced(&hs, cfg, energy, &sys);
-  } else {
-    vsc_homog_system(&hs, cfg, energy, &sys);
-  }
+  vsc_model model;
+  rc = vsc_model_build(&model, cfg, &wf, o.compute_energy != 0, err);
   if (rc == VSC_OK) {
-    rc = run_system(cfg, &o, &wf, &sys, kind, out, err);
+    rc = run_system(cfg, &o, &wf, &model.sys, model.kind, out, err);
   }
-  vsc_circ_system_free(&cs);
+  vsc_model_free(&model);
   vsc_waveform_free(&wf);
   return rc;
 }
@@ -284,7 +292,14 @@ void vsc_result_free(vsc_result *res) {
   free(res->prof);
   free(res->prof_data);
   free(res->prof_names);
+  free(res->snaps);
   free(res);
+}
+
+size_t vsc_result_n_snap_throughs(const vsc_result *res) { return res ? res->n_snaps : 0; }
+
+const vsc_snap_through *vsc_result_snap_through(const vsc_result *res, size_t i) {
+  return (res && i < res->n_snaps) ? &res->snaps[i] : NULL;
 }
 
 int vsc_result_n_cycles(const vsc_result *res) { return res ? res->n_cycles : 0; }

@@ -41,15 +41,18 @@ enum {
   VSC_EVENT_WRINKLE = 3, /* smallest principal nominal stress (scaled): crosses 0 when the membrane slackens */
   VSC_EVENT_SWITCH = 4,  /* crosses 0 when the system must change its formulation (ops->restart):
                             the index-reduced model near a fold */
-  VSC_MAX_EVENTS = 5
+  VSC_EVENT_RUNAWAY = 5, /* an inertial model: crosses 0 when the motion is unbounded (the stretch passes
+                            the runaway bound, docs/dynamics.md); the run stops */
+  VSC_MAX_EVENTS = 6
 };
 
 /* What the driver does when an event function crosses zero (falling):
  * stop the run (an instability), report it to the tracker (a maximum), or
  * restart the integration after ops->restart. VSC_EVENT_ROLE_DEFAULT:
- * stop for the margin and wrinkling, report for the maxima, restart for
- * the switch. A system overrides it in vsc_system.event_role (an inertial
- * model, whose fold is a snap-through and not an end, reports its margin). */
+ * stop for the margin, wrinkling and a runaway, report for the maxima,
+ * restart for the switch. A system overrides it in vsc_system.event_role
+ * (an inertial model, whose fold is a snap-through and not an end, reports
+ * its margin: the tracker records it as a snap-through). */
 enum {
   VSC_EVENT_ROLE_DEFAULT = 0,
   VSC_EVENT_ROLE_STOP = 1,
@@ -61,14 +64,16 @@ enum {
 typedef struct vsc_event_site {
   double radius_m;          /* prestretched-frame radius, m (NaN when not applicable) */
   double deformed_radius_m; /* current radius, m (NaN when not applicable) */
-  int direction;            /* wrinkling: 1 radial, 2 hoop */
+  int direction;            /* wrinkling: 1 radial, 2 hoop; a snap-through: +1 outward (the stretch growing),
+                               -1 inward */
   int genuine;              /* pull-in: 1 when the equilibrium was lost at a vanishing Hessian
                                margin (a fold), 0 when the solve failed for another reason */
 } vsc_event_site;
 
-/* Largest small state: lambda, the branches, a charge, and quadratures. */
+/* Largest small state: lambda (and its rate, with inertia), the branches,
+ * a charge, and quadratures. */
 #define VSC_MAX_QUAD 4
-#define VSC_MAX_STATES (VSC_MAX_BRANCHES + 2 + VSC_MAX_QUAD)
+#define VSC_MAX_STATES (VSC_MAX_BRANCHES + 3 + VSC_MAX_QUAD)
 
 typedef struct vsc_system_ops {
   /* Initial state (quadratures 0). */

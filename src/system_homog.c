@@ -156,15 +156,9 @@ static int h_initial(void *ctx, double *y) {
   return 0;
 }
 
-/* Viscous dissipation rate sum_b 2 sigma_b^2 / eta_b (W/m^3) from the rates
- * xi_b' = xi_b sigma_b / eta_b. */
+/* Viscous dissipation rate (homog.c). */
 static double dissipation(const vsc_homog *m, const double *xi, const double *rate) {
-  double d = 0.0;
-  for (int b = 0; b < m->nb; b++) {
-    const double sigma = rate[b] * m->eta_Pa_s[b] / xi[b];
-    d += 2.0 * sigma * sigma / m->eta_Pa_s[b];
-  }
-  return d;
+  return vsc_homog_dissipation(m, xi, rate);
 }
 
 static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt,
@@ -448,17 +442,7 @@ static int h_history_row(void *ctx, double voltage_V, const double *y,
  * hydrogel weighted by w = H2 lambda_p^2 / H0, and the electrostatic
  * energy q V_f / 2 = c V_f^2 lambda^4 / 2. */
 static double free_energy(const vsc_homog_sys *hs, double voltage_V, double lam, const double *y) {
-  const vsc_homog *m = &hs->m;
-  double f = vsc_spring_energy(&m->alpha, lam);
-  for (int b = 0; b < m->nb; b++) {
-    f += vsc_spring_energy(&m->beta[b], lam / y[hs->ix + b]);
-  }
-  if (m->w > 0.0) {
-    f += m->w * vsc_spring_energy(&m->gamma, lam / m->lp);
-  }
-  const double vf = film_voltage(hs, voltage_V, lam, y);
-  const double l2 = lam * lam;
-  return f + 0.5 * m->c_F_per_m3 * vf * vf * l2 * l2;
+  return vsc_homog_free_energy(&hs->m, lam, y + hs->ix, film_voltage(hs, voltage_V, lam, y));
 }
 
 static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,

@@ -164,6 +164,10 @@ static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int 
   if (t->sys->ops->observe(t->sys->ctx, v, y, stretch, strain, &film) != 0) {
     return fail(err, VSC_ENOEQUIL, "equilibrium solve failed");
   }
+  if (reset || *strain < t->min_strain) {
+    t->min_strain = *strain;
+    t->min_time_s = time_s;
+  }
   if (reset || *strain > t->max_strain) {
     t->max_strain = *strain;
     t->max_time_s = time_s;
@@ -234,10 +238,46 @@ int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vs
   return rc;
 }
 
-int vsc_tracker_event(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err) {
+/* A snap-through at time_s (the stretch entering the softening region of
+ * an inertial model): into the result's list. */
+static int push_snap(vsc_tracker *t, int k, double time_s, const double *y, double stretch, double strain,
+                     vsc_error *err) {
+  t->n_snaps++;
+  vsc_result *r = t->res;
+  if (r == NULL) {
+    return VSC_OK;
+  }
+  if (r->n_snaps == t->cap_snaps) {
+    const size_t cap = t->cap_snaps ? 2 * t->cap_snaps : 16;
+    vsc_snap_through *s = realloc(r->snaps, cap * sizeof *s);
+    if (s == NULL) {
+      return fail(err, VSC_ENOMEM, "out of memory recording snap-throughs");
+    }
+    r->snaps = s;
+    t->cap_snaps = cap;
+  }
+  vsc_event_site site = {NAN, NAN, 0, 1};
+  const double v = volts(t, k, time_s);
+  if (t->sys->ops->locate != NULL && t->sys->ops->locate(t->sys->ctx, VSC_EVENT_MARGIN, v, y, &site) != 0) {
+    return fail(err, VSC_ENOEQUIL, "evaluation failed locating a snap-through");
+  }
+  vsc_snap_through *s = &r->snaps[r->n_snaps++];
+  s->time_s = time_s;
+  s->voltage_V = v;
+  s->stretch = stretch;
+  s->strain = strain;
+  s->cycle = vsc_waveform_piece(t->wf, k).cycle + 1;
+  s->direction = site.direction;
+  return VSC_OK;
+}
+
+int vsc_tracker_event(vsc_tracker *t, int k, int event, double time_s, const double *y, vsc_error *err) {
   double stretch = 0.0;
   double strain = 0.0;
   int rc = candidate(t, k, time_s, y, 0, &stretch, &strain, err);
+  if (rc == VSC_OK && event == VSC_EVENT_MARGIN) {
+    rc = push_snap(t, k, time_s, y, stretch, strain, err);
+  }
   if (rc == VSC_OK && t->res) {
     rc = push_history(t, k, time_s, y, err);
   }
@@ -269,7 +309,9 @@ int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, con
   in->stretch = stretch;
   in->strain = strain;
   in->cycle = vsc_waveform_piece(t->wf, k).cycle + 1;
-  in->kind = event == VSC_EVENT_MARGIN ? VSC_INSTAB_PULL_IN : VSC_INSTAB_WRINKLING;
+  in->kind = event == VSC_EVENT_MARGIN    ? VSC_INSTAB_PULL_IN
+             : event == VSC_EVENT_RUNAWAY ? VSC_INSTAB_RUNAWAY
+                                          : VSC_INSTAB_WRINKLING;
   in->radius_m = site->radius_m;
   in->deformed_radius_m = site->deformed_radius_m;
   in->direction = event == VSC_EVENT_WRINKLE ? site->direction : 0;

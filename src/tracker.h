@@ -14,6 +14,11 @@
 #include "system.h"
 #include "waveform.h"
 
+/* The event code vsc_tracker_event() receives for a located strain
+ * minimum (the strain rate rising through zero), which the driver looks
+ * for only when the tracker asks (track_minima). */
+#define VSC_TRACK_MINIMUM (-1)
+
 typedef struct vsc_tracker {
   const vsc_system *sys;
   const vsc_waveform *wf;
@@ -33,8 +38,12 @@ typedef struct vsc_tracker {
   /* requested sample times (borrowed), next one i_samp */
   const double *samp_t;
   size_t n_samp, i_samp;
-  /* the current cycle: running maximum, its start, its quadratures */
+  int track_minima; /* 1: the driver locates the strain minima too (0 by the init functions) */
+  /* the current cycle: running maximum (and minimum), its start, its quadratures */
   double max_strain, max_time_s, max_stretch, max_v;
+  double min_strain, min_time_s; /* the running minimum: exact at located minima when track_minima */
+  long n_snaps;      /* snap-throughs recorded so far (also in one-cycle mode) */
+  size_t cap_snaps;
   double film_max_V;
   double *max_prof;  /* profile at the running maximum */
   double v0, lam0;
@@ -61,8 +70,10 @@ int vsc_tracker_piece_start(vsc_tracker *t, int k, int first, const double *y, v
 double vsc_tracker_next_time(const vsc_tracker *t);
 /* The state at that time: every output due then is taken. */
 int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err);
-/* A located strain or film-voltage maximum. */
-int vsc_tracker_event(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err);
+/* A located reported event (VSC_EVENT_*, or VSC_TRACK_MINIMUM): a strain
+ * or film-voltage maximum, a strain minimum, or, for VSC_EVENT_MARGIN
+ * (reported by an inertial model), a snap-through, which is recorded. */
+int vsc_tracker_event(vsc_tracker *t, int k, int event, double time_s, const double *y, vsc_error *err);
 /* A terminal event (pull-in or wrinkling) at time_s: the run ends. */
 int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, const double *y,
                             const vsc_event_site *site, vsc_error *err);

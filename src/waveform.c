@@ -2,6 +2,7 @@
 #include "waveform.h"
 
 #include "input.h"
+#include "internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -209,6 +210,23 @@ int vsc_waveform_init(vsc_waveform *w, const vsc_voltage_params *p, vsc_error *e
     w->n_seg = 2;
     break;
   case VSC_WAVE_SINE:
+    if (vsc_voltage_biased(p)) {
+      /* offset + amplitude sin: extrema at T/4 and 3T/4, as the bipolar sine */
+      const double off = isnan(p->offset_V) ? 0.0 : p->offset_V;
+      if (!(p->frequency_Hz > 0.0) || !(p->amplitude_V >= 0.0) || !isfinite(p->amplitude_V) || !isfinite(off) ||
+          p->cycles < 1) {
+        return bad(err, "voltage", "sine waveform needs amplitude >= 0 V, a finite offset, frequency > 0 Hz, cycles >= 1");
+      }
+      w->period_s = 1.0 / p->frequency_Hz;
+      w->amp_V = p->amplitude_V;
+      w->off_V = off;
+      w->omega_rad_per_s = TWO_PI * p->frequency_Hz;
+      trig(&w->seg[0], 0.0, 0.25 * w->period_s, VSC_SEG_BIASED);
+      trig(&w->seg[1], 0.25 * w->period_s, 0.75 * w->period_s, VSC_SEG_BIASED);
+      trig(&w->seg[2], 0.75 * w->period_s, w->period_s, VSC_SEG_BIASED);
+      w->n_seg = 3;
+      break;
+    }
     if (!(p->frequency_Hz > 0.0) || !(peak >= 0.0) || p->cycles < 1) {
       return bad(err, "voltage", "sine waveform needs peak >= 0 V, frequency > 0 Hz, cycles >= 1");
     }
@@ -380,6 +398,7 @@ void vsc_waveform_formula(const vsc_waveform *w, int k, vsc_formula *f) {
   f->slope_V_per_s = s->slope_V_per_s;
   f->amp_V = w->amp_V;
   f->omega_rad_per_s = w->omega_rad_per_s;
+  f->off_V = w->off_V;
 }
 
 double vsc_waveform_eval(const vsc_waveform *w, int k, double t_s, double *dvdt_V_per_s) {

@@ -21,7 +21,8 @@
 typedef enum vsc_seg_kind {
   VSC_SEG_LINEAR = 0, /* V = v0 + slope (tau - t0) */
   VSC_SEG_COSINE = 1, /* V = amp (1 - cos(omega tau)) / 2 */
-  VSC_SEG_SINE = 2    /* V = amp sin(omega tau) */
+  VSC_SEG_SINE = 2,   /* V = amp sin(omega tau) */
+  VSC_SEG_BIASED = 3  /* V = off + amp sin(omega tau): the sine's bias-plus-signal form */
 } vsc_seg_kind;
 
 /* A stored piece. For a periodic waveform tau and the times are relative to
@@ -47,6 +48,7 @@ typedef struct vsc_waveform {
   int fixed_first[2];
   double amp_V;            /* sine amplitude */
   double omega_rad_per_s;  /* sine angular frequency */
+  double off_V;            /* sine, bias-plus-signal form: the bias */
 } vsc_waveform;
 
 typedef struct vsc_piece {
@@ -98,6 +100,7 @@ typedef struct vsc_formula {
   double t0_s;          /* linear: start of the stored segment */
   double v0_V, slope_V_per_s;
   double amp_V, omega_rad_per_s;
+  double off_V; /* VSC_SEG_BIASED */
 } vsc_formula;
 
 void vsc_waveform_formula(const vsc_waveform *w, int k, vsc_formula *f);
@@ -114,6 +117,11 @@ static inline double vsc_formula_eval(const vsc_formula *f, double t_s, double *
     const double ph = f->omega_rad_per_s * tau;
     *dvdt_V_per_s = f->amp_V * f->omega_rad_per_s * cos(ph);
     return f->amp_V * sin(ph);
+  }
+  case VSC_SEG_BIASED: {
+    const double ph = f->omega_rad_per_s * tau;
+    *dvdt_V_per_s = f->amp_V * f->omega_rad_per_s * cos(ph);
+    return f->off_V + f->amp_V * sin(ph);
   }
   case VSC_SEG_LINEAR:
     break;

@@ -201,7 +201,8 @@ VSC_API double vsc_branch_tau_s(const vsc_branch *branch);
 /** Voltage waveforms of [voltage] waveform = NAME. */
 typedef enum vsc_waveform_kind {
   VSC_WAVE_TRIANGLE = 0,  /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
-  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar */
+  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar, or
+                               offset + amplitude sin 2 pi f t (the bias-plus-signal form) */
   VSC_WAVE_TRAPEZOID = 2, /**< ramp up, hold high, ramp down, hold low at 0 V, repeated */
   VSC_WAVE_STEP = 3,      /**< creep test: ramp to peak in rise_s, hold for hold_s (one cycle) */
   VSC_WAVE_CSV = 4        /**< measured trace from a CSV file, piecewise linear */
@@ -209,7 +210,8 @@ typedef enum vsc_waveform_kind {
 
 /** The supply voltage. Which keys a waveform uses (others are ignored):
  *  triangle: peak_V, ramp_V_per_s, cycles;
- *  sine: peak_V, frequency_Hz, cycles, bipolar;
+ *  sine: peak_V, frequency_Hz, cycles, bipolar; or instead of peak and
+ *    bipolar, offset_V and amplitude_V (V = offset + amplitude sin 2 pi f t);
  *  trapezoid: peak_V, ramp_V_per_s, hold_high_s, hold_low_s, cycles;
  *  step: peak_V, rise_s, hold_s;
  *  csv: file, period_s. */
@@ -229,6 +231,10 @@ typedef struct vsc_voltage_params {
                                 the INI reader makes a relative path in a file relative to that
                                 file's folder) */
   double period_s;     /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
+  double offset_V;     /**< sine, bias-plus-signal form: the bias, V (any sign; NaN: unset, 0 when amplitude_V
+                            is given) */
+  double amplitude_V;  /**< sine, bias-plus-signal form: the signal's amplitude, V (>= 0; NaN: unset, the
+                            peak form) */
 } vsc_voltage_params;
 
 /** Time integrator ([solver] method; docs/numerics.md). */
@@ -265,6 +271,13 @@ typedef struct vsc_geometry_params {
   int elements;              /**< radial mesh size for shape = circular (0: default) */
 } vsc_geometry_params;
 
+/** Inertia ([inertia]; docs/dynamics.md). Unset (NaN density): the
+ *  quasi-static model, exactly as without the section. */
+typedef struct vsc_inertia_params {
+  double density_kg_per_m3; /**< key density: mass density of the elastomer, kg/m^3 (VHB about 960); NaN: no
+                                 inertia */
+} vsc_inertia_params;
+
 /** External circuit. */
 typedef struct vsc_circuit_params {
   double resistance_ohm; /**< series resistance between supply and actuator, ohm (default 0) */
@@ -288,6 +301,8 @@ typedef struct vsc_config {
   /* [electrode] */
   double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
   vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
+  double electrode_density_kg_per_m3; /**< key electrode.density: mass density of a solid electrode layer,
+                                           kg/m^3 (NaN: unset); required with inertia when H2 > 0 */
   /* [voltage] */
   vsc_voltage_params voltage; /**< applied voltage */
   /* [solver] */
@@ -296,6 +311,8 @@ typedef struct vsc_config {
   vsc_geometry_params geometry; /**< actuator shape */
   /* [circuit] */
   vsc_circuit_params circuit; /**< external circuit */
+  /* [inertia] */
+  vsc_inertia_params inertia; /**< mass of the membrane (docs/dynamics.md) */
 } vsc_config;
 
 /** Initialise a configuration with every required key unset (NaN / 0) and
@@ -472,8 +489,17 @@ typedef struct vsc_cycle {
 typedef enum vsc_instability_kind {
   VSC_INSTAB_NONE = 0,
   VSC_INSTAB_PULL_IN = 1,  /**< fold of the equilibrium branch: the equilibrium Hessian stops being positive definite */
-  VSC_INSTAB_WRINKLING = 2 /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
+  VSC_INSTAB_WRINKLING = 2, /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
+  VSC_INSTAB_RUNAWAY = 3    /**< with [inertia]: the motion is unbounded, the stretch passed the runaway bound
+                                 VSC_RUNAWAY_RATIO x lambda_p (a law without a lock past its fold;
+                                 docs/dynamics.md) */
 } vsc_instability_kind;
+
+/** With [inertia], the stretch beyond which the motion counts as unbounded
+ *  (VSC_INSTAB_RUNAWAY): this multiple of the prestretch, an areal stretch
+ *  of 10^4 over the prestretched membrane (as VSC_FOLD_SCAN_RATIO). A law
+ *  that locks (Gent, Arruda-Boyce) never reaches it. */
+#define VSC_RUNAWAY_RATIO 100.0
 
 /** Where the run stopped at an instability (pull-in or wrinkling). */
 typedef struct vsc_instability {
@@ -491,6 +517,20 @@ typedef struct vsc_instability {
   double deformed_radius_m; /**< the same point's current radius r, m (NaN for homogeneous) */
   int direction;    /**< wrinkling: 1 the radial, 2 the hoop stress reached zero; 0 otherwise */
 } vsc_instability;
+
+/** A snap-through of an inertial model ([inertia]): the stretch entered the
+ *  softening region of the force balance at frozen dashpots (the stiffness
+ *  lambda f'(lambda) turned negative, docs/dynamics.md), outward past the
+ *  fold of the lower branch or inward past the minimum of the stiffened
+ *  one. The run goes on. In the slow limit it is the quasi-static pull-in. */
+typedef struct vsc_snap_through {
+  double time_s;    /**< time, s */
+  double voltage_V; /**< supply voltage then, V */
+  double stretch;   /**< lambda then (circular: r(A)/A at the electrode edge) */
+  double strain;    /**< areal strain then */
+  int cycle;        /**< 1-based cycle */
+  int direction;    /**< +1 outward (the stretch growing), -1 inward (a snap-back) */
+} vsc_snap_through;
 
 /** The periodic steady state (limit cycle) of the cycle map. */
 typedef struct vsc_steady {
@@ -535,6 +575,10 @@ VSC_API int vsc_result_n_cycles(const vsc_result *res);
 VSC_API const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i);
 /** The instability that ended the run (occurred = 0 if none). Owned by res. */
 VSC_API const vsc_instability *vsc_result_instability(const vsc_result *res);
+/** Number of snap-throughs of the run (0 without [inertia]). */
+VSC_API size_t vsc_result_n_snap_throughs(const vsc_result *res);
+/** Snap-through i, 0-based in time order; NULL out of range. Owned by res. */
+VSC_API const vsc_snap_through *vsc_result_snap_through(const vsc_result *res, size_t i);
 /** The periodic steady state (found = 0 if not computed). Owned by res. */
 VSC_API const vsc_steady *vsc_result_steady(const vsc_result *res);
 /** Solver statistics of the run. Owned by res. */

@@ -1,0 +1,347 @@
+/* The homogeneous membrane with inertia as a vsc_system (system_inertial.h).
+ *
+ * Physics from homog.c (the force balance's A, the dashpot rates, the free
+ * energy) and equilibrium.c (f_p and its slope for the snap-through margin,
+ * the start's equilibrium); no equilibrium is solved while integrating.
+ *
+ * Energy per unit reference volume (docs/model.md, "Inertia"): the force
+ * balance with its inertial term, times 2 lambda', reads
+ *   d(W + m lambda'^2)/dt = 2 (sigma_p/lambda_p) lambda' + 2 c X^2 lambda^3 lambda'
+ *                           - sum_b 2 sigma_b^2 / eta_b,
+ * so V dq + (2 sigma_p/lambda_p) dlambda = d(F + T) + D dt as without
+ * inertia, with the kinetic energy T = m lambda'^2 in the stored energy. */
+#include "system_inertial.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "equilibrium.h"
+#include "spring.h"
+
+#define PI_VALUE 3.14159265358979323846
+
+/* quadrature slots after is->iq, as the quasi-static model's */
+enum { Q_ELEC = 0, Q_DISS = 1, Q_HEAT = 2 };
+
+/* the state's layout */
+enum { I_LAM = 0, I_VEL = 1, I_XI = 2 };
+
+double vsc_inertial_mass(const vsc_config *cfg) {
+  const double lp = cfg->prestretch;
+  const double r0 = cfg->geometry.electrode_radius_m / lp;
+  const double w = cfg->electrode_thickness_m * lp * lp / cfg->thickness_m;
+  const double rho = cfg->inertia.density_kg_per_m3 + (w > 0.0 ? w * cfg->electrode_density_kg_per_m3 : 0.0);
+  return 0.25 * r0 * r0 * rho;
+}
+
+/* The electrical drive: V, or u behind a resistance. */
+static double drive(const vsc_inertial_sys *is, double voltage_V, const double *y) {
+  return is->rc ? y[is->iu] : voltage_V;
+}
+
+static int power(const vsc_inertial_sys *is) { return is->rc ? VSC_EQ_CHARGE : VSC_EQ_VOLTAGE; }
+
+/* R = A - c X^2 lambda^p at the state; -1 outside the admissible range. */
+static int residual(const vsc_inertial_sys *is, double voltage_V, const double *y, double *r) {
+  const double lam = y[I_LAM];
+  double a = 0.0;
+  if (vsc_homog_A(&is->m, lam, y + I_XI, &a, NULL, NULL) != 0) {
+    return -1;
+  }
+  const double x = drive(is, voltage_V, y);
+  const double l2 = lam * lam;
+  const double l4 = l2 * l2;
+  const double cx2 = is->m.c_F_per_m3 * x * x;
+  *r = is->rc ? a - cx2 / l4 : a - cx2 * l4;
+  return 0;
+}
+
+static double film_voltage(const vsc_inertial_sys *is, double voltage_V, const double *y) {
+  if (!is->rc) {
+    return voltage_V;
+  }
+  const double l2 = y[I_LAM] * y[I_LAM];
+  return y[is->iu] / (l2 * l2);
+}
+
+static int i_initial(void *ctx, double *y) {
+  vsc_inertial_sys *is = ctx;
+  const vsc_homog *m = &is->m;
+  for (int b = 0; b < m->nb; b++) {
+    y[I_XI + b] = m->lp;
+  }
+  y[I_VEL] = 0.0;
+  y[I_LAM] = m->lp;
+  if (is->rc) {
+    y[is->iu] = 0.0; /* the film starts uncharged, as without inertia */
+  }
+  /* at rest on the equilibrium at the start's drive (the prestretch itself
+   * at zero drive: exactly, as the quasi-static model's projection) */
+  const double x = is->rc ? 0.0 : is->v_start_V;
+  if (x != 0.0) {
+    vsc_eq eq;
+    if (vsc_eq_solve(m, y + I_XI, x, power(is), m->lp, &eq) == 0 && !eq.beyond) {
+      y[I_LAM] = eq.lam;
+      is->newton += eq.iters;
+    }
+  }
+  for (int i = 0; i < is->nq; i++) {
+    y[is->iq + i] = 0.0;
+  }
+  return 0;
+}
+
+static int i_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *ydot) {
+  (void)t_s;
+  vsc_inertial_sys *is = ctx;
+  const vsc_homog *m = &is->m;
+  const double lam = y[I_LAM];
+  double rate[VSC_MAX_BRANCHES];
+  double r = 0.0;
+  if (residual(is, voltage_V, y, &r) != 0 || vsc_homog_dashpots(m, lam, y + I_XI, rate, NULL, NULL, NULL) != 0) {
+    return 1; /* outside the admissible range: a trial step too long */
+  }
+  ydot[I_LAM] = y[I_VEL];
+  ydot[I_VEL] = -r / (is->mass_Pa_s2 * lam);
+  for (int b = 0; b < m->nb; b++) {
+    ydot[I_XI + b] = rate[b];
+  }
+  const double c = m->c_F_per_m3;
+  const double l2 = lam * lam;
+  const double l4 = l2 * l2;
+  double udot = 0.0;
+  double vf = voltage_V;
+  if (is->rc) {
+    vf = y[is->iu] / l4;
+    udot = is->k_per_s * (voltage_V - vf);
+    ydot[is->iu] = udot;
+  }
+  if (is->nq == 0) {
+    return 0;
+  }
+  ydot[is->iq + Q_DISS] = vsc_homog_dissipation(m, y + I_XI, rate);
+  if (!is->rc) {
+    ydot[is->iq + Q_ELEC] = c * l4 * voltage_V * dvdt; /* q dV/dt: the work follows by parts */
+  } else {
+    const double e = voltage_V - vf;
+    ydot[is->iq + Q_ELEC] = c * vf * udot; /* V_f dq/dt, q = c u */
+    ydot[is->iq + Q_HEAT] = is->heat_per_ohm_m3 * e * e;
+  }
+  return 0;
+}
+
+/* A rate exactly 0 counts as rising: a state at rest is no maximum. */
+static double nonzero(double g) { return g == 0.0 ? DBL_MIN : g; }
+
+static int i_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
+  (void)t_s;
+  (void)dvdt;
+  vsc_inertial_sys *is = ctx;
+  const vsc_homog *m = &is->m;
+  const double lam = y[I_LAM];
+  double f = 0.0;
+  double fp = 0.0;
+  if (vsc_eq_f(m, lam, y + I_XI, power(is), &f, &fp) != 0) {
+    return -1;
+  }
+  /* the stiffness of the force balance at frozen dashpots, at the state's
+   * own stretch: negative in the softening region between the fold of the
+   * lower branch and the minimum of the stiffened one */
+  g[VSC_EVENT_MARGIN] = lam * fp * is->mscale / m->mu_ref_Pa;
+  g[VSC_EVENT_DSTRAIN] = nonzero(y[I_VEL] / is->omega_ref);
+  g[VSC_EVENT_DFILM] = 1.0;
+  g[VSC_EVENT_WRINKLE] = 1.0;
+  g[VSC_EVENT_SWITCH] = 1.0;
+  g[VSC_EVENT_RUNAWAY] = (is->lam_run - lam) / is->lam_run;
+  if (is->rc) {
+    /* V_f = u / lambda^4: V_f' = u' / lambda^4 - 4 u lambda' / lambda^5 */
+    const double l2 = lam * lam;
+    const double l4 = l2 * l2;
+    const double u = y[is->iu];
+    const double udot = is->k_per_s * (voltage_V - u / l4);
+    const double dvf = udot / l4 - 4.0 * u * y[I_VEL] / (l4 * lam);
+    g[VSC_EVENT_DFILM] = nonzero((u >= 0.0 ? dvf : -dvf) / is->k_per_s);
+  }
+  return 0;
+}
+
+static int i_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
+                     double *film_V) {
+  vsc_inertial_sys *is = ctx;
+  *stretch = y[I_LAM];
+  *strain = vsc_homog_strain(&is->m, y[I_LAM]);
+  *film_V = film_voltage(is, voltage_V, y);
+  return 0;
+}
+
+static int i_history_row(void *ctx, double voltage_V, const double *y, double *row) {
+  vsc_inertial_sys *is = ctx;
+  const int nb = is->m.nb;
+  row[0] = y[I_LAM];
+  for (int b = 0; b < nb; b++) {
+    row[1 + b] = y[I_XI + b];
+  }
+  row[1 + nb] = vsc_homog_strain(&is->m, y[I_LAM]);
+  int j = 2 + nb;
+  if (is->rc) {
+    row[j++] = film_voltage(is, voltage_V, y);
+    row[j++] = is->c0_F * y[is->iu];
+  }
+  row[j] = y[I_VEL];
+  return 0;
+}
+
+/* Stored energy: the free energy (springs, electrode, electrostatic) and
+ * the kinetic energy m lambda'^2, J/m^3. */
+static double stored(const vsc_inertial_sys *is, double voltage_V, const double *y) {
+  const double v = y[I_VEL];
+  return vsc_homog_free_energy(&is->m, y[I_LAM], y + I_XI, film_voltage(is, voltage_V, y)) +
+         is->mass_Pa_s2 * v * v;
+}
+
+static int i_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
+                          const double *y1, const double *quad, vsc_cycle *cy) {
+  vsc_inertial_sys *is = ctx;
+  const double c = is->m.c_F_per_m3;
+  cy->stored_energy_change_J_per_m3 = stored(is, v1, y1) - stored(is, v0, y0);
+  cy->mechanical_work_J_per_m3 = 2.0 * is->m.load_Pa * (lam1 - lam0);
+  cy->dissipation_J_per_m3 = quad[Q_DISS];
+  if (!is->rc) {
+    /* integral of V dq = [V q] - integral of q dV */
+    const double q0 = c * v0 * lam0 * lam0 * lam0 * lam0;
+    const double q1 = c * v1 * lam1 * lam1 * lam1 * lam1;
+    cy->electrical_work_J_per_m3 = v1 * q1 - v0 * q0 - quad[Q_ELEC];
+    cy->resistor_heat_J_per_m3 = 0.0;
+  } else {
+    cy->electrical_work_J_per_m3 = quad[Q_ELEC];
+    cy->resistor_heat_J_per_m3 = quad[Q_HEAT];
+  }
+  return 0;
+}
+
+/* A snap-through's direction: outward while the stretch grows. */
+static int i_locate(void *ctx, int event, double voltage_V, const double *y, vsc_event_site *site) {
+  (void)ctx;
+  (void)voltage_V;
+  site->radius_m = NAN;
+  site->deformed_radius_m = NAN;
+  site->genuine = 1;
+  site->direction = event == VSC_EVENT_MARGIN ? (y[I_VEL] >= 0.0 ? 1 : -1) : 0;
+  return 0;
+}
+
+static const vsc_system_ops inertial_ops = {
+    .initial = i_initial,
+    .rhs = i_rhs,
+    .events = i_events,
+    .observe = i_observe,
+    .history_row = i_history_row,
+    .cycle_energy = i_cycle_energy,
+    .locate = i_locate,
+};
+
+static const vsc_system_ops inertial_ops_no_energy = {
+    .initial = i_initial,
+    .rhs = i_rhs,
+    .events = i_events,
+    .observe = i_observe,
+    .history_row = i_history_row,
+    .locate = i_locate,
+};
+
+int vsc_inertial_natural_frequency(const vsc_config *cfg, double voltage_V, double *f0_Hz, double *lam0,
+                                   vsc_error *err) {
+  vsc_homog m;
+  vsc_homog_init(&m, cfg);
+  double xi[VSC_MAX_BRANCHES];
+  for (int b = 0; b < m.nb; b++) {
+    xi[b] = m.lp;
+  }
+  vsc_eq eq;
+  if (vsc_eq_solve(&m, xi, voltage_V, VSC_EQ_VOLTAGE, m.lp, &eq) != 0 || eq.beyond || !(eq.dR_dlam > 0.0)) {
+    return vsc_error_set(err, VSC_ENOEQUIL, NULL,
+                         "no stable equilibrium at %g V with the dashpots at the prestretch (beyond the fold): "
+                         "no natural frequency",
+                         voltage_V);
+  }
+  const double mass = vsc_inertial_mass(cfg);
+  *f0_Hz = sqrt(eq.dR_dlam / (mass * eq.lam)) / (2.0 * PI_VALUE);
+  if (lam0) {
+    *lam0 = eq.lam;
+  }
+  return VSC_OK;
+}
+
+void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy, double v_start_V,
+                         vsc_system *sys) {
+  memset(sys, 0, sizeof *sys);
+  memset(is, 0, sizeof *is);
+  vsc_homog *m = &is->m;
+  vsc_homog_init(m, cfg);
+  const int nb = m->nb;
+  is->mass_Pa_s2 = vsc_inertial_mass(cfg);
+  is->v_start_V = v_start_V;
+  is->lam_run = VSC_RUNAWAY_RATIO * m->lp;
+  is->rc = cfg->circuit.resistance_ohm > 0.0;
+  is->iu = I_XI + nb;
+  is->iq = is->iu + is->rc;
+  is->nq = energy ? (is->rc ? 3 : 2) : 0;
+  const double l2 = m->lp * m->lp;
+  is->mscale = is->rc ? 1.0 / (l2 * l2 * l2 * l2) : 1.0;
+  if (is->rc) {
+    const double r_ref = cfg->geometry.electrode_radius_m / cfg->prestretch;
+    const double area_ref = PI_VALUE * r_ref * r_ref;
+    is->c0_F = vsc_config_permittivity_F_per_m(cfg) * area_ref / cfg->thickness_m;
+    is->k_per_s = 1.0 / (cfg->circuit.resistance_ohm * is->c0_F);
+    is->heat_per_ohm_m3 = 1.0 / (cfg->circuit.resistance_ohm * area_ref * cfg->thickness_m);
+  }
+  /* the velocity's scale: the natural frequency at rest */
+  {
+    double xi[VSC_MAX_BRANCHES];
+    for (int b = 0; b < nb; b++) {
+      xi[b] = m->lp;
+    }
+    double a = 0.0;
+    double a1 = 0.0;
+    is->omega_ref = 1.0;
+    if (vsc_homog_A(m, m->lp, xi, &a, &a1, NULL) == 0 && a1 > 0.0) {
+      is->omega_ref = sqrt(a1 / (is->mass_Pa_s2 * m->lp));
+    }
+  }
+  int j = 0;
+  snprintf(is->names[j++], sizeof is->names[0], "stretch");
+  for (int b = 0; b < nb; b++) {
+    snprintf(is->names[j++], sizeof is->names[0], "xi_%s", cfg->branch[b].name);
+  }
+  snprintf(is->names[j++], sizeof is->names[0], "areal_strain");
+  if (is->rc) {
+    snprintf(is->names[j++], sizeof is->names[0], "film_voltage_V");
+    snprintf(is->names[j++], sizeof is->names[0], "charge_C");
+  }
+  snprintf(is->names[j++], sizeof is->names[0], "stretch_rate_per_s");
+  for (int i = 0; i < j; i++) {
+    is->name_ptr[i] = is->names[i];
+  }
+  sys->ops = energy ? &inertial_ops : &inertial_ops_no_energy;
+  sys->ctx = is;
+  sys->n_quad = is->nq;
+  sys->n = is->iq + is->nq;
+  sys->n_events = VSC_EVENT_RUNAWAY + 1;
+  /* a fold is a snap-through, not an end; no formulation switch (its slot
+   * is inert, and reported so that the driver needs no restart op) */
+  sys->event_role[VSC_EVENT_MARGIN] = VSC_EVENT_ROLE_REPORT;
+  sys->event_role[VSC_EVENT_SWITCH] = VSC_EVENT_ROLE_REPORT;
+  for (int i = 0; i < sys->n; i++) {
+    /* stretches 1; the stretch rate ~ omega_ref per unit stretch; u ~ V lambda^4;
+     * energies in units of the modulus */
+    sys->atol_scale[i] = i == I_VEL                ? is->omega_ref
+                         : i < is->iu              ? 1.0
+                         : (is->rc && i == is->iu) ? l2 * l2
+                                                   : m->mu_ref_Pa;
+  }
+  sys->n_hist = j;
+  sys->hist_names = is->name_ptr;
+  sys->newton_iters = &is->newton;
+}
