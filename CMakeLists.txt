@@ -43,12 +43,14 @@ set(VISCODEA_SOURCES
   src/system_inertial.c
   src/circular.c
   src/system_circular.c
+  src/system_circular_dyn.c
   src/integrator.c
   src/integ_rk.c
   src/integ_cvode.c
   src/driver.c
   src/tracker.c
   src/steady.c
+  src/response.c
   src/quasistatic.c
   src/run.c
   src/fit.c

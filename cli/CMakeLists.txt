@@ -39,7 +39,7 @@ target_link_libraries(viscodea_cli PRIVATE viscodea_static PkgConfig::CJSON PkgC
 install(TARGETS viscodea_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/viscodea.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 # the figures of run --plot and sweep --plot (plot.c draws them)
-target_sources(viscodea_cli PRIVATE run_plot.c sweep_plot.c)
+target_sources(viscodea_cli PRIVATE run_plot.c sweep_plot.c response_plot.c)
 
 # ---- tests of the tool (tests/cli/) ------------------------------------------
 if(VISCODEA_BUILD_TESTS)

@@ -20,7 +20,8 @@ typedef struct cli_command {
   X(paper, "reproduce the seed paper's study: figures and a reproduction report")                           \
   X(fit, "fit configuration parameters to measured areal strain")                                          \
   X(sweep, "run the Cartesian product of parameter values, one CSV row per case")                           \
-  X(stability, "quasi-static voltage-stretch curves and critical (pull-in) voltages")
+  X(stability, "quasi-static voltage-stretch curves and critical (pull-in) voltages")                        \
+  X(response, "frequency response by periodic steady states (harmonics, heat, Floquet multipliers)")
 
 #define DECLARE_(name, summary) CLI_COMMAND(name);
 COMMAND_TABLE(DECLARE_)

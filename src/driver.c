@@ -239,6 +239,8 @@ void vsc_driver_free(vsc_driver *d) {
 
 double vsc_driver_rtol(const vsc_driver *d) { return d->sp.rtol; }
 
+int vsc_driver_forget(vsc_driver *d, vsc_error *err) { return vsc_integ_set_slots(d->in, d->n_slots, err); }
+
 void vsc_driver_stats(const vsc_driver *d, vsc_stats *st) {
   memset(st, 0, sizeof *st);
   vsc_integ_counts(d->in, &st->steps, &st->rhs_evals, &st->jac_evals);

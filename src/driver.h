@@ -38,6 +38,12 @@ void vsc_driver_free(vsc_driver *d);
 int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scale, vsc_tracker *tr,
                       vsc_error *err);
 
+/* Forget the steps remembered from earlier cycles (the explicit method
+ * starts each piece from the steps the same piece took the last time):
+ * the next integration depends on its start state alone. VSC_OK or
+ * VSC_ENOMEM. */
+int vsc_driver_forget(vsc_driver *d, vsc_error *err);
+
 /* The configured relative tolerance (before any rtol_scale). */
 double vsc_driver_rtol(const vsc_driver *d);
 

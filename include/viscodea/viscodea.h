@@ -681,6 +681,120 @@ VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
                                  double *stretch, vsc_error *err);
 
 /* ------------------------------------------------------------------------
+ * Frequency response: the periodic steady state at each frequency of a
+ * sine (docs/dynamics.md).
+ *
+ * For every frequency the configuration's sine (either form) is driven at
+ * that frequency and its periodic steady state is found directly, by
+ * Newton's method on the one-period map of the whole state (shooting; the
+ * monodromy matrix by differences of the map), each frequency starting
+ * from the previous one's orbit: the cost does not grow with tau f. The
+ * Floquet multipliers are the eigenvalues of the monodromy matrix at the
+ * orbit. Harmonics are quadratures over the period on the integrator's
+ * dense solution. With [inertia], frequencies below the membrane's natural
+ * frequency / VSC_RESPONSE_QS_RATIO use the quasi-static model, which is
+ * its limit there to (f/f0)^2 <= 1e-6 (docs/dynamics.md).
+ *
+ *   vsc_response_point *pts = calloc(n, sizeof *pts);
+ *   vsc_response_options o; vsc_response_options_default(&o);
+ *   rc = vsc_response_run(&cfg, freqs_Hz, n, &o, pts, &err);
+ *
+ * Plain data in, plain structs out: a binding passes an array of
+ * frequencies and reads the points (schema-free fields below).
+ * ------------------------------------------------------------------------ */
+
+/** Below f0 / VSC_RESPONSE_QS_RATIO the response with [inertia] is the
+ *  quasi-static model's (the inertial force is (f/f0)^2 of the elastic one:
+ *  1e-6 here). */
+#define VSC_RESPONSE_QS_RATIO 1000.0
+/** Multipliers kept per point (the largest by modulus). */
+#define VSC_RESPONSE_MULTIPLIERS 8
+/** Size of vsc_response_point.note. */
+#define VSC_RESPONSE_NOTE_MAX 256
+
+/** Outcome at one frequency. */
+typedef enum vsc_response_status {
+  VSC_RESPONSE_OK = 0,           /**< the periodic orbit of the drive's period was found and is stable */
+  VSC_RESPONSE_INSTABILITY = 1,  /**< the orbit reaches an instability (pull-in of the quasi-static model,
+                                      wrinkling, a runaway): note says which */
+  VSC_RESPONSE_NOT_PERIODIC = 2, /**< the orbit of the drive's period exists but is unstable (a multiplier
+                                      outside the unit circle: period doubling, a fold): the response is not
+                                      periodic; the strain and energy fields are NaN, the multipliers set */
+  VSC_RESPONSE_FAILED = 3,       /**< the orbit was not determined (no convergence, an integration failure):
+                                      note says why; the fields are NaN */
+  VSC_RESPONSE_NOT_RUN = 4       /**< not computed (the run was stopped by the progress callback) */
+} vsc_response_status;
+
+/** Short name of a status: "ok", "instability", "not periodic", "failed",
+ *  "not run"; never NULL. */
+VSC_API const char *vsc_response_status_name(int status);
+
+/** The periodic steady state at one frequency. Strains are areal strains
+ *  (relative to the prestretched state); over one period from t = 0, the
+ *  start of the sine, strain(t) ~ strain_mean + sum_k A_k sin(2 pi k f t +
+ *  phi_k). Energies per cycle per unit reference volume of elastomer (as
+ *  the cycle energies of vsc_cycle). */
+typedef struct vsc_response_point {
+  double frequency_Hz;        /**< the drive's frequency, Hz */
+  int status;                 /**< a vsc_response_status */
+  double strain_mean;         /**< time average of the strain over the period */
+  double strain_amplitude;    /**< (strain_max - strain_min) / 2 */
+  double strain_max;          /**< largest strain over the period (of the continuous solution) */
+  double strain_min;          /**< smallest strain over the period */
+  double h1_amplitude;        /**< A_1, the first harmonic's amplitude (strain) */
+  double h1_phase_deg;        /**< phi_1, degrees in (-180, 180] */
+  double h2_amplitude;        /**< A_2 */
+  double h2_phase_deg;        /**< phi_2, degrees in (-180, 180] */
+  double heat_per_cycle_J_per_m3;            /**< viscous dissipation over the period, J/m^3 */
+  double electrical_work_per_cycle_J_per_m3; /**< electrical work into the film over the period, J/m^3 (equals
+                                                  the heat in the steady state) */
+  double resistor_heat_per_cycle_J_per_m3;   /**< heat in a series resistance over the period, J/m^3 (0 without) */
+  double floquet_max;         /**< largest |multiplier| of the one-period map at the orbit (< 1: stable) */
+  int n_multipliers;          /**< multipliers stored below (at most VSC_RESPONSE_MULTIPLIERS, the largest by
+                                   modulus, in decreasing modulus) */
+  double multiplier_re[VSC_RESPONSE_MULTIPLIERS]; /**< their real parts */
+  double multiplier_im[VSC_RESPONSE_MULTIPLIERS]; /**< their imaginary parts */
+  int inertial;               /**< 1: computed with the inertial model, 0: the quasi-static one */
+  int periods;                /**< one-period maps integrated for this point (the cost) */
+  long steps;                 /**< integrator steps for this point */
+  double map_residual;        /**< largest |P(x) - x| of the free states at the orbit (scaled, dimensionless) */
+  char note[VSC_RESPONSE_NOTE_MAX]; /**< why the status is not ok ("" when it is) */
+} vsc_response_point;
+
+/** Called after each frequency with the points done and the total, never
+ *  concurrently; non-zero stops (the rest are VSC_RESPONSE_NOT_RUN). */
+typedef int (*vsc_response_callback)(size_t done, size_t total, void *user);
+
+/** How a response runs. */
+typedef struct vsc_response_options {
+  int jobs;                       /**< threads for the monodromy matrix's columns (default 1, at most 256); the
+                                       points are the same bit for bit for any number */
+  vsc_response_callback progress; /**< default NULL */
+  void *user;                     /**< passed to progress */
+} vsc_response_options;
+
+/** Fill o with the defaults. */
+VSC_API void vsc_response_options_default(vsc_response_options *o);
+
+/** The periodic steady state of cfg (validated; its voltage a sine, in
+ *  either form) at each of the n frequencies (Hz, > 0), in the order given
+ *  (each starts from the previous one's orbit), into out[0 .. n). A point
+ *  that cannot be computed says so in its status, and the call still
+ *  returns VSC_OK (also when the callback stopped it: the points not
+ *  computed are VSC_RESPONSE_NOT_RUN). VSC_EINVAL for an unusable
+ *  configuration (not a sine, a frequency not > 0), VSC_ENOMEM. */
+VSC_API int vsc_response_run(const vsc_config *cfg, const double *frequencies_Hz, size_t n,
+                             const vsc_response_options *opt, vsc_response_point *out, vsc_error *err);
+
+/** Undamped natural frequency of the configuration with [inertia], Hz:
+ *  the membrane linearised about the equilibrium at the sine's offset
+ *  (peak form: its mean, peak/2 unipolar, 0 bipolar) with the dashpots
+ *  frozen at lambda_p, voltage controlled; shape = circular: the lowest
+ *  radial mode. NaN (and VSC_OK) without [inertia]; VSC_ENOEQUIL when there
+ *  is no stable equilibrium at the offset. */
+VSC_API int vsc_response_natural_frequency(const vsc_config *cfg, double *f0_Hz, vsc_error *err);
+
+/* ------------------------------------------------------------------------
  * Parameter identification: fit config keys to measured areal strain.
  *
  * A vsc_fit holds one or more datasets, each a complete configuration (a
