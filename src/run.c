@@ -109,7 +109,11 @@ vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *w
     break;
   }
   const int n = vsc_waveform_n_pieces(wf);
-  if (n < 1) {
+  if (n < 1 || vsc_config_inertial(cfg)) {
+    /* With inertia the explicit method: the membrane's oscillation is
+     * resolved either way, and CVODE's BDF needs many more steps for it
+     * (measured: 3.7e6 against 2.6e5 for a snap-through with a 30 us
+     * branch; docs/numerics.md) */
     return VSC_INTEG_RK8PD;
   }
   const double piece = (vsc_waveform_piece(wf, n - 1).t1_s - vsc_waveform_piece(wf, 0).t0_s) / n;

@@ -43,7 +43,10 @@ enum {
                             the index-reduced model near a fold */
   VSC_EVENT_RUNAWAY = 5, /* an inertial model: crosses 0 when the motion is unbounded (the stretch passes
                             the runaway bound, docs/dynamics.md); the run stops */
-  VSC_MAX_EVENTS = 6
+  VSC_EVENT_SNAP_BACK = 6, /* an inertial model: crosses 0 when the state goes back into the basin of the
+                              lower branch (a snap-back; VSC_EVENT_MARGIN, reported, is the snap-through out
+                              of it); reported */
+  VSC_MAX_EVENTS = 7
 };
 
 /* What the driver does when an event function crosses zero (falling):

@@ -135,21 +135,200 @@ static int i_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
 /* A rate exactly 0 counts as rising: a state at rest is no maximum. */
 static double nonzero(double g) { return g == 0.0 ? DBL_MIN : g; }
 
+/* D = lambda A' - p A (the sign of f_p') and D' = lambda A'' + (1 - p) A'. */
+static int eval_d(const vsc_inertial_sys *is, double lam, const double *xi, double *d, double *dd) {
+  double a = 0.0;
+  double a1 = 0.0;
+  double a2 = 0.0;
+  if (vsc_homog_A(&is->m, lam, xi, &a, &a1, &a2) != 0) {
+    return -1;
+  }
+  const int p = power(is);
+  *d = lam * a1 - p * a;
+  *dd = lam * a2 + (1 - p) * a1;
+  return 0;
+}
+
+/* stationary points of f_p: relative step and iterations of their Newton
+ * iteration, relative step of the scan that brackets them otherwise */
+#define STAT_TOL 1e-13
+#define STAT_ITERS 30
+#define SCAN_REL 0.02
+
+/* The zero of D near lam (a stationary point of f_p), by Newton from lam;
+ * -1 when it leaves (lo, hi) or does not converge. */
+static int stationary_newton(const vsc_inertial_sys *is, const double *xi, double lam, double lo, double hi,
+                             double *out) {
+  for (int it = 0; it < STAT_ITERS; it++) {
+    double d = 0.0;
+    double dd = 0.0;
+    if (eval_d(is, lam, xi, &d, &dd) != 0 || dd == 0.0) {
+      return -1;
+    }
+    const double next = lam - d / dd;
+    if (!(next > lo && next < hi)) {
+      return -1;
+    }
+    if (fabs(next - lam) <= STAT_TOL * lam) {
+      *out = next;
+      return 0;
+    }
+    lam = next;
+  }
+  return -1;
+}
+
+/* The zero of D in [lo, hi] where it changes sign (bisection). */
+static int stationary_bisect(const vsc_inertial_sys *is, const double *xi, double lo, double hi, double *out) {
+  double d_lo = 0.0;
+  double dd = 0.0;
+  if (eval_d(is, lo, xi, &d_lo, &dd) != 0) {
+    return -1;
+  }
+  for (int it = 0; it < 200 && hi - lo > STAT_TOL * hi; it++) {
+    const double mid = 0.5 * (lo + hi);
+    double d = 0.0;
+    if (eval_d(is, mid, xi, &d, &dd) != 0) {
+      return -1;
+    }
+    if ((d > 0.0) == (d_lo > 0.0)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  *out = 0.5 * (lo + hi);
+  return 0;
+}
+
+/* The first stationary point of f_p above lam where D changes sign from
+ * the sign of D at lam (a scan in steps of SCAN_REL up to the admissible
+ * limit or the runaway bound); INFINITY when none. */
+static int stationary_scan(const vsc_inertial_sys *is, const double *xi, double lam, double *out) {
+  const double lim = fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
+  double d0 = 0.0;
+  double dd = 0.0;
+  if (eval_d(is, lam, xi, &d0, &dd) != 0) {
+    return -1;
+  }
+  double x = lam;
+  while (x < lim) {
+    double next = fmin(x * (1.0 + SCAN_REL), 0.5 * (x + lim));
+    if (next - x <= STAT_TOL * x) {
+      break;
+    }
+    double d = 0.0;
+    if (eval_d(is, next, xi, &d, &dd) != 0) {
+      return -1;
+    }
+    if ((d > 0.0) != (d0 > 0.0)) {
+      return stationary_bisect(is, xi, x, next, out);
+    }
+    x = next;
+  }
+  *out = INFINITY;
+  return 0;
+}
+
+/* The fold (the maximum of f_p) and the minimum after it at dashpot
+ * stretches xi, by Newton from their stretches at rest, or by the scan.
+ * The result depends on the state alone (no hidden warm start). */
+static int stationary_points(const vsc_inertial_sys *is, const double *xi, double *lam_f, double *lam_m) {
+  const double lim = fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
+  if (stationary_newton(is, xi, is->lam_fold0, 1.0, lim, lam_f) != 0) {
+    int found = 0;
+    double ff = 0.0;
+    if (vsc_eq_fold(&is->m, xi, power(is), is->m.lp, &found, lam_f, &ff) != 0 || !found) {
+      return -1;
+    }
+  }
+  if (!isfinite(is->lam_min0) || stationary_newton(is, xi, is->lam_min0, *lam_f, lim, lam_m) != 0 ||
+      !(*lam_m > *lam_f * (1.0 + STAT_TOL))) {
+    if (stationary_scan(is, xi, *lam_f * (1.0 + 1e-9), lam_m) != 0) {
+      return -1;
+    }
+  }
+  return 0;
+}
+
+/* The saddle stretch at state y (system_inertial.h): the root of f_p = L
+ * between the fold and the minimum of f_p; continued linearly in L below
+ * the fold stretch when L is above the fold's f_p, above the minimum's
+ * stretch when L is below its f_p, so that it is continuous in the state. */
+static int saddle(const vsc_inertial_sys *is, double voltage_V, const double *y, double *lam_s) {
+  const double *xi = y + I_XI;
+  const int p = power(is);
+  double lf = 0.0;
+  double lm = 0.0;
+  if (stationary_points(is, xi, &lf, &lm) != 0) {
+    return -1;
+  }
+  const double x = drive(is, voltage_V, y);
+  const double level = is->m.c_F_per_m3 * x * x;
+  double ff = 0.0;
+  double fp = 0.0;
+  if (vsc_eq_f(&is->m, lf, xi, p, &ff, &fp) != 0) {
+    return -1;
+  }
+  if (level >= ff) {
+    *lam_s = lf - (lf - is->m.lp) * (level - ff) / ff;
+    return 0;
+  }
+  double fm = 0.0;
+  if (isfinite(lm)) {
+    if (vsc_eq_f(&is->m, lm, xi, p, &fm, &fp) != 0) {
+      return -1;
+    }
+    if (level <= fm) {
+      *lam_s = lm + (lm - is->m.lp) * (fm - level) / ff;
+      return 0;
+    }
+  }
+  /* f_p falls from ff at lf to fm at lm (or towards the bound): bisection
+   * on f_p - L, Newton steps inside the bracket */
+  double lo = lf;
+  double hi = isfinite(lm) ? lm : fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
+  double lam = 0.5 * (lo + hi);
+  for (int it = 0; it < 200 && hi - lo > STAT_TOL * hi; it++) {
+    double f = 0.0;
+    if (vsc_eq_f(&is->m, lam, xi, p, &f, &fp) != 0) {
+      return -1;
+    }
+    if (f > level) {
+      lo = lam;
+    } else {
+      hi = lam;
+    }
+    double next = fp < 0.0 ? lam - (f - level) / fp : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+    }
+    if (fabs(next - lam) <= STAT_TOL * lam) {
+      lam = next;
+      break;
+    }
+    lam = next;
+  }
+  *lam_s = lam;
+  return 0;
+}
+
 static int i_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
   (void)t_s;
   (void)dvdt;
   vsc_inertial_sys *is = ctx;
-  const vsc_homog *m = &is->m;
   const double lam = y[I_LAM];
-  double f = 0.0;
-  double fp = 0.0;
-  if (vsc_eq_f(m, lam, y + I_XI, power(is), &f, &fp) != 0) {
-    return -1;
+  g[VSC_EVENT_MARGIN] = 1.0;
+  g[VSC_EVENT_SNAP_BACK] = -1.0;
+  if (is->has_fold) {
+    double lam_s = 0.0;
+    if (saddle(is, voltage_V, y, &lam_s) != 0) {
+      return -1;
+    }
+    /* out of the lower basin, and back into it */
+    g[VSC_EVENT_MARGIN] = (lam_s - lam) / is->m.lp;
+    g[VSC_EVENT_SNAP_BACK] = (lam - lam_s) / is->m.lp;
   }
-  /* the stiffness of the force balance at frozen dashpots, at the state's
-   * own stretch: negative in the softening region between the fold of the
-   * lower branch and the minimum of the stiffened one */
-  g[VSC_EVENT_MARGIN] = lam * fp * is->mscale / m->mu_ref_Pa;
   g[VSC_EVENT_DSTRAIN] = nonzero(y[I_VEL] / is->omega_ref);
   g[VSC_EVENT_DFILM] = 1.0;
   g[VSC_EVENT_WRINKLE] = 1.0;
@@ -221,14 +400,15 @@ static int i_cycle_energy(void *ctx, double v0, double lam0, const double *y0, d
   return 0;
 }
 
-/* A snap-through's direction: outward while the stretch grows. */
+/* A snap-through's direction: out of the lower basin +1, back -1. */
 static int i_locate(void *ctx, int event, double voltage_V, const double *y, vsc_event_site *site) {
   (void)ctx;
   (void)voltage_V;
+  (void)y;
   site->radius_m = NAN;
   site->deformed_radius_m = NAN;
   site->genuine = 1;
-  site->direction = event == VSC_EVENT_MARGIN ? (y[I_VEL] >= 0.0 ? 1 : -1) : 0;
+  site->direction = event == VSC_EVENT_MARGIN ? 1 : event == VSC_EVENT_SNAP_BACK ? -1 : 0;
   return 0;
 }
 
@@ -289,7 +469,6 @@ void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy
   is->iq = is->iu + is->rc;
   is->nq = energy ? (is->rc ? 3 : 2) : 0;
   const double l2 = m->lp * m->lp;
-  is->mscale = is->rc ? 1.0 / (l2 * l2 * l2 * l2) : 1.0;
   if (is->rc) {
     const double r_ref = cfg->geometry.electrode_radius_m / cfg->prestretch;
     const double area_ref = PI_VALUE * r_ref * r_ref;
@@ -328,11 +507,26 @@ void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy
   sys->ctx = is;
   sys->n_quad = is->nq;
   sys->n = is->iq + is->nq;
-  sys->n_events = VSC_EVENT_RUNAWAY + 1;
+  sys->n_events = VSC_EVENT_SNAP_BACK + 1;
   /* a fold is a snap-through, not an end; no formulation switch (its slot
    * is inert, and reported so that the driver needs no restart op) */
   sys->event_role[VSC_EVENT_MARGIN] = VSC_EVENT_ROLE_REPORT;
   sys->event_role[VSC_EVENT_SWITCH] = VSC_EVENT_ROLE_REPORT;
+  /* the fold and the minimum of f_p at rest: the starts of their Newton
+   * iterations at every state */
+  {
+    double xi[VSC_MAX_BRANCHES];
+    for (int b = 0; b < nb; b++) {
+      xi[b] = m->lp;
+    }
+    int found = 0;
+    double ff = 0.0;
+    is->has_fold = vsc_eq_fold(m, xi, power(is), m->lp, &found, &is->lam_fold0, &ff) == 0 && found;
+    is->lam_min0 = INFINITY;
+    if (is->has_fold && stationary_scan(is, xi, is->lam_fold0 * (1.0 + 1e-9), &is->lam_min0) != 0) {
+      is->lam_min0 = INFINITY;
+    }
+  }
   for (int i = 0; i < sys->n; i++) {
     /* stretches 1; the stretch rate ~ omega_ref per unit stretch; u ~ V lambda^4;
      * energies in units of the modulus */

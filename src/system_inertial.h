@@ -16,12 +16,20 @@
  * resistance the work into the film) and Qd (the dissipation) [, Qr the
  * resistor's heat]. The stored energy of a cycle includes the kinetic one.
  *
- * Events: the margin lambda f_p'(lambda) at the state's own stretch
- * (equilibrium.c's f_p at frozen dashpots) falls through zero where the
- * stretch enters the softening region: a snap-through, reported, not an
- * end; the strain maxima (v falling through 0); the film voltage's maxima
- * behind a resistance; the runaway (the stretch past VSC_RUNAWAY_RATIO
- * lambda_p), which stops the run. */
+ * Events: a snap-through is the state crossing the boundary between the
+ * basins of the lower and the stiffened branch of the force balance at
+ * frozen dashpots and drive (equilibrium.c's f_p = A lambda^-p, the drive
+ * L = c X^2): the saddle stretch lambda_s, the root of f_p = L between the
+ * fold (the maximum of f_p) and the minimum of f_p after it; where L is
+ * above the fold the lower branch is gone (lambda_s continued below the
+ * fold stretch), below the minimum the stiffened one. VSC_EVENT_MARGIN,
+ * (lambda_s - lambda)/lambda_p, falls through zero out of the lower basin,
+ * VSC_EVENT_SNAP_BACK, its negative, back into it: both reported, not an
+ * end (in the slow limit the first is the quasi-static pull-in). Also the
+ * strain maxima (v falling through 0), the film voltage's maxima behind a
+ * resistance and the runaway (the stretch past VSC_RUNAWAY_RATIO
+ * lambda_p), which stops the run. Without a fold (f_p increasing up to the
+ * lock or the runaway bound) the snap events are inert. */
 #ifndef VSC_SYSTEM_INERTIAL_H
 #define VSC_SYSTEM_INERTIAL_H
 
@@ -43,7 +51,9 @@ typedef struct vsc_inertial_sys {
   double c0_F;        /* C0 = eps A_ref / H0, F */
   double k_per_s;     /* 1 / (R C0), 1/s */
   double heat_per_ohm_m3; /* 1 / (R V_ref), 1/(ohm m^3) */
-  double mscale;      /* scale of the margin (equilibrium.c): 1, lambda_p^-8 under charge control */
+  int has_fold;       /* f_p has a fold at the dashpots' rest state (lambda_p): snap-throughs possible */
+  double lam_fold0;   /* the fold's stretch there: the start of its Newton iteration at every state */
+  double lam_min0;    /* the stretch of the minimum of f_p after it (INFINITY: none) */
   long newton;        /* Newton iterations (the start's equilibrium only) */
   char names[VSC_MAX_BRANCHES + 5][VSC_NAME_MAX + 8];
   const char *name_ptr[VSC_MAX_BRANCHES + 5];

@@ -238,10 +238,11 @@ int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vs
   return rc;
 }
 
-/* A snap-through at time_s (the stretch entering the softening region of
- * an inertial model): into the result's list. */
-static int push_snap(vsc_tracker *t, int k, double time_s, const double *y, double stretch, double strain,
-                     vsc_error *err) {
+/* A snap-through at time_s (an inertial model's state crossing the
+ * boundary between the basins of the lower and the stiffened branch, out
+ * or back): into the result's list. */
+static int push_snap(vsc_tracker *t, int k, int event, double time_s, const double *y, double stretch,
+                     double strain, vsc_error *err) {
   t->n_snaps++;
   vsc_result *r = t->res;
   if (r == NULL) {
@@ -258,7 +259,7 @@ static int push_snap(vsc_tracker *t, int k, double time_s, const double *y, doub
   }
   vsc_event_site site = {NAN, NAN, 0, 1};
   const double v = volts(t, k, time_s);
-  if (t->sys->ops->locate != NULL && t->sys->ops->locate(t->sys->ctx, VSC_EVENT_MARGIN, v, y, &site) != 0) {
+  if (t->sys->ops->locate != NULL && t->sys->ops->locate(t->sys->ctx, event, v, y, &site) != 0) {
     return fail(err, VSC_ENOEQUIL, "evaluation failed locating a snap-through");
   }
   vsc_snap_through *s = &r->snaps[r->n_snaps++];
@@ -275,8 +276,8 @@ int vsc_tracker_event(vsc_tracker *t, int k, int event, double time_s, const dou
   double stretch = 0.0;
   double strain = 0.0;
   int rc = candidate(t, k, time_s, y, 0, &stretch, &strain, err);
-  if (rc == VSC_OK && event == VSC_EVENT_MARGIN) {
-    rc = push_snap(t, k, time_s, y, stretch, strain, err);
+  if (rc == VSC_OK && (event == VSC_EVENT_MARGIN || event == VSC_EVENT_SNAP_BACK)) {
+    rc = push_snap(t, k, event, time_s, y, stretch, strain, err);
   }
   if (rc == VSC_OK && t->res) {
     rc = push_history(t, k, time_s, y, err);

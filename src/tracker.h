@@ -71,8 +71,9 @@ double vsc_tracker_next_time(const vsc_tracker *t);
 /* The state at that time: every output due then is taken. */
 int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err);
 /* A located reported event (VSC_EVENT_*, or VSC_TRACK_MINIMUM): a strain
- * or film-voltage maximum, a strain minimum, or, for VSC_EVENT_MARGIN
- * (reported by an inertial model), a snap-through, which is recorded. */
+ * or film-voltage maximum, a strain minimum, or, for VSC_EVENT_MARGIN and
+ * VSC_EVENT_SNAP_BACK (reported by an inertial model), a snap-through out
+ * of the lower branch's basin or back into it, which is recorded. */
 int vsc_tracker_event(vsc_tracker *t, int k, int event, double time_s, const double *y, vsc_error *err);
 /* A terminal event (pull-in or wrinkling) at time_s: the run ends. */
 int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, const double *y,
