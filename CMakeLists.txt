@@ -51,6 +51,7 @@ set(VISCODEA_SOURCES
   src/tracker.c
   src/steady.c
   src/response.c
+  src/variational.c
   src/quasistatic.c
   src/run.c
   src/fit.c

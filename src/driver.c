@@ -144,7 +144,9 @@ int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf, const vsc_solv
                    vsc_integ_kind kind, vsc_driver **out, vsc_error *err) {
   *out = NULL;
   const int nm = sys->n - sys->n_quad;
-  if (sys->n_quad > VSC_MAX_QUAD || sys->n_quad < 0 || nm < 0 || (sys->n_events != 0 && sys->n_events < 2) ||
+  /* (any number of quadratures: a tracker sums at most VSC_MAX_QUAD, the
+   * variational equations' are read by their caller) */
+  if (sys->n_quad < 0 || nm < 0 || (sys->n_events != 0 && sys->n_events < 2) ||
       sys->n_events > VSC_MAX_EVENTS ||
       (sys->warm_len > 0 && (sys->ops->warm_save == NULL || sys->ops->warm_restore == NULL))) {
     return fail(err, VSC_EINVAL, "inconsistent system description for the integrator");

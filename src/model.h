@@ -9,6 +9,7 @@
 #include "integrator.h"
 #include "system.h"
 #include "system_circular.h"
+#include "system_circular_dyn.h"
 #include "system_homog.h"
 #include "system_inertial.h"
 #include "waveform.h"
@@ -19,6 +20,7 @@ typedef struct vsc_model {
   vsc_homog_sys hs;
   vsc_inertial_sys is;
   vsc_circ_sys cs;
+  vsc_circ_dyn_sys cd;
 } vsc_model;
 
 /* The integrator of method = auto (docs/numerics.md): explicit unless

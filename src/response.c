@@ -49,6 +49,7 @@
 #include "result.h"
 #include "system_circular_dyn.h"
 #include "tracker.h"
+#include "variational.h"
 #include "viscodea/viscodea.h"
 
 #define PI_VALUE 3.14159265358979323846
@@ -76,6 +77,9 @@
 /* the map's tolerance: the run's own (explicit), 100 times tighter (CVODE) */
 #define TOL_SCALE_EXPLICIT 1.0
 #define TOL_SCALE_CVODE 1e-2
+/* the tolerance scale of the tracked period (at most; never below the
+ * integrators' floor) */
+#define TRACK_TOL_SCALE 1e-3
 /* a multiplier counts as outside the unit circle beyond this (the
  * monodromy's difference error is ~1e-8) */
 #define FLOQUET_TOL 1e-5
@@ -98,6 +102,7 @@ const char *vsc_response_status_name(int status) {
 
 void vsc_response_options_default(vsc_response_options *o) {
   o->jobs = 1;
+  o->qs_ratio = 0.0;
   o->progress = NULL;
   o->user = NULL;
 }
@@ -154,6 +159,15 @@ typedef struct problem {
   int unstable;  /* a map reached a stop event */
   int failed;    /* a map failed */
   vsc_error err; /* the first failure's message */
+  /* a large inertial model: the monodromy from the variational equations
+   * (variational.h) on a model of its own, and the previous point's
+   * monodromy as the first Jacobian */
+  int use_var;
+  vsc_model var_model;
+  vsc_variational var;
+  vsc_driver *var_d;
+  double *var_full;
+  const double *jac_guess; /* n x n, or NULL */
 } problem;
 
 static const vsc_system *psys(const problem *p) { return &p->w[0].model.sys; }
@@ -169,6 +183,12 @@ static void worker_free(worker *w) {
 static void problem_free(problem *p) {
   for (int i = 0; i < p->n_w && p->w; i++) {
     worker_free(&p->w[i]);
+  }
+  if (p->use_var) {
+    vsc_driver_free(p->var_d);
+    vsc_variational_free(&p->var);
+    vsc_model_free(&p->var_model);
+    free(p->var_full);
   }
   free(p->w);
   free(p->base);
@@ -227,7 +247,77 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
     p->scale[j] = s > 0.0 ? s : 1.0;
   }
   p->tol0 = p->w[0].model.kind == VSC_INTEG_RK8PD ? TOL_SCALE_EXPLICIT : TOL_SCALE_CVODE;
+  /* a large inertial model (the circular membrane): the variational
+   * equations, integrated by the explicit method with the model's steps */
+  if (inertial && sys->large && p->w[0].model.kind == VSC_INTEG_RK8PD && cfg0->geometry.shape == VSC_SHAPE_CIRCULAR) {
+    p->use_var = 1;
+    if ((rc = vsc_model_build(&p->var_model, &p->cfg, &p->wf, 0, err)) != VSC_OK ||
+        (rc = vsc_variational_new(&p->var, &p->var_model.sys, vsc_circ_dyn_jac_apply, &p->var_model.cd, err)) !=
+            VSC_OK ||
+        (rc = vsc_driver_new(&p->var.sys, &p->wf, &p->cfg.solver, VSC_INTEG_RK8PD, &p->var_d, err)) != VSC_OK) {
+      return rc;
+    }
+    p->var_full = calloc((size_t)p->var.sys.n, sizeof *p->var_full);
+    if (p->var_full == NULL) {
+      return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory for the response");
+    }
+  }
   return VSC_OK;
+}
+
+/* P(x) and the monodromy dP/dx (row-major n x n into m) from the
+ * variational equations, piece by piece: M = Phi_k ... Phi_1. 0 or -1
+ * (p records the failure). */
+static int map_variational(problem *p, const double *x, double *px, double ts, double *m) {
+  const int n = p->n;
+  const int off = vsc_variational_offset(&p->var);
+  const size_t nn = (size_t)n * (size_t)n;
+  double *tmp = malloc(nn * sizeof *tmp);
+  if (tmp == NULL) {
+    p->failed = 1;
+    vsc_error_set(&p->err, VSC_ENOMEM, NULL, "out of memory for the monodromy matrix");
+    return -1;
+  }
+  memset(p->var_full, 0, (size_t)p->var.sys.n * sizeof *p->var_full);
+  memcpy(p->var_full, x, (size_t)n * sizeof *x);
+  for (size_t i = 0; i < nn; i++) {
+    m[i] = 0.0;
+  }
+  for (int i = 0; i < n; i++) {
+    m[(size_t)i * (size_t)n + (size_t)i] = 1.0;
+  }
+  vsc_error e;
+  int rc = vsc_driver_forget(p->var_d, &e);
+  p->w[0].periods++;
+  for (int k = p->k0; k < p->k1 && rc == VSC_OK; k++) {
+    rc = vsc_driver_pieces(p->var_d, k, k + 1, p->var_full, ts, NULL, &e);
+    if (rc != VSC_OK) {
+      break;
+    }
+    /* M <- (I + D) M */
+    const double *d = p->var_full + off;
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < n; j++) {
+        double acc = m[(size_t)i * (size_t)n + (size_t)j];
+        for (int l = 0; l < n; l++) {
+          acc += d[(size_t)i * (size_t)n + (size_t)l] * m[(size_t)l * (size_t)n + (size_t)j];
+        }
+        tmp[(size_t)i * (size_t)n + (size_t)j] = acc;
+      }
+    }
+    memcpy(m, tmp, nn * sizeof *m);
+  }
+  free(tmp);
+  if (rc != VSC_OK) {
+    if (!p->unstable && !p->failed) {
+      p->err = e;
+    }
+    p->unstable |= rc == VSC_INSTABILITY;
+    p->failed |= rc != VSC_INSTABILITY;
+    return -1;
+  }
+  memcpy(px, p->var_full, (size_t)n * sizeof *px);
+  return 0;
 }
 
 /* x1 = P(x0) on worker w, at tolerance scale ts; tr (may be NULL) tracks
@@ -454,7 +544,7 @@ static int refresh(problem *p, newton *nw, const double *x, const double *f, dou
   for (int i = 0; i < n; i++) {
     px[i] = f[i] + x[i];
   }
-  if (monodromy(p, x, px, ts, 0, nw->m) != 0) {
+  if ((p->use_var ? map_variational(p, x, px, ts, nw->m) : monodromy(p, x, px, ts, 0, nw->m)) != 0) {
     return -1;
   }
   set_jac(nw, n);
@@ -473,6 +563,12 @@ static int newton_solve(problem *p, newton *nw, double *x, double *f, double ts)
     return 0;
   }
   int refreshed = 0;
+  if (!nw->jac_ok && p->jac_guess != NULL) {
+    /* the previous frequency's monodromy: refreshed when it stalls */
+    memcpy(nw->m, p->jac_guess, (size_t)n * (size_t)n * sizeof *nw->m);
+    set_jac(nw, n);
+    p->jac_guess = NULL;
+  }
   if (!nw->jac_ok) {
     if (refresh(p, nw, x, f, ts) != 0) {
       return 0;
@@ -549,7 +645,15 @@ static double check(problem *p, newton *nw, const double *x, double ts) {
   const int n = p->n;
   double *f = nw->work + 4 * n;
   double *dx = nw->work + 5 * n;
-  if (monodromy(p, x, NULL, ts * REFINE, 1, nw->m) != 0 || eval_f(p, x, f, ts * REFINE) != 0) {
+  if (p->use_var) {
+    /* P and its monodromy in one integration */
+    if (map_variational(p, x, f, ts * REFINE, nw->m) != 0) {
+      return -1.0;
+    }
+    for (int i = 0; i < n; i++) {
+      f[i] -= x[i];
+    }
+  } else if (monodromy(p, x, NULL, ts * REFINE, 1, nw->m) != 0 || eval_f(p, x, f, ts * REFINE) != 0) {
     return -1.0;
   }
   set_jac(nw, n);
@@ -582,6 +686,12 @@ static int shoot(problem *p, newton *nw, double *x, double *f, double *ts_out, c
       return 0;
     }
     if (err_fp <= CHECK_TOL) {
+      /* the check's Newton step, with the tighter map, is taken: the
+       * orbit's start to the accuracy of that map */
+      const double *dx = nw->work + 5 * p->n;
+      for (int i = 0; i < p->n; i++) {
+        x[i] += dx[i];
+      }
       return 1;
     }
     if (!more) {
@@ -867,6 +977,10 @@ static int orbit_metrics(const vsc_config *cfg0, problem *p, const double *x, do
     if (adiabatic(cfg0, p, res, period, &re, &im) == 0) {
       add_multiplier(pt, re, im);
     }
+  } else if (!p->inertial && vsc_config_inertial(cfg0)) {
+    snprintf(pt->note, sizeof pt->note,
+             "quasi-static limit: the membrane's radial modes are not resolved at this frequency; floquet_max is "
+             "the quasi-static model's");
   }
   vsc_result_free(res);
   return VSC_OK;
@@ -874,34 +988,116 @@ static int orbit_metrics(const vsc_config *cfg0, problem *p, const double *x, do
 
 /* ---- guesses between frequencies ---------------------------------------------- */
 
-/* The orbit of the previous point as a full state of this problem's
- * system into p->base and x: the same kind of model copies; from a
- * quasi-static orbit to an inertial model the stretch rate is the
- * quasi-static one. */
+/* The previous point's orbit, as the start of the next one: the stretch,
+ * its rate, the dashpot stretches and the charge of the homogeneous model,
+ * the radii, their rates and the dashpots of the circular one (a
+ * quasi-static orbit's rates are its own, the circular one's 0); and for a
+ * large inertial model the monodromy matrix at the orbit, the next
+ * point's first Jacobian. */
 typedef struct orbit {
   int valid;
   int inertial;
   int nb, rc;
-  double lam, vel;          /* stretch and its rate at t = 0 */
+  double lam, vel, u;
   double xi[VSC_MAX_BRANCHES];
-  double u;
-  double *large;            /* a large system's whole model state (same model only) */
-  int n_large;
+  int ni, nx;            /* circular: interior nodes, dashpot states */
+  double *rad, *rate, *cxi;
+  double *jac;           /* n x n of the large inertial model, or NULL */
+  int jac_n;
 } orbit;
 
-static void orbit_save(orbit *o, const problem *p, const double *x) {
+static void orbit_free(orbit *o) {
+  free(o->rad);
+  free(o->rate);
+  free(o->cxi);
+  free(o->jac);
+  memset(o, 0, sizeof *o);
+}
+
+/* The full model state of p at the orbit's start from x. */
+static void full_state(const problem *p, const double *x, double *full) {
   const vsc_system *sys = psys(p);
-  const vsc_model *m = &p->w[0].model;
+  memcpy(full, p->base, (size_t)sys->n * sizeof *full);
+  memcpy(full + p->first, x, (size_t)p->n * sizeof *x);
+}
+
+static int orbit_save_circular(orbit *o, problem *p, const double *x, const double *m) {
+  const vsc_system *sys = psys(p);
+  const vsc_model *mod = &p->w[0].model;
+  const vsc_circ *c = p->inertial ? mod->cd.m : mod->cs.m;
+  const int ni = c->ne - 1;
+  const int nx = vsc_circ_n_state(c);
+  double *full = malloc((size_t)sys->n * sizeof *full);
+  if (full == NULL) {
+    return -1;
+  }
+  full_state(p, x, full);
+  if (o->ni != ni || o->nx != nx || o->rad == NULL) {
+    free(o->rad);
+    free(o->rate);
+    free(o->cxi);
+    o->rad = malloc((size_t)ni * sizeof *o->rad);
+    o->rate = malloc((size_t)ni * sizeof *o->rate);
+    o->cxi = malloc((size_t)nx * sizeof *o->cxi);
+    o->ni = ni;
+    o->nx = nx;
+  }
+  int ok = o->rad && o->rate && o->cxi;
+  if (ok && p->inertial) {
+    memcpy(o->rad, full, (size_t)ni * sizeof *o->rad);
+    memcpy(o->rate, full + ni, (size_t)ni * sizeof *o->rate);
+    memcpy(o->cxi, full + 2 * ni, (size_t)nx * sizeof *o->cxi);
+  } else if (ok) {
+    /* the quasi-static orbit's radii: projected (the reduced form) or
+     * solved (the dashpot form) at the start */
+    double dv = 0.0;
+    const double v0 = vsc_waveform_eval(&p->wf, p->k0, 0.0, &dv);
+    vsc_circ_sys *cs = (vsc_circ_sys *)&mod->cs;
+    if (cs->reduced) {
+      ok = sys->ops->project(sys->ctx, v0, full) == 0;
+      memcpy(o->rad, full, (size_t)ni * sizeof *o->rad);
+      memcpy(o->cxi, full + ni, (size_t)nx * sizeof *o->cxi);
+    } else {
+      vsc_circ_eq eq;
+      double *r = malloc((size_t)(ni + 2) * sizeof *r);
+      ok = r != NULL && vsc_circ_sys_solve(cs, full, v0, r, &eq) == 0;
+      if (ok) {
+        memcpy(o->rad, r + 1, (size_t)ni * sizeof *o->rad);
+      }
+      free(r);
+      memcpy(o->cxi, full, (size_t)nx * sizeof *o->cxi);
+    }
+    for (int j = 0; j < ni; j++) {
+      o->rate[j] = 0.0;
+    }
+  }
+  free(o->jac);
+  o->jac = NULL;
+  o->jac_n = 0;
+  if (ok && p->use_var && m != NULL) {
+    o->jac = malloc((size_t)p->n * (size_t)p->n * sizeof *o->jac);
+    if (o->jac != NULL) {
+      memcpy(o->jac, m, (size_t)p->n * (size_t)p->n * sizeof *o->jac);
+      o->jac_n = p->n;
+    }
+  }
+  free(full);
+  return ok ? 0 : -1;
+}
+
+static void orbit_save(orbit *o, problem *p, const double *x, const double *m) {
+  const vsc_system *sys = psys(p);
+  const vsc_model *mod = &p->w[0].model;
   o->valid = 0;
-  if (sys->large || sys->n > VSC_MAX_STATES) {
+  o->inertial = p->inertial;
+  if (p->cfg.geometry.shape == VSC_SHAPE_CIRCULAR) {
+    o->valid = orbit_save_circular(o, p, x, m) == 0;
     return;
   }
   double full[VSC_MAX_STATES];
-  memcpy(full, p->base, (size_t)sys->n * sizeof *full);
-  memcpy(full + p->first, x, (size_t)p->n * sizeof *x);
-  o->inertial = p->inertial;
+  full_state(p, x, full);
   if (p->inertial) {
-    const vsc_inertial_sys *is = &m->is;
+    const vsc_inertial_sys *is = &mod->is;
     o->nb = is->m.nb;
     o->rc = is->rc;
     o->lam = full[0];
@@ -909,7 +1105,7 @@ static void orbit_save(orbit *o, const problem *p, const double *x) {
     memcpy(o->xi, full + 2, (size_t)o->nb * sizeof *o->xi);
     o->u = is->rc ? full[is->iu] : 0.0;
   } else {
-    const vsc_homog_sys *hs = &m->hs;
+    const vsc_homog_sys *hs = &mod->hs;
     vsc_homog_sys *hsw = (vsc_homog_sys *)hs;
     o->nb = hs->m.nb;
     o->rc = hs->rc;
@@ -935,12 +1131,29 @@ static void orbit_save(orbit *o, const problem *p, const double *x) {
 }
 
 static void orbit_load(const orbit *o, problem *p, double *x) {
-  const vsc_system *sys = psys(p);
-  const vsc_model *m = &p->w[0].model;
-  if (o->valid && !sys->large && sys->n <= VSC_MAX_STATES) {
-    double *full = p->base;
+  const vsc_model *mod = &p->w[0].model;
+  double *full = p->base;
+  if (o->valid && p->cfg.geometry.shape == VSC_SHAPE_CIRCULAR) {
+    const int ni = o->ni;
+    const vsc_circ *c = p->inertial ? mod->cd.m : mod->cs.m;
+    if (c->ne - 1 == ni && vsc_circ_n_state(c) == o->nx) {
+      if (p->inertial) {
+        memcpy(full, o->rad, (size_t)ni * sizeof *full);
+        memcpy(full + ni, o->rate, (size_t)ni * sizeof *full);
+        memcpy(full + 2 * ni, o->cxi, (size_t)o->nx * sizeof *full);
+        if (o->jac != NULL && o->jac_n == p->n && o->inertial) {
+          p->jac_guess = o->jac;
+        }
+      } else if (mod->cs.reduced) {
+        memcpy(full, o->rad, (size_t)ni * sizeof *full);
+        memcpy(full + ni, o->cxi, (size_t)o->nx * sizeof *full);
+      } else {
+        memcpy(full, o->cxi, (size_t)o->nx * sizeof *full);
+      }
+    }
+  } else if (o->valid) {
     if (p->inertial) {
-      const vsc_inertial_sys *is = &m->is;
+      const vsc_inertial_sys *is = &mod->is;
       full[0] = o->lam;
       full[1] = o->vel;
       memcpy(full + 2, o->xi, (size_t)o->nb * sizeof *o->xi);
@@ -948,7 +1161,7 @@ static void orbit_load(const orbit *o, problem *p, double *x) {
         full[is->iu] = o->u;
       }
     } else {
-      const vsc_homog_sys *hs = &m->hs;
+      const vsc_homog_sys *hs = &mod->hs;
       if (hs->ix) {
         full[0] = o->lam;
       }
@@ -1019,7 +1232,10 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
     } else {
       pt->floquet_max = 0.0;
     }
-    rc = orbit_metrics(cfg0, &p, x, ts, pt, err);
+    /* the tracked period tight: its energies are small differences of the
+     * charging integrals, which follow the explicit method's estimate */
+    const double ts_track = fmax(fmin(ts, TRACK_TOL_SCALE), RTOL_FLOOR / p.cfg.solver.rtol);
+    rc = orbit_metrics(cfg0, &p, x, ts_track, pt, err);
     if (rc == VSC_OK && pt->status == VSC_RESPONSE_OK && pt->floquet_max > 1.0 + FLOQUET_TOL) {
       pt->status = VSC_RESPONSE_NOT_PERIODIC;
       snprintf(pt->note, sizeof pt->note,
@@ -1030,7 +1246,7 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
       nan_fields(pt);
     }
     if (pt->status == VSC_RESPONSE_OK || pt->status == VSC_RESPONSE_NOT_PERIODIC) {
-      orbit_save(prev, &p, x);
+      orbit_save(prev, &p, x, n > 0 ? nw.m : NULL);
     } else {
       prev->valid = 0;
     }
@@ -1096,16 +1312,28 @@ int vsc_response_run(const vsc_config *cfg, const double *freq, size_t n, const 
     out[i].floquet_max = NAN;
     nan_fields(&out[i]);
   }
-  orbit prev = {0};
+  orbit prev;
+  memset(&prev, 0, sizeof prev);
+  const double ratio = o.qs_ratio > 0.0 ? o.qs_ratio
+                       : cfg->geometry.shape == VSC_SHAPE_CIRCULAR ? VSC_RESPONSE_QS_RATIO_CIRCULAR
+                                                                   : VSC_RESPONSE_QS_RATIO;
   for (size_t i = 0; i < n; i++) {
-    const int inertial = vsc_config_inertial(cfg) && !(freq[i] < f0 / VSC_RESPONSE_QS_RATIO);
+    const int inertial = vsc_config_inertial(cfg) && !(freq[i] < f0 / ratio);
     rc = one_point(cfg, freq[i], inertial, o.jobs, &prev, &out[i], err);
     if (rc != VSC_OK) {
-      return rc;
+      break;
+    }
+    if (!inertial && vsc_config_inertial(cfg) && out[i].status == VSC_RESPONSE_OK) {
+      const double q = (freq[i] / f0) * (freq[i] / f0);
+      if (q > 1e-6 && out[i].note[0] == '\0') {
+        snprintf(out[i].note, sizeof out[i].note,
+                 "quasi-static limit: the inertial force is (f/f0)^2 = %.2g of the elastic one", q);
+      }
     }
     if (o.progress && o.progress(i + 1, n, o.user) != 0) {
       break;
     }
   }
-  return VSC_OK;
+  orbit_free(&prev);
+  return rc;
 }

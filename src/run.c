@@ -143,11 +143,14 @@ int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf,
   memset(m, 0, sizeof *m);
   m->kind = vsc_model_integrator(cfg, wf);
   int rc = VSC_OK;
+  double dv = 0.0;
+  const double v0 = vsc_waveform_n_pieces(wf) > 0 ? vsc_waveform_eval(wf, 0, 0.0, &dv) : 0.0;
   if (vsc_config_inertial(cfg) && cfg->geometry.shape == VSC_SHAPE_HOMOGENEOUS) {
     /* one formulation for both integrators: lambda and its rate are states */
-    double dv = 0.0;
-    const double v0 = vsc_waveform_n_pieces(wf) > 0 ? vsc_waveform_eval(wf, 0, 0.0, &dv) : 0.0;
     vsc_inertial_system(&m->is, cfg, energy, v0, &m->sys);
+  } else if (vsc_config_inertial(cfg)) {
+    /* the radii and their rates are states */
+    rc = vsc_circ_dyn_system(&m->cd, cfg, energy, v0, &m->sys, err);
   } else if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
     /* the explicit method integrates the index-reduced formulation */
     rc = m->kind == VSC_INTEG_RK8PD ? vsc_circ_system_reduced(&m->cs, cfg, energy, &m->sys, err)
@@ -161,7 +164,10 @@ int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf,
   return rc;
 }
 
-void vsc_model_free(vsc_model *m) { vsc_circ_system_free(&m->cs); }
+void vsc_model_free(vsc_model *m) {
+  vsc_circ_system_free(&m->cs);
+  vsc_circ_dyn_free(&m->cd);
+}
 
 int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err) {
   vsc_error local;

@@ -13,6 +13,9 @@ static int fail(vsc_error *err, int status, const char *msg) {
 static size_t n_states(const vsc_tracker *t) { return (size_t)(t->sys->n > 0 ? t->sys->n : 1); }
 
 static int common_init(vsc_tracker *t, const vsc_system *sys, const vsc_waveform *wf, vsc_error *err) {
+  if (sys->n_quad > VSC_MAX_QUAD) {
+    return fail(err, VSC_EINVAL, "inconsistent system description for the tracker (quadratures)");
+  }
   t->sys = sys;
   t->wf = wf;
   t->y0 = calloc(n_states(t), sizeof *t->y0);

@@ -703,10 +703,17 @@ VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
  * frequencies and reads the points (schema-free fields below).
  * ------------------------------------------------------------------------ */
 
-/** Below f0 / VSC_RESPONSE_QS_RATIO the response with [inertia] is the
- *  quasi-static model's (the inertial force is (f/f0)^2 of the elastic one:
- *  1e-6 here). */
+/** Below f0 / VSC_RESPONSE_QS_RATIO the response of the homogeneous
+ *  membrane with [inertia] is the quasi-static model's (the inertial force
+ *  is (f/f0)^2 of the elastic one: 1e-6 here). */
 #define VSC_RESPONSE_QS_RATIO 1000.0
+/** The same for shape = circular, f0 its lowest radial mode: the explicit
+ *  method resolves the mesh's highest mode, whose period is ~1/40 of the
+ *  lowest one's, so that an inertial period costs ~f0/f times more steps at
+ *  low frequency; below f0/30 the quasi-static model, (f/f0)^2 <= 1.1e-3
+ *  (those points say so in their note). vsc_response_options.qs_ratio
+ *  changes either. */
+#define VSC_RESPONSE_QS_RATIO_CIRCULAR 30.0
 /** Multipliers kept per point (the largest by modulus). */
 #define VSC_RESPONSE_MULTIPLIERS 8
 /** Size of vsc_response_point.note. */
@@ -758,7 +765,9 @@ typedef struct vsc_response_point {
   int periods;                /**< one-period maps integrated for this point (the cost) */
   long steps;                 /**< integrator steps for this point */
   double map_residual;        /**< largest |P(x) - x| of the free states at the orbit (scaled, dimensionless) */
-  char note[VSC_RESPONSE_NOTE_MAX]; /**< why the status is not ok ("" when it is) */
+  char note[VSC_RESPONSE_NOTE_MAX]; /**< why the status is not ok; for an ok point what the reader should know
+                                         (a quasi-static limit above (f/f0)^2 = 1e-6, snap-throughs per
+                                         period), else "" */
 } vsc_response_point;
 
 /** Called after each frequency with the points done and the total, never
@@ -771,6 +780,9 @@ typedef struct vsc_response_options {
                                        points are the same bit for bit for any number */
   vsc_response_callback progress; /**< default NULL */
   void *user;                     /**< passed to progress */
+  double qs_ratio;                /**< with [inertia], the quasi-static model below f0 / qs_ratio (default 0:
+                                       VSC_RESPONSE_QS_RATIO, VSC_RESPONSE_QS_RATIO_CIRCULAR for shape =
+                                       circular) */
 } vsc_response_options;
 
 /** Fill o with the defaults. */

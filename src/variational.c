@@ -1,0 +1,100 @@
+/* The variational equations of a system (variational.h). */
+#include "variational.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int vsc_variational_offset(const vsc_variational *v) { return v->n + v->nq_in; }
+
+static int v_initial(void *ctx, double *y) {
+  vsc_variational *v = ctx;
+  const int rc = v->inner->ops->initial(v->inner->ctx, y);
+  memset(y + vsc_variational_offset(v), 0, (size_t)v->n * (size_t)v->n * sizeof *y);
+  return rc;
+}
+
+static int v_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *ydot) {
+  vsc_variational *v = ctx;
+  const int rc = v->inner->ops->rhs(v->inner->ctx, t_s, voltage_V, dvdt, y, ydot);
+  if (rc != 0) {
+    return rc;
+  }
+  const int n = v->n;
+  const double *d = y + vsc_variational_offset(v);
+  /* S = I + D */
+  memcpy(v->s, d, (size_t)n * (size_t)n * sizeof *v->s);
+  for (int i = 0; i < n; i++) {
+    v->s[i * n + i] += 1.0;
+  }
+  return v->jac_apply(v->jac_ctx, t_s, voltage_V, dvdt, y, ydot, v->s, ydot + vsc_variational_offset(v)) == 0 ? 0
+                                                                                                            : 1;
+}
+
+static int v_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
+  vsc_variational *v = ctx;
+  return v->inner->ops->events(v->inner->ctx, t_s, voltage_V, dvdt, y, g);
+}
+
+static int v_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V) {
+  vsc_variational *v = ctx;
+  return v->inner->ops->observe(v->inner->ctx, voltage_V, y, stretch, strain, film_V);
+}
+
+static int v_history_row(void *ctx, double voltage_V, const double *y, double *row) {
+  vsc_variational *v = ctx;
+  return v->inner->ops->history_row(v->inner->ctx, voltage_V, y, row);
+}
+
+static int v_locate(void *ctx, int event, double voltage_V, const double *y, vsc_event_site *site) {
+  vsc_variational *v = ctx;
+  return v->inner->ops->locate ? v->inner->ops->locate(v->inner->ctx, event, voltage_V, y, site) : 0;
+}
+
+void vsc_variational_free(vsc_variational *v) {
+  free(v->atol_v);
+  free(v->s);
+  memset(v, 0, sizeof *v);
+}
+
+int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_apply_fn jac_apply, void *jac_ctx,
+                        vsc_error *err) {
+  memset(v, 0, sizeof *v);
+  v->inner = inner;
+  v->jac_apply = jac_apply;
+  v->jac_ctx = jac_ctx;
+  v->n = inner->n - inner->n_quad;
+  v->nq_in = inner->n_quad;
+  const size_t nn = (size_t)v->n * (size_t)v->n;
+  const size_t total = (size_t)inner->n + nn;
+  v->atol_v = malloc(total * sizeof *v->atol_v);
+  v->s = malloc(nn * sizeof *v->s);
+  if (v->atol_v == NULL || v->s == NULL) {
+    vsc_variational_free(v);
+    return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory for the variational equations");
+  }
+  for (size_t i = 0; i < total; i++) {
+    const int j = (int)i;
+    double s = 1.0;
+    if (j < inner->n) {
+      s = inner->atol_scale_v ? inner->atol_scale_v[j] : (j < VSC_MAX_STATES ? inner->atol_scale[j] : 1.0);
+    }
+    v->atol_v[i] = s > 0.0 ? s : 1.0;
+  }
+  v->ops = (vsc_system_ops){
+      .initial = v_initial,
+      .rhs = v_rhs,
+      .events = v_events,
+      .observe = v_observe,
+      .history_row = v_history_row,
+      .locate = v_locate,
+  };
+  v->sys = *inner;
+  v->sys.ops = &v->ops;
+  v->sys.ctx = v;
+  v->sys.n = (int)total;
+  v->sys.n_quad = inner->n_quad + (int)nn;
+  v->sys.atol_scale_v = v->atol_v;
+  v->sys.large = 1;
+  v->sys.warm_len = 0;
+  return VSC_OK;
+}

@@ -1,0 +1,48 @@
+/* The variational equations of a system over a waveform piece, for the
+ * monodromy matrix of a large inertial model (response.c).
+ *
+ * vsc_variational wraps a system whose model states are all free (n_alg
+ * = 0) into one that also carries, as quadratures, D = S - I with S the
+ * sensitivity dy(t)/dy(t0) of the model state to its value at the piece's
+ * start: S' = J(t, y) S, J the Jacobian of the model's right-hand side,
+ * applied by the inner system's own jac_apply (a structured difference
+ * quotient, system_circular_dyn.c). The driver restarts quadratures at 0 at
+ * every piece (S = I there), so that the piece's propagator is I + D at its
+ * end and the one-period monodromy matrix is the product of the pieces'.
+ * The quadratures are outside the error test: the wrapped system takes the
+ * steps of the inner one, and its model state is the inner one's P(x). For
+ * the explicit method only (CVODES quadratures cannot depend on
+ * themselves). */
+#ifndef VSC_VARIATIONAL_H
+#define VSC_VARIATIONAL_H
+
+#include "system.h"
+
+/* JS = J(t, y) S for the n model states (S, JS: n x n, row-major:
+ * S[i n + j] = dy_i/dy0_j), f the right-hand side at y; 0, or -1 when the
+ * Jacobian cannot be evaluated. */
+typedef int (*vsc_jac_apply_fn)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y,
+                                const double *f, const double *s, double *js);
+
+typedef struct vsc_variational {
+  const vsc_system *inner;
+  vsc_jac_apply_fn jac_apply;
+  void *jac_ctx;
+  vsc_system sys;     /* the wrapper */
+  vsc_system_ops ops;
+  int n;              /* model states of the inner system */
+  int nq_in;          /* its quadratures */
+  double *atol_v;     /* the wrapper's absolute tolerance scales */
+  double *s;          /* n x n scratch: I + D */
+} vsc_variational;
+
+/* VSC_OK or VSC_ENOMEM. The inner system and the jac context must outlive
+ * the wrapper; free with vsc_variational_free. */
+int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_apply_fn jac_apply, void *jac_ctx,
+                        vsc_error *err);
+void vsc_variational_free(vsc_variational *v);
+
+/* The offset of D in the wrapper's state. */
+int vsc_variational_offset(const vsc_variational *v);
+
+#endif
