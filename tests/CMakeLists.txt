@@ -22,6 +22,11 @@ if(VISCODEA_BUILD_CLI)
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_events_scipy.py)
   set_tests_properties(events_scipy PROPERTIES
     ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+  # the undamped membrane with inertia against Sheng et al. 2014, eq. 20 (scipy)
+  add_test(NAME sheng_scipy
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_sheng_scipy.py)
+  set_tests_properties(sheng_scipy PROPERTIES
+    ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
   # every spring law, one multi-branch case each, against the same reference
   add_test(NAME scipy_laws
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_scipy_laws.py)
