@@ -66,7 +66,7 @@ if(VISCODEA_BUILD_TESTS)
   set_tests_properties(cli_usage PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")
 
   # One ctest per pytest file; pytest reports each case inside it.
-  foreach(name errors outputs atomic presets waveforms paper plot fit circular laws)
+  foreach(name errors outputs atomic presets waveforms paper plot fit circular laws response)
     add_test(NAME cli_${name}
       COMMAND ${VISCODEA_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CLI_TEST_DIR}/test_${name}.py)
     set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")

@@ -67,6 +67,14 @@ static void voltage_keys(cJSON *o, const vsc_voltage_params *v, int *ok) {
     integer(o, "cycles", v->cycles, ok);
     break;
   case VSC_WAVE_SINE:
+    if (!isnan(v->amplitude_V) || !isnan(v->offset_V)) {
+      /* the bias-plus-signal form */
+      num(o, "offset", isnan(v->offset_V) ? 0.0 : v->offset_V, ok);
+      num(o, "amplitude", v->amplitude_V, ok);
+      num(o, "frequency", v->frequency_Hz, ok);
+      integer(o, "cycles", v->cycles, ok);
+      break;
+    }
     num(o, "peak", v->peak_V, ok);
     num(o, "frequency", v->frequency_Hz, ok);
     if (cJSON_AddBoolToObject(o, "bipolar", v->bipolar != 0) == NULL) {
@@ -119,6 +127,9 @@ cJSON *cli_json_parameters(const vsc_config *cfg) {
   o = child(p, "electrode", &ok);
   num(o, "thickness", cfg->electrode_thickness_m, &ok);
   spring(o, &cfg->electrode, &ok);
+  if (!isnan(cfg->electrode_density_kg_per_m3)) {
+    num(o, "density", cfg->electrode_density_kg_per_m3, &ok);
+  }
   o = child(p, "voltage", &ok);
   str(o, "waveform", vsc_waveform_name(cfg->voltage.waveform), &ok);
   voltage_keys(o, &cfg->voltage, &ok);
@@ -135,6 +146,11 @@ cJSON *cli_json_parameters(const vsc_config *cfg) {
   integer(o, "elements", cfg->geometry.elements, &ok);
   o = child(p, "circuit", &ok);
   num(o, "resistance", cfg->circuit.resistance_ohm, &ok);
+  if (!isnan(cfg->inertia.density_kg_per_m3)) {
+    /* only with inertia: without it the object is as it always was */
+    o = child(p, "inertia", &ok);
+    num(o, "density", cfg->inertia.density_kg_per_m3, &ok);
+  }
   if (!ok) {
     cJSON_Delete(p);
     return NULL;
@@ -184,12 +200,40 @@ static void instability(cJSON *root, const vsc_result *res, int *ok) {
   num(o, "stretch", in->stretch, ok);
   integer(o, "cycle", in->cycle, ok);
   num(o, "strain", in->strain, ok);
-  str(o, "kind", in->kind == VSC_INSTAB_WRINKLING ? "wrinkling" : "pull-in", ok);
+  str(o, "kind",
+      in->kind == VSC_INSTAB_WRINKLING ? "wrinkling" : in->kind == VSC_INSTAB_RUNAWAY ? "runaway" : "pull-in", ok);
   /* shape = circular: where (prestretched-frame and current radius, m) */
   num(o, "radius_m", in->radius_m, ok);
   num(o, "deformed_radius_m", in->deformed_radius_m, ok);
   if (in->kind == VSC_INSTAB_WRINKLING) {
     str(o, "direction", in->direction == 1 ? "radial" : "hoop", ok);
+  }
+}
+
+/* The snap-throughs of a run with inertia (absent without it). */
+static void snap_throughs(cJSON *root, const vsc_config *cfg, const vsc_result *res, int *ok) {
+  if (isnan(cfg->inertia.density_kg_per_m3)) {
+    return;
+  }
+  cJSON *arr = cJSON_AddArrayToObject(root, "snap_throughs");
+  if (arr == NULL) {
+    *ok = 0;
+    return;
+  }
+  for (size_t i = 0; i < vsc_result_n_snap_throughs(res) && *ok; i++) {
+    const vsc_snap_through *s = vsc_result_snap_through(res, i);
+    cJSON *o = cJSON_CreateObject();
+    if (o == NULL || !cJSON_AddItemToArray(arr, o)) {
+      cJSON_Delete(o);
+      *ok = 0;
+      return;
+    }
+    num(o, "time", s->time_s, ok);
+    num(o, "voltage", s->voltage_V, ok);
+    integer(o, "cycle", s->cycle, ok);
+    num(o, "stretch", s->stretch, ok);
+    num(o, "strain", s->strain, ok);
+    str(o, "direction", s->direction > 0 ? "out" : "back", ok);
   }
 }
 
@@ -211,6 +255,7 @@ cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res, int status) {
   num(root, "steady_residual_strain", st->found ? st->residual_strain : NAN, &ok);
   num(root, "shift", vsc_result_shift(res), &ok);
   instability(root, res, &ok);
+  snap_throughs(root, cfg, res, &ok);
   num(root, "last_residual_strain", n > 0 ? vsc_result_cycle(res, n - 1)->residual_strain : NAN, &ok);
   cJSON *o = child(root, "steady", &ok);
   if (cJSON_AddBoolToObject(o, "found", st->found != 0) == NULL) {

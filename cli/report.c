@@ -13,6 +13,12 @@ static void voltage(FILE *out, const vsc_voltage_params *v, double period_s) {
             v->ramp_V_per_s, period_s, v->cycles, plural);
     break;
   case VSC_WAVE_SINE:
+    if (!isnan(v->amplitude_V) || !isnan(v->offset_V)) {
+      fprintf(out, "  voltage     sine, offset %g V + amplitude %g V, frequency %g Hz, period %g s, %d cycle%s\n",
+              isnan(v->offset_V) ? 0.0 : v->offset_V, v->amplitude_V, v->frequency_Hz, period_s, v->cycles,
+              plural);
+      break;
+    }
     fprintf(out, "  voltage     sine (%s), peak %g V, frequency %g Hz, period %g s, %d cycle%s\n",
             v->bipolar ? "bipolar" : "raised cosine", v->peak_V, v->frequency_Hz, period_s, v->cycles, plural);
     break;
@@ -83,6 +89,18 @@ static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
   }
   if (cfg->circuit.resistance_ohm > 0.0) {
     fprintf(out, "  circuit     series resistance %g ohm\n", cfg->circuit.resistance_ohm);
+  }
+  if (!isnan(cfg->inertia.density_kg_per_m3)) {
+    double f0 = NAN;
+    fprintf(out, "  inertia     density %g kg/m^3", cfg->inertia.density_kg_per_m3);
+    if (cfg->electrode_thickness_m > 0.0) {
+      fprintf(out, ", electrode %g kg/m^3", cfg->electrode_density_kg_per_m3);
+    }
+    /* the natural frequency at the start's voltage: what the run resolves */
+    if (vsc_response_natural_frequency(cfg, &f0, NULL) == VSC_OK && isfinite(f0)) {
+      fprintf(out, "; natural frequency %.4g Hz", f0);
+    }
+    fputc('\n', out);
   }
 }
 
@@ -173,6 +191,13 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
             "  %-26s  membrane; the membrane slackens there, the run stopped)\n",
             "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "",
             in->direction == 1 ? "radial" : "hoop", 1e3 * in->radius_m, "");
+  } else if (in->occurred && in->kind == VSC_INSTAB_RUNAWAY) {
+    fprintf(out,
+            "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
+            "  %-26s (runaway: with inertia the motion is unbounded, the stretch passed %g lambda_p;\n"
+            "  %-26s  the run stopped there)\n",
+            "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "", VSC_RUNAWAY_RATIO,
+            "");
   } else if (in->occurred) {
     fprintf(out,
             "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
@@ -184,6 +209,19 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
     }
   } else {
     fprintf(out, "  %-26s none\n", "instability");
+  }
+  const size_t ns = vsc_result_n_snap_throughs(res);
+  if (!isnan(cfg->inertia.density_kg_per_m3)) {
+    fprintf(out, "  %-26s %zu%s\n", "snap-throughs", ns, ns ? ":" : "");
+    for (size_t i = 0; i < ns && i < 20; i++) {
+      const vsc_snap_through *sn = vsc_result_snap_through(res, i);
+      fprintf(out, "  %-26s %s at t = %.6f s, V = %.1f V, stretch = %.6f, in cycle %d\n", "",
+              sn->direction > 0 ? "out of the lower branch's basin" : "back into it", sn->time_s, sn->voltage_V,
+              sn->stretch, sn->cycle);
+    }
+    if (ns > 20) {
+      fprintf(out, "  %-26s ... %zu more (run --json lists them all)\n", "", ns - 20);
+    }
   }
   const vsc_stats *s = vsc_result_stats(res);
   fprintf(out,

@@ -110,6 +110,9 @@ void vsc_response_options_default(vsc_response_options *o) {
 /* The sine's offset: the bias of the biased form, the mean of the peak
  * forms (peak/2 raised cosine, 0 bipolar). */
 static double sine_offset(const vsc_voltage_params *v) {
+  if (v->waveform != VSC_WAVE_SINE) {
+    return 0.0; /* another waveform: at rest */
+  }
   if (vsc_voltage_biased(v)) {
     return isnan(v->offset_V) ? 0.0 : v->offset_V;
   }

@@ -800,7 +800,7 @@ VSC_API int vsc_response_run(const vsc_config *cfg, const double *frequencies_Hz
 
 /** Undamped natural frequency of the configuration with [inertia], Hz:
  *  the membrane linearised about the equilibrium at the sine's offset
- *  (peak form: its mean, peak/2 unipolar, 0 bipolar) with the dashpots
+ *  (peak form: its mean, peak/2 unipolar, 0 bipolar; another waveform: 0 V) with the dashpots
  *  frozen at lambda_p, voltage controlled; shape = circular: the lowest
  *  radial mode. NaN (and VSC_OK) without [inertia]; VSC_ENOEQUIL when there
  *  is no stable equilibrium at the offset. */
