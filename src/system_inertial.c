@@ -140,7 +140,7 @@ static int eval_d(const vsc_inertial_sys *is, double lam, const double *xi, doub
   double a = 0.0;
   double a1 = 0.0;
   double a2 = 0.0;
-  if (vsc_homog_A(&is->m, lam, xi, &a, &a1, &a2) != 0) {
+  if (vsc_homog_A(&is->land, lam, xi, &a, &a1, &a2) != 0) {
     return -1;
   }
   const int p = power(is);
@@ -155,10 +155,11 @@ static int eval_d(const vsc_inertial_sys *is, double lam, const double *xi, doub
 #define STAT_ITERS 30
 #define SCAN_REL 0.02
 
-/* The zero of D near lam (a stationary point of f_p), by Newton from lam;
- * -1 when it leaves (lo, hi) or does not converge. */
+/* The zero of D near lam (a stationary point of f_p), by Newton from lam:
+ * a maximum of f_p (want_max: D' < 0 there) or a minimum; -1 when the
+ * iteration leaves (lo, hi), does not converge or finds the other kind. */
 static int stationary_newton(const vsc_inertial_sys *is, const double *xi, double lam, double lo, double hi,
-                             double *out) {
+                             int want_max, double *out) {
   for (int it = 0; it < STAT_ITERS; it++) {
     double d = 0.0;
     double dd = 0.0;
@@ -170,6 +171,9 @@ static int stationary_newton(const vsc_inertial_sys *is, const double *xi, doubl
       return -1;
     }
     if (fabs(next - lam) <= STAT_TOL * lam) {
+      if (want_max ? !(dd < 0.0) : !(dd > 0.0)) {
+        return -1;
+      }
       *out = next;
       return 0;
     }
@@ -202,13 +206,15 @@ static int stationary_bisect(const vsc_inertial_sys *is, const double *xi, doubl
 }
 
 /* The first stationary point of f_p above lam where D changes sign from
- * the sign of D at lam (a scan in steps of SCAN_REL up to the admissible
- * limit or the runaway bound); INFINITY when none. */
-static int stationary_scan(const vsc_inertial_sys *is, const double *xi, double lam, double *out) {
-  const double lim = fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
+ * positive to negative (want_max: a maximum) or from negative to positive
+ * (a minimum), by a scan in steps of SCAN_REL up to the admissible limit
+ * or the runaway bound; INFINITY when none. */
+static int stationary_scan(const vsc_inertial_sys *is, const double *xi, double lam, int want_max, double *out) {
+  const double lim = fmin(vsc_homog_lambda_limit(&is->land, xi), is->lam_run);
   double d0 = 0.0;
   double dd = 0.0;
-  if (eval_d(is, lam, xi, &d0, &dd) != 0) {
+  *out = INFINITY;
+  if (!(lam < lim) || eval_d(is, lam, xi, &d0, &dd) != 0) {
     return -1;
   }
   double x = lam;
@@ -221,30 +227,57 @@ static int stationary_scan(const vsc_inertial_sys *is, const double *xi, double 
     if (eval_d(is, next, xi, &d, &dd) != 0) {
       return -1;
     }
-    if ((d > 0.0) != (d0 > 0.0)) {
+    if (want_max ? (d0 > 0.0 && !(d > 0.0)) : (!(d0 > 0.0) && d > 0.0)) {
       return stationary_bisect(is, xi, x, next, out);
     }
+    d0 = d;
     x = next;
   }
-  *out = INFINITY;
   return 0;
 }
 
-/* The fold (the maximum of f_p) and the minimum after it at dashpot
- * stretches xi, by Newton from their stretches at rest, or by the scan.
- * The result depends on the state alone (no hidden warm start). */
-static int stationary_points(const vsc_inertial_sys *is, const double *xi, double *lam_f, double *lam_m) {
-  const double lim = fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
-  if (stationary_newton(is, xi, is->lam_fold0, 1.0, lim, lam_f) != 0) {
-    int found = 0;
-    double ff = 0.0;
-    if (vsc_eq_fold(&is->m, xi, power(is), is->m.lp, &found, lam_f, &ff) != 0 || !found) {
-      return -1;
+/* The fold (the first maximum of f_p above lambda_p / 2) and the minimum
+ * after it at dashpot stretches xi, by Newton from their stretches at
+ * rest, or by the scan. The result depends on the state alone (no hidden
+ * warm start). *lam_f = INFINITY when f_p has no fold at these dashpots
+ * (one basin). */
+/* The lowest stretch the scan starts from: lambda_p / 2, or, when a
+ * spring locks there (a branch whose dashpot has crept far: its spring in
+ * compression), just above the lowest admissible stretch below anchor (an
+ * admissible one, the state's). */
+static double scan_start(const vsc_inertial_sys *is, const double *xi, double anchor) {
+  double lo = 0.5 * is->land.lp;
+  double d = 0.0;
+  double dd = 0.0;
+  if (lo >= anchor || eval_d(is, lo, xi, &d, &dd) == 0) {
+    return fmin(lo, anchor);
+  }
+  double hi = anchor;
+  for (int it = 0; it < 60 && hi - lo > 1e-9 * hi; it++) {
+    const double mid = 0.5 * (lo + hi);
+    if (eval_d(is, mid, xi, &d, &dd) == 0) {
+      hi = mid;
+    } else {
+      lo = mid;
     }
   }
-  if (!isfinite(is->lam_min0) || stationary_newton(is, xi, is->lam_min0, *lam_f, lim, lam_m) != 0 ||
+  return hi;
+}
+
+static int stationary_points(const vsc_inertial_sys *is, const double *xi, double anchor, double *lam_f,
+                             double *lam_m) {
+  const double lim = fmin(vsc_homog_lambda_limit(&is->land, xi), is->lam_run);
+  *lam_m = INFINITY;
+  if (stationary_newton(is, xi, is->lam_fold0, 1.0, lim, 1, lam_f) != 0 &&
+      stationary_scan(is, xi, scan_start(is, xi, anchor), 1, lam_f) != 0) {
+    return -1;
+  }
+  if (!isfinite(*lam_f)) {
+    return 0;
+  }
+  if (!isfinite(is->lam_min0) || stationary_newton(is, xi, is->lam_min0, *lam_f, lim, 0, lam_m) != 0 ||
       !(*lam_m > *lam_f * (1.0 + STAT_TOL))) {
-    if (stationary_scan(is, xi, *lam_f * (1.0 + 1e-9), lam_m) != 0) {
+    if (stationary_scan(is, xi, *lam_f * (1.0 + 1e-9), 0, lam_m) != 0) {
       return -1;
     }
   }
@@ -256,42 +289,50 @@ static int stationary_points(const vsc_inertial_sys *is, const double *xi, doubl
  * the fold stretch when L is above the fold's f_p, above the minimum's
  * stretch when L is below its f_p, so that it is continuous in the state. */
 static int saddle(const vsc_inertial_sys *is, double voltage_V, const double *y, double *lam_s) {
-  const double *xi = y + I_XI;
+  double xi[VSC_MAX_BRANCHES];
+  for (int k = 0; k < is->land.nb; k++) {
+    xi[k] = y[I_XI + is->land_branch[k]];
+  }
   const int p = power(is);
   double lf = 0.0;
   double lm = 0.0;
-  if (stationary_points(is, xi, &lf, &lm) != 0) {
+  if (stationary_points(is, xi, y[I_LAM], &lf, &lm) != 0) {
     return -1;
   }
+  if (!isfinite(lf)) {
+    /* no fold at these dashpots: one basin, the lower one's */
+    *lam_s = INFINITY;
+    return 0;
+  }
   const double x = drive(is, voltage_V, y);
-  const double level = is->m.c_F_per_m3 * x * x;
+  const double level = is->land.c_F_per_m3 * x * x;
   double ff = 0.0;
   double fp = 0.0;
-  if (vsc_eq_f(&is->m, lf, xi, p, &ff, &fp) != 0) {
+  if (vsc_eq_f(&is->land, lf, xi, p, &ff, &fp) != 0) {
     return -1;
   }
   if (level >= ff) {
-    *lam_s = lf - (lf - is->m.lp) * (level - ff) / ff;
+    *lam_s = lf - (lf - is->land.lp) * (level - ff) / ff;
     return 0;
   }
   double fm = 0.0;
   if (isfinite(lm)) {
-    if (vsc_eq_f(&is->m, lm, xi, p, &fm, &fp) != 0) {
+    if (vsc_eq_f(&is->land, lm, xi, p, &fm, &fp) != 0) {
       return -1;
     }
     if (level <= fm) {
-      *lam_s = lm + (lm - is->m.lp) * (fm - level) / ff;
+      *lam_s = lm + (lm - is->land.lp) * (fm - level) / ff;
       return 0;
     }
   }
   /* f_p falls from ff at lf to fm at lm (or towards the bound): bisection
    * on f_p - L, Newton steps inside the bracket */
   double lo = lf;
-  double hi = isfinite(lm) ? lm : fmin(vsc_homog_lambda_limit(&is->m, xi), is->lam_run);
+  double hi = isfinite(lm) ? lm : fmin(vsc_homog_lambda_limit(&is->land, xi), is->lam_run);
   double lam = 0.5 * (lo + hi);
   for (int it = 0; it < 200 && hi - lo > STAT_TOL * hi; it++) {
     double f = 0.0;
-    if (vsc_eq_f(&is->m, lam, xi, p, &f, &fp) != 0) {
+    if (vsc_eq_f(&is->land, lam, xi, p, &f, &fp) != 0) {
       return -1;
     }
     if (f > level) {
@@ -325,9 +366,11 @@ static int i_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
     if (saddle(is, voltage_V, y, &lam_s) != 0) {
       return -1;
     }
-    /* out of the lower basin, and back into it */
-    g[VSC_EVENT_MARGIN] = (lam_s - lam) / is->m.lp;
-    g[VSC_EVENT_SNAP_BACK] = (lam - lam_s) / is->m.lp;
+    /* out of the lower basin, and back into it (a single basin: inert) */
+    if (isfinite(lam_s)) {
+      g[VSC_EVENT_MARGIN] = (lam_s - lam) / is->m.lp;
+      g[VSC_EVENT_SNAP_BACK] = (lam - lam_s) / is->m.lp;
+    }
   }
   g[VSC_EVENT_DSTRAIN] = nonzero(y[I_VEL] / is->omega_ref);
   g[VSC_EVENT_DFILM] = 1.0;
@@ -521,9 +564,24 @@ void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy
     }
     int found = 0;
     double ff = 0.0;
-    is->has_fold = vsc_eq_fold(m, xi, power(is), m->lp, &found, &is->lam_fold0, &ff) == 0 && found;
+    /* the landscape: the force balance with the branches that are frozen
+     * on the membrane's time scale (relaxation time tau' = eta / 6 G0 at
+     * least 1 / omega_ref); a faster branch is relaxed there: no stress */
+    is->land = *m;
+    is->land.nb = 0;
+    for (int b = 0; b < nb; b++) {
+      const double taup = m->eta_Pa_s[b] / (6.0 * vsc_spring_shear_modulus_Pa(&m->beta[b]));
+      if (taup * is->omega_ref >= 1.0) {
+        const int k = is->land.nb++;
+        is->land_branch[k] = b;
+        is->land.beta[k] = m->beta[b];
+        is->land.beta_max[k] = m->beta_max[b];
+        is->land.eta_Pa_s[k] = m->eta_Pa_s[b];
+      }
+    }
+    is->has_fold = vsc_eq_fold(&is->land, xi, power(is), m->lp, &found, &is->lam_fold0, &ff) == 0 && found;
     is->lam_min0 = INFINITY;
-    if (is->has_fold && stationary_scan(is, xi, is->lam_fold0 * (1.0 + 1e-9), &is->lam_min0) != 0) {
+    if (is->has_fold && stationary_scan(is, xi, is->lam_fold0 * (1.0 + 1e-9), 0, &is->lam_min0) != 0) {
       is->lam_min0 = INFINITY;
     }
   }

@@ -18,7 +18,8 @@
  *
  * Events: a snap-through is the state crossing the boundary between the
  * basins of the lower and the stiffened branch of the force balance at
- * frozen dashpots and drive (equilibrium.c's f_p = A lambda^-p, the drive
+ * frozen dashpots and drive (the branches slower than the membrane's
+ * oscillation frozen, the faster ones relaxed) (equilibrium.c's f_p = A lambda^-p, the drive
  * L = c X^2): the saddle stretch lambda_s, the root of f_p = L between the
  * fold (the maximum of f_p) and the minimum of f_p after it; where L is
  * above the fold the lower branch is gone (lambda_s continued below the
@@ -51,6 +52,9 @@ typedef struct vsc_inertial_sys {
   double c0_F;        /* C0 = eps A_ref / H0, F */
   double k_per_s;     /* 1 / (R C0), 1/s */
   double heat_per_ohm_m3; /* 1 / (R V_ref), 1/(ohm m^3) */
+  vsc_homog land;     /* the landscape of the snap-throughs: m with only the branches frozen on the
+                         membrane's time scale (tau' omega_ref >= 1); the faster ones are relaxed */
+  int land_branch[VSC_MAX_BRANCHES]; /* their indices in m */
   int has_fold;       /* f_p has a fold at the dashpots' rest state (lambda_p): snap-throughs possible */
   double lam_fold0;   /* the fold's stretch there: the start of its Newton iteration at every state */
   double lam_min0;    /* the stretch of the minimum of f_p after it (INFINITY: none) */
