@@ -29,6 +29,7 @@ bench: build
 	$(BUILD)/bench/bench_fit
 	$(BUILD)/bench/bench_cli $(BUILD)/viscodea examples
 	$(BUILD)/bench/bench_stiffness
+	$(BUILD)/bench/bench_response examples
 	/usr/bin/python3 bench/bench_scipy.py
 	bench/bench_sweep.sh $(BUILD) build-mpi
 	bench/bench_paper.sh $(BUILD) 5

@@ -24,3 +24,8 @@ target_compile_options(bench_stiffness PRIVATE -Wall -Wextra)
 # Whole-process times of the command-line tool (start-up, run --json, the joint fit).
 add_executable(bench_cli bench_cli.c)
 target_compile_options(bench_cli PRIVATE -Wall -Wextra)
+
+# The frequency response: the seed's actuator with inertia, homogeneous and circular (docs/dynamics.md).
+add_executable(bench_response bench_response.c)
+target_link_libraries(bench_response PRIVATE viscodea_static)
+target_compile_options(bench_response PRIVATE -Wall -Wextra)

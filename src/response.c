@@ -65,7 +65,11 @@
 #define XTOL 1e-9
 #define STALL_XTOL 1e-8
 #define MAX_ITERS 40
-#define HALVINGS 8
+#define HALVINGS 12
+/* a Newton step larger than this (weighted) from a Jacobian not computed
+ * at the iterate (the previous frequency's, or Broyden's) is first
+ * recomputed with a fresh one */
+#define TRUST_STEP 1e-2
 /* forward and central difference steps, relative to the weights */
 #define FD_FORWARD 1e-6
 #define FD_CENTRAL 1e-5
@@ -349,11 +353,15 @@ static int eval_f(problem *p, const double *x, double *f, double ts) {
   vsc_error e;
   const int rc = map_on(p, &p->w[0], x, f, ts, NULL, &e);
   if (rc != VSC_OK) {
-    if (!p->unstable && !p->failed) {
-      p->err = e;
+    p->err = e;
+    p->unstable = rc == VSC_INSTABILITY;
+    p->failed = rc != VSC_INSTABILITY;
+    if (p->unstable) {
+      snprintf(p->err.message, sizeof p->err.message, "a stop event (%s)",
+               psys(p)->n_events > VSC_EVENT_WRINKLE && p->cfg.geometry.shape == VSC_SHAPE_CIRCULAR
+                   ? "wrinkling or pull-in"
+                   : "pull-in or a runaway");
     }
-    p->unstable |= rc == VSC_INSTABILITY;
-    p->failed |= rc != VSC_INSTABILITY;
     return -1;
   }
   for (int j = 0; j < p->n; j++) {
@@ -594,6 +602,14 @@ static int newton_solve(problem *p, newton *nw, double *x, double *f, double ts)
       }
       return 1;
     }
+    if (!refreshed && s > TRUST_STEP) {
+      if (refresh(p, nw, x, f, ts) != 0) {
+        return 0;
+      }
+      refreshed = 1;
+      prev = INFINITY;
+      continue;
+    }
     if (iter >= 2 && s > 0.5 * prev) {
       if (s <= STALL_XTOL) {
         return 1;
@@ -624,6 +640,17 @@ static int newton_solve(problem *p, newton *nw, double *x, double *f, double ts)
       }
     }
     nw->iterations++;
+    if (!ok && !refreshed) {
+      /* no step along this direction can be integrated: a fresh Jacobian */
+      p->failed = 0;
+      p->unstable = 0;
+      if (refresh(p, nw, x, f, ts) != 0) {
+        return 0;
+      }
+      refreshed = 1;
+      prev = INFINITY;
+      continue;
+    }
     if (!ok) {
       return 0;
     }
@@ -1222,7 +1249,8 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
     pt->status = p.unstable ? VSC_RESPONSE_INSTABILITY : VSC_RESPONSE_FAILED;
     if (p.unstable || p.failed) {
       snprintf(pt->note, sizeof pt->note, "%s: %.160s",
-               p.unstable ? "the orbit (or a Newton iterate) reaches an instability" : "integration failed",
+               p.unstable ? "the iteration's periods reach an instability (no orbit was found)"
+                          : "integration of a period failed",
                p.err.message);
     }
     prev->valid = 0;
