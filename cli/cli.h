@@ -23,17 +23,21 @@ enum cli_exit {
  * message (vsc_error.message is 384 bytes). */
 #define CLI_MSG_MAX 1024
 
-/* A command is cli/cmd_NAME.c, which starts with CLI_COMMAND(NAME); and
- * defines the two functions declared here (argv[0] is "NAME"), plus one
- * line in the command table in main.c. CMake picks up cmd_*.c by itself. */
-#define CLI_COMMAND(name)                                                                                    \
-  int cli_cmd_##name(int argc, char **argv);                                                                 \
-  void cli_help_##name(FILE *out)
+/* A command is a file cmd_NAME.c (cli/commands/, or its own folder),
+ * which starts with CLI_COMMAND(NAME); and defines what it declares: the
+ * function (argv[0] is "NAME") and its command line, the table
+ * cli_spec_NAME (io/args.h) from which `viscodea help NAME` is written;
+ * plus one line in the command table in main.c and its file in
+ * cli/CMakeLists.txt. */
+struct cli_spec;
+#define CLI_COMMAND(name)                        \
+  int cli_cmd_##name(int argc, char **argv);     \
+  extern const struct cli_spec cli_spec_##name
 
 /* The one map from a library status to an exit status, for every command:
  * VSC_OK 0; VSC_INSTABILITY 3; VSC_EIO 2 (an input cannot be read);
- * VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV and any status this
- * map does not know 4 (the computation failed); every other failure
+ * VSC_ENOMEM, VSC_ESOLVER, VSC_ENOEQUIL, VSC_ENOCONV, VSC_ESTOPPED and
+ * any status this map does not know 4 (the computation failed); every other failure
  * (VSC_EINVAL, VSC_ERANGE, VSC_EUNKNOWN_KEY, VSC_EMISSING,
  * VSC_EUNKNOWN_SECTION, VSC_EFORMAT: the input is wrong) 1. Documented in
  * docs/cli.md and docs/viscodea.1 ("Exit status"). */
@@ -49,6 +53,11 @@ void cli_errorf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* snprintf into a diagnostic buffer; truncation is harmless for a message. */
 void cli_msgf(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* The fewest of 15, 16, 17 significant digits that read back as exactly
+ * v ("0.1", "4000"), into buf; "" for NaN or an infinity. The one number
+ * format of the JSON and of the CSVs that say "shortest". */
+void cli_format_double(char *buf, size_t n, double v);
 
 /* Flushes stdout and reports a failed write (a full disk, a closed pipe):
  * returns CLI_EXIT_OK or CLI_EXIT_IO. */

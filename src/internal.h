@@ -19,4 +19,9 @@ int vsc_voltage_biased(const vsc_voltage_params *v);
 /* 1 when the configuration has inertia ([inertia] density set). config.c. */
 int vsc_config_inertial(const vsc_config *cfg);
 
+/* Copies every field of group from the record src into dst, field by
+ * field (the padding of dst is left as it is: zero it first for records
+ * compared or sent as bytes). schema.c. */
+void vsc_schema_copy(int group, void *dst, const void *src);
+
 #endif

@@ -969,7 +969,6 @@ static int orbit_metrics(const vsc_config *cfg0, problem *p, const double *x, do
   pt->strain_amplitude = 0.5 * (c->max_strain - smin);
   pt->heat_per_cycle_J_per_m3 = c->dissipation_J_per_m3;
   pt->electrical_work_per_cycle_J_per_m3 = c->electrical_work_J_per_m3;
-  pt->resistor_heat_per_cycle_J_per_m3 = c->resistor_heat_J_per_m3;
   /* the mean and the harmonics by the trapezoidal rule */
   double mean = 0.0;
   double a[3] = {0.0, 0.0, 0.0};
@@ -1210,7 +1209,6 @@ static void nan_fields(vsc_response_point *pt) {
   pt->strain_mean = pt->strain_amplitude = pt->strain_max = pt->strain_min = NAN;
   pt->h1_amplitude = pt->h1_phase_deg = pt->h2_amplitude = pt->h2_phase_deg = NAN;
   pt->heat_per_cycle_J_per_m3 = pt->electrical_work_per_cycle_J_per_m3 = NAN;
-  pt->resistor_heat_per_cycle_J_per_m3 = NAN;
 }
 
 static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, orbit *prev, vsc_response_point *pt,

@@ -287,6 +287,7 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *o, const vsc
     vsc_result_free(res);
     return run_rc < 0 ? run_rc : rc;
   }
+  vsc_result_finish(res);
   *out = res;
   return run_rc;
 }

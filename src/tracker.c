@@ -271,7 +271,7 @@ static int push_snap(vsc_tracker *t, int k, int event, double time_s, const doub
   s->stretch = stretch;
   s->strain = strain;
   s->cycle = vsc_waveform_piece(t->wf, k).cycle + 1;
-  s->direction = site.direction;
+  s->direction = site.direction < 0 ? 1 : 0; /* out of the lower basin, or back */
   return VSC_OK;
 }
 

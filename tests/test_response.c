@@ -312,7 +312,8 @@ static void test_snap_through(void) {
   printf("snap-through: fold %.2f V at stretch %.4f; %zu events:", vc, lc, ns);
   for (size_t i = 0; i < ns; i++) {
     const vsc_snap_through *s = vsc_result_snap_through(r, i);
-    printf(" [t %.5f s, %.1f V, %+d, stretch %.4f]", s->time_s, s->voltage_V, s->direction, s->stretch);
+    printf(" [t %.5f s, %.1f V, %s, stretch %.4f]", s->time_s, s->voltage_V, s->direction ? "back" : "out",
+           s->stretch);
   }
   printf("\n");
   /* out of the lower basin and back, alternately (the ringing after a
@@ -322,9 +323,9 @@ static void test_snap_through(void) {
   int out_in[2][2] = {{0, 0}, {0, 0}};
   for (size_t i = 0; i < ns; i++) {
     const vsc_snap_through *s = vsc_result_snap_through(r, i);
-    CHECK(s->direction == (i % 2 == 0 ? 1 : -1));
+    CHECK(s->direction == (i % 2 == 0 ? 0 : 1));
     if (s->cycle >= 1 && s->cycle <= 2) {
-      out_in[s->cycle - 1][s->direction > 0 ? 0 : 1] = 1;
+      out_in[s->cycle - 1][s->direction] = 1;
     }
   }
   CHECK(out_in[0][0] && out_in[0][1] && out_in[1][0] && out_in[1][1]);

@@ -108,7 +108,7 @@ def test_table_output():
     (["--frequencies", "1,10", "--log"], "--log spaces"),
     (["--frequencies", "1:10:x"], "COUNT"),
     ([], "--frequencies is required"),
-    (["--frequencies", "1", "-j", "0"], "--jobs"),
+    (["--frequencies", "1", "-j", "0"], "from 1 to 256"),
 ])
 def test_usage_errors(args, message):
     config = CARBON if message == "not sine" else LOUDSPEAKER
