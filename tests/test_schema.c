@@ -15,7 +15,16 @@
 
 /* Members a group's struct holds that are not outputs, by design. */
 static int exempt(const char *type, size_t offset) {
-  return strcmp(type, "vsc_profile") == 0 && offset == offsetof(vsc_profile, data); /* the rows' pointer */
+  return (strcmp(type, "vsc_profile") == 0 && offset == offsetof(vsc_profile, data)) || /* the rows' pointer */
+         /* the Floquet multipliers: arrays, written by `response --json` as [re, im] pairs when not periodic */
+         (strcmp(type, "vsc_response_point") == 0 && offset == offsetof(vsc_response_point, n_multipliers));
+}
+
+/* Names that carry their unit, as an issue fixed them (issue 12: the phases
+ * of `viscodea response` are h1_phase_deg, h2_phase_deg), their column the
+ * name itself. */
+static int named_unit(const vsc_field_desc *f) {
+  return strcmp(f->name, "h1_phase_deg") == 0 || strcmp(f->name, "h2_phase_deg") == 0;
 }
 
 static int by_offset(const void *a, const void *b) {
@@ -124,10 +133,10 @@ static void test_names(void) {
       }
       CHECK(token != NULL);
       char col[256];
-      snprintf(col, sizeof col, "%s%s", f->name, token ? token : "?");
+      snprintf(col, sizeof col, "%s%s", f->name, token && !named_unit(f) ? token : named_unit(f) ? "" : "?");
       CHECK(strcmp(col, f->column) == 0);
       /* no unit in a name: the rule's other half */
-      for (size_t k = 1; k < sizeof tokens / sizeof tokens[0]; k++) {
+      for (size_t k = 1; k < sizeof tokens / sizeof tokens[0] && !named_unit(f); k++) {
         const size_t ln = strlen(f->name), lt = strlen(tokens[k].token);
         CHECK(!(ln > lt && strcmp(f->name + ln - lt, tokens[k].token) == 0));
       }
@@ -144,7 +153,8 @@ static void test_names(void) {
   CHECK(vsc_schema_value_name(kind, VSC_INSTAB_NONE, buf, sizeof buf) == NULL);
   CHECK(strcmp(vsc_schema_value_name(kind, VSC_INSTAB_PULL_IN, buf, sizeof buf), "pull-in") == 0);
   CHECK(strcmp(vsc_schema_value_name(kind, VSC_INSTAB_WRINKLING, buf, sizeof buf), "wrinkling") == 0);
-  CHECK(vsc_schema_value_name(kind, 3, buf, sizeof buf) == NULL);
+  CHECK(strcmp(vsc_schema_value_name(kind, VSC_INSTAB_RUNAWAY, buf, sizeof buf), "runaway") == 0);
+  CHECK(vsc_schema_value_name(kind, 4, buf, sizeof buf) == NULL);
   const vsc_field_desc *st = vsc_schema_field(VSC_GROUP_SUMMARY, vsc_schema_find(VSC_GROUP_SUMMARY, "status"));
   CHECK(strcmp(vsc_schema_value_name(st, VSC_OK, NULL, 0), "ok") == 0);
   CHECK(strcmp(vsc_schema_value_name(st, VSC_INSTABILITY, NULL, 0), "instability") == 0);
