@@ -1006,10 +1006,6 @@ static int orbit_metrics(const vsc_config *cfg0, problem *p, const double *x, do
     if (adiabatic(cfg0, p, res, period, &re, &im) == 0) {
       add_multiplier(pt, re, im);
     }
-  } else if (!p->inertial && vsc_config_inertial(cfg0)) {
-    snprintf(pt->note, sizeof pt->note,
-             "quasi-static limit: the membrane's radial modes are not resolved at this frequency; floquet_max is "
-             "the quasi-static model's");
   }
   vsc_result_free(res);
   return VSC_OK;
@@ -1352,11 +1348,14 @@ int vsc_response_run(const vsc_config *cfg, const double *freq, size_t n, const 
     if (rc != VSC_OK) {
       break;
     }
-    if (!inertial && vsc_config_inertial(cfg) && out[i].status == VSC_RESPONSE_OK) {
+    if (!inertial && vsc_config_inertial(cfg) && out[i].status == VSC_RESPONSE_OK && out[i].note[0] == '\0') {
+      /* what the quasi-static limit leaves out, when it is more than 1e-6 */
       const double q = (freq[i] / f0) * (freq[i] / f0);
-      if (q > 1e-6 && out[i].note[0] == '\0') {
+      const int circular = cfg->geometry.shape == VSC_SHAPE_CIRCULAR;
+      if (q > 1e-6 || circular) {
         snprintf(out[i].note, sizeof out[i].note,
-                 "quasi-static limit: the inertial force is (f/f0)^2 = %.2g of the elastic one", q);
+                 "quasi-static limit: the inertial force is (f/f0)^2 = %.2g of the elastic one%s", q,
+                 circular ? "; the radial modes' multipliers are not in floquet_max" : "");
       }
     }
     if (o.progress && o.progress(i + 1, n, o.user) != 0) {

@@ -11,7 +11,11 @@
  * status is one of the documented codes; a failure carries a message and
  * no result; a success or an instability reports only finite numbers
  * (cycle metrics, history, steady state, the instability itself): a
- * numerical problem must be an error, never a NaN printed as a result. */
+ * numerical problem must be an error, never a NaN printed as a result.
+ * A sine is also given to the frequency response (vsc_response_run) at its
+ * own frequency, the cost capped the same way (solver.max_steps per
+ * frequency): every point has a documented status, an ok one finite
+ * values and a floquet_max below 1 + 1e-5, a point that is not ok a note. */
 #include <math.h>
 #include <string.h>
 
@@ -103,6 +107,31 @@ static void check_quasistatic(const vsc_config *cfg) {
   }
 }
 
+static void check_response(const vsc_config *cfg) {
+  vsc_config c = *cfg;
+  if (c.solver.max_steps > 5000) {
+    c.solver.max_steps = 5000;
+  }
+  vsc_response_point pt;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  const double f = c.voltage.frequency_Hz;
+  const int rc = vsc_response_run(&c, &f, 1, NULL, &pt, &err);
+  FUZZ_ASSERT(rc == VSC_OK || rc == VSC_EINVAL || rc == VSC_ENOMEM);
+  if (rc != VSC_OK) {
+    FUZZ_ASSERT(err.message[0] != '\0');
+    return;
+  }
+  FUZZ_ASSERT(pt.status >= VSC_RESPONSE_OK && pt.status <= VSC_RESPONSE_FAILED);
+  if (pt.status == VSC_RESPONSE_OK) {
+    FUZZ_ASSERT(isfinite(pt.strain_mean) && isfinite(pt.h1_amplitude) && isfinite(pt.h1_phase_deg));
+    FUZZ_ASSERT(pt.strain_min <= pt.strain_max && pt.h1_phase_deg > -180.0 && pt.h1_phase_deg <= 180.0);
+    FUZZ_ASSERT(pt.floquet_max <= 1.0 + 1e-5);
+  } else {
+    FUZZ_ASSERT(pt.note[0] != '\0');
+  }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   vsc_config cfg;
   vsc_error err;
@@ -140,5 +169,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   FUZZ_ASSERT(r != NULL);
   check_result(&cfg, r, run_rc);
   vsc_result_free(r);
+  if (cfg.voltage.waveform == VSC_WAVE_SINE) {
+    check_response(&cfg);
+  }
   return 0;
 }
