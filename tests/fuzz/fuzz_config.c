@@ -61,7 +61,16 @@ static void check_valid(const vsc_config *c) {
   const int periodic = c->voltage.waveform == VSC_WAVE_TRIANGLE || c->voltage.waveform == VSC_WAVE_SINE ||
                        c->voltage.waveform == VSC_WAVE_TRAPEZOID;
   FUZZ_ASSERT(!periodic || c->voltage.cycles >= 1);
-  FUZZ_ASSERT(c->voltage.waveform == VSC_WAVE_CSV || (isfinite(c->voltage.peak_V) && c->voltage.peak_V >= 0.0));
+  const int biased =
+      c->voltage.waveform == VSC_WAVE_SINE && (!isnan(c->voltage.amplitude_V) || !isnan(c->voltage.offset_V));
+  if (biased) {
+    /* the bias-plus-signal sine: offset and amplitude, no peak */
+    FUZZ_ASSERT(isnan(c->voltage.peak_V) && !c->voltage.bipolar);
+    FUZZ_ASSERT(isfinite(c->voltage.amplitude_V) && c->voltage.amplitude_V >= 0.0);
+    FUZZ_ASSERT(isnan(c->voltage.offset_V) || isfinite(c->voltage.offset_V));
+  } else {
+    FUZZ_ASSERT(c->voltage.waveform == VSC_WAVE_CSV || (isfinite(c->voltage.peak_V) && c->voltage.peak_V >= 0.0));
+  }
   if (periodic) {
     const double period = vsc_config_period_s(c);
     FUZZ_ASSERT(!isnan(period) && period > 0.0);
@@ -70,7 +79,9 @@ static void check_valid(const vsc_config *c) {
   static const char *const keys[] = {"elastomer.thickness", "elastomer.prestretch", "elastomer.permittivity",
                                      "equilibrium.mu",      "solver.rtol",          "solver.atol",
                                      "solver.max_steps",    "voltage.peak",         "voltage.ramp",
-                                     "voltage.period",      "circuit.resistance",   "geometry.ring_radius"};
+                                     "voltage.period",      "circuit.resistance",   "geometry.ring_radius",
+                                     "voltage.offset",      "voltage.amplitude",    "inertia.density",
+                                     "electrode.density"};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     check_in_range(c, keys[i]);
   }
