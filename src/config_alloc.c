@@ -49,6 +49,12 @@ static const field_def field_table[] = {
     F(vsc_run_options, record_profiles, VSC_FIELD_INT),
     F(vsc_sweep_options, jobs, VSC_FIELD_INT),
     F(vsc_sweep_options, compute_energy, VSC_FIELD_INT),
+    F(vsc_response_options, jobs, VSC_FIELD_INT),
+    F(vsc_response_options, qs_ratio, VSC_FIELD_DOUBLE),
+    /* vsc_response_point is a schema group; these members are not its fields */
+    F(vsc_response_point, n_multipliers, VSC_FIELD_INT),
+    F(vsc_response_point, multiplier_re, VSC_FIELD_DOUBLE),
+    F(vsc_response_point, multiplier_im, VSC_FIELD_DOUBLE),
     F(vsc_field_desc, name, VSC_FIELD_STRING),
     F(vsc_field_desc, column, VSC_FIELD_STRING),
     F(vsc_field_desc, member, VSC_FIELD_STRING),
@@ -81,6 +87,7 @@ static const type_def type_table[] = {
     {"vsc_config", sizeof(vsc_config)},         {"vsc_error", sizeof(vsc_error)},
     {"vsc_run_options", sizeof(vsc_run_options)}, {"vsc_sweep_options", sizeof(vsc_sweep_options)},
     {"vsc_field_desc", sizeof(vsc_field_desc)}, {"vsc_group_desc", sizeof(vsc_group_desc)},
+    {"vsc_response_options", sizeof(vsc_response_options)},
 };
 #define N_TYPES (sizeof type_table / sizeof type_table[0])
 

@@ -44,6 +44,8 @@ int main(void) {
   CHECK(vsc_struct_size("vsc_steady") == sizeof(vsc_steady));
   CHECK(vsc_struct_size("vsc_stats") == sizeof(vsc_stats));
   CHECK(vsc_struct_size("vsc_run_options") == sizeof(vsc_run_options));
+  CHECK(vsc_struct_size("vsc_response_options") == sizeof(vsc_response_options));
+  CHECK(vsc_struct_size("vsc_response_point") == sizeof(vsc_response_point));
   CHECK(vsc_struct_size("vsc_result") == 0); /* opaque */
   CHECK(vsc_struct_size("") == 0);
   CHECK(vsc_struct_size(NULL) == 0);
@@ -63,6 +65,16 @@ int main(void) {
   check_field("vsc_stats", "steps", offsetof(vsc_stats, steps), VSC_FIELD_LONG, sizeof(long));
   check_field("vsc_run_options", "compute_steady", offsetof(vsc_run_options, compute_steady), VSC_FIELD_INT,
               sizeof(int));
+  check_field("vsc_response_options", "jobs", offsetof(vsc_response_options, jobs), VSC_FIELD_INT, sizeof(int));
+  check_field("vsc_response_options", "qs_ratio", offsetof(vsc_response_options, qs_ratio), VSC_FIELD_DOUBLE,
+              sizeof(double));
+  /* a schema group's field, and its multipliers, which are none */
+  check_field("vsc_response_point", "h1_phase_deg", offsetof(vsc_response_point, h1_phase_deg), VSC_FIELD_DOUBLE,
+              sizeof(double));
+  check_field("vsc_response_point", "n_multipliers", offsetof(vsc_response_point, n_multipliers), VSC_FIELD_INT,
+              sizeof(int));
+  check_field("vsc_response_point", "multiplier_im", offsetof(vsc_response_point, multiplier_im), VSC_FIELD_DOUBLE,
+              VSC_RESPONSE_MULTIPLIERS * sizeof(double));
   /* Optional outputs may be NULL. */
   CHECK(vsc_struct_field("vsc_cycle", "max_strain", NULL, NULL, NULL) == VSC_OK);
 

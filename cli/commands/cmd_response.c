@@ -296,6 +296,8 @@ static void print_table(FILE *out, const resp_data *d, const char *config) {
   if (isfinite(d->f0_Hz)) {
     fprintf(out, "  natural frequency %.6g Hz (linearised about the offset, dashpots frozen at lambda_p)\n",
             d->f0_Hz);
+  } else if (!isnan(d->cfg->inertia.density_kg_per_m3)) {
+    fprintf(out, "  no natural frequency: no stable equilibrium at the offset\n");
   } else {
     fprintf(out, "  no inertia: the quasi-static model at every frequency\n");
   }

@@ -1515,14 +1515,17 @@ typedef enum vsc_field_kind {
 /** sizeof a public struct given by its C name: every struct of a schema
  *  group (vsc_group_desc.type: "vsc_summary", "vsc_cycle", ...) and
  *  "vsc_config", "vsc_error", "vsc_run_options", "vsc_sweep_options",
- *  "vsc_field_desc", "vsc_group_desc"; in bytes; 0 for any other name or
- *  NULL. */
+ *  "vsc_response_options", "vsc_field_desc", "vsc_group_desc"; in bytes; 0
+ *  for any other name or NULL. */
 VSC_API size_t vsc_struct_size(const char *type);
 
 /** Layout of one field of a public struct: type is its C name (as for
  *  vsc_struct_size()), field the member name ("max_strain"). The fields of
  *  the schema groups' structs are those of the schema (vsc_schema_field(),
- *  by member); the others those a binding needs.
+ *  by member); the others those a binding needs (and of
+ *  vsc_response_point, which is a group, its multipliers: n_multipliers,
+ *  and multiplier_re, multiplier_im, arrays of doubles of the reported
+ *  size).
  *  Fills *offset (bytes from the start of the struct), *kind (a
  *  vsc_field_kind) and *size (bytes); any of them may be NULL.
  *  Returns VSC_OK, or VSC_EINVAL for an unknown type or field. */

@@ -361,3 +361,55 @@ def test_layout_mismatch_is_detected():
         lib.field("vsc_cycle", "max_strain", viscodea._INT)
     with pytest.raises(viscodea.ViscodeaError, match="does not describe"):
         lib.size("vsc_result")
+
+
+def _sine(config, **voltage):
+    out = {s: dict(k) for s, k in config.items()}
+    out["voltage"] = dict({"waveform": "sine", "frequency": 1, "cycles": 1}, **voltage)
+    return out
+
+
+def test_response_without_inertia_is_the_loss_spectrum(hydrogel):
+    """Without [inertia]: no natural frequency; the heat per cycle of the
+    Maxwell branch (tau = 400 s) peaks near f tau ~ 1 and equals the
+    electrical work per cycle on every limit cycle, whose multipliers are
+    inside the unit circle."""
+    f = np.logspace(-4, 0, 9)
+    r = viscodea.response_config(_sine(hydrogel, offset=2000, amplitude=200), f)
+    assert r.natural_frequency is None and len(r) == 9
+    assert r.status == ["ok"] * 9
+    assert isinstance(r.h1_amplitude, np.ndarray) and r.h1_amplitude.dtype == np.float64
+    assert np.array_equal(r.frequency, f)
+    assert not r.inertial.any()
+    peak = int(np.argmax(r.heat_per_cycle))
+    assert 0 < peak < 8 and 0.1 <= f[peak] * 400 <= 10
+    assert np.all(np.abs(r.heat_per_cycle - r.electrical_work_per_cycle) <= 1e-5 * r.heat_per_cycle)
+    assert np.all(r.floquet_max < 1)
+    assert np.all(r.strain_max >= r.strain_mean) and np.all(r.strain_mean >= r.strain_min)
+    assert np.allclose(r.strain_amplitude, (r.strain_max - r.strain_min) / 2, rtol=1e-12, atol=0)
+    assert all(len(m) >= 1 and np.max(np.abs(m)) == pytest.approx(fm, rel=1e-12)
+               for m, fm in zip(r.multipliers, r.floquet_max))
+
+
+def test_response_threads_give_the_same_numbers(hydrogel):
+    c = _sine(hydrogel, offset=2000, amplitude=200)
+    a = viscodea.response_config(c, [1e-3, 1e-1], jobs=1)
+    b = viscodea.response_config(c, [1e-3, 1e-1], jobs=2)
+    assert a.to_dict() == b.to_dict()
+
+
+def test_response_errors(hydrogel, hydrogel_ini):
+    with pytest.raises(viscodea.ViscodeaError) as e:
+        viscodea.response(hydrogel_ini, [1.0])  # a triangle
+    assert e.value.key == "voltage.waveform" and "sine" in e.value.message
+    c = _sine(hydrogel, offset=2000, amplitude=200)
+    for bad in ([], [0.0], [1.0, -2.0], [math.nan], "ten"):
+        with pytest.raises(viscodea.ViscodeaError):
+            viscodea.response_config(c, bad)
+    with pytest.raises(viscodea.ViscodeaError):
+        viscodea.response_config(c, [1.0], qs_ratio=0)
+    with pytest.raises(viscodea.ViscodeaError):
+        viscodea.response_config(c, [1.0], jobs=0)
+    with pytest.raises(viscodea.ViscodeaError) as e:
+        viscodea.response_config(c, [1.0], set={"voltage.peak": 100})  # both forms of a sine
+    assert "not both" in e.value.message

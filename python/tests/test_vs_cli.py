@@ -179,3 +179,37 @@ def test_missing_trace_is_an_io_error_naming_the_line(tmp_path):
     assert e.value.status == viscodea.STATUS["VSC_EIO"]
     assert (e.value.file, e.value.line, e.value.key) == (str(ini), line, "voltage.file")
     assert e.value.message == out.stderr.strip()
+
+
+def cli_response(path, freq_args, sets=(), expect_rc=(0,)):
+    cmd = [CLI, "response", path, "--json"] + list(freq_args)
+    for dotted, value in sets:
+        cmd += ["--set", "%s=%s" % (dotted, value)]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    assert out.returncode in expect_rc, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_response_equals_cli():
+    """viscodea.response() against `viscodea response --json`: the
+    loudspeaker with inertia through its resonance, every field equal."""
+    path = example("loudspeaker-hydrogel.ini")
+    cli = cli_response(path, ["--frequencies", "1e-3:1e4:8", "--log"])
+    freq = [p["frequency"] for p in cli["frequencies"]]
+    py = viscodea.response(path, freq)
+    assert py.to_dict() == without_parameters(cli)
+    assert py.natural_frequency == cli["natural_frequency"] and 100 < py.natural_frequency < 1000
+    assert list(py.h1_phase_deg) == [p["h1_phase_deg"] for p in cli["frequencies"]]
+
+
+def test_response_instability_equals_cli():
+    """A neo-Hookean membrane biased past its fold: every point an
+    instability with its note, no natural frequency; as the CLI has it."""
+    path = example("loudspeaker-hydrogel.ini")
+    sets = [("equilibrium.model", "neo-hookean"), ("branch.beta.model", "neo-hookean"),
+            ("electrode.thickness", "0"), ("voltage.offset", "4000"), ("voltage.amplitude", "1500")]
+    cli = cli_response(path, ["--frequencies", "10,100"], sets, expect_rc=(3,))
+    py = viscodea.response(path, [10, 100], set=dict(sets))
+    assert py.status == ["instability"] * 2 and py.natural_frequency is None
+    assert all(n for n in py.note) and np.isnan(py.h1_amplitude).all()
+    assert py.to_dict() == without_parameters(cli)

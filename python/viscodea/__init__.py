@@ -26,6 +26,11 @@ The shared library is looked for in this order:
      (recorded by `cmake --install` in viscodea/_paths.py);
   4. the system's search path (ctypes.util.find_library("viscodea")).
 
+    r = viscodea.response("examples/loudspeaker-hydrogel.ini", np.logspace(-3, 4, 61))
+    r.natural_frequency  # Hz (None without [inertia])
+    r.h1_amplitude       # numpy arrays, one value per frequency (NaN: none)
+    r.status             # ["ok", ...]
+
 The library has no global state and ctypes releases the GIL during a call,
 so independent runs may be made from several threads at once.
 """
@@ -43,6 +48,9 @@ __all__ = [
     "Result",
     "run",
     "run_config",
+    "Response",
+    "response",
+    "response_config",
     "read_ini",
     "library_path",
     "version",
@@ -140,6 +148,9 @@ class _Lib:
             "vsc_struct_size": (sz, [cp]),
             "vsc_struct_field": (i, [cp, cp, ctypes.POINTER(sz), ctypes.POINTER(i), ctypes.POINTER(sz)]),
             "vsc_run_options_default": (None, [vp]),
+            "vsc_response_options_default": (None, [vp]),
+            "vsc_response_run": (i, [vp, ctypes.POINTER(d), sz, vp, vp, vp]),
+            "vsc_response_natural_frequency": (i, [vp, ctypes.POINTER(d), vp]),
             "vsc_run": (i, [vp, vp, ctypes.POINTER(vp), vp]),
             "vsc_result_free": (None, [vp]),
             "vsc_result_n_cycles": (i, [vp]),
@@ -515,6 +526,19 @@ def _finite(x):
     return x if math.isfinite(x) else None
 
 
+def _raise_failure(lib, err, rc, path, ini):
+    """Raise the library's failure rc: a key's error names the line (or the
+    override) that set it; one that names its place ("FILE:LINE: ...") as
+    it is; any other after the file and the status's name."""
+    if ini is not None and err.key():
+        ini.locate(err)
+        err.raise_(rc)
+    if lib.read(err.ptr, "vsc_error", "file", _CHARS):
+        err.raise_(rc)
+    prefix = "%s: " % path if path else ""
+    err.raise_(rc, "%s%s: %s" % (prefix, lib.L.vsc_status_string(rc).decode(), err.message()))
+
+
 def _run(cfg, history, steady, path, ini):
     lib = _lib()
     opt = ctypes.create_string_buffer(lib.options_size)
@@ -528,13 +552,7 @@ def _run(cfg, history, steady, path, ini):
     res = ctypes.c_void_p()
     rc = lib.L.vsc_run(cfg.ptr, optp, ctypes.byref(res), err.ptr)
     if rc < 0 or not res.value:
-        if ini is not None and err.key():
-            ini.locate(err)  # a key's error names the line (or the override) that set it
-            err.raise_(rc)
-        if lib.read(err.ptr, "vsc_error", "file", _CHARS):
-            err.raise_(rc)  # it names its place: "FILE:LINE: ..."
-        prefix = "%s: " % path if path else ""
-        err.raise_(rc, "%s%s: %s" % (prefix, lib.L.vsc_status_string(rc).decode(), err.message()))
+        _raise_failure(lib, err, rc, path, ini)
     try:
         return Result(lib, cfg, res.value, rc, bool(history))
     finally:
@@ -552,6 +570,7 @@ def _run(cfg, history, steady, path, ini):
 
 _TYPE_REAL, _TYPE_COUNT, _TYPE_BOOL, _TYPE_ENUM, _TYPE_STATUS, _TYPE_TEXT = range(6)
 _FIELD_PRESENCE = 1
+_FIELD_EXTRA = 32
 
 
 class _Field:
@@ -720,3 +739,164 @@ class Result:
             self.first_max_strain,
             self.steady_max_strain,
         )
+
+
+# ---------------------------------------------------------------------------
+# Frequency response
+# ---------------------------------------------------------------------------
+
+
+def response(path, frequencies, set=None, jobs=1, qs_ratio=None):
+    """The frequency response of the configuration file path, as `viscodea
+    response PATH --frequencies ...` computes it (vsc_response_run): at
+    each frequency of its sine (voltage.waveform = sine, either form) the
+    periodic steady state, found by shooting, each frequency from the
+    previous one's orbit (docs/dynamics.md).
+
+    frequencies  Hz, > 0: a sequence or numpy array (e.g. np.logspace(-3, 4, 61))
+    set          {"section.key": value} overrides, as for run()
+    jobs         threads for the monodromy matrices (the results do not depend on it)
+    qs_ratio     with [inertia], the quasi-static model below f0 / qs_ratio
+                 (None: the library's default, 1000; 30 for shape = circular)
+
+    Returns a Response. A frequency whose orbit reaches an instability or
+    is not periodic says so in its status; ViscodeaError is raised only
+    for a configuration or arguments the library refuses.
+    """
+    path = os.fspath(path)
+    ini = _Ini(_lib(), path)
+    for dotted, value in (set or {}).items():
+        ini.override(dotted, value)
+    cfg = ini.config()
+    return _response(cfg, frequencies, jobs, qs_ratio, path, ini)
+
+
+def response_config(config, frequencies, set=None, jobs=1, qs_ratio=None):
+    """response() of a configuration given as a nested dict (as for
+    run_config())."""
+    entries, sections = _flatten(config)
+    cfg = _Config(_lib())
+    for section in sections:
+        cfg.declare(section)
+    for section, key, value in entries:
+        cfg.set(section, key, value)
+    for dotted, value in (set or {}).items():
+        cfg.override(dotted, value)
+    return _response(cfg, frequencies, jobs, qs_ratio, None, None)
+
+
+def _response(cfg, frequencies, jobs, qs_ratio, path, ini):
+    import numpy as np
+
+    lib = _lib()
+    try:
+        freq = np.array(frequencies, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        raise ViscodeaError("frequencies: expected numbers (Hz), got %r" % (frequencies,)) from None
+    if freq.size == 0:
+        raise ViscodeaError("frequencies: expected at least one frequency (Hz)")
+    if isinstance(jobs, bool) or not isinstance(jobs, numbers.Integral):
+        raise ViscodeaError("jobs: expected a whole number, got %r" % (jobs,))
+    opt = ctypes.create_string_buffer(lib.size("vsc_response_options"))
+    optp = ctypes.addressof(opt)
+    lib.L.vsc_response_options_default(optp)
+    lib.write(optp, "vsc_response_options", "jobs", _INT, int(jobs))
+    if qs_ratio is not None:
+        if isinstance(qs_ratio, bool) or not isinstance(qs_ratio, numbers.Real) or not qs_ratio > 0:
+            raise ViscodeaError("qs_ratio: expected a ratio > 0, got %r" % (qs_ratio,))
+        lib.write(optp, "vsc_response_options", "qs_ratio", _DOUBLE, float(qs_ratio))
+    point_size = lib.size("vsc_response_point")
+    points = ctypes.create_string_buffer(point_size * freq.size)
+    err = _Error(lib)
+    f0 = ctypes.c_double(math.nan)
+    # as `viscodea response`: no equilibrium at the offset, no natural frequency
+    rc = lib.L.vsc_response_natural_frequency(cfg.ptr, ctypes.byref(f0), err.ptr)
+    if rc == STATUS["VSC_ENOEQUIL"]:
+        f0.value, rc = math.nan, _OK
+    if rc == _OK:
+        fp = freq.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        rc = lib.L.vsc_response_run(cfg.ptr, fp, freq.size, optp, ctypes.addressof(points), err.ptr)
+    if rc != _OK:
+        _raise_failure(lib, err, rc, path, ini)
+    base = ctypes.addressof(points)
+    return Response(lib, [base + i * point_size for i in range(freq.size)], f0.value)
+
+
+class Response:
+    """The frequency response: plain Python values and numpy arrays,
+    independent of the library; its fields are those of `viscodea response
+    --json` (docs/output.md lists them with their units and meanings):
+
+    natural_frequency  Hz, None without [inertia] (or without an
+                       equilibrium at the offset)
+    frequency, strain_mean, strain_amplitude, strain_max, strain_min,
+    h1_amplitude, h1_phase_deg, h2_amplitude, h2_phase_deg,
+    heat_per_cycle, electrical_work_per_cycle [J/m^3], floquet_max
+                       numpy float arrays, one value per frequency (NaN
+                       where the JSON has null)
+    status             list of "ok", "instability", "not periodic", ...
+    note               list of str: why a status is not ok, or what an ok
+                       point's reader should know ("" when nothing)
+    multipliers        list of numpy complex arrays: the largest Floquet
+                       multipliers of each point, by decreasing modulus
+    inertial, periods, steps, map_residual
+                       numpy arrays of the diagnostics (the CSV's columns)
+    points()           the "frequencies" objects of the JSON, as dicts
+    to_dict()          the keys of `viscodea response --json` but "parameters"
+    """
+
+    def __init__(self, lib, ptrs, f0_Hz):
+        import numpy as np
+
+        sc = _schema()
+        _, _, fields = sc.groups["response"]
+        self.natural_frequency = _finite(f0_Hz)
+        self.version = lib.version
+        self._fields = [f for f in fields if not f.flags & _FIELD_PRESENCE]
+        self._records = [{f.name: sc.value(f, p) for f in self._fields} for p in ptrs]
+        off_n, _, _ = lib.field("vsc_response_point", "n_multipliers", _INT)
+        off_re, _, size = lib.field("vsc_response_point", "multiplier_re", _DOUBLE)
+        off_im, _, _ = lib.field("vsc_response_point", "multiplier_im", _DOUBLE)
+        cap = size // ctypes.sizeof(ctypes.c_double)
+        self.multipliers = []
+        for p in ptrs:
+            n = min(max(ctypes.c_int.from_address(p + off_n).value, 0), cap)
+            re = (ctypes.c_double * n).from_address(p + off_re)
+            im = (ctypes.c_double * n).from_address(p + off_im)
+            self.multipliers.append(np.array(re[:]) + 1j * np.array(im[:]))
+        for f in self._fields:
+            values = [r[f.name] for r in self._records]
+            if f.type == _TYPE_REAL:
+                values = np.array([math.nan if v is None else v for v in values], dtype=np.float64)
+            elif f.type == _TYPE_BOOL:
+                values = np.array(values, dtype=bool)
+            elif f.type == _TYPE_COUNT:
+                values = np.array(values, dtype=np.int64)
+            setattr(self, f.name, values)
+
+    def points(self):
+        """One dict per frequency, as the objects of "frequencies" in
+        `viscodea response --json`: the fields but the diagnostics, and
+        when the status is not ok its note, when not periodic the
+        multipliers as [re, im] pairs."""
+        out = []
+        for r, m in zip(self._records, self.multipliers):
+            d = {f.name: r[f.name] for f in self._fields if not f.flags & _FIELD_EXTRA}
+            if r["status"] == "not periodic":
+                d["multipliers"] = [[z.real, z.imag] for z in m.tolist()]
+            if r["status"] != "ok":
+                d["note"] = r["note"]
+            out.append(d)
+        return out
+
+    def to_dict(self):
+        """The keys of `viscodea response --json` but "parameters": equal to its values."""
+        return {"natural_frequency": self.natural_frequency, "frequencies": self.points(),
+                "version": self.version}
+
+    def __len__(self):
+        return len(self._records)
+
+    def __repr__(self):
+        return "<viscodea.Response: %d frequencies, natural_frequency=%r, %d ok>" % (
+            len(self), self.natural_frequency, sum(s == "ok" for s in self.status))
