@@ -231,6 +231,35 @@ static int d_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
 /* A rate exactly 0 counts as rising: a state at rest is no maximum. */
 static double nonzero(double g) { return g == 0.0 ? DBL_MIN : g; }
 
+/* The smallest principal stress of the elements at the radii cd->r (Pa),
+ * its element and its direction (1 radial, 2 hoop; left as they are when
+ * no stress is below *smin); -1 when an element cannot be evaluated. */
+static int least_stress(vsc_circ_dyn_sys *cd, const double *y, double voltage_V, double *smin, int *element,
+                        int *direction) {
+  vsc_circ *m = cd->m;
+  for (int e = 0; e < m->ne; e++) {
+    double l1;
+    double l2;
+    double s[2];
+    vsc_circ_stretches(m, cd->r, e, &l1, &l2);
+    if (vsc_circ_element(m, e, l1, l2, dashpots(cd, y) + (size_t)e * cd->stride, voltage_V, s, NULL) != 0) {
+      return -1;
+    }
+    for (int i = 0; i < 2; i++) {
+      if (s[i] < *smin) {
+        *smin = s[i];
+        if (element != NULL) {
+          *element = e;
+        }
+        if (direction != NULL) {
+          *direction = i + 1;
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 static int d_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
   (void)t_s;
   (void)dvdt;
@@ -242,15 +271,8 @@ static int d_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
    * even when it is not positive definite */
   (void)vsc_circ_tangent(m, dashpots(cd, y), voltage_V, cd->r, &margin, NULL);
   double smin = INFINITY;
-  for (int e = 0; e < m->ne; e++) {
-    double l1;
-    double l2;
-    double s[2];
-    vsc_circ_stretches(m, cd->r, e, &l1, &l2);
-    if (vsc_circ_element(m, e, l1, l2, dashpots(cd, y) + (size_t)e * cd->stride, voltage_V, s, NULL) != 0) {
-      return -1;
-    }
-    smin = fmin(smin, fmin(s[0], s[1]));
+  if (least_stress(cd, y, voltage_V, &smin, NULL, NULL) != 0) {
+    return -1;
   }
   g[VSC_EVENT_MARGIN] = margin;
   g[VSC_EVENT_DSTRAIN] = nonzero(y[cd->ni + m->ne_disc - 1] / (m->a_ref_m * cd->omega_ref));
@@ -370,21 +392,8 @@ static int d_locate(void *ctx, int event, double voltage_V, const double *y, vsc
   }
   int where = 0;
   double smin = INFINITY;
-  for (int e = 0; e < m->ne; e++) {
-    double l1;
-    double l2;
-    double s[2];
-    vsc_circ_stretches(m, cd->r, e, &l1, &l2);
-    if (vsc_circ_element(m, e, l1, l2, dashpots(cd, y) + (size_t)e * cd->stride, voltage_V, s, NULL) != 0) {
-      return -1;
-    }
-    for (int i = 0; i < 2; i++) {
-      if (s[i] < smin) {
-        smin = s[i];
-        where = e;
-        site->direction = i + 1;
-      }
-    }
+  if (least_stress(cd, y, voltage_V, &smin, &where, &site->direction) != 0) {
+    return -1;
   }
   site->radius_m = m->lp * m->rm[where];
   site->deformed_radius_m = 0.5 * (cd->r[where] + cd->r[where + 1]);

@@ -27,7 +27,7 @@
 #define PI_VALUE 3.14159265358979323846
 
 /* quadrature slots after hs->iq */
-enum { Q_ELEC = 0, Q_DISS = 1, Q_HEAT = 2 };
+enum { Q_ELEC = VSC_HQ_ELEC, Q_DISS = VSC_HQ_DISS, Q_HEAT = VSC_HQ_HEAT };
 
 /* The index-reduced formulation in one pass over the springs: A and
  * dA/dlambda at lambda (as vsc_homog_A), the dashpot rates and dR/dxi_b
@@ -448,11 +448,17 @@ static double free_energy(const vsc_homog_sys *hs, double voltage_V, double lam,
 static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
                           const double *y1, const double *quad, vsc_cycle *cy) {
   vsc_homog_sys *hs = ctx;
-  const double c = hs->m.c_F_per_m3;
   cy->stored_energy_change_J_per_m3 = free_energy(hs, v1, lam1, y1) - free_energy(hs, v0, lam0, y0);
-  cy->mechanical_work_J_per_m3 = 2.0 * hs->m.load_Pa * (lam1 - lam0);
+  vsc_homog_cycle_work(&hs->m, hs->rc, v0, lam0, v1, lam1, quad, cy);
+  return 0;
+}
+
+void vsc_homog_cycle_work(const vsc_homog *m, int rc, double v0, double lam0, double v1, double lam1,
+                          const double *quad, vsc_cycle *cy) {
+  const double c = m->c_F_per_m3;
+  cy->mechanical_work_J_per_m3 = 2.0 * m->load_Pa * (lam1 - lam0);
   cy->dissipation_J_per_m3 = quad[Q_DISS];
-  if (!hs->rc) {
+  if (!rc) {
     /* integral of V dq = [V q] - integral of q dV */
     const double q0 = c * v0 * lam0 * lam0 * lam0 * lam0;
     const double q1 = c * v1 * lam1 * lam1 * lam1 * lam1;
@@ -462,7 +468,6 @@ static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, d
     cy->electrical_work_J_per_m3 = quad[Q_ELEC];
     cy->resistor_heat_J_per_m3 = quad[Q_HEAT];
   }
-  return 0;
 }
 
 /* ---- the index-reduced formulation ------------------------------------- */

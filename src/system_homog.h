@@ -58,6 +58,20 @@ void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy,
 /* The index-reduced formulation (above); energy as for vsc_homog_system. */
 void vsc_homog_system_reduced(vsc_homog_sys *hs, const vsc_config *cfg, int energy, vsc_system *sys);
 
+/* The order of the quadratures of the homogeneous systems (this one and
+ * the inertial one, system_inertial.h): the electrical term, the viscous
+ * dissipation, the resistor's heat (with a series resistance). */
+enum { VSC_HQ_ELEC = 0, VSC_HQ_DISS = 1, VSC_HQ_HEAT = 2 };
+
+/* The work terms of a cycle of a homogeneous membrane (all but the stored
+ * energy, which is the system's): the mechanical work of the dead load,
+ * the dissipation, the electrical work (without resistance by parts from
+ * the integral of q dV: [V q] - integral of q dV, q = c V lambda^4; with
+ * one the integral of V_f dq) and the resistor's heat; quad as above, rc 1
+ * with a series resistance. */
+void vsc_homog_cycle_work(const vsc_homog *m, int rc, double v0, double lam0, double v1, double lam1,
+                          const double *quad, vsc_cycle *cy);
+
 /* Equilibrium stretch at state y and supply voltage V; returns 0, or -1
  * when the equilibrium solve failed. *beyond = 1 past the fold. */
 int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V,

@@ -19,11 +19,12 @@
 
 #include "equilibrium.h"
 #include "spring.h"
+#include "system_homog.h"
 
 #define PI_VALUE 3.14159265358979323846
 
 /* quadrature slots after is->iq, as the quasi-static model's */
-enum { Q_ELEC = 0, Q_DISS = 1, Q_HEAT = 2 };
+enum { Q_ELEC = VSC_HQ_ELEC, Q_DISS = VSC_HQ_DISS, Q_HEAT = VSC_HQ_HEAT };
 
 /* the state's layout */
 enum { I_LAM = 0, I_VEL = 1, I_XI = 2 };
@@ -426,20 +427,8 @@ static double stored(const vsc_inertial_sys *is, double voltage_V, const double 
 static int i_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
                           const double *y1, const double *quad, vsc_cycle *cy) {
   vsc_inertial_sys *is = ctx;
-  const double c = is->m.c_F_per_m3;
   cy->stored_energy_change_J_per_m3 = stored(is, v1, y1) - stored(is, v0, y0);
-  cy->mechanical_work_J_per_m3 = 2.0 * is->m.load_Pa * (lam1 - lam0);
-  cy->dissipation_J_per_m3 = quad[Q_DISS];
-  if (!is->rc) {
-    /* integral of V dq = [V q] - integral of q dV */
-    const double q0 = c * v0 * lam0 * lam0 * lam0 * lam0;
-    const double q1 = c * v1 * lam1 * lam1 * lam1 * lam1;
-    cy->electrical_work_J_per_m3 = v1 * q1 - v0 * q0 - quad[Q_ELEC];
-    cy->resistor_heat_J_per_m3 = 0.0;
-  } else {
-    cy->electrical_work_J_per_m3 = quad[Q_ELEC];
-    cy->resistor_heat_J_per_m3 = quad[Q_HEAT];
-  }
+  vsc_homog_cycle_work(&is->m, is->rc, v0, lam0, v1, lam1, quad, cy);
   return 0;
 }
 

@@ -335,21 +335,10 @@ static void print_table(FILE *out, const resp_data *d, const char *config) {
 }
 
 static int check_outputs(const resp_args *a) {
-  char msg[CLI_MSG_MAX];
   const char *inputs[] = {a->config.items[0]};
   const char *outs[] = {a->csv, a->plot};
-  for (size_t i = 0; i < 2; i++) {
-    const int rc = outs[i] ? cli_output_check(outs[i], inputs, 1, msg, sizeof msg) : CLI_EXIT_OK;
-    if (rc != CLI_EXIT_OK) {
-      cli_errorf("%s", msg);
-      return rc;
-    }
-  }
-  if (a->csv && a->plot && cli_same_file(a->csv, a->plot)) {
-    cli_errorf("-o and --plot name the same file '%s'", a->csv);
-    return CLI_EXIT_USAGE;
-  }
-  return CLI_EXIT_OK;
+  const char *names[] = {"-o", "--plot"};
+  return cli_outputs_check(outs, names, 2, inputs, 1);
 }
 
 /* The exit status of the points: 3 when an orbit reaches an instability,

@@ -133,22 +133,7 @@ static int check_outputs(const run_args *a) {
       return rc;
     }
   }
-  for (size_t i = 0; i < 4; i++) {
-    const int rc = outs[i] ? cli_output_check(outs[i], inputs, n_inputs, msg, sizeof msg) : CLI_EXIT_OK;
-    if (rc != CLI_EXIT_OK) {
-      cli_errorf("%s", msg);
-      return rc;
-    }
-  }
-  for (size_t i = 0; i < 4; i++) {
-    for (size_t j = i + 1; j < 4; j++) {
-      if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
-        cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
-        return CLI_EXIT_USAGE;
-      }
-    }
-  }
-  return CLI_EXIT_OK;
+  return cli_outputs_check(outs, names, 4, inputs, n_inputs);
 }
 
 

@@ -107,6 +107,27 @@ int cli_output_check(const char *path, const char *const *inputs, size_t n_input
   return rc;
 }
 
+int cli_outputs_check(const char *const *outs, const char *const *names, size_t n_outs, const char *const *inputs,
+                      size_t n_inputs) {
+  char msg[CLI_MSG_MAX];
+  for (size_t i = 0; i < n_outs; i++) {
+    const int rc = outs[i] ? cli_output_check(outs[i], inputs, n_inputs, msg, sizeof msg) : CLI_EXIT_OK;
+    if (rc != CLI_EXIT_OK) {
+      cli_errorf("%s", msg);
+      return rc;
+    }
+  }
+  for (size_t i = 0; i < n_outs; i++) {
+    for (size_t j = i + 1; j < n_outs; j++) {
+      if (outs[i] && outs[j] && cli_same_file(outs[i], outs[j])) {
+        cli_errorf("%s and %s name the same file '%s'", names[i], names[j], outs[i]);
+        return CLI_EXIT_USAGE;
+      }
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
 /* Writes one output to a new temporary file, flushed to disk; 0 or -1. */
 static int write_temp(cli_output *o, mode_t mode, char *msg, size_t n) {
   char *dir = dir_of(o->path);

@@ -31,6 +31,13 @@ int cli_same_file(const char *a, const char *b);
  * holds the reason. */
 int cli_output_check(const char *path, const char *const *inputs, size_t n_inputs, char *msg, size_t n);
 
+/* cli_output_check() of each of the n_outs paths (NULL: not asked for),
+ * then that no two name the same file ("NAME and NAME name the same file
+ * 'PATH'", CLI_EXIT_USAGE); names[i] is the option of outs[i] ("-o").
+ * The first failure is printed (cli_errorf) and returned. */
+int cli_outputs_check(const char *const *outs, const char *const *names, size_t n_outs, const char *const *inputs,
+                      size_t n_inputs);
+
 /* Writes all outputs as described above. CLI_EXIT_OK, or CLI_EXIT_IO with
  * msg naming the file and the system's reason. */
 int cli_write_outputs(cli_output *outs, size_t n_outs, char *msg, size_t n);

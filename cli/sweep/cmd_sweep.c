@@ -435,20 +435,9 @@ static int job_alloc(sweep_job *j) {
 /* The output paths (rank 0): not an input, not each other. */
 static int check_outputs(const sweep_args *a) {
   const char *const outs[2] = {a->output, a->plot};
-  for (int k = 0; k < 2; k++) {
-    char msg[CLI_MSG_MAX];
-    const char *inputs[] = {a->config.items[0]};
-    const int rc = outs[k] ? cli_output_check(outs[k], inputs, 1, msg, sizeof msg) : CLI_EXIT_OK;
-    if (rc != CLI_EXIT_OK) {
-      cli_errorf("%s", msg);
-      return rc;
-    }
-  }
-  if (a->output && a->plot && cli_same_file(a->output, a->plot)) {
-    cli_errorf("-o and --plot name the same file '%s'", a->plot);
-    return CLI_EXIT_USAGE;
-  }
-  return CLI_EXIT_OK;
+  const char *const names[2] = {"-o", "--plot"};
+  const char *inputs[] = {a->config.items[0]};
+  return cli_outputs_check(outs, names, 2, inputs, 1);
 }
 
 /* Cases per chunk for size ranks (--chunk, or 0: the default): a multiple

@@ -475,6 +475,27 @@ def _flatten(config):
     return out, sections
 
 
+def _file_config(path, set):
+    """(the _Ini, its _Config) of the INI file path with set's overrides."""
+    ini = _Ini(_lib(), path)
+    for dotted, value in (set or {}).items():
+        ini.override(dotted, value)
+    return ini, ini.config()
+
+
+def _dict_config(config, set):
+    """The _Config of a nested dict (run_config()) with set's overrides."""
+    entries, sections = _flatten(config)
+    cfg = _Config(_lib())
+    for section in sections:
+        cfg.declare(section)
+    for section, key, value in entries:
+        cfg.set(section, key, value)
+    for dotted, value in (set or {}).items():
+        cfg.override(dotted, value)
+    return cfg
+
+
 def run(path, set=None, history=True, steady=True):
     """Simulate the configuration file path (INI, as `viscodea run` reads it:
     the library's reader; a relative trace file is beside the INI file).
@@ -489,10 +510,7 @@ def run(path, set=None, history=True, steady=True):
     (Result.instability is then a dict). Raises ViscodeaError otherwise.
     """
     path = os.fspath(path)
-    ini = _Ini(_lib(), path)
-    for dotted, value in (set or {}).items():
-        ini.override(dotted, value)
-    cfg = ini.config()
+    ini, cfg = _file_config(path, set)
     return _run(cfg, history, steady, path, ini)
 
 
@@ -510,15 +528,7 @@ def run_config(config, set=None, history=True, steady=True):
     Sections and keys are those of the INI files (SI units); values are
     numbers or names. set, history and steady as for run().
     """
-    entries, sections = _flatten(config)
-    cfg = _Config(_lib())
-    for section in sections:
-        cfg.declare(section)
-    for section, key, value in entries:
-        cfg.set(section, key, value)
-    for dotted, value in (set or {}).items():
-        cfg.override(dotted, value)
-    return _run(cfg, history, steady, None, None)
+    return _run(_dict_config(config, set), history, steady, None, None)
 
 
 def _finite(x):
@@ -764,25 +774,14 @@ def response(path, frequencies, set=None, jobs=1, qs_ratio=None):
     for a configuration or arguments the library refuses.
     """
     path = os.fspath(path)
-    ini = _Ini(_lib(), path)
-    for dotted, value in (set or {}).items():
-        ini.override(dotted, value)
-    cfg = ini.config()
+    ini, cfg = _file_config(path, set)
     return _response(cfg, frequencies, jobs, qs_ratio, path, ini)
 
 
 def response_config(config, frequencies, set=None, jobs=1, qs_ratio=None):
     """response() of a configuration given as a nested dict (as for
     run_config())."""
-    entries, sections = _flatten(config)
-    cfg = _Config(_lib())
-    for section in sections:
-        cfg.declare(section)
-    for section, key, value in entries:
-        cfg.set(section, key, value)
-    for dotted, value in (set or {}).items():
-        cfg.override(dotted, value)
-    return _response(cfg, frequencies, jobs, qs_ratio, None, None)
+    return _response(_dict_config(config, set), frequencies, jobs, qs_ratio, None, None)
 
 
 def _response(cfg, frequencies, jobs, qs_ratio, path, ini):
