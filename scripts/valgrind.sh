@@ -83,6 +83,17 @@ check 0 spring-laws run "$laws/spring-laws.ini" --json
 check 0 spring-laws-circular run "$laws/spring-laws-circular.ini" --json
 check 0 spring-laws-stability stability "$laws/spring-laws.ini"
 check 1 key-of-another-law run "$laws/spring-laws.ini" --set equilibrium.jlim=110
+# the frequency response: with inertia on two threads (below f0/1000, through
+# and above the resonance), without, an orbit at an instability, bad usage
+check 0 response response "$ex/loudspeaker-hydrogel.ini" --frequencies 1e-3,100,1000 -j 2 --json \
+  -o "$tmp/response.csv"
+check 0 response-no-inertia response "$ex/paper-carbon-grease.ini" --set voltage.waveform=sine \
+  --set voltage.frequency=1 --frequencies 1e-3:1e-1:3 --log
+check 3 response-instability response "$ex/loudspeaker-hydrogel.ini" --set equilibrium.model=neo-hookean \
+  --set branch.beta.model=neo-hookean --set electrode.thickness=0 --set voltage.offset=4000 \
+  --set voltage.amplitude=1500 --frequencies 10 --json
+check 1 response-not-a-sine response "$ex/paper-hydrogel.ini" --frequencies 1
+check 1 response-bad-frequencies response "$ex/loudspeaker-hydrogel.ini" --frequencies 1:0:3
 
 # The figures: fontconfig, pango, glib and cairo, under PLplot's cairo
 # drivers, keep process-wide caches that memcheck reports as lost; the
@@ -106,6 +117,7 @@ check 1 plot-sweep-bad-column sweep "$ex/paper-hydrogel.ini" --vary voltage.ramp
   --plot-y nothing
 check 5 plot-fit-not-identified fit "$ex/paper-carbon-grease.ini" "$tmp/grease-2-cycles.csv" \
   --free elastomer.permittivity,elastomer.thickness --set voltage.cycles=2 --plot "$tmp/fit.png"
+check 0 plot-response response "$ex/loudspeaker-hydrogel.ini" --frequencies 1e-2:1e3:4 --log --plot "$tmp/resp.png"
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
