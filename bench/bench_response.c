@@ -61,10 +61,14 @@ static int measure(const char *name, const vsc_config *cfg, int n, int jobs) {
   }
   double f0 = NAN;
   vsc_response_natural_frequency(cfg, &f0, NULL);
+  char f0_text[32] = "null"; /* JSON has no NaN: none without inertia */
+  if (isfinite(f0)) {
+    snprintf(f0_text, sizeof f0_text, "%.6g", f0);
+  }
   printf("{\"bench\": \"%s\", \"frequencies\": %d, \"jobs\": %d, \"thread_cpu_s\": %.3f, \"wall_s\": %.3f, "
-         "\"natural_frequency_Hz\": %.6g, \"ok\": %d, \"instability\": %d, \"not_periodic\": %d, \"failed\": %d, "
+         "\"natural_frequency_Hz\": %s, \"ok\": %d, \"instability\": %d, \"not_periodic\": %d, \"failed\": %d, "
          "\"periods\": %ld, \"steps\": %ld, \"rc\": %d}\n",
-         name, n, jobs, cpu, wall, f0, counts[0], counts[1], counts[2], counts[3], periods, steps, rc);
+         name, n, jobs, cpu, wall, f0_text, counts[0], counts[1], counts[2], counts[3], periods, steps, rc);
   fflush(stdout);
   free(f);
   free(pts);
