@@ -41,14 +41,18 @@ set(VISCODEA_SOURCES
   src/equilibrium.c
   src/waveform.c
   src/system_homog.c
+  src/system_inertial.c
   src/circular.c
   src/system_circular.c
+  src/system_circular_dyn.c
   src/integrator.c
   src/integ_rk.c
   src/integ_cvode.c
   src/driver.c
   src/tracker.c
   src/steady.c
+  src/response.c
+  src/variational.c
   src/quasistatic.c
   src/run.c
   src/fit.c

@@ -85,4 +85,8 @@ void vsc_fl_rates2(const vsc_fl *f, double l1, double l2, const double *z, doubl
  * (equibiaxial: xi, xi3) or 3 states (xi1, xi2, xi3). */
 void vsc_fl_viscous_stretches(const vsc_fl *f, const double *z, int n, double *xi);
 
+/* Its inverse: the states z_i = (lp_i / xi_i)^2 from the viscous
+ * stretches (to rounding). */
+void vsc_fl_states_from_stretches(const vsc_fl *f, const double *xi, int n, double *z);
+
 #endif

@@ -210,3 +210,24 @@ int vsc_homog_xi_columns(const vsc_homog *m, const double *xi, double *row) {
   }
   return j;
 }
+
+int vsc_homog_xi_from_columns(const vsc_homog *m, const double *row, double *xi) {
+  for (int b = 0; b < m->nb; b++) {
+    const int k = m->off[b];
+    if (m->fl[b]) {
+      vsc_fl_states_from_stretches(&m->flb[b], row + k, VSC_FL_STATES_HOMOG, xi + k);
+    } else {
+      xi[k] = row[k];
+    }
+  }
+  return m->nv;
+}
+
+double vsc_homog_free_energy(const vsc_homog *m, double lam, const double *xi, double film_V) {
+  double f = vsc_homog_add_branch_energy(m, lam, xi, vsc_spring_energy(&m->alpha, lam));
+  if (m->w > 0.0) {
+    f += m->w * vsc_spring_energy(&m->gamma, lam / m->lp);
+  }
+  const double l2 = lam * lam;
+  return f + 0.5 * m->c_F_per_m3 * film_V * film_V * l2 * l2;
+}

@@ -87,6 +87,17 @@ double vsc_homog_add_branch_energy(const vsc_homog *m, double lam, const double 
  * (vsc_fl_viscous_stretches). Returns their number (nv). */
 int vsc_homog_xi_columns(const vsc_homog *m, const double *xi, double *row);
 
+/* Its inverse: the viscous states (nv) from the history's columns (a
+ * maxwell branch's copied, a finite-linear one's to rounding). Returns
+ * the number of columns read (nv). */
+int vsc_homog_xi_from_columns(const vsc_homog *m, const double *row, double *xi);
+
+/* Stored free energy per unit reference volume, J/m^3, at stretch lambda,
+ * viscous states xi and film voltage V_f: the springs (the branches as in
+ * vsc_homog_add_branch_energy), the electrode weighted by w, and the
+ * electrostatic energy q V_f / 2 = c V_f^2 lambda^4 / 2 (docs/energy.md). */
+double vsc_homog_free_energy(const vsc_homog *m, double lam, const double *xi, double film_V);
+
 /* Areal strain (lambda/lambda_p)^2 - 1. */
 double vsc_homog_strain(const vsc_homog *m, double lam);
 

@@ -51,6 +51,8 @@ static vsc_field_desc curve_fields[] = {VSC_STABILITY_CURVE_FIELDS(ROW_, vsc_sta
 static vsc_field_desc point_fields[] = {VSC_STABILITY_POINT_FIELDS(ROW_, vsc_stability_point)};
 static vsc_field_desc history_fields[] = {VSC_HISTORY_COLUMNS(COL_)};
 static vsc_field_desc profile_column_fields[] = {VSC_PROFILE_COLUMNS(COL_)};
+static vsc_field_desc snap_fields[] = {VSC_SNAP_THROUGH_FIELDS(ROW_, vsc_snap_through)};
+static vsc_field_desc response_fields[] = {VSC_RESPONSE_FIELDS(ROW_, vsc_response_point)};
 // clang-format on
 #undef ROW_
 #undef COL_
@@ -123,6 +125,15 @@ static group_entry groups[VSC_N_GROUPS] = {
     {{"profile_column", NULL, NULL, 0, N_(profile_column_fields),
       "the columns of a radial profile (`run --profiles`), per element from the centre to the ring"},
      profile_column_fields},
+    {{"snap_through", "snap_throughs", "vsc_snap_through", sizeof(vsc_snap_through), N_(snap_fields),
+      "one snap-through of a run with [inertia]: the state crossing the boundary between the basins of the "
+      "lower and the stiffened branch (docs/dynamics.md); run --json has the array only with inertia"},
+     snap_fields},
+    {{"response", NULL, "vsc_response_point", sizeof(vsc_response_point), N_(response_fields),
+      "one frequency of `viscodea response`: the periodic steady state of the drive's period (an object of "
+      "its JSON's \"frequencies\", a row of its CSV; the EXTRA fields are diagnostics, the note in the JSON "
+      "when the status is not ok, with the Floquet multipliers when not periodic)"},
+     response_fields},
 };
 
 static pthread_once_t schema_once = PTHREAD_ONCE_INIT;

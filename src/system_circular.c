@@ -202,6 +202,35 @@ static int c_history_row(void *ctx, double voltage_V, const double *y, double *r
   return 0;
 }
 
+int vsc_circ_branch_names(const vsc_circ *m, const vsc_config *cfg, char (*names)[VSC_NAME_MAX + 16]) {
+  int j = 0;
+  for (int b = 0; b < m->nb; b++) {
+    snprintf(names[j++], sizeof names[0], "xi_%s", cfg->branch[b].name);
+    if (m->fl[b]) {
+      snprintf(names[j++], sizeof names[0], "xi3_%s", cfg->branch[b].name);
+    }
+  }
+  return j;
+}
+
+int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[VSC_NAME_MAX + 16]) {
+  int j = 0;
+  snprintf(p[j++], sizeof p[0], "R_m");
+  snprintf(p[j++], sizeof p[0], "r_m");
+  snprintf(p[j++], sizeof p[0], "lambda1");
+  snprintf(p[j++], sizeof p[0], "lambda2");
+  for (int b = 0; b < m->nb; b++) {
+    snprintf(p[j++], sizeof p[0], "xi1_%s", cfg->branch[b].name);
+    snprintf(p[j++], sizeof p[0], "xi2_%s", cfg->branch[b].name);
+    if (m->fl[b]) {
+      snprintf(p[j++], sizeof p[0], "xi3_%s", cfg->branch[b].name);
+    }
+  }
+  snprintf(p[j++], sizeof p[0], "s1_Pa");
+  snprintf(p[j++], sizeof p[0], "s2_Pa");
+  return j;
+}
+
 /* The radial profile at the radii in cs->r (an equilibrium) and dashpot
  * stretches xi. */
 static int profile_rows(vsc_circ_sys *cs, const double *xi, double voltage_V, double *rows) {
@@ -680,29 +709,9 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_sys
   /* history: as the homogeneous model */
   int j = 0;
   snprintf(cs->names[j++], sizeof cs->names[0], "stretch");
-  for (int b = 0; b < nb; b++) {
-    snprintf(cs->names[j++], sizeof cs->names[0], "xi_%s", cfg->branch[b].name);
-    if (m->fl[b]) {
-      snprintf(cs->names[j++], sizeof cs->names[0], "xi3_%s", cfg->branch[b].name);
-    }
-  }
+  j += vsc_circ_branch_names(m, cfg, cs->names + j);
   snprintf(cs->names[j++], sizeof cs->names[0], "areal_strain");
-  /* profiles */
-  char(*p)[VSC_NAME_MAX + 16] = cs->names + n_hist;
-  j = 0;
-  snprintf(p[j++], sizeof p[0], "R_m");
-  snprintf(p[j++], sizeof p[0], "r_m");
-  snprintf(p[j++], sizeof p[0], "lambda1");
-  snprintf(p[j++], sizeof p[0], "lambda2");
-  for (int b = 0; b < nb; b++) {
-    snprintf(p[j++], sizeof p[0], "xi1_%s", cfg->branch[b].name);
-    snprintf(p[j++], sizeof p[0], "xi2_%s", cfg->branch[b].name);
-    if (m->fl[b]) {
-      snprintf(p[j++], sizeof p[0], "xi3_%s", cfg->branch[b].name);
-    }
-  }
-  snprintf(p[j++], sizeof p[0], "s1_Pa");
-  snprintf(p[j++], sizeof p[0], "s2_Pa");
+  vsc_circ_profile_names(m, cfg, cs->names + n_hist);
   for (int i = 0; i < n_hist + n_prof; i++) {
     cs->name_ptr[i] = cs->names[i];
   }

@@ -113,7 +113,8 @@ static void flags_text(const vsc_field_desc *f, int g, char *out, size_t n) {
   } names[] = {{VSC_FIELD_PER_BRANCH, "per branch"},
                {VSC_FIELD_ENERGY, "with energy accounting only"},
                {VSC_FIELD_SWEEP, "a `sweep` column"},
-               {VSC_FIELD_TABLE, "in the text report"}};
+               {VSC_FIELD_TABLE, "in the text report"},
+               {VSC_FIELD_EXTRA, "a diagnostic: not in the command's JSON or CSV"}};
   for (size_t k = 0; k < sizeof names / sizeof names[0] && used < n; k++) {
     if ((f->flags & names[k].flag) && !(g == VSC_GROUP_SWEEP && names[k].flag == VSC_FIELD_SWEEP)) {
       used += (size_t)snprintf(out + used, n - used, "%s%s", used ? "; " : "", names[k].text);

@@ -68,6 +68,10 @@ extern "C" {
 #define VSC_UNIT_TOKEN_HZ "_Hz"
 #define VSC_UNIT_TEXT_DEG "deg"
 #define VSC_UNIT_TOKEN_DEG "_deg"
+/* degrees, with the unit already in the field's name (h1_phase_deg, as
+ * the frequency response fixes it): the column is the name */
+#define VSC_UNIT_TEXT_DEG_NAMED "deg"
+#define VSC_UNIT_TOKEN_DEG_NAMED ""
 /** @endcond */
 
 // clang-format on
@@ -92,7 +96,9 @@ enum vsc_field_flag {
   VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
   VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
-  VSC_FIELD_PER_BRANCH = 16 /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
+  VSC_FIELD_PER_BRANCH = 16, /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
+  VSC_FIELD_EXTRA = 32       /**< a diagnostic of the record (the cost, a note): not a column of its
+                                  command's CSV nor a key of its JSON unless the command says so */
 };
 
 /** One field of the schema (vsc_schema_field()). Static data of the
@@ -129,7 +135,9 @@ typedef enum vsc_group {
   VSC_GROUP_STABILITY_POINT = 8, /**< vsc_stability_point: one stretch of the stability curves */
   VSC_GROUP_HISTORY = 9,         /**< columns of the time history (vsc_result_history_name()) */
   VSC_GROUP_PROFILE_COLUMN = 10, /**< columns of a radial profile (vsc_result_profile_name()) */
-  VSC_N_GROUPS = 11              /**< number of groups */
+  VSC_GROUP_SNAP_THROUGH = 11,   /**< vsc_snap_through: one snap-through of a run with inertia ("snap_throughs") */
+  VSC_GROUP_RESPONSE = 12,       /**< vsc_response_point: one frequency of `viscodea response` */
+  VSC_N_GROUPS = 13              /**< number of groups */
 } vsc_group;
 
 /** A group (vsc_schema_group()). Static data of the library. */
@@ -234,9 +242,9 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "stretch lambda at the event (circular: r(A)/A at the electrode edge)")                               \
   X(T, "cycle", cycle, INT, NONE, NULL, VSC_FIELD_SWEEP, "cycle", "1-based cycle in which it happened")     \
   X(T, "strain", strain, REAL, NONE, NULL, 0, "strain", "areal strain at the event")                       \
-  X(T, "kind", kind, ENUM, NONE, "|pull-in|wrinkling", 0, "kind",                                            \
-    "pull-in (fold of the equilibrium branch) or wrinkling (shape = circular: a principal stress reached " \
-    "zero)")                                                                                                \
+  X(T, "kind", kind, ENUM, NONE, "|pull-in|wrinkling|runaway", 0, "kind",                                    \
+    "pull-in (fold of the equilibrium branch), wrinkling (shape = circular: a principal stress reached "   \
+    "zero) or runaway (with inertia: unbounded motion, the stretch past 100 lambda_p)")                    \
   X(T, "radius", radius_m, REAL, M, NULL, 0, "radius",                                                      \
     "shape = circular: where, as a radius of the prestretched state (null for the homogeneous model)")     \
   X(T, "deformed_radius", deformed_radius_m, REAL, M, NULL, 0, "deformed radius",                           \
@@ -313,6 +321,53 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "voltage holding lambda with the dashpots frozen at the prestretch (null where none does)")            \
   X(T, "voltage_relaxed", voltage_relaxed_V, REAL, V, NULL, 0, "relaxed voltage",                           \
     "voltage holding lambda with the dashpots fully relaxed (null where none does)")
+
+/** vsc_snap_through: one object of "snap_throughs" (a run with [inertia]). */
+#define VSC_SNAP_THROUGH_FIELDS(X, T)                                                                       \
+  X(T, "time", time_s, REAL, S, NULL, 0, "time", "time of the snap-through")                                \
+  X(T, "voltage", voltage_V, REAL, V, NULL, 0, "voltage", "supply voltage then")                           \
+  X(T, "cycle", cycle, INT, NONE, NULL, 0, "cycle", "1-based cycle in which it happened")                  \
+  X(T, "stretch", stretch, REAL, NONE, NULL, 0, "stretch",                                                  \
+    "stretch lambda then (circular: r(A)/A at the electrode edge)")                                       \
+  X(T, "strain", strain, REAL, NONE, NULL, 0, "strain", "areal strain then")                               \
+  X(T, "direction", direction, ENUM, NONE, "out|back", 0, "direction",                                       \
+    "out of the basin of the lower branch, or back into it (docs/dynamics.md)")
+
+/** vsc_response_point: one object of "frequencies" (`viscodea response
+ *  --json`), one row of its CSV. */
+#define VSC_RESPONSE_FIELDS(X, T)                                                                           \
+  X(T, "frequency", frequency_Hz, REAL, HZ, NULL, VSC_FIELD_TABLE, "frequency", "the drive's frequency")    \
+  X(T, "status", status, ENUM, NONE, "ok|instability|not periodic|failed|not run", VSC_FIELD_TABLE,         \
+    "status", "ok; instability (the orbit reaches one); not periodic (the orbit of the drive's period is " \
+    "unstable: a Floquet multiplier outside the unit circle; the other fields are null); failed; not run") \
+  X(T, "strain_mean", strain_mean, REAL, NONE, NULL, VSC_FIELD_TABLE, "strain mean",                        \
+    "time average of the areal strain over the period")                                                   \
+  X(T, "strain_amplitude", strain_amplitude, REAL, NONE, NULL, VSC_FIELD_TABLE, "strain amplitude",         \
+    "(strain_max - strain_min) / 2")                                                                       \
+  X(T, "strain_max", strain_max, REAL, NONE, NULL, 0, "strain max",                                         \
+    "largest areal strain over the period (of the continuous solution)")                                  \
+  X(T, "strain_min", strain_min, REAL, NONE, NULL, 0, "strain min", "smallest areal strain over the period") \
+  X(T, "h1_amplitude", h1_amplitude, REAL, NONE, NULL, VSC_FIELD_TABLE, "h1 amplitude",                     \
+    "A_1 of strain ~ mean + sum_k A_k sin(2 pi k f t + phi_k), t from the start of the sine")              \
+  X(T, "h1_phase_deg", h1_phase_deg, REAL, DEG_NAMED, NULL, VSC_FIELD_TABLE, "h1 phase",                    \
+    "phi_1, in (-180, 180]")                                                                               \
+  X(T, "h2_amplitude", h2_amplitude, REAL, NONE, NULL, 0, "h2 amplitude", "A_2")                             \
+  X(T, "h2_phase_deg", h2_phase_deg, REAL, DEG_NAMED, NULL, 0, "h2 phase", "phi_2, in (-180, 180]")          \
+  X(T, "heat_per_cycle", heat_per_cycle_J_per_m3, REAL, J_PER_M3, NULL, VSC_FIELD_TABLE, "heat per cycle",  \
+    "viscous dissipation over the period, per unit reference volume of elastomer (as the cycle energies)")  \
+  X(T, "electrical_work_per_cycle", electrical_work_per_cycle_J_per_m3, REAL, J_PER_M3, NULL, 0,           \
+    "electrical work per cycle", "electrical work into the film over the period (equals the heat)")       \
+  X(T, "floquet_max", floquet_max, REAL, NONE, NULL, VSC_FIELD_TABLE, "floquet max",                       \
+    "largest |Floquet multiplier| of the one-period map at the orbit (< 1: stable)")                      \
+  X(T, "inertial", inertial, BOOL, NONE, NULL, VSC_FIELD_EXTRA, "inertial",                                 \
+    "true: computed with the inertial model; false: the quasi-static one")                                \
+  X(T, "periods", periods, INT, NONE, NULL, VSC_FIELD_EXTRA, "periods",                                     \
+    "one-period maps integrated (the cost)")                                                              \
+  X(T, "steps", steps, LONG, NONE, NULL, VSC_FIELD_EXTRA, "steps", "integrator steps for the point")       \
+  X(T, "map_residual", map_residual, REAL, NONE, NULL, VSC_FIELD_EXTRA, "map residual",                     \
+    "largest weighted |P(x) - x| at the orbit")                                                            \
+  X(T, "note", note, TEXT, NONE, NULL, VSC_FIELD_EXTRA, "note",                                             \
+    "why the status is not ok, or what an ok point's reader should know; in the JSON when not ok")
 
 /** Columns of the time history, in the order a result has them (the
  *  resistance columns only with circuit.resistance > 0). */
