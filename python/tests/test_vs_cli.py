@@ -250,3 +250,21 @@ def test_response_instability_equals_cli():
     assert py.status == ["instability"] * 2 and py.natural_frequency is None
     assert all(n for n in py.note) and np.isnan(py.h1_amplitude).all()
     assert py.to_dict() == without_parameters(cli)
+
+
+def test_response_finite_linear_with_inertia_equals_cli():
+    """Wang et al.'s preset (three finite-linear branches) made a sine with
+    its density: viscodea.response() against `viscodea response --json`,
+    every field equal, every point ok; a run's history with inertia has the
+    branches' xi3 columns and the stretch rate, as the CLI's."""
+    path = example("vhb4910-wang2016.ini")
+    sets = [("voltage.waveform", "sine"), ("voltage.frequency", "1"), ("inertia.density", "1000"),
+            ("geometry.electrode_radius", "0.01")]
+    cli = cli_response(path, ["--frequencies", "1e-3:1e2:6", "--log"], sets)
+    freq = [p["frequency"] for p in cli["frequencies"]]
+    py = viscodea.response(path, freq, set=dict(sets))
+    assert py.to_dict() == without_parameters(cli)
+    assert py.status == ["ok"] * 6 and 500 < py.natural_frequency < 2000
+    h = viscodea.run(path, set=dict(sets + [("voltage.cycles", "1"), ("voltage.frequency", "20")])).history()
+    assert {"xi_b1", "xi3_b1", "xi3_b3", "stretch_rate_per_s"} <= set(h)
+    assert h["xi3_b2"][0] == 1 / 16 and h["stretch_rate_per_s"][0] == 0

@@ -168,3 +168,39 @@ density = 960
     assert doc["parameters"]["inertia"]["density"] == 960
     assert doc["parameters"]["voltage"]["offset"] == 3274 and doc["parameters"]["voltage"]["amplitude"] == 727
     assert "peak" not in doc["parameters"]["voltage"]
+
+
+WANG_DYNAMIC = ["voltage.waveform=sine", "voltage.frequency=20", "voltage.cycles=1", "inertia.density=1000",
+                "geometry.electrode_radius=0.01"]
+
+
+def test_finite_linear_with_inertia(tmp_path):
+    """Wang et al.'s preset (three finite-linear branches) with its density:
+    `run` writes the branches' xi/xi3 columns and the stretch rate, closes
+    the energy balance with the kinetic energy; `response` gives ok points
+    below and above the resonance with heat = work where the loss is not
+    tiny, and the natural frequency."""
+    from cli_helpers import WANG
+    hist = tmp_path / "h.csv"
+    proc = run("run", WANG, *sets(*WANG_DYNAMIC), "--json", "-o", hist)
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    c = doc["cycles"][0]
+    terms = [c["electrical_work"], c["mechanical_work"], c["stored_energy_change"], c["dissipation"]]
+    assert abs(terms[0] + terms[1] - terms[2] - terms[3]) < 1e-6 * max(map(abs, terms))
+    with open(hist) as fp:
+        header = next(csv.reader(fp))
+    assert header[:9] == ["time_s", "voltage_V", "stretch", "xi_b1", "xi3_b1", "xi_b2", "xi3_b2", "xi_b3",
+                          "xi3_b3"]
+    assert "stretch_rate_per_s" in header
+    # one frequency a decade: each orbit the next one's start (from a far
+    # guess the shooting can fail with this set: docs/dynamics.md, "Limitations")
+    proc = run("response", WANG, *sets(*WANG_DYNAMIC), "--frequencies", "1e-3:1e2:6", "--log", "--json")
+    assert proc.returncode == 0, proc.stderr
+    doc = strict_json(proc.stdout)
+    assert 500 < doc["natural_frequency"] < 2000
+    pts = doc["frequencies"]
+    assert [p["status"] for p in pts] == ["ok"] * 6
+    for p in pts[:5]:
+        assert abs(p["heat_per_cycle"] - p["electrical_work_per_cycle"]) < 1e-5 * p["heat_per_cycle"]
+        assert p["floquet_max"] < 1
