@@ -88,6 +88,10 @@ check 0 finite-linear-circular run "$laws/finite-linear-circular.ini" --json --p
 check 0 finite-linear-resistor run "$laws/finite-linear-resistor.ini" --json -o "$tmp/fl-history.csv"
 check 0 finite-linear-stability stability "$laws/finite-linear.ini"
 check 1 finite-linear-bad-key run "$laws/finite-linear.ini" --set branch.b1.jlim=50
+# finite-linear branches with inertia: homogeneous (history), circular, the response
+check 0 finite-linear-inertia run "$laws/inertia-finite-linear.ini" --json -o "$tmp/fl-inertia-history.csv"
+check 0 finite-linear-inertia-circular run "$laws/inertia-finite-linear-circular.ini" --json
+check 0 finite-linear-response response "$laws/inertia-finite-linear.ini" --frequencies 0.01,3000 --json
 # the frequency response: with inertia on two threads (below f0/1000, through
 # and above the resonance), without, an orbit at an instability, bad usage
 check 0 response response "$ex/loudspeaker-hydrogel.ini" --frequencies 1e-3,100,1000 -j 2 --json \

@@ -11,6 +11,20 @@
 #include "system.h"
 #include "viscodea/viscodea.h"
 
+/* A finite-linear branch of modulus g_Pa (key mu) and time tau_s. */
+static inline vsc_branch checks_fl_branch(const char *name, double g_Pa, double tau_s) {
+  vsc_branch b;
+  memset(&b, 0, sizeof b);
+  snprintf(b.name, sizeof b.name, "%s", name);
+  b.kind = VSC_BRANCH_FINITE_LINEAR;
+  b.spring.model = VSC_SPRING_NEO_HOOKEAN;
+  b.spring.mu_Pa = g_Pa;
+  b.spring.jlim = NAN;
+  b.tau_s = tau_s;
+  b.viscosity_Pa_s = NAN;
+  return b;
+}
+
 /* Worst |We + Wm - dF - D| / largest term over the cycles of r; every
  * cycle must dissipate (D > 0). */
 static inline double cycles_worst_imbalance(const vsc_result *r) {

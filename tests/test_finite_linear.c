@@ -31,23 +31,9 @@
 #include "vtest.h"
 #include "checks.h"
 
-/* A finite-linear branch of modulus g_Pa and time tau_s. */
-static vsc_branch fl_branch(const char *name, double g_Pa, double tau_s) {
-  vsc_branch b;
-  memset(&b, 0, sizeof b);
-  snprintf(b.name, sizeof b.name, "%s", name);
-  b.kind = VSC_BRANCH_FINITE_LINEAR;
-  b.spring.model = VSC_SPRING_NEO_HOOKEAN;
-  b.spring.mu_Pa = g_Pa;
-  b.spring.jlim = NAN;
-  b.tau_s = tau_s;
-  b.viscosity_Pa_s = NAN;
-  return b;
-}
-
 /* A maxwell branch with a neo-Hookean spring. */
 static vsc_branch nh_branch(const char *name, double mu_Pa, double tau_s) {
-  vsc_branch b = fl_branch(name, mu_Pa, tau_s);
+  vsc_branch b = checks_fl_branch(name, mu_Pa, tau_s);
   b.kind = VSC_BRANCH_MAXWELL;
   return b;
 }
@@ -66,8 +52,8 @@ static void mixed(vsc_config *c, vsc_seed_case which) {
   c->n_branches = 3;
   c->branch[0].spring.mu_Pa = 8e3;
   c->branch[0].tau_s = 40.0;
-  c->branch[1] = fl_branch("slow", 30e3, 60.0);
-  c->branch[2] = fl_branch("fast", 10e3, 0.8);
+  c->branch[1] = checks_fl_branch("slow", 30e3, 60.0);
+  c->branch[2] = checks_fl_branch("fast", 10e3, 0.8);
   c->voltage.peak_V = 3000.0;
   c->voltage.cycles = 3;
 }
@@ -210,7 +196,7 @@ static double psi_along(const void *ctx, double t) {
 
 static void test_branch_physics(void) {
   const double lp = 4.0;
-  vsc_branch br = fl_branch("b", 26.06e3, 0.6074);
+  vsc_branch br = checks_fl_branch("b", 26.06e3, 0.6074);
   vsc_fl f;
   vsc_fl_init(&f, &br, lp);
   const double pts[5][3] = {{4.0, 1.0, 1.0}, {4.9, 0.7, 1.9}, {3.3, 1.3, 0.4}, {6.2, 0.45, 3.1}, {5.5, 1.1, 1.4}};
@@ -433,7 +419,7 @@ static void test_small_strain(void) {
       const double g = 40e3;
       const double tau = 5.0;
       vsc_config f = c;
-      f.branch[0] = fl_branch("beta", g, tau);
+      f.branch[0] = checks_fl_branch("beta", g, tau);
       vsc_config mx = c;
       mx.branch[0] = nh_branch("beta", g, 6.0 * tau);
       vsc_result *rf = run(&f, 0, 1);

@@ -29,19 +29,6 @@
 #define RHO 1000.0 /* kg/m^3, Wang et al. */
 #define R_E 0.01   /* electrode radius after prestretch, m */
 
-static vsc_branch fl_branch(const char *name, double g_Pa, double tau_s) {
-  vsc_branch b;
-  memset(&b, 0, sizeof b);
-  snprintf(b.name, sizeof b.name, "%s", name);
-  b.kind = VSC_BRANCH_FINITE_LINEAR;
-  b.spring.model = VSC_SPRING_NEO_HOOKEAN;
-  b.spring.mu_Pa = g_Pa;
-  b.spring.jlim = NAN;
-  b.tau_s = tau_s;
-  b.viscosity_Pa_s = NAN;
-  return b;
-}
-
 /* Wang et al.'s VHB 4910 (examples/vhb4910-wang2016.ini) with inertia,
  * a bias-plus-signal sine; twin: each finite-linear branch (G, tau) as a
  * neo-Hookean maxwell branch (G, 6 tau). */
@@ -55,9 +42,9 @@ static void wang(vsc_config *c, double amp_V, int twin) {
   c->equilibrium.jlim = NAN;
   c->equilibrium.lambda_lock = 5.99;
   c->n_branches = 3;
-  c->branch[0] = fl_branch("b1", 26.06e3, 0.6074);
-  c->branch[1] = fl_branch("b2", 26.53e3, 6.56);
-  c->branch[2] = fl_branch("b3", 10.83e3, 61.25);
+  c->branch[0] = checks_fl_branch("b1", 26.06e3, 0.6074);
+  c->branch[1] = checks_fl_branch("b2", 26.53e3, 6.56);
+  c->branch[2] = checks_fl_branch("b3", 10.83e3, 61.25);
   if (twin) {
     for (int b = 0; b < 3; b++) {
       c->branch[b].kind = VSC_BRANCH_MAXWELL;
@@ -186,30 +173,40 @@ static void test_run_limit(void) {
   CHECK(gap[1] / gap[0] > 3.0 && gap[1] / gap[0] < 5.0);
 }
 
-static void test_response_limit(void) {
-  vsc_config c;
-  wang(&c, 300.0, 0);
+/* The inertial response of c (with [inertia]) at f0/k[0] and f0/k[1]
+ * against the quasi-static one's: the gap in h1 at most bound (f/f0)^2 at
+ * the lower, and falling as (f/f0)^2. */
+static void limit_gaps(vsc_config *c, const char *what, const double k[2], double bound) {
   double f0 = 0.0;
-  CHECK(vsc_response_natural_frequency(&c, &f0, NULL) == VSC_OK);
-  /* (lower, f0/400: the inertial period needs more than the default
-   * solver.max_steps with this material, maxwell twin alike: the point
-   * says so, status failed) */
-  const double f[2] = {f0 / 200.0, f0 / 100.0};
+  CHECK(vsc_response_natural_frequency(c, &f0, NULL) == VSC_OK);
+  const double f[2] = {f0 / k[0], f0 / k[1]};
   vsc_response_point pi[2];
   vsc_response_point pq[2];
-  CHECK(points(&c, f, 2, 1e9, pi) == VSC_OK);
-  c.inertia.density_kg_per_m3 = NAN;
-  CHECK(points(&c, f, 2, 0.0, pq) == VSC_OK);
+  CHECK(points(c, f, 2, 1e9, pi) == VSC_OK);
+  const double rho = c->inertia.density_kg_per_m3;
+  c->inertia.density_kg_per_m3 = NAN;
+  CHECK(points(c, f, 2, 0.0, pq) == VSC_OK);
+  c->inertia.density_kg_per_m3 = rho;
   double gap[2];
   for (int i = 0; i < 2; i++) {
     CHECK(pi[i].status == VSC_RESPONSE_OK && pq[i].status == VSC_RESPONSE_OK);
-    CHECK(pi[i].inertial == 1 && pq[i].inertial == 0);
+    CHECK(pi[i].inertial == 1 && pq[i].inertial == 0 && pi[i].floquet_max < 1.0);
     gap[i] = fabs(pi[i].h1_amplitude - pq[i].h1_amplitude) / pq[i].h1_amplitude;
-    printf("response at f0/%.0f: inertial h1 %.12e, quasi-static %.12e, gap %.3e, (f/f0)^2 %.3e\n", f0 / f[i],
-           pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], (f[i] / f0) * (f[i] / f0));
+    printf("%s, f0 %.6g Hz, at f0/%.0f: inertial h1 %.12e, quasi-static %.12e, gap %.3e, (f/f0)^2 %.3e\n", what,
+           f0, k[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], 1.0 / (k[i] * k[i]));
   }
-  CHECK(gap[0] < 10.0 * (f[0] / f0) * (f[0] / f0));
+  CHECK(gap[0] < bound / (k[0] * k[0]));
   CHECK(gap[1] / gap[0] > 3.0 && gap[1] / gap[0] < 5.0);
+}
+
+static void test_response_limit(void) {
+  vsc_config c;
+  wang(&c, 300.0, 0);
+  /* (lower, f0/400: the inertial period needs more than the default
+   * solver.max_steps with this material, maxwell twin alike: the point
+   * says so, status failed) */
+  const double k[2] = {200.0, 100.0};
+  limit_gaps(&c, "homogeneous response", k, 10.0);
 }
 
 /* The circular membrane with inertia: the seed's Gent springs with a
@@ -217,7 +214,7 @@ static void test_response_limit(void) {
 static void circular(vsc_config *c) {
   vsc_config_init_seed(c, VSC_SEED_CARBON_GREASE);
   c->n_branches = 2;
-  c->branch[1] = fl_branch("fl", 20e3, 0.05);
+  c->branch[1] = checks_fl_branch("fl", 20e3, 0.05);
   c->geometry.shape = VSC_SHAPE_CIRCULAR;
   c->geometry.electrode_radius_m = R_E;
   c->geometry.ring_radius_m = 0.03;
@@ -234,24 +231,8 @@ static void circular(vsc_config *c) {
 static void test_circular_limit(void) {
   vsc_config c;
   circular(&c);
-  double f0 = 0.0;
-  CHECK(vsc_response_natural_frequency(&c, &f0, NULL) == VSC_OK);
-  const double f[2] = {f0 / 40.0, f0 / 20.0};
-  vsc_response_point pi[2];
-  vsc_response_point pq[2];
-  CHECK(points(&c, f, 2, 1e9, pi) == VSC_OK);
-  c.inertia.density_kg_per_m3 = NAN;
-  CHECK(points(&c, f, 2, 0.0, pq) == VSC_OK);
-  double gap[2];
-  for (int i = 0; i < 2; i++) {
-    CHECK(pi[i].status == VSC_RESPONSE_OK && pq[i].status == VSC_RESPONSE_OK);
-    CHECK(pi[i].inertial == 1 && pq[i].inertial == 0 && pi[i].floquet_max < 1.0);
-    gap[i] = fabs(pi[i].h1_amplitude - pq[i].h1_amplitude) / pq[i].h1_amplitude;
-    printf("circular, f0 %.4g Hz, at f0/%.0f: inertial h1 %.10e, quasi-static %.10e, gap %.3e, (f/f0)^2 %.3e\n", f0,
-           f0 / f[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], (f[i] / f0) * (f[i] / f0));
-  }
-  CHECK(gap[0] < 2.0 * (f[0] / f0) * (f[0] / f0));
-  CHECK(gap[1] / gap[0] > 3.0 && gap[1] / gap[0] < 5.0);
+  const double k[2] = {40.0, 20.0};
+  limit_gaps(&c, "circular response", k, 2.0);
 }
 
 /* ---- energy -------------------------------------------------------------- */
