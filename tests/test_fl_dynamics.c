@@ -235,6 +235,34 @@ static void test_circular_limit(void) {
   limit_gaps(&c, "circular response", k, 2.0);
 }
 
+/* ---- the history's columns ------------------------------------------------ */
+
+/* Every history column of an inertial run is a column of the schema
+ * (VSC_GROUP_HISTORY), the branches' xi/xi3 and the rate last. */
+static void test_history_columns(void) {
+  vsc_config c;
+  for (int shape = 0; shape < 2; shape++) {
+    if (shape) {
+      circular(&c);
+    } else {
+      wang(&c, 300.0, 0);
+    }
+    c.voltage.frequency_Hz = 200.0;
+    c.voltage.cycles = 1;
+    vsc_result *r = checks_run(&c, 0, 0, 1);
+    if (r == NULL) {
+      continue;
+    }
+    const size_t n = vsc_result_history_cols(r);
+    for (size_t j = 0; j < n; j++) {
+      CHECK(vsc_schema_match(VSC_GROUP_HISTORY, vsc_result_history_name(r, j), NULL, 0) >= 0);
+    }
+    CHECK(strcmp(vsc_result_history_name(r, n - 1), shape ? "edge_velocity_m_per_s" : "stretch_rate_per_s") == 0);
+    CHECK(strcmp(vsc_result_history_name(r, 4), shape ? "xi_fl" : "xi3_b1") == 0);
+    vsc_result_free(r);
+  }
+}
+
 /* ---- energy -------------------------------------------------------------- */
 
 static void test_energy(void) {
@@ -268,6 +296,7 @@ int main(void) {
   test_run_limit();
   test_response_limit();
   test_circular_limit();
+  test_history_columns();
   test_energy();
   VTEST_DONE();
 }

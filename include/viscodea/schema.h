@@ -64,6 +64,10 @@ extern "C" {
 #define VSC_UNIT_TOKEN_C "_C"
 #define VSC_UNIT_TEXT_J_PER_M3 "J/m^3"
 #define VSC_UNIT_TOKEN_J_PER_M3 "_J_per_m3"
+#define VSC_UNIT_TEXT_PER_S "1/s"
+#define VSC_UNIT_TOKEN_PER_S "_per_s"
+#define VSC_UNIT_TEXT_M_PER_S "m/s"
+#define VSC_UNIT_TOKEN_M_PER_S "_m_per_s"
 #define VSC_UNIT_TEXT_HZ "Hz"
 #define VSC_UNIT_TOKEN_HZ "_Hz"
 #define VSC_UNIT_TEXT_DEG "deg"
@@ -370,7 +374,8 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "why the status is not ok, or what an ok point's reader should know; in the JSON when not ok")
 
 /** Columns of the time history, in the order a result has them (the
- *  resistance columns only with circuit.resistance > 0). */
+ *  resistance columns only with circuit.resistance > 0, the last two with
+ *  [inertia] only: stretch_rate homogeneous, edge_velocity circular). */
 #define VSC_HISTORY_COLUMNS(COL)                                                                              \
   COL("time", S, 0, "time", "time from the start of the run")                                                 \
   COL("voltage", V, 0, "voltage", "supply voltage")                                                           \
@@ -382,7 +387,10 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "a finite-linear branch's thickness stretch of A^-1, after its xi (circular: at the centre of the disc)")  \
   COL("areal_strain", NONE, 0, "areal strain", "areal strain (lambda/lambda_p)^2 - 1")                       \
   COL("film_voltage", V, 0, "film voltage", "voltage across the elastomer (with circuit.resistance > 0)")    \
-  COL("charge", C, 0, "charge", "charge on the electrodes (with circuit.resistance > 0)")
+  COL("charge", C, 0, "charge", "charge on the electrodes (with circuit.resistance > 0)")                   \
+  COL("stretch_rate", PER_S, 0, "stretch rate", "d lambda / dt (with [inertia], homogeneous: a state)")       \
+  COL("edge_velocity", M_PER_S, 0, "edge velocity",                                                           \
+    "radial velocity of the electrode edge (with [inertia], shape = circular)")
 
 /** Columns of a radial profile (shape = circular), per radial element
  *  from the centre to the ring. */
