@@ -122,7 +122,7 @@ static void test_names(void) {
     const char *unit, *token;
   } tokens[] = {{"", ""},       {"s", "_s"},    {"V", "_V"}, {"m", "_m"},
                 {"m^3", "_m3"}, {"Pa", "_Pa"},  {"C", "_C"}, {"J/m^3", "_J_per_m3"},
-                {"Hz", "_Hz"},  {"deg", "_deg"}};
+                {"Hz", "_Hz"},  {"deg", "_deg"}, {"1/s", "_per_s"}, {"m/s", "_m_per_s"}};
   for (int g = 0; g < VSC_N_GROUPS; g++) {
     const int n = vsc_schema_n_fields(g);
     for (int i = 0; i < n; i++) {

@@ -266,5 +266,5 @@ def test_response_finite_linear_with_inertia_equals_cli():
     assert py.to_dict() == without_parameters(cli)
     assert py.status == ["ok"] * 6 and 500 < py.natural_frequency < 2000
     h = viscodea.run(path, set=dict(sets + [("voltage.cycles", "1"), ("voltage.frequency", "20")])).history()
-    assert {"xi_b1", "xi3_b1", "xi3_b3", "stretch_rate_per_s"} <= set(h)
-    assert h["xi3_b2"][0] == 1 / 16 and h["stretch_rate_per_s"][0] == 0
+    assert {"xi_b1", "xi3_b1", "xi3_b3", "stretch_rate"} <= set(h)
+    assert h["xi3_b2"][0] == 1 / 16 and h["stretch_rate"][0] == 0
