@@ -26,6 +26,9 @@ struct vsc_result {
   /* snap-throughs of an inertial model, in time order */
   vsc_snap_through *snaps;
   size_t n_snaps;
+  double max_true_field_V_per_m; /* largest |V_film| area_stretch / H0 at the tracked states (tracker.c) */
+  double max_supply_V;           /* largest |supply voltage| at the tracked states, V (tracker.c) */
+  int planned_cycles;            /* cycles of the waveform (run.c) */
 };
 
 /* Values that do not exist become NaN, as the result schema promises

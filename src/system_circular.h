@@ -63,6 +63,11 @@ int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy,
 
 /* Equilibrium nodal radii (ne + 1 values into r) at state y and voltage V.
  * Returns 0, or -1 when no stable equilibrium was found. */
+/* The extremes (ops->extremes) of the circular membrane at the full nodal
+ * radii r with the viscous states xi, stride doubles per element: the
+ * quasi-static systems' and the inertial one's. */
+void vsc_circ_extremes(const vsc_circ *m, const double *r, const double *xi, size_t stride, vsc_extremes *x);
+
 int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq);
 
 #endif

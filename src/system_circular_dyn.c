@@ -293,6 +293,15 @@ static int d_observe(void *ctx, double voltage_V, const double *y, double *stret
   return 0;
 }
 
+/* ops->extremes: the quasi-static model's at the state's radii. */
+static int d_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_circ_dyn_sys *cd = ctx;
+  radii(cd, y, cd->r);
+  vsc_circ_extremes(cd->m, cd->r, dashpots(cd, y), (size_t)cd->stride, x);
+  return 0;
+}
+
 static int d_history_row(void *ctx, double voltage_V, const double *y, double *row) {
   (void)voltage_V;
   vsc_circ_dyn_sys *cd = ctx;
@@ -396,6 +405,7 @@ static const vsc_system_ops dyn_ops = {
     .rhs = d_rhs,
     .events = d_events,
     .observe = d_observe,
+    .extremes = d_extremes,
     .history_row = d_history_row,
     .cycle_energy = d_cycle_energy,
     .locate = d_locate,
@@ -407,6 +417,7 @@ static const vsc_system_ops dyn_ops_no_energy = {
     .rhs = d_rhs,
     .events = d_events,
     .observe = d_observe,
+    .extremes = d_extremes,
     .history_row = d_history_row,
     .locate = d_locate,
     .profile = d_profile,

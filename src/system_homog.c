@@ -39,7 +39,9 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
   const vsc_homog *m = &hs->m;
   double s = 0.0;
   double s1 = 0.0;
-  if (vsc_spring_eval(&m->alpha, lam, &s, &s1, NULL) != 0) {
+  /* every spring's 1/stretch from 1/lambda: lambda_p / lambda, xi_b / lambda */
+  const double il = 1.0 / lam;
+  if (vsc_spring_eval_inv(&m->alpha, lam, il, &s, &s1, NULL) != 0) {
     return -1;
   }
   double a0 = s - m->load_Pa * lam;
@@ -58,7 +60,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
     }
     const double inv = 1.0 / xi[k];
     const double a = lam * inv;
-    if (vsc_spring_eval(&m->beta[b], a, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->beta[b], a, xi[k] * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += s;
@@ -70,7 +72,7 @@ static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, 
     }
   }
   if (m->w > 0.0) {
-    if (vsc_spring_eval(&m->gamma, lam * hs->inv_lp, &s, &s1, NULL) != 0) {
+    if (vsc_spring_eval_inv(&m->gamma, lam * hs->inv_lp, m->lp * il, &s, &s1, NULL) != 0) {
       return -1;
     }
     a0 += m->w * s;
@@ -425,8 +427,49 @@ static int h_observe(void *ctx, double voltage_V, const double *y,
   if (vsc_homog_sys_stretch(hs, voltage_V, y, stretch, &beyond) != 0) {
     return -1;
   }
+  hs->obs_lam = *stretch;
   *strain = vsc_homog_strain(&hs->m, *stretch);
   *film_V = film_voltage(hs, voltage_V, *stretch, y);
+  return 0;
+}
+
+/* I1 of an equibiaxial stretch a. */
+static double i1_equibiaxial(double a) {
+  const double a2 = a * a;
+  return 2.0 * a2 + 1.0 / (a2 * a2);
+}
+
+/* One spring at stretch a against the closest so far. */
+static void lock_candidate(vsc_extremes *x, const vsc_spring *s, double a, double i1_rest, int which) {
+  const double left = vsc_spring_lock_left(s, i1_equibiaxial(a), i1_rest);
+  if (left < x->lock_left) {
+    x->lock_left = left;
+    x->lock_spring = which;
+  }
+}
+
+void vsc_homog_extremes(const vsc_homog *m, double lam, const double *xi, vsc_extremes *x) {
+  x->lock_left = INFINITY;
+  x->lock_spring = VSC_LOCK_NONE;
+  x->lock_radius_m = NAN;
+  x->area_stretch = lam * lam;
+  lock_candidate(x, &m->alpha, lam, i1_equibiaxial(m->lp), VSC_LOCK_EQUILIBRIUM);
+  for (int b = 0; b < m->nb; b++) {
+    if (!m->fl[b]) { /* a finite-linear branch's law does not lock */
+      lock_candidate(x, &m->beta[b], lam / xi[m->off[b]], 3.0, b);
+    }
+  }
+  if (m->w > 0.0) {
+    lock_candidate(x, &m->gamma, lam / m->lp, 3.0, VSC_LOCK_ELECTRODE);
+  }
+}
+
+/* ops->extremes, right after h_observe: at its stretch (no second solve,
+ * so the warm start and the Newton count stay those of the run). */
+static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_homog_sys *hs = ctx;
+  vsc_homog_extremes(&hs->m, hs->obs_lam, y + hs->ix, x);
   return 0;
 }
 
@@ -539,12 +582,13 @@ static int r_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
          * (to first order, from the springs' derivatives already at
          * hand): the state's drift off (1') then reaches the dashpots and
          * the energy integrands only at second order. */
-        const double dl = -r / r_lam;
+        const double ir = 1.0 / r_lam;
+        const double dl = -r * ir;
         for (int k = 0; k < m->nv; k++) {
           rate[k] += drate[k] * dl;
         }
         lam += dl;
-        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) / r_lam;
+        lam_rate = rate_numerator(hs, voltage_V, dvdt, lam, y, rate, r_x, &udot) * ir;
       } else {
         reduced = 0;
       }
@@ -604,6 +648,7 @@ static const vsc_system_ops reduced_ops = {
     .rhs = r_rhs,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = h_cycle_energy,
     .project = r_project,
@@ -615,6 +660,7 @@ static const vsc_system_ops reduced_ops_no_energy = {
     .rhs = r_rhs,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .project = r_project,
     .restart = r_restart,
@@ -626,6 +672,7 @@ static const vsc_system_ops homog_ops = {
     .jac = h_jac,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = h_cycle_energy,
     .warm_save = h_warm_save,
@@ -638,6 +685,7 @@ static const vsc_system_ops homog_ops_no_energy = {
     .jac = h_jac,
     .events = h_events,
     .observe = h_observe,
+    .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = NULL,
     .warm_save = h_warm_save,

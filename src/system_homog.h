@@ -42,6 +42,7 @@ typedef struct vsc_homog_sys {
   double heat_per_ohm_m3; /* 1 / (R V_ref): resistor power per unit reference volume per V^2, 1/(ohm m^3) */
   double hint;     /* last equilibrium stretch: warm start, never the answer */
   long newton;     /* Newton iterations */
+  double obs_lam;  /* the equilibrium stretch of the last observe (ops->extremes reuses it) */
   int ix;          /* index of xi_1: 0, or 1 in the index-reduced formulation (y[0] = lambda) */
   int newton_mode; /* index-reduced: 1 near a fold (lambda solved in every evaluation) */
   double margin_switch; /* index-reduced: Newton mode below this stability margin */
@@ -70,6 +71,11 @@ enum { VSC_HQ_ELEC = 0, VSC_HQ_DISS = 1, VSC_HQ_HEAT = 2 };
  * the integral of q dV: [V q] - integral of q dV, q = c V lambda^4; with
  * one the integral of V_f dq) and the resistor's heat; quad as above, rc 1
  * with a series resistance. */
+/* The extremes (ops->extremes) of the homogeneous membrane at stretch lam
+ * with the viscous states xi (the layout of homog.h): the quasi-static
+ * system's and the inertial one's. */
+void vsc_homog_extremes(const vsc_homog *m, double lam, const double *xi, vsc_extremes *x);
+
 void vsc_homog_cycle_work(const vsc_homog *m, int rc, double v0, double lam0, double v1, double lam1,
                           const double *quad, vsc_cycle *cy);
 

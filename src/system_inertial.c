@@ -406,6 +406,14 @@ static int i_observe(void *ctx, double voltage_V, const double *y, double *stret
   return 0;
 }
 
+/* ops->extremes: the quasi-static model's at the state's stretch. */
+static int i_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_inertial_sys *is = ctx;
+  vsc_homog_extremes(&is->m, y[I_LAM], y + I_XI, x);
+  return 0;
+}
+
 static int i_history_row(void *ctx, double voltage_V, const double *y, double *row) {
   vsc_inertial_sys *is = ctx;
   row[0] = y[I_LAM];
@@ -453,6 +461,7 @@ static const vsc_system_ops inertial_ops = {
     .rhs = i_rhs,
     .events = i_events,
     .observe = i_observe,
+    .extremes = i_extremes,
     .history_row = i_history_row,
     .cycle_energy = i_cycle_energy,
     .locate = i_locate,
@@ -463,6 +472,7 @@ static const vsc_system_ops inertial_ops_no_energy = {
     .rhs = i_rhs,
     .events = i_events,
     .observe = i_observe,
+    .extremes = i_extremes,
     .history_row = i_history_row,
     .locate = i_locate,
 };

@@ -75,6 +75,10 @@ int main(void) {
               sizeof(int));
   check_field("vsc_response_point", "multiplier_im", offsetof(vsc_response_point, multiplier_im), VSC_FIELD_DOUBLE,
               VSC_RESPONSE_MULTIPLIERS * sizeof(double));
+  check_field("vsc_sweep_options", "compute_stability", offsetof(vsc_sweep_options, compute_stability),
+              VSC_FIELD_INT, sizeof(int));
+  check_field("vsc_run_options", "progress", offsetof(vsc_run_options, progress), VSC_FIELD_POINTER,
+              sizeof(void *));
   /* Optional outputs may be NULL. */
   CHECK(vsc_struct_field("vsc_cycle", "max_strain", NULL, NULL, NULL) == VSC_OK);
 

@@ -28,6 +28,7 @@ CLI_COMMAND(response);
 typedef struct resp_args {
   cli_list config;
   cli_list sets;
+  cli_list unsets; /* --unset, in order */
   int help;
   int json;
   int log;
@@ -62,6 +63,8 @@ static const cli_opt resp_opts[] = {
     {"--qs-ratio", NULL, CLI_OPT_REAL, "R", A_(qs_ratio), 0, 0,
      "with [inertia], the quasi-static model below f0/R\n"
      "(default 1000, 30 for shape = circular)"},
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before the --set overrides. Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override one key of CONFIG.ini"},
     {"--help", "-h", CLI_OPT_HELP, NULL, A_(help), 0, 0, "show this help"},
 };
@@ -412,7 +415,7 @@ int cli_cmd_response(int argc, char **argv) {
   vsc_response_point *pts = NULL;
   rc = parse_frequencies(a.freq_spec, a.log, &freq, &n);
   if (rc == CLI_EXIT_OK) {
-    rc = cli_load_config(a.config.items[0], 0, &a.sets, 1, &cfg, &ini);
+    rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);

@@ -6,6 +6,7 @@
  * Order of work, so that a failure leaves nothing behind: read and check
  * every input, check the output paths, run, build every output in memory,
  * write the files atomically, and only then print to stdout. */
+#include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,8 @@
 #include "io/atomic_file.h"
 #include "io/csv_out.h"
 #include "io/json_out.h"
+#include "io/plausible.h"
+#include "io/progress.h"
 #include "io/report.h"
 #include "plot/figures.h"
 #include "plot/plot.h"
@@ -26,6 +29,7 @@ CLI_COMMAND(run);
 typedef struct run_args {
   cli_list config;        /* the positional CONFIG.ini */
   cli_list sets;          /* --set, in order */
+  cli_list unsets;        /* --unset, in order */
   int json;
   int help;
   const char *history;    /* -o */
@@ -37,6 +41,10 @@ typedef struct run_args {
 
 #define A_(member) offsetof(run_args, member)
 static const cli_opt run_opts[] = {
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0,
      "override one key of CONFIG.ini, after the file;\n"
      "the last dot separates the key:\n"
@@ -63,11 +71,13 @@ static const cli_opt run_opts[] = {
      "marked with its time and voltage"},
     {"--profiles", NULL, CLI_OPT_TEXT, "FILE", A_(profiles), 0, 0,
      "geometry.shape = circular: radial profiles at every\n"
-     "cycle's strain maximum (at = peak) and end (at = end):\n"
-     "cycle, at, time_s, voltage_V, R_m (reference radius),\n"
-     "r_m, lambda1, lambda2, xi1_NAME, xi2_NAME, s1_Pa,\n"
-     "s2_Pa, one row per radial element; with --plot, two\n"
-     "more panels show the last cycle's profiles"},
+     "cycle's strain maximum (at = peak) and end (at = end),\n"
+     "and at the instability that ended the run (at =\n"
+     "instability): cycle, at, time_s, voltage_V, R_m\n"
+     "(reference radius), r_m, lambda1, lambda2, xi1_NAME,\n"
+     "xi2_NAME, s1_Pa, s2_Pa, one row per radial element;\n"
+     "with --plot, two more panels show the last cycle's\n"
+     "profiles"},
     {"--data", NULL, CLI_OPT_TEXT, "MEASURED.csv", A_(data), 0, 0,
      "overlay measured areal strain on the plot: a CSV\n"
      "with the columns time,areal_strain (a history) or\n"
@@ -102,7 +112,8 @@ const cli_spec cli_spec_run = {
     "     trace, --data) or write an output\n"
     "  3  the run ended at an electromechanical instability; the report,\n"
     "     the JSON and the output files are still produced\n"
-    "  4  numerical failure of the simulation (or out of memory)\n",
+    "  4  numerical failure of the simulation, a spring at its stiffening limit\n"
+    "     (the model does not hold there: docs/model.md), or out of memory\n",
     sizeof(run_args),
     NULL,
 };
@@ -133,7 +144,15 @@ static int check_outputs(const run_args *a) {
       return rc;
     }
   }
-  return cli_outputs_check(outs, names, 4, inputs, n_inputs);
+  const int rc = cli_outputs_check(outs, names, 4, inputs, n_inputs);
+  if (rc != CLI_EXIT_OK) {
+    return rc;
+  }
+  if (a->json && cli_outputs_stdout(outs, 4)) {
+    cli_errorf("run: --json and an output '-' would both write to standard output");
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
 }
 
 
@@ -176,8 +195,8 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
       cli_errorf("out of memory printing the JSON output");
       rc = CLI_EXIT_NUMERIC;
     }
-  } else {
-    cli_report_run(stdout, a->config.items[0], cfg, res);
+  } else if (!cli_outputs_stdout((const char *const[]){a->history, a->cycles_csv, a->plot, a->profiles}, 4)) {
+    cli_report_run(stdout, a->config.items[0], cfg, res); /* unless an output took stdout */
   }
   cJSON_Delete(json);
   cli_figure_free(fig);
@@ -185,6 +204,20 @@ static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
     rc = cli_finish_stdout();
   }
   return rc;
+}
+
+/* vsc_run_callback: the run's progress on a terminal (io/progress.h). */
+static int run_progress(const vsc_run_progress *rp, void *user) {
+  cli_progress *p = user;
+  char detail[96];
+  if (rp->phase == VSC_PROGRESS_STEADY) {
+    cli_progress_force(p, NAN, "cycles done, solving for the periodic steady state");
+    return 0;
+  }
+  snprintf(detail, sizeof detail, "cycle %d of %d, t = %.4g of %.4g s", rp->cycle, rp->n_cycles, rp->time_s,
+           rp->end_s);
+  cli_progress_update(p, rp->end_s > 0.0 ? rp->time_s / rp->end_s : 0.0, detail);
+  return 0;
 }
 
 int cli_cmd_run(int argc, char **argv) {
@@ -200,7 +233,7 @@ int cli_cmd_run(int argc, char **argv) {
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
   if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
     cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
                "e.g. --set geometry.shape=circular");
@@ -221,9 +254,14 @@ int cli_cmd_run(int argc, char **argv) {
     vsc_run_options_default(&opt);
     opt.record_history = a.history != NULL || a.plot != NULL;
     opt.compute_energy = 1; /* the report, the JSON and the cycles CSV show the energy per cycle */
+    cli_progress prog;
+    cli_progress_start(&prog, "run", 1);
+    opt.progress = prog.on ? run_progress : NULL;
+    opt.user = &prog;
     vsc_error err;
     memset(&err, 0, sizeof err);
     status = vsc_run(&cfg, &opt, &res, &err);
+    cli_progress_end(&prog);
     if (status < 0) {
       /* an error about a key (a voltage trace that cannot be read) points
        * at the line that set it; a numerical failure has none */
@@ -234,6 +272,11 @@ int cli_cmd_run(int argc, char **argv) {
   }
   if (rc == CLI_EXIT_OK) {
     rc = emit(&a, &cfg, res, a.data ? &measured : NULL);
+  }
+  if (rc == CLI_EXIT_OK) {
+    vsc_summary sum;
+    vsc_result_summary(res, &sum);
+    cli_warn_fields(&cfg, &sum); /* a unit slip runs, with a warning */
   }
   if (rc == CLI_EXIT_OK && status == VSC_INSTABILITY) {
     const vsc_instability *in = vsc_result_instability(res);

@@ -23,6 +23,7 @@
 #include "cli.h"
 #include "io/args.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "plot/plot.h"
 #include "plot/sweep_plot.h"
 #include "sweep/sweep_csv.h"
@@ -33,10 +34,12 @@ CLI_COMMAND(sweep);
 typedef struct sweep_args {
   cli_list config;
   cli_list sets;
+  cli_list unsets;
   cli_list varies;
   long threads; /* 0: default */
   long chunk;   /* --chunk; 0: default */
   int energy;   /* --energy */
+  int stability; /* --stability */
   int help;
   const char *output;
   const char *plot;   /* --plot */
@@ -52,12 +55,23 @@ static const cli_opt sweep_opts[] = {
      "KEY=start:stop:count: count numbers evenly spaced\n"
      "from start to stop (both included). Repeatable:\n"
      "the last --vary varies fastest."},
+    {"--unset", NULL, CLI_OPT_LIST, "SECTION[.KEY]", A_(unsets), 0, 0,
+     "drop a section (or SECTION.KEY) of CONFIG.ini before\n"
+     "the --set overrides: --unset branch.beta (the\n"
+     "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override one key of CONFIG.ini for every case"},
     {"--threads", "-j", CLI_OPT_LONG, "N", A_(threads), 1, 4096,
      "run N cases at a time (default: OMP_NUM_THREADS,\n"
      "else the number of cores; 1 per MPI rank under\n"
      "mpirun). The output does not depend on N."},
     {"--output", "-o", CLI_OPT_TEXT, "FILE", A_(output), 0, 0, "write the CSV to FILE (default: standard output)"},
+    {"--stability", NULL, CLI_OPT_FLAG, NULL, A_(stability), 0, 0,
+     "add each case's quasi-static critical (pull-in)\n"
+     "voltages and strains, as 'viscodea stability' gives\n"
+     "them: instantaneous_critical_voltage_V,\n"
+     "instantaneous_critical_strain,\n"
+     "relaxed_critical_voltage_V, relaxed_critical_strain\n"
+     "(empty without a pull-in; homogeneous membrane only)"},
     {"--energy", NULL, CLI_OPT_FLAG, NULL, A_(energy), 0, 0,
      "account energy as 'viscodea run' does (about 1.75x\n"
      "the cost) and add the last cycle's energies, J/m^3:\n"
@@ -90,7 +104,7 @@ static const cli_opt sweep_opts[] = {
 const cli_spec cli_spec_sweep = {
     "sweep",
     "CONFIG.ini --vary KEY=VALUES [--vary KEY=VALUES]...\n"
-    "[--set SECTION.KEY=VALUE]... [-j THREADS] [--energy]\n"
+    "[--set SECTION.KEY=VALUE]... [-j THREADS] [--energy] [--stability]\n"
     "[--chunk N] [-o SWEEP.csv]\n"
     "[--plot FILE [--plot-y COLUMN] [--plot-x KEY]]",
     "Run every combination (the Cartesian product) of the --vary values on the\n"
@@ -164,7 +178,7 @@ static int default_threads(void) {
  * key fails only the cases that have it. */
 static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
   vsc_config base;
-  int rc = cli_load_config(a->config.items[0], 0, &a->sets, 0, &base, ini);
+  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, 0, &base, ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -195,12 +209,6 @@ static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
 
 /* ---- progress on stderr -------------------------------------------------- */
 
-static double now_s(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 typedef struct progress {
   int on;          /* stderr is a terminal (and this is rank 0) */
   double start_s;  /* monotonic clock at the start */
@@ -215,7 +223,7 @@ static int show_progress(long done_in_chunk, long chunk_total, void *ctx) {
   progress *p = ctx;
   (void)chunk_total;
   const long done = p->done_before + done_in_chunk;
-  const double t = now_s();
+  const double t = cli_now_s();
   if (!p->on || (done < p->mine && t - p->last_s < 0.25)) {
     return 0;
   }
@@ -276,7 +284,7 @@ static int gather_rows(vsc_sweep_row *all, const vsc_sweep_row *mine, vsc_sweep_
 
 typedef struct sweep_job {
   const vsc_sweep *sweep;
-  int energy;
+  int extras; /* the optional columns: VSC_FIELD_ENERGY, VSC_FIELD_STABILITY */
   int rank, size, threads;
   long chunk;      /* cases per chunk, a multiple of size */
   vsc_sweep_row *rows; /* this rank's rows of one chunk */
@@ -295,14 +303,15 @@ typedef struct sweep_job {
 static int run_chunks(sweep_job *j, FILE *fp) {
   j->ran = 1;
   int bad = 0;
-  if (fp && sweep_csv_header(fp, j->sweep, j->energy) != 0) {
+  if (fp && sweep_csv_header(fp, j->sweep, j->extras) != 0) {
     bad = 1;
   }
   const long n = vsc_sweep_n_cases(j->sweep);
   vsc_sweep_options opt;
   vsc_sweep_options_default(&opt);
   opt.jobs = j->threads;
-  opt.compute_energy = j->energy;
+  opt.compute_energy = (j->extras & VSC_FIELD_ENERGY) != 0;
+  opt.compute_stability = (j->extras & VSC_FIELD_STABILITY) != 0;
   opt.progress = show_progress;
   opt.user = &j->prog;
   for (long c0 = 0; c0 < n; c0 += j->chunk) {
@@ -332,7 +341,7 @@ static int run_chunks(sweep_job *j, FILE *fp) {
       if (j->plot != NULL) {
         sweep_plot_record(j->plot, c0 + k, &rows[k]);
       }
-      if (fp && !bad && sweep_csv_row(fp, j->sweep, j->energy, c0 + k, &rows[k]) != 0) {
+      if (fp && !bad && sweep_csv_row(fp, j->sweep, j->extras, c0 + k, &rows[k]) != 0) {
         bad = 1;
       }
     }
@@ -370,7 +379,7 @@ static int write_sweep_go(FILE *fp, const void *ctx) {
 /* Rank 0: the output (file or stdout) and the summary. */
 static int sweep_rank0(const sweep_args *a, sweep_job *j) {
   int rc = CLI_EXIT_OK;
-  if (a->output) {
+  if (a->output && !cli_is_stdout(a->output)) {
     sweep_job *const ref = j;
     cli_output out = {a->output, write_sweep_go, &ref, NULL};
     char msg[CLI_MSG_MAX];
@@ -396,7 +405,7 @@ static int sweep_rank0(const sweep_args *a, sweep_job *j) {
     }
   }
   /* the plot, from the finished cases, after the CSV */
-  const int csv_written = a->output != NULL && rc == CLI_EXIT_OK;
+  const int csv_written = a->output != NULL && !cli_is_stdout(a->output) && rc == CLI_EXIT_OK;
   int plotted = 0;
   if (rc == CLI_EXIT_OK && j->ran && j->plot != NULL) {
     cli_figure *fig = sweep_plot_figure(j->plot, a->config.items[0], a->sets.items, a->sets.n);
@@ -413,7 +422,7 @@ static int sweep_rank0(const sweep_args *a, sweep_job *j) {
   }
   if (j->ran) {
     fprintf(stderr, "sweep: %ld cases in %.2f s: %ld ok, %ld ended at an instability, %ld failed%s%s%s%s\n",
-            vsc_sweep_n_cases(j->sweep), now_s() - j->prog.start_s, j->n_ok, j->n_inst, j->n_err,
+            vsc_sweep_n_cases(j->sweep), cli_now_s() - j->prog.start_s, j->n_ok, j->n_inst, j->n_err,
             csv_written ? "; wrote " : "", csv_written ? a->output : "",
             plotted ? (csv_written ? " and " : "; wrote ") : "", plotted ? a->plot : "");
   }
@@ -459,7 +468,7 @@ static long chunk_cases(long chunk, int size) {
 static int run_job(const sweep_args *a, sweep_job *j) {
   const long n = vsc_sweep_n_cases(j->sweep);
   const int rank = j->rank, size = j->size;
-  j->prog = (progress){isatty(STDERR_FILENO) && rank == 0, now_s(), 0.0, 0,
+  j->prog = (progress){isatty(STDERR_FILENO) && rank == 0, cli_now_s(), 0.0, 0,
                        n > rank ? (n - rank + size - 1) / size : 1, n};
   if (j->prog.mine < 1) {
     j->prog.mine = 1;
@@ -496,7 +505,8 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   memset(&plot, 0, sizeof plot);
   if (rc == CLI_EXIT_OK && a.plot) {
     char msg[CLI_MSG_MAX];
-    if (sweep_plot_init(&plot, sw, a.energy, a.plot_y, a.plot_x, msg, sizeof msg) != 0) {
+    const int extras = (a.energy ? VSC_FIELD_ENERGY : 0) | (a.stability ? VSC_FIELD_STABILITY : 0);
+    if (sweep_plot_init(&plot, sw, extras, a.plot_y, a.plot_x, msg, sizeof msg) != 0) {
       cli_errorf("sweep: %s", msg);
       rc = strstr(msg, "out of memory") ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
     } else if (rank != 0) {
@@ -506,7 +516,7 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   sweep_job j;
   memset(&j, 0, sizeof j);
   j.sweep = sw;
-  j.energy = a.energy;
+  j.extras = (a.energy ? VSC_FIELD_ENERGY : 0) | (a.stability ? VSC_FIELD_STABILITY : 0);
   j.plot = (rank == 0 && plot.value != NULL) ? &plot : NULL;
   j.rank = rank;
   j.size = size;

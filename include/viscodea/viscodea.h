@@ -65,7 +65,10 @@ VSC_API int vsc_version_number(void);
   X(VSC_EUNKNOWN_SECTION, -9, "unknown configuration section")                \
   X(VSC_EIO, -10, "an input file cannot be read")                             \
   X(VSC_EFORMAT, -11, "malformed input text (INI or CSV grammar)")          \
-  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")
+  X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")          \
+  X(VSC_ELIMIT, -13,                                                          \
+    "a spring reached its strain-stiffening limit: the model does not hold "  \
+    "there")
 
 /** @cond VSC_INTERNAL */
 #define VSC_STATUS_ENUM_(name, value, text) name = value,
@@ -463,6 +466,24 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
  * Running a simulation.
  * ------------------------------------------------------------------------ */
 
+/** What a run reports to its progress callback (vsc_run_options.progress). */
+typedef struct vsc_run_progress {
+  int phase;        /**< VSC_PROGRESS_RUN: the cycles; VSC_PROGRESS_STEADY: the periodic steady state
+                         (one call as it starts; its duration is a few cycles' worth) */
+  double time_s;    /**< simulated time reached, s (VSC_PROGRESS_RUN) */
+  double end_s;     /**< the run's end time, s */
+  int cycle;        /**< 1-based cycle time_s is in */
+  int n_cycles;     /**< cycles of the waveform */
+} vsc_run_progress;
+
+#define VSC_PROGRESS_RUN 0    /**< vsc_run_progress.phase: integrating the cycles */
+#define VSC_PROGRESS_STEADY 1 /**< vsc_run_progress.phase: solving for the periodic steady state */
+
+/** Called after every integration step of a run and once as the steady
+ *  state starts, never concurrently; non-zero stops the run (VSC_ESTOPPED,
+ *  no result). Cheap calls: the caller throttles what it shows. */
+typedef int (*vsc_run_callback)(const vsc_run_progress *progress, void *user);
+
 /** What vsc_run() computes besides the per-cycle metrics. */
 typedef struct vsc_run_options {
   int record_history; /**< keep a time history (default 1) */
@@ -482,6 +503,8 @@ typedef struct vsc_run_options {
   size_t n_sample_times; /**< length of sample_times_s (default 0) */
   int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum
                             and end (default 1; see vsc_result_profile()) */
+  vsc_run_callback progress; /**< default NULL: none */
+  void *user;                /**< passed to progress */
 } vsc_run_options;
 
 /** Fill opt with the defaults: history recorded, steady state computed,
@@ -638,6 +661,12 @@ typedef struct vsc_summary {
   char version[16];              /**< vsc_version() of the library that computed it */
   double period_s;               /**< duration of one voltage cycle, s (vsc_config_period_s()) */
   double active_volume_m3;       /**< vsc_config_active_volume_m3(), m^3; NaN without geometry.electrode_radius */
+  int planned_cycles;            /**< cycles the voltage waveform has: voltage.cycles (triangle, sine,
+                                      trapezoid), 1 (step), the trace's (csv); 0 for res NULL */
+  double nominal_field_V_per_m;  /**< largest |supply voltage| of the run / H0 (the reference thickness), V/m */
+  double true_field_V_per_m;     /**< largest true field in the electroded elastomer, |film voltage|
+                                      lambda1 lambda2 / H0, at the run's tracked states (piece ends, which
+                                      hold every voltage peak, and strain maxima), V/m */
 } vsc_summary;
 
 /** Fill *out from a result (NaN-filled, status VSC_OK, for res NULL).
@@ -678,14 +707,19 @@ VSC_API const double *vsc_result_sample_data(const vsc_result *res);
 /** A radial profile of the circular actuator (shape = circular). */
 typedef struct vsc_profile {
   int cycle;          /**< 1-based cycle */
-  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0) */
+  int at_end;         /**< 0: at the cycle's strain maximum; 1: at the end of the cycle (V = 0);
+                           2: at the instability that ended the run (VSC_PROFILE_AT_INSTABILITY) */
   double time_s;      /**< time of the snapshot, s */
   double voltage_V;   /**< voltage then, V */
   const double *data; /**< rows x cols, row-major (see vsc_result_profile_name); owned by the result */
 } vsc_profile;
 
+/** vsc_profile.at_end of the snapshot at the instability that ended a run. */
+#define VSC_PROFILE_AT_INSTABILITY 2
+
 /** Number of profile snapshots: two per completed cycle (maximum, end) for
- *  shape = circular with record_profiles; 0 otherwise. */
+ *  shape = circular with record_profiles, and one more at the instability
+ *  when the run ended at one; 0 otherwise. */
 VSC_API size_t vsc_result_n_profiles(const vsc_result *res);
 /** Snapshot i, 0-based in time order; NULL out of range. Owned by res. */
 VSC_API const vsc_profile *vsc_result_profile(const vsc_result *res, size_t i);
@@ -818,6 +852,10 @@ typedef struct vsc_sweep_row {
   vsc_instability instability;  /**< occurred 0 when none */
   vsc_cycle last_cycle;         /**< the last completed cycle; cycle 0 and NaN values when none */
   char error[VSC_SWEEP_ERROR_MAX]; /**< the library's message (naming its key) when status < 0, else "" */
+  vsc_stability_curve stability_instantaneous; /**< with vsc_sweep_options.compute_stability: the case's
+                                                    quasi-static limit with the dashpots frozen (as
+                                                    vsc_stability_compute() on 400 points); NaN otherwise */
+  vsc_stability_curve stability_relaxed;       /**< the same, dashpots fully relaxed */
 } vsc_sweep_row;
 
 /** A sweep: a base configuration and the varied keys. Opaque; read only
@@ -874,6 +912,8 @@ typedef struct vsc_sweep_options {
                                     energies are NaN, at about 1/1.75 of the cost) */
   vsc_sweep_callback progress; /**< default NULL */
   void *user;                  /**< passed to progress */
+  int compute_stability;       /**< also each case's critical (pull-in) voltages (default 0; the
+                                    homogeneous membrane only, NaN for a circular one) */
 } vsc_sweep_options;
 
 /** Fill o with the defaults. */
@@ -1262,6 +1302,110 @@ VSC_API int vsc_fit_dataset_config(const vsc_fit *fit, int d, vsc_config *out, v
  *  or out of range. */
 VSC_API const double *vsc_fit_dataset_model(const vsc_fit *fit, int d, size_t *n);
 
+/* ---- the fit's results as schema records ------------------------------------
+ *
+ * What vsc_fit_run() found, as records of the result schema (schema.h:
+ * VSC_GROUP_FIT, _FIT_PARAMETER, _FIT_DIRECTION, _FIT_COMBINATION,
+ * _FIT_DATASET), from which `viscodea fit --json` and the Python binding's
+ * fit result are written. They restate vsc_fit_report per parameter, per
+ * undetermined direction, per determined combination and per dataset, with
+ * the texts the report prints. Each getter fills *out (NaN and "" for what
+ * does not exist) and returns VSC_OK, or VSC_EINVAL before a run, out of
+ * range or for a NULL argument.
+ * ------------------------------------------------------------------------ */
+
+/** The fit as a whole (schema group VSC_GROUP_FIT): the top level of
+ *  `viscodea fit --json`. */
+typedef struct vsc_fit_summary {
+  int converged;           /**< 1 when the best start passed a convergence test */
+  char reason[96];         /**< vsc_fit_reason_string() of the best start's reason */
+  int identified;          /**< 1 when the data determine every free parameter */
+  char note[384];          /**< vsc_fit_report.note */
+  int iterations;          /**< LM iterations of the best start */
+  long evaluations;        /**< residual evaluations over all starts */
+  long failed_evaluations; /**< of which a simulation failed or ended at an instability */
+  int starts;              /**< starts run */
+  int starts_converged;    /**< of which converged */
+  int best_start;          /**< the best start, 1-based (vsc_fit_report.best_start + 1) */
+  long points;             /**< data points of all datasets */
+  int dof;                 /**< points - free parameters */
+  double rms;              /**< residual RMS, areal strain */
+  double sigma;            /**< sqrt(ssr / dof) */
+  double t_quantile;       /**< Student t quantile 0.975 at dof */
+  int rank;                /**< rank of the scaled Jacobian J_g */
+  double rank_rtol;        /**< VSC_FIT_RANK_RTOL */
+  double halfwidth_max;    /**< VSC_FIT_HALFWIDTH_MAX */
+} vsc_fit_summary;
+
+/** One free parameter's outcome (schema group VSC_GROUP_FIT_PARAMETER). */
+typedef struct vsc_fit_parameter {
+  char key[96];          /**< its dotted key */
+  int space;             /**< a vsc_fit_space, resolved (log or linear) after a run */
+  double start;          /**< starting value (the first dataset's), physical units */
+  double value;          /**< fitted value */
+  double std_error;      /**< linearised standard error; NaN when not identifiable */
+  double ci_low;         /**< 95 % interval, low end; NaN when not identifiable */
+  double ci_high;        /**< 95 % interval, high end */
+  int ci_low_clipped;    /**< 1: ci_low was moved in to the admissible range (or a bound) */
+  int ci_high_clipped;   /**< 1: ci_high was */
+  int identifiable;      /**< 1 when determination is VSC_FIT_DETERMINED */
+  int determination;     /**< a vsc_fit_determination */
+  double halfwidth_g;    /**< 95 % half-width in the fitted space g */
+  double lower_bound;    /**< the bound it was given; NaN for none */
+  double upper_bound;    /**< the bound it was given; NaN for none */
+} vsc_fit_parameter;
+
+/** An undetermined direction of the parameters (schema group
+ *  VSC_GROUP_FIT_DIRECTION): a right singular vector of J_g whose singular
+ *  value is below the rank threshold or too small for a 95 % half-width
+ *  within VSC_FIT_HALFWIDTH_MAX. */
+typedef struct vsc_fit_direction {
+  double singular_value; /**< of J_g, strain per unit of g */
+  int rank_deficient;    /**< 1 when the singular value is at most VSC_FIT_RANK_RTOL times the largest */
+  double halfwidth;      /**< t sigma / singular value (+inf for a zero one) */
+  double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g, in the order of the parameters; those
+                                                below 1e-3 of the largest are 0 */
+  char text[1024];       /**< vsc_fit_combination_string() of the coefficients */
+} vsc_fit_direction;
+
+/** A combination of parameters the data determine although its terms are
+ *  not determined alone (schema group VSC_GROUP_FIT_COMBINATION). */
+typedef struct vsc_fit_combination {
+  double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g (as vsc_fit_direction's) */
+  char text[1024];       /**< vsc_fit_combination_string() */
+  double value;          /**< sum_j coefficients[j] g_j at the fit */
+  double halfwidth;      /**< its 95 % half-width */
+  int has_product;       /**< 1 when every term is a log-space parameter: the combination is a product */
+  char product_text[512]; /**< the product prod_j p_j^c_j ("equilibrium.mu * elastomer.thickness^-2") */
+  double product_value;  /**< exp(value) */
+  double product_low;    /**< exp(value - halfwidth) */
+  double product_high;   /**< exp(value + halfwidth) */
+} vsc_fit_combination;
+
+/** One dataset's fit (schema group VSC_GROUP_FIT_DATASET). */
+typedef struct vsc_fit_dataset_result {
+  char name[VSC_NAME_MAX]; /**< its name */
+  int kind;                /**< a vsc_fit_data_kind */
+  long points;             /**< its data points */
+  double rms;              /**< RMS of model - data at the fitted values (NaN without a model) */
+} vsc_fit_dataset_result;
+
+/** The fit as a whole. */
+VSC_API int vsc_fit_get_summary(const vsc_fit *fit, vsc_fit_summary *out);
+/** Free parameter j (0-based, in the order added). */
+VSC_API int vsc_fit_get_parameter(const vsc_fit *fit, int j, vsc_fit_parameter *out);
+/** Number of undetermined directions (vsc_fit_report.n_undetermined). */
+VSC_API int vsc_fit_n_directions(const vsc_fit *fit);
+/** Undetermined direction k (0-based: the singular vector of the
+ *  (n_singular - n_undetermined + k)-th singular value). */
+VSC_API int vsc_fit_get_direction(const vsc_fit *fit, int k, vsc_fit_direction *out);
+/** Number of determined combinations (vsc_fit_report.n_combinations). */
+VSC_API int vsc_fit_n_combinations(const vsc_fit *fit);
+/** Determined combination i (0-based). */
+VSC_API int vsc_fit_get_combination(const vsc_fit *fit, int i, vsc_fit_combination *out);
+/** Dataset d (0-based, in the order added). */
+VSC_API int vsc_fit_get_dataset(const vsc_fit *fit, int d, vsc_fit_dataset_result *out);
+
 /* ------------------------------------------------------------------------
  * Input: INI configuration files and CSV tables.
  *
@@ -1344,6 +1488,16 @@ VSC_API void vsc_ini_free(vsc_ini *ini);
  *  VSC_OK, VSC_EINVAL, VSC_EUNKNOWN_SECTION, VSC_EUNKNOWN_KEY, VSC_ENOMEM. */
 VSC_API int vsc_ini_override(vsc_ini *ini, const char *assignment, const char *label, vsc_error *err);
 
+/** Drops part of the file (the CLI's --unset NAME): the section [NAME]
+ *  with all its keys when the file has one (blanks around NAME ignored:
+ *  "branch.beta", "dataset.grease", "electrode"), else the key KEY of
+ *  section SECTION for NAME = SECTION.KEY (the last dot separates them), as
+ *  if those lines were not in the file; the overrides are not touched.
+ *  What is then missing is reported by vsc_ini_config() or validation as
+ *  usual. label names it in messages (NULL: "--unset NAME"). VSC_OK, or
+ *  VSC_EINVAL when the file has neither (the message lists its sections). */
+VSC_API int vsc_ini_unset(vsc_ini *ini, const char *name, const char *label, vsc_error *err);
+
 /** The same override applied to a configuration at once (no INI file:
  *  the Python binding's run_config(set=...)): vsc_config_set() of the
  *  assignment's key and value; messages "LABEL: reason". */
@@ -1420,6 +1574,31 @@ VSC_API const char *vsc_ini_dataset_file(const vsc_ini *ini, int d);
  *  other. VSC_OK or the error's status. */
 VSC_API int vsc_ini_dataset_config(const vsc_ini *ini, int d, const vsc_config *base, vsc_config *cfg,
                                    vsc_error *err);
+
+/** One value for vsc_ini_rewrite(). */
+typedef struct vsc_ini_value {
+  const char *section; /**< "branch.beta" */
+  const char *key;     /**< "tau" */
+  const char *value;   /**< the new text of the value */
+  const char *comment; /**< written after it as "; comment", or NULL */
+} vsc_ini_value;
+
+/** The text of ini (its bytes as read) with new values written in: each
+ *  of the n_vals values replaces the line of its key, keeping the
+ *  indentation, or, when the key is absent, is added after the last key of
+ *  its section, or in a new section at the end; sections whose name starts
+ *  with drop_prefix (if not NULL) are left out, header and keys; every
+ *  other line is kept byte for byte; preamble (if not NULL) comes first,
+ *  each of its lines as a "; " comment. The lines are classified by this
+ *  library's INI reader. The writer of `viscodea fit -o` and of the Python
+ *  binding's Config.write(). VSC_OK and *out (NUL-terminated; free it with
+ *  vsc_free()), VSC_EINVAL or VSC_ENOMEM. */
+VSC_API int vsc_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const vsc_ini_value *vals, size_t n_vals,
+                            const char *preamble, char **out, vsc_error *err);
+
+/** Free memory the library allocated for the caller (vsc_ini_rewrite());
+ *  NULL is accepted. */
+VSC_API void vsc_free(void *p);
 
 /* ---- CSV tables ------------------------------------------------------------
  *
@@ -1511,6 +1690,26 @@ VSC_API int vsc_table_find(const vsc_table *t, const char *quantity, size_t *col
 VSC_API int vsc_table_strain_columns(const vsc_table *t, vsc_fit_data_kind *kind, size_t *x_col,
                                      size_t *y_col, size_t *voltage_col, vsc_error *err);
 
+/** A history's voltage column must follow the configured waveform to this
+ *  fraction of the peak voltage (a measured ramp is not perfectly linear):
+ *  vsc_fit_table_points(). */
+#define VSC_FIT_VOLTAGE_TOLERANCE 0.02
+
+/** A fit's measured points from table t (the rule of
+ *  vsc_table_strain_columns()) into x[0 .. rows), y[0 .. rows) (the
+ *  caller's, rows = vsc_table_rows(t)) and *kind, checked against cfg (the
+ *  dataset's configuration) as `viscodea fit` checks them, every error
+ *  naming the table's "FILE:LINE: ...": times strictly increasing inside
+ *  the configured run [0, cycles * period], cycle numbers whole and
+ *  increasing in 1 .. voltage.cycles; a history's voltage column within
+ *  VSC_FIT_VOLTAGE_TOLERANCE of the peak of the waveform a run at cfg's
+ *  values gives at the data times. name names the dataset in the other
+ *  messages ("dataset 'NAME': ..."). VSC_OK; VSC_EFORMAT for the columns;
+ *  VSC_EINVAL for a point, the voltage, or a simulation that fails. Then
+ *  vsc_fit_add_dataset(fit, name, cfg, *kind, x, y, rows, err). */
+VSC_API int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc_config *cfg,
+                                 vsc_fit_data_kind *kind, double *x, double *y, vsc_error *err);
+
 /* ------------------------------------------------------------------------
  * Language bindings: heap configurations and struct layouts.
  *
@@ -1537,14 +1736,16 @@ typedef enum vsc_field_kind {
   VSC_FIELD_DOUBLE = 2, /**< double */
   VSC_FIELD_CHARS = 3,  /**< NUL-terminated char array of the reported size */
   VSC_FIELD_STRING = 4, /**< const char *: a NUL-terminated string or NULL (vsc_field_desc) */
-  VSC_FIELD_SIZE = 5    /**< size_t */
+  VSC_FIELD_SIZE = 5,   /**< size_t */
+  VSC_FIELD_POINTER = 6 /**< a pointer (data or function), sizeof(void *) (vsc_struct_field() only) */
 } vsc_field_kind;
 
 /** sizeof a public struct given by its C name: every struct of a schema
  *  group (vsc_group_desc.type: "vsc_summary", "vsc_cycle", ...) and
  *  "vsc_config", "vsc_error", "vsc_run_options", "vsc_sweep_options",
- *  "vsc_response_options", "vsc_field_desc", "vsc_group_desc"; in bytes; 0
- *  for any other name or NULL. */
+ *  "vsc_response_options", "vsc_field_desc", "vsc_group_desc", "vsc_fit_params",
+ *  "vsc_fit_progress", "vsc_fit_report", "vsc_ini_value"; in bytes; 0 for any other name or
+ *  NULL. */
 VSC_API size_t vsc_struct_size(const char *type);
 
 /** Layout of one field of a public struct: type is its C name (as for
