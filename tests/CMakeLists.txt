@@ -8,6 +8,9 @@ foreach(src ${VISCODEA_UNIT_TESTS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+# the shooting tests with inertia: 3.3 s normally, some 25 times that under
+# `make asan`; a time limit that catches a run-away, not a slow machine
+set_tests_properties(test_fl_dynamics PROPERTIES TIMEOUT 300)
 
 # Independent scipy implementation against the CLI on the presets
 # (Debian's /usr/bin/python3 with python3-scipy and python3-pytest).

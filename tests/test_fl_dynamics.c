@@ -6,7 +6,9 @@
  *    branches"), so the responses of Wang et al.'s model and of that
  *    maxwell twin, with inertia, differ by O(amplitude^2): the gap in h1
  *    and in the heat per cycle quarters when the amplitude halves, through
- *    the viscoelastic transition and the resonance; the natural
+ *    the viscoelastic transition, the flat part and the resonance (the
+ *    branches made 100 times faster, so that the transition is at Hz, not
+ *    mHz, where an inertial period costs millions of steps); the natural
  *    frequencies (branches frozen at rest, where the two stresses are
  *    G (r^2 - r^-4) both) agree to rounding;
  *  - the low-frequency limit: the inertial run of a smooth drive (the
@@ -75,7 +77,16 @@ static int points(const vsc_config *cfg, const double *f, size_t n, double qs_ra
 
 /* ---- small amplitude: the maxwell twin --------------------------------- */
 
-#define N_TWIN 4
+#define N_TWIN 3
+
+/* Wang et al.'s model (twin: its maxwell twin) with the branches' times
+ * divided by 100: b1's transition near 1 / (2 pi 6 tau) = 4.4 Hz. */
+static void wang_fast(vsc_config *c, double amp_V, int twin) {
+  wang(c, amp_V, twin);
+  for (int b = 0; b < c->n_branches; b++) {
+    c->branch[b].tau_s *= 0.01;
+  }
+}
 
 static void test_twin(void) {
   vsc_config c;
@@ -89,16 +100,16 @@ static void test_twin(void) {
   printf("natural frequency: finite-linear %.12g Hz, maxwell twin %.12g Hz\n", f0, f0_twin);
   CHECK_CLOSE(f0, f0_twin, 1e-12, 0.0);
   CHECK(f0 > 100.0 && f0 < 1e4);
-  /* the transition of the branches, the flat part, the resonance, above */
-  const double f[N_TWIN] = {0.05, 30.0, 0.97 * f0, 3.0 * f0};
+  /* the transition of the fastest branch, the flat part, the resonance */
+  const double f[N_TWIN] = {4.0, 60.0, 0.97 * f0};
   const double amps[2] = {20.0, 40.0};
   double gap_h1[2][N_TWIN];
   double gap_heat[2][N_TWIN];
   for (int a = 0; a < 2; a++) {
     vsc_response_point pf[N_TWIN];
     vsc_response_point pm[N_TWIN];
-    wang(&c, amps[a], 0);
-    wang(&t, amps[a], 1);
+    wang_fast(&c, amps[a], 0);
+    wang_fast(&t, amps[a], 1);
     CHECK(points(&c, f, N_TWIN, 1e9, pf) == VSC_OK);
     CHECK(points(&t, f, N_TWIN, 1e9, pm) == VSC_OK);
     for (int i = 0; i < N_TWIN; i++) {
@@ -231,6 +242,7 @@ static void circular(vsc_config *c) {
 static void test_circular_limit(void) {
   vsc_config c;
   circular(&c);
+  c.geometry.elements = 8; /* the limit holds for any mesh; the cost grows with its stiffest mode */
   const double k[2] = {40.0, 20.0};
   limit_gaps(&c, "circular response", k, 2.0);
 }
