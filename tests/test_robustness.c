@@ -813,6 +813,56 @@ static void test_progress_callback(void) {
   CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
 }
 
+/* The same with inertia, homogeneous and circular (the shared driver):
+ * every step reported, monotone up to the end, the cycles unchanged by the
+ * callback, and stopping. */
+static void test_progress_callback_inertia(void) {
+  for (int shape = 0; shape < 2; shape++) {
+    vsc_config c;
+    vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+    c.inertia.density_kg_per_m3 = 960.0;
+    c.geometry.electrode_radius_m = 0.01;
+    if (shape) {
+      c.geometry.shape = VSC_SHAPE_CIRCULAR;
+      c.geometry.ring_radius_m = 0.03;
+      c.geometry.elements = 8;
+    }
+    c.voltage.waveform = VSC_WAVE_SINE;
+    c.voltage.peak_V = NAN;
+    c.voltage.offset_V = 2000.0;
+    c.voltage.amplitude_V = 200.0;
+    c.voltage.frequency_Hz = 50.0;
+    c.voltage.cycles = 2;
+    vsc_run_options o;
+    vsc_run_options_default(&o);
+    progress_log l;
+    memset(&l, 0, sizeof l);
+    o.progress = log_progress;
+    o.user = &l;
+    vsc_result *r = NULL;
+    vsc_error err;
+    CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+    const double end = 2.0 / 50.0;
+    CHECK(r != NULL && l.calls > 2 && l.calls <= vsc_result_stats(r)->steps);
+    CHECK(l.backwards == 0 && fabs(l.last_s - end) <= 1e-12 * end && l.end_s == l.last_s);
+    CHECK(l.last_cycle == 2 && l.n_cycles == 2);
+    vsc_result *plain = NULL;
+    CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
+    for (int k = 0; r && plain && k < 2; k++) {
+      CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
+    }
+    printf("progress with inertia (%s): %ld calls, %ld steps\n", shape ? "circular" : "homogeneous", l.calls,
+           r ? vsc_result_stats(r)->steps : 0L);
+    vsc_result_free(plain);
+    vsc_result_free(r);
+    memset(&l, 0, sizeof l);
+    l.stop_after = 10;
+    r = NULL;
+    CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
+    CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
+  }
+}
+
 int main(void) {
   test_tau_tiny_stiff();
   test_stiff_adams_hits_step_limit();
@@ -827,5 +877,6 @@ int main(void) {
   test_ten_branches();
   test_stiffening_limit();
   test_progress_callback();
+  test_progress_callback_inertia();
   VTEST_DONE();
 }
