@@ -780,6 +780,24 @@ static int log_progress(const vsc_run_progress *p, void *user) {
   return l->stop_after > 0 && l->calls >= l->stop_after;
 }
 
+/* r (run with the callback of o) has the same cycles as a run without it,
+ * bit for bit; then a callback that stops at its 10th call stops the run. */
+static void check_unchanged_and_stop(const vsc_config *c, vsc_run_options *o, progress_log *l, vsc_result *r,
+                                     int n_cycles) {
+  vsc_result *plain = NULL;
+  vsc_error err;
+  CHECK(vsc_run(c, NULL, &plain, NULL) == VSC_OK);
+  for (int k = 0; r && plain && k < n_cycles; k++) {
+    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
+  }
+  vsc_result_free(plain);
+  memset(l, 0, sizeof *l);
+  l->stop_after = 10;
+  vsc_result *stopped = NULL;
+  CHECK(vsc_run(c, o, &stopped, &err) == VSC_ESTOPPED);
+  CHECK(stopped == NULL && l->calls == 10 && strstr(err.message, "progress callback") != NULL);
+}
+
 static void test_progress_callback(void) {
   vsc_config c;
   vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
@@ -798,19 +816,8 @@ static void test_progress_callback(void) {
   CHECK(r != NULL && l.calls > 4 && l.calls < vsc_result_stats(r)->steps); /* the steady state steps too */
   CHECK(l.backwards == 0 && l.last_s == end && l.end_s == end);
   CHECK(l.last_cycle == 4 && l.n_cycles == 4 && l.steady_calls == 1);
-  /* the same cycles as without the callback, bit for bit */
-  vsc_result *plain = NULL;
-  CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
-  for (int k = 0; r && plain && k < 4; k++) {
-    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
-  }
-  vsc_result_free(plain);
+  check_unchanged_and_stop(&c, &o, &l, r, 4);
   vsc_result_free(r);
-  memset(&l, 0, sizeof l);
-  l.stop_after = 10;
-  r = NULL;
-  CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
-  CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
 }
 
 /* The same with inertia, homogeneous and circular (the shared driver):
@@ -846,20 +853,10 @@ static void test_progress_callback_inertia(void) {
     CHECK(r != NULL && l.calls > 2 && l.calls <= vsc_result_stats(r)->steps);
     CHECK(l.backwards == 0 && fabs(l.last_s - end) <= 1e-12 * end && l.end_s == l.last_s);
     CHECK(l.last_cycle == 2 && l.n_cycles == 2);
-    vsc_result *plain = NULL;
-    CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
-    for (int k = 0; r && plain && k < 2; k++) {
-      CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
-    }
     printf("progress with inertia (%s): %ld calls, %ld steps\n", shape ? "circular" : "homogeneous", l.calls,
            r ? vsc_result_stats(r)->steps : 0L);
-    vsc_result_free(plain);
+    check_unchanged_and_stop(&c, &o, &l, r, 2);
     vsc_result_free(r);
-    memset(&l, 0, sizeof l);
-    l.stop_after = 10;
-    r = NULL;
-    CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
-    CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
   }
 }
 
