@@ -341,7 +341,15 @@ static int check_outputs(const resp_args *a) {
   const char *inputs[] = {a->config.items[0]};
   const char *outs[] = {a->csv, a->plot};
   const char *names[] = {"-o", "--plot"};
-  return cli_outputs_check(outs, names, 2, inputs, 1);
+  const int rc = cli_outputs_check(outs, names, 2, inputs, 1);
+  if (rc != CLI_EXIT_OK) {
+    return rc;
+  }
+  if (a->json && cli_outputs_stdout(outs, 2)) {
+    cli_errorf("response: --json and an output '-' would both write to standard output");
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
 }
 
 /* The exit status of the points: 3 when an orbit reaches an instability,

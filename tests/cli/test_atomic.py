@@ -7,7 +7,7 @@ import signal
 
 import pytest
 
-from cli_helpers import HYDROGEL, preset, run
+from cli_helpers import EXAMPLES, HYDROGEL, preset, run
 
 
 @pytest.fixture
@@ -147,4 +147,7 @@ def test_dash_is_standard_output(tmp_path):
     assert proc.returncode == 1 and proc.stdout == "" and "standard output" in proc.stderr
     proc = run("run", HYDROGEL, "-o", "-", "--cycles-csv", "-", cwd=tmp_path)
     assert proc.returncode == 1 and proc.stdout == ""
+    proc = run("response", EXAMPLES / "loudspeaker-hydrogel.ini", "--frequencies", "10", "--json", "-o", "-",
+               cwd=tmp_path)
+    assert proc.returncode == 1 and proc.stdout == "" and "standard output" in proc.stderr
     assert list(tmp_path.iterdir()) == []
