@@ -2,7 +2,7 @@
 # does:
 #   main.c, cli.c    the command table (COMMAND_TABLE in main.c), exit
 #                    statuses, messages
-#   commands/        one file per single-file command (run, stability)
+#   commands/        one file per single-file command (run, stability, response)
 #   fit/ sweep/ paper/  one folder per command of several files
 #   io/              the option parser, JSON, CSV, the text report, atomic files
 #   plot/            the plot helper (PLplot) and one file per figure
@@ -16,6 +16,7 @@ add_library(viscodea_cli_core STATIC
   cli.c
   commands/cmd_run.c
   commands/cmd_stability.c
+  commands/cmd_response.c
   fit/cmd_fit.c
   fit/fit_data.c
   fit/fit_report.c
@@ -38,7 +39,8 @@ add_library(viscodea_cli_core STATIC
   plot/figures.c
   plot/run_plot.c
   plot/stability_plot.c
-  plot/sweep_plot.c)
+  plot/sweep_plot.c
+  plot/response_plot.c)
 target_include_directories(viscodea_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(viscodea_cli_core PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 # mkstemp, fsync, fchmod (POSIX.1-2008) and realpath (its XSI part) on top of C11.

@@ -163,3 +163,11 @@ void vsc_fl_viscous_stretches(const vsc_fl *f, const double *z, int n, double *x
     xi[i] = lpi / sqrt(z[i]);
   }
 }
+
+void vsc_fl_states_from_stretches(const vsc_fl *f, const double *xi, int n, double *z) {
+  const double lp3 = 1.0 / (f->lp * f->lp);
+  for (int i = 0; i < n; i++) {
+    const double q = ((i == n - 1) ? lp3 : f->lp) / xi[i];
+    z[i] = q * q;
+  }
+}

@@ -23,6 +23,9 @@ struct vsc_result {
   double *prof_data;
   size_t n_prof, prof_rows, prof_cols;
   char (*prof_names)[VSC_NAME_MAX + 16];
+  /* snap-throughs of an inertial model, in time order */
+  vsc_snap_through *snaps;
+  size_t n_snaps;
   double max_true_field_V_per_m; /* largest |V_film| area_stretch / H0 at the tracked states (tracker.c) */
   double max_supply_V;           /* largest |supply voltage| at the tracked states, V (tracker.c) */
   int planned_cycles;            /* cycles of the waveform (run.c) */

@@ -204,6 +204,35 @@ static int c_history_row(void *ctx, double voltage_V, const double *y, double *r
   return 0;
 }
 
+int vsc_circ_branch_names(const vsc_circ *m, const vsc_config *cfg, char (*names)[VSC_NAME_MAX + 16]) {
+  int j = 0;
+  for (int b = 0; b < m->nb; b++) {
+    snprintf(names[j++], sizeof names[0], "xi_%s", cfg->branch[b].name);
+    if (m->fl[b]) {
+      snprintf(names[j++], sizeof names[0], "xi3_%s", cfg->branch[b].name);
+    }
+  }
+  return j;
+}
+
+int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[VSC_NAME_MAX + 16]) {
+  int j = 0;
+  snprintf(p[j++], sizeof p[0], "R_m");
+  snprintf(p[j++], sizeof p[0], "r_m");
+  snprintf(p[j++], sizeof p[0], "lambda1");
+  snprintf(p[j++], sizeof p[0], "lambda2");
+  for (int b = 0; b < m->nb; b++) {
+    snprintf(p[j++], sizeof p[0], "xi1_%s", cfg->branch[b].name);
+    snprintf(p[j++], sizeof p[0], "xi2_%s", cfg->branch[b].name);
+    if (m->fl[b]) {
+      snprintf(p[j++], sizeof p[0], "xi3_%s", cfg->branch[b].name);
+    }
+  }
+  snprintf(p[j++], sizeof p[0], "s1_Pa");
+  snprintf(p[j++], sizeof p[0], "s2_Pa");
+  return j;
+}
+
 /* The radial profile at the radii in cs->r (an equilibrium) and dashpot
  * stretches xi. */
 static int profile_rows(vsc_circ_sys *cs, const double *xi, double voltage_V, double *rows) {
@@ -247,13 +276,8 @@ static void lock_candidate(const vsc_circ *m, vsc_extremes *x, const vsc_spring 
   }
 }
 
-/* ops->extremes, right after observe: at the radii in cs->r. */
-static int c_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
-  (void)voltage_V;
-  vsc_circ_sys *cs = ctx;
-  const vsc_circ *m = cs->m;
+void vsc_circ_extremes(const vsc_circ *m, const double *r, const double *xi, size_t stride, vsc_extremes *x) {
   const int nb = m->nb;
-  const double *xi = y + (cs->reduced ? cs->ni : 0);
   const double lp = m->lp;
   const double i1_alpha = i1_plane(lp, lp);
   x->lock_left = INFINITY;
@@ -263,9 +287,9 @@ static int c_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes
   for (int e = 0; e < m->ne; e++) {
     double l1;
     double l2;
-    vsc_circ_stretches(m, cs->r, e, &l1, &l2);
+    vsc_circ_stretches(m, r, e, &l1, &l2);
     lock_candidate(m, x, &m->alpha, l1, l2, i1_alpha, VSC_LOCK_EQUILIBRIUM, e);
-    const double *xe = xi + (size_t)e * m->nv;
+    const double *xe = xi + (size_t)e * stride;
     for (int b = 0; b < nb; b++) {
       if (!m->fl[b]) { /* a finite-linear branch's law does not lock */
         lock_candidate(m, x, &m->beta[b], l1 / xe[m->off[b]], l2 / xe[m->off[b] + 1], 3.0, b, e);
@@ -280,6 +304,13 @@ static int c_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes
       }
     }
   }
+}
+
+/* ops->extremes, right after observe: at the radii in cs->r. */
+static int c_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_circ_sys *cs = ctx;
+  vsc_circ_extremes(cs->m, cs->r, y + (cs->reduced ? cs->ni : 0), (size_t)cs->m->nv, x);
   return 0;
 }
 
@@ -746,29 +777,9 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_sys
   /* history: as the homogeneous model */
   int j = 0;
   snprintf(cs->names[j++], sizeof cs->names[0], "stretch");
-  for (int b = 0; b < nb; b++) {
-    snprintf(cs->names[j++], sizeof cs->names[0], "xi_%s", cfg->branch[b].name);
-    if (m->fl[b]) {
-      snprintf(cs->names[j++], sizeof cs->names[0], "xi3_%s", cfg->branch[b].name);
-    }
-  }
+  j += vsc_circ_branch_names(m, cfg, cs->names + j);
   snprintf(cs->names[j++], sizeof cs->names[0], "areal_strain");
-  /* profiles */
-  char(*p)[VSC_NAME_MAX + 16] = cs->names + n_hist;
-  j = 0;
-  snprintf(p[j++], sizeof p[0], "R_m");
-  snprintf(p[j++], sizeof p[0], "r_m");
-  snprintf(p[j++], sizeof p[0], "lambda1");
-  snprintf(p[j++], sizeof p[0], "lambda2");
-  for (int b = 0; b < nb; b++) {
-    snprintf(p[j++], sizeof p[0], "xi1_%s", cfg->branch[b].name);
-    snprintf(p[j++], sizeof p[0], "xi2_%s", cfg->branch[b].name);
-    if (m->fl[b]) {
-      snprintf(p[j++], sizeof p[0], "xi3_%s", cfg->branch[b].name);
-    }
-  }
-  snprintf(p[j++], sizeof p[0], "s1_Pa");
-  snprintf(p[j++], sizeof p[0], "s2_Pa");
+  vsc_circ_profile_names(m, cfg, cs->names + n_hist);
   for (int i = 0; i < n_hist + n_prof; i++) {
     cs->name_ptr[i] = cs->names[i];
   }

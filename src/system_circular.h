@@ -49,12 +49,25 @@ typedef struct vsc_circ_sys {
 int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys, vsc_error *err);
 void vsc_circ_system_free(vsc_circ_sys *cs);
 
+/* The history's columns of the branches (xi_NAME per branch, and xi3_NAME
+ * per finite-linear one: vsc_circ_xi_columns of the centre) and the
+ * profiles' columns (R_m, r_m, lambda1, lambda2, xi1_/xi2_(/xi3_)NAME,
+ * s1_Pa, s2_Pa), for the circular models with and without inertia.
+ * Return their number. */
+int vsc_circ_branch_names(const vsc_circ *m, const vsc_config *cfg, char (*names)[VSC_NAME_MAX + 16]);
+int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[VSC_NAME_MAX + 16]);
+
 /* The index-reduced formulation (above); as vsc_circ_system otherwise. */
 int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys,
                             vsc_error *err);
 
 /* Equilibrium nodal radii (ne + 1 values into r) at state y and voltage V.
  * Returns 0, or -1 when no stable equilibrium was found. */
+/* The extremes (ops->extremes) of the circular membrane at the full nodal
+ * radii r with the viscous states xi, stride doubles per element: the
+ * quasi-static systems' and the inertial one's. */
+void vsc_circ_extremes(const vsc_circ *m, const double *r, const double *xi, size_t stride, vsc_extremes *x);
+
 int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq);
 
 #endif

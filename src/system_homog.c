@@ -28,7 +28,7 @@
 #define PI_VALUE 3.14159265358979323846
 
 /* quadrature slots after hs->iq */
-enum { Q_ELEC = 0, Q_DISS = 1, Q_HEAT = 2 };
+enum { Q_ELEC = VSC_HQ_ELEC, Q_DISS = VSC_HQ_DISS, Q_HEAT = VSC_HQ_HEAT };
 
 /* The index-reduced formulation in one pass over the springs: A and
  * dA/dlambda at lambda (as vsc_homog_A), the dashpot rates and dR/dxi_b
@@ -448,13 +448,7 @@ static void lock_candidate(vsc_extremes *x, const vsc_spring *s, double a, doubl
   }
 }
 
-/* ops->extremes, right after h_observe: at its stretch (no second solve,
- * so the warm start and the Newton count stay those of the run). */
-static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
-  (void)voltage_V;
-  vsc_homog_sys *hs = ctx;
-  const double lam = hs->obs_lam;
-  const vsc_homog *m = &hs->m;
+void vsc_homog_extremes(const vsc_homog *m, double lam, const double *xi, vsc_extremes *x) {
   x->lock_left = INFINITY;
   x->lock_spring = VSC_LOCK_NONE;
   x->lock_radius_m = NAN;
@@ -462,12 +456,20 @@ static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes
   lock_candidate(x, &m->alpha, lam, i1_equibiaxial(m->lp), VSC_LOCK_EQUILIBRIUM);
   for (int b = 0; b < m->nb; b++) {
     if (!m->fl[b]) { /* a finite-linear branch's law does not lock */
-      lock_candidate(x, &m->beta[b], lam / y[hs->ix + m->off[b]], 3.0, b);
+      lock_candidate(x, &m->beta[b], lam / xi[m->off[b]], 3.0, b);
     }
   }
   if (m->w > 0.0) {
-    lock_candidate(x, &m->gamma, lam * hs->inv_lp, 3.0, VSC_LOCK_ELECTRODE);
+    lock_candidate(x, &m->gamma, lam / m->lp, 3.0, VSC_LOCK_ELECTRODE);
   }
+}
+
+/* ops->extremes, right after h_observe: at its stretch (no second solve,
+ * so the warm start and the Newton count stay those of the run). */
+static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes *x) {
+  (void)voltage_V;
+  vsc_homog_sys *hs = ctx;
+  vsc_homog_extremes(&hs->m, hs->obs_lam, y + hs->ix, x);
   return 0;
 }
 
@@ -494,24 +496,23 @@ static int h_history_row(void *ctx, double voltage_V, const double *y,
  * hydrogel weighted by w = H2 lambda_p^2 / H0, and the electrostatic
  * energy q V_f / 2 = c V_f^2 lambda^4 / 2. */
 static double free_energy(const vsc_homog_sys *hs, double voltage_V, double lam, const double *y) {
-  const vsc_homog *m = &hs->m;
-  double f = vsc_homog_add_branch_energy(m, lam, y + hs->ix, vsc_spring_energy(&m->alpha, lam));
-  if (m->w > 0.0) {
-    f += m->w * vsc_spring_energy(&m->gamma, lam / m->lp);
-  }
-  const double vf = film_voltage(hs, voltage_V, lam, y);
-  const double l2 = lam * lam;
-  return f + 0.5 * m->c_F_per_m3 * vf * vf * l2 * l2;
+  return vsc_homog_free_energy(&hs->m, lam, y + hs->ix, film_voltage(hs, voltage_V, lam, y));
 }
 
 static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
                           const double *y1, const double *quad, vsc_cycle *cy) {
   vsc_homog_sys *hs = ctx;
-  const double c = hs->m.c_F_per_m3;
   cy->stored_energy_change_J_per_m3 = free_energy(hs, v1, lam1, y1) - free_energy(hs, v0, lam0, y0);
-  cy->mechanical_work_J_per_m3 = 2.0 * hs->m.load_Pa * (lam1 - lam0);
+  vsc_homog_cycle_work(&hs->m, hs->rc, v0, lam0, v1, lam1, quad, cy);
+  return 0;
+}
+
+void vsc_homog_cycle_work(const vsc_homog *m, int rc, double v0, double lam0, double v1, double lam1,
+                          const double *quad, vsc_cycle *cy) {
+  const double c = m->c_F_per_m3;
+  cy->mechanical_work_J_per_m3 = 2.0 * m->load_Pa * (lam1 - lam0);
   cy->dissipation_J_per_m3 = quad[Q_DISS];
-  if (!hs->rc) {
+  if (!rc) {
     /* integral of V dq = [V q] - integral of q dV */
     const double q0 = c * v0 * lam0 * lam0 * lam0 * lam0;
     const double q1 = c * v1 * lam1 * lam1 * lam1 * lam1;
@@ -521,7 +522,6 @@ static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, d
     cy->electrical_work_J_per_m3 = quad[Q_ELEC];
     cy->resistor_heat_J_per_m3 = quad[Q_HEAT];
   }
-  return 0;
 }
 
 /* ---- the index-reduced formulation ------------------------------------- */

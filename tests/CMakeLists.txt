@@ -8,6 +8,9 @@ foreach(src ${VISCODEA_UNIT_TESTS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+# the shooting tests with inertia: 3.3 s normally, some 25 times that under
+# `make asan`; a time limit that catches a run-away, not a slow machine
+set_tests_properties(test_fl_dynamics PROPERTIES TIMEOUT 300)
 
 # Independent scipy implementation against the CLI on the presets
 # (Debian's /usr/bin/python3 with python3-scipy and python3-pytest).
@@ -21,6 +24,11 @@ if(VISCODEA_BUILD_CLI)
   add_test(NAME events_scipy
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_events_scipy.py)
   set_tests_properties(events_scipy PROPERTIES
+    ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+  # the undamped membrane with inertia against Sheng et al. 2014, eq. 20 (scipy)
+  add_test(NAME sheng_scipy
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_sheng_scipy.py)
+  set_tests_properties(sheng_scipy PROPERTIES
     ENVIRONMENT "VISCODEA_BIN=${CMAKE_BINARY_DIR}/viscodea;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
   # every spring law, one multi-branch case each, against the same reference
   add_test(NAME scipy_laws

@@ -753,6 +753,26 @@ static void test_stiffening_limit(void) {
   CHECK(strstr(err.message, "cycle 1)") != NULL);
   CHECK(strcmp(vsc_status_name(VSC_ELIMIT), "VSC_ELIMIT") == 0);
   vsc_result_free(r);
+  /* With inertia (no equilibrium solved: the state itself is checked) a
+   * 30 kV sine drives the membrane to the lock within its first quarter
+   * period: VSC_ELIMIT, no result; at 3 kV a result. */
+  vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+  c.inertia.density_kg_per_m3 = 960.0;
+  c.geometry.electrode_radius_m = 0.01;
+  c.voltage.waveform = VSC_WAVE_SINE;
+  c.voltage.peak_V = NAN;
+  c.voltage.offset_V = 0.0;
+  c.voltage.frequency_Hz = 50.0;
+  c.voltage.cycles = 1;
+  const double amps[] = {3e3, 3e4};
+  for (int i = 0; i < 2; i++) {
+    c.voltage.amplitude_V = amps[i];
+    r = run(&c, &rc, &err);
+    printf("with inertia, a %.0f V sine: status %d%s%s\n", amps[i], rc, rc ? ": " : "", rc ? err.message : "");
+    CHECK(rc == (i ? VSC_ELIMIT : VSC_OK) && (r == NULL) == (i == 1));
+    CHECK(i == 0 || strstr(err.message, "spring") != NULL);
+    vsc_result_free(r);
+  }
 }
 
 /* The run's progress callback: monotone times up to the run's end, the
@@ -780,6 +800,24 @@ static int log_progress(const vsc_run_progress *p, void *user) {
   return l->stop_after > 0 && l->calls >= l->stop_after;
 }
 
+/* r (run with the callback of o) has the same cycles as a run without it,
+ * bit for bit; then a callback that stops at its 10th call stops the run. */
+static void check_unchanged_and_stop(const vsc_config *c, vsc_run_options *o, progress_log *l, vsc_result *r,
+                                     int n_cycles) {
+  vsc_result *plain = NULL;
+  vsc_error err;
+  CHECK(vsc_run(c, NULL, &plain, NULL) == VSC_OK);
+  for (int k = 0; r && plain && k < n_cycles; k++) {
+    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
+  }
+  vsc_result_free(plain);
+  memset(l, 0, sizeof *l);
+  l->stop_after = 10;
+  vsc_result *stopped = NULL;
+  CHECK(vsc_run(c, o, &stopped, &err) == VSC_ESTOPPED);
+  CHECK(stopped == NULL && l->calls == 10 && strstr(err.message, "progress callback") != NULL);
+}
+
 static void test_progress_callback(void) {
   vsc_config c;
   vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
@@ -798,19 +836,48 @@ static void test_progress_callback(void) {
   CHECK(r != NULL && l.calls > 4 && l.calls < vsc_result_stats(r)->steps); /* the steady state steps too */
   CHECK(l.backwards == 0 && l.last_s == end && l.end_s == end);
   CHECK(l.last_cycle == 4 && l.n_cycles == 4 && l.steady_calls == 1);
-  /* the same cycles as without the callback, bit for bit */
-  vsc_result *plain = NULL;
-  CHECK(vsc_run(&c, NULL, &plain, NULL) == VSC_OK);
-  for (int k = 0; r && plain && k < 4; k++) {
-    CHECK(vsc_result_cycle(r, k)->max_strain == vsc_result_cycle(plain, k)->max_strain);
-  }
-  vsc_result_free(plain);
+  check_unchanged_and_stop(&c, &o, &l, r, 4);
   vsc_result_free(r);
-  memset(&l, 0, sizeof l);
-  l.stop_after = 10;
-  r = NULL;
-  CHECK(vsc_run(&c, &o, &r, &err) == VSC_ESTOPPED);
-  CHECK(r == NULL && l.calls == 10 && strstr(err.message, "progress callback") != NULL);
+}
+
+/* The same with inertia, homogeneous and circular (the shared driver):
+ * every step reported, monotone up to the end, the cycles unchanged by the
+ * callback, and stopping. */
+static void test_progress_callback_inertia(void) {
+  for (int shape = 0; shape < 2; shape++) {
+    vsc_config c;
+    vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
+    c.inertia.density_kg_per_m3 = 960.0;
+    c.geometry.electrode_radius_m = 0.01;
+    if (shape) {
+      c.geometry.shape = VSC_SHAPE_CIRCULAR;
+      c.geometry.ring_radius_m = 0.03;
+      c.geometry.elements = 8;
+    }
+    c.voltage.waveform = VSC_WAVE_SINE;
+    c.voltage.peak_V = NAN;
+    c.voltage.offset_V = 2000.0;
+    c.voltage.amplitude_V = 200.0;
+    c.voltage.frequency_Hz = 50.0;
+    c.voltage.cycles = 2;
+    vsc_run_options o;
+    vsc_run_options_default(&o);
+    progress_log l;
+    memset(&l, 0, sizeof l);
+    o.progress = log_progress;
+    o.user = &l;
+    vsc_result *r = NULL;
+    vsc_error err;
+    CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+    const double end = 2.0 / 50.0;
+    CHECK(r != NULL && l.calls > 2 && l.calls <= vsc_result_stats(r)->steps);
+    CHECK(l.backwards == 0 && fabs(l.last_s - end) <= 1e-12 * end && l.end_s == l.last_s);
+    CHECK(l.last_cycle == 2 && l.n_cycles == 2);
+    printf("progress with inertia (%s): %ld calls, %ld steps\n", shape ? "circular" : "homogeneous", l.calls,
+           r ? vsc_result_stats(r)->steps : 0L);
+    check_unchanged_and_stop(&c, &o, &l, r, 2);
+    vsc_result_free(r);
+  }
 }
 
 int main(void) {
@@ -827,5 +894,6 @@ int main(void) {
   test_ten_branches();
   test_stiffening_limit();
   test_progress_callback();
+  test_progress_callback_inertia();
   VTEST_DONE();
 }

@@ -192,6 +192,14 @@ static void voltage_keys(cJSON *o, const vsc_voltage_params *v, int *ok) {
     integer(o, "cycles", v->cycles, ok);
     break;
   case VSC_WAVE_SINE:
+    if (!isnan(v->amplitude_V) || !isnan(v->offset_V)) {
+      /* the bias-plus-signal form */
+      num(o, "offset", isnan(v->offset_V) ? 0.0 : v->offset_V, ok);
+      num(o, "amplitude", v->amplitude_V, ok);
+      num(o, "frequency", v->frequency_Hz, ok);
+      integer(o, "cycles", v->cycles, ok);
+      break;
+    }
     num(o, "peak", v->peak_V, ok);
     num(o, "frequency", v->frequency_Hz, ok);
     if (cJSON_AddBoolToObject(o, "bipolar", v->bipolar != 0) == NULL) {
@@ -251,6 +259,9 @@ cJSON *cli_json_parameters(const vsc_config *cfg) {
   o = child(p, "electrode", &ok);
   num(o, "thickness", cfg->electrode_thickness_m, &ok);
   spring(o, &cfg->electrode, &ok);
+  if (!isnan(cfg->electrode_density_kg_per_m3)) {
+    num(o, "density", cfg->electrode_density_kg_per_m3, &ok);
+  }
   o = child(p, "voltage", &ok);
   str(o, "waveform", vsc_waveform_name(cfg->voltage.waveform), &ok);
   voltage_keys(o, &cfg->voltage, &ok);
@@ -267,6 +278,11 @@ cJSON *cli_json_parameters(const vsc_config *cfg) {
   integer(o, "elements", cfg->geometry.elements, &ok);
   o = child(p, "circuit", &ok);
   num(o, "resistance", cfg->circuit.resistance_ohm, &ok);
+  if (!isnan(cfg->inertia.density_kg_per_m3)) {
+    /* only with inertia: without it the object is as it always was */
+    o = child(p, "inertia", &ok);
+    num(o, "density", cfg->inertia.density_kg_per_m3, &ok);
+  }
   if (!ok) {
     cJSON_Delete(p);
     return NULL;
@@ -302,6 +318,20 @@ cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res) {
                                  vsc_result_steady(res)) == 0;
   ok = ok && cli_json_add_record(root, vsc_schema_group(VSC_GROUP_STATS)->key, VSC_GROUP_STATS,
                                  vsc_result_stats(res)) == 0;
+  if (ok && !isnan(cfg->inertia.density_kg_per_m3)) {
+    /* the snap-throughs of a run with inertia (absent without it) */
+    cJSON *snaps = cJSON_AddArrayToObject(root, vsc_schema_group(VSC_GROUP_SNAP_THROUGH)->key);
+    ok = snaps != NULL;
+    for (size_t i = 0; ok && i < vsc_result_n_snap_throughs(res); i++) {
+      cJSON *o = cJSON_CreateObject();
+      if (o == NULL || !cJSON_AddItemToArray(snaps, o)) {
+        cJSON_Delete(o);
+        ok = 0;
+      } else {
+        ok = cli_json_add_fields(o, VSC_GROUP_SNAP_THROUGH, vsc_result_snap_through(res, i)) == 0;
+      }
+    }
+  }
   if (!ok) {
     cJSON_Delete(root);
     return NULL;

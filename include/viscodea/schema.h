@@ -64,10 +64,18 @@ extern "C" {
 #define VSC_UNIT_TOKEN_C "_C"
 #define VSC_UNIT_TEXT_J_PER_M3 "J/m^3"
 #define VSC_UNIT_TOKEN_J_PER_M3 "_J_per_m3"
+#define VSC_UNIT_TEXT_PER_S "1/s"
+#define VSC_UNIT_TOKEN_PER_S "_per_s"
+#define VSC_UNIT_TEXT_M_PER_S "m/s"
+#define VSC_UNIT_TOKEN_M_PER_S "_m_per_s"
 #define VSC_UNIT_TEXT_HZ "Hz"
 #define VSC_UNIT_TOKEN_HZ "_Hz"
 #define VSC_UNIT_TEXT_DEG "deg"
 #define VSC_UNIT_TOKEN_DEG "_deg"
+/* degrees, with the unit already in the field's name (h1_phase_deg, as
+ * the frequency response fixes it): the column is the name */
+#define VSC_UNIT_TEXT_DEG_NAMED "deg"
+#define VSC_UNIT_TOKEN_DEG_NAMED ""
 #define VSC_UNIT_TEXT_V_PER_M "V/m"
 #define VSC_UNIT_TOKEN_V_PER_M "_V_per_m"
 /** @endcond */
@@ -100,8 +108,10 @@ enum vsc_field_flag {
                                  NaN without it; a sweep writes it with --energy */
   VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
   VSC_FIELD_PER_BRANCH = 16, /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
-  VSC_FIELD_STABILITY = 32   /**< a sweep column computed with vsc_sweep_options.compute_stability only
+  VSC_FIELD_STABILITY = 32,  /**< a sweep column computed with vsc_sweep_options.compute_stability only
                                   (`viscodea sweep --stability`) */
+  VSC_FIELD_EXTRA = 64       /**< a diagnostic of the record (the cost, a note): not a column of its
+                                  command's CSV nor a key of its JSON unless the command says so */
 };
 
 /** One field of the schema (vsc_schema_field()). Static data of the
@@ -144,7 +154,9 @@ typedef enum vsc_group {
   VSC_GROUP_FIT_DIRECTION = 13,  /**< vsc_fit_direction: an undetermined direction */
   VSC_GROUP_FIT_COMBINATION = 14, /**< vsc_fit_combination: a determined combination */
   VSC_GROUP_FIT_DATASET = 15,    /**< vsc_fit_dataset_result: one dataset ("datasets") */
-  VSC_N_GROUPS = 16              /**< number of groups */
+  VSC_GROUP_SNAP_THROUGH = 16,   /**< vsc_snap_through: one snap-through of a run with inertia ("snap_throughs") */
+  VSC_GROUP_RESPONSE = 17,       /**< vsc_response_point: one frequency of `viscodea response` */
+  VSC_N_GROUPS = 18              /**< number of groups */
 } vsc_group;
 
 /** A group (vsc_schema_group()). Static data of the library. */
@@ -258,9 +270,9 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "stretch lambda at the event (circular: r(A)/A at the electrode edge)")                               \
   X(T, "cycle", cycle, INT, NONE, NULL, VSC_FIELD_SWEEP, "cycle", "1-based cycle in which it happened")     \
   X(T, "strain", strain, REAL, NONE, NULL, 0, "strain", "areal strain at the event")                       \
-  X(T, "kind", kind, ENUM, NONE, "|pull-in|wrinkling", 0, "kind",                                            \
-    "pull-in (fold of the equilibrium branch) or wrinkling (shape = circular: a principal stress reached " \
-    "zero)")                                                                                                \
+  X(T, "kind", kind, ENUM, NONE, "|pull-in|wrinkling|runaway", 0, "kind",                                    \
+    "pull-in (fold of the equilibrium branch), wrinkling (shape = circular: a principal stress reached "   \
+    "zero) or runaway (with inertia: unbounded motion, the stretch past 100 lambda_p)")                    \
   X(T, "radius", radius_m, REAL, M, NULL, 0, "radius",                                                      \
     "shape = circular: where, as a radius of the prestretched state (null for the homogeneous model)")     \
   X(T, "deformed_radius", deformed_radius_m, REAL, M, NULL, 0, "deformed radius",                           \
@@ -340,6 +352,52 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "voltage_relaxed", voltage_relaxed_V, REAL, V, NULL, 0, "relaxed voltage",                           \
     "voltage holding lambda with the dashpots fully relaxed (null where none does)")
 
+/** vsc_snap_through: one object of "snap_throughs" (a run with [inertia]). */
+#define VSC_SNAP_THROUGH_FIELDS(X, T)                                                                       \
+  X(T, "time", time_s, REAL, S, NULL, 0, "time", "time of the snap-through")                                \
+  X(T, "voltage", voltage_V, REAL, V, NULL, 0, "voltage", "supply voltage then")                           \
+  X(T, "cycle", cycle, INT, NONE, NULL, 0, "cycle", "1-based cycle in which it happened")                  \
+  X(T, "stretch", stretch, REAL, NONE, NULL, 0, "stretch",                                                  \
+    "stretch lambda then (circular: r(A)/A at the electrode edge)")                                       \
+  X(T, "strain", strain, REAL, NONE, NULL, 0, "strain", "areal strain then")                               \
+  X(T, "direction", direction, ENUM, NONE, "out|back", 0, "direction",                                       \
+    "out of the basin of the lower branch, or back into it (docs/dynamics.md)")
+
+/** vsc_response_point: one object of "frequencies" (`viscodea response
+ *  --json`), one row of its CSV. */
+#define VSC_RESPONSE_FIELDS(X, T)                                                                           \
+  X(T, "frequency", frequency_Hz, REAL, HZ, NULL, VSC_FIELD_TABLE, "frequency", "the drive's frequency")    \
+  X(T, "status", status, ENUM, NONE, "ok|instability|not periodic|failed|not run", VSC_FIELD_TABLE,         \
+    "status", "ok; instability (the orbit reaches one); not periodic (the orbit of the drive's period is " \
+    "unstable: a Floquet multiplier outside the unit circle; the other fields are null); failed; not run") \
+  X(T, "strain_mean", strain_mean, REAL, NONE, NULL, VSC_FIELD_TABLE, "strain mean",                        \
+    "time average of the areal strain over the period")                                                   \
+  X(T, "strain_amplitude", strain_amplitude, REAL, NONE, NULL, VSC_FIELD_TABLE, "strain amplitude",         \
+    "(strain_max - strain_min) / 2")                                                                       \
+  X(T, "strain_max", strain_max, REAL, NONE, NULL, 0, "strain max",                                         \
+    "largest areal strain over the period (of the continuous solution)")                                  \
+  X(T, "strain_min", strain_min, REAL, NONE, NULL, 0, "strain min", "smallest areal strain over the period") \
+  X(T, "h1_amplitude", h1_amplitude, REAL, NONE, NULL, VSC_FIELD_TABLE, "h1 amplitude",                     \
+    "A_1 of strain ~ mean + sum_k A_k sin(2 pi k f t + phi_k), t from the start of the sine")              \
+  X(T, "h1_phase_deg", h1_phase_deg, REAL, DEG_NAMED, NULL, VSC_FIELD_TABLE, "h1 phase",                    \
+    "phi_1, in (-180, 180]")                                                                               \
+  X(T, "h2_amplitude", h2_amplitude, REAL, NONE, NULL, 0, "h2 amplitude", "A_2")                             \
+  X(T, "h2_phase_deg", h2_phase_deg, REAL, DEG_NAMED, NULL, 0, "h2 phase", "phi_2, in (-180, 180]")          \
+  X(T, "heat_per_cycle", heat_per_cycle_J_per_m3, REAL, J_PER_M3, NULL, VSC_FIELD_TABLE, "heat per cycle",  \
+    "viscous dissipation over the period, per unit reference volume of elastomer (as the cycle energies)")  \
+  X(T, "electrical_work_per_cycle", electrical_work_per_cycle_J_per_m3, REAL, J_PER_M3, NULL, 0,           \
+    "electrical work per cycle", "electrical work into the film over the period (equals the heat)")       \
+  X(T, "floquet_max", floquet_max, REAL, NONE, NULL, VSC_FIELD_TABLE, "floquet max",                       \
+    "largest |Floquet multiplier| of the one-period map at the orbit (< 1: stable)")                      \
+  X(T, "inertial", inertial, BOOL, NONE, NULL, VSC_FIELD_EXTRA, "inertial",                                 \
+    "true: computed with the inertial model; false: the quasi-static one")                                \
+  X(T, "periods", periods, INT, NONE, NULL, VSC_FIELD_EXTRA, "periods",                                     \
+    "one-period maps integrated (the cost)")                                                              \
+  X(T, "steps", steps, LONG, NONE, NULL, VSC_FIELD_EXTRA, "steps", "integrator steps for the point")       \
+  X(T, "map_residual", map_residual, REAL, NONE, NULL, VSC_FIELD_EXTRA, "map residual",                     \
+    "largest weighted |P(x) - x| at the orbit")                                                            \
+  X(T, "note", note, TEXT, NONE, NULL, VSC_FIELD_EXTRA, "note",                                             \
+    "why the status is not ok, or what an ok point's reader should know; in the JSON when not ok")
 /** vsc_fit_summary: the top level of `fit --json` (after "config"). */
 #define VSC_FIT_FIELDS(X, T)                                                                                \
   X(T, "converged", converged, BOOL, NONE, NULL, 0, "converged",                                           \
@@ -431,7 +489,8 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "rms", rms, REAL, NONE, NULL, 0, "rms", "residual root mean square of this dataset at the fit (areal strain)")
 
 /** Columns of the time history, in the order a result has them (the
- *  resistance columns only with circuit.resistance > 0). */
+ *  resistance columns only with circuit.resistance > 0, the last two with
+ *  [inertia] only: stretch_rate homogeneous, edge_velocity circular). */
 #define VSC_HISTORY_COLUMNS(COL)                                                                              \
   COL("time", S, 0, "time", "time from the start of the run")                                                 \
   COL("voltage", V, 0, "voltage", "supply voltage")                                                           \
@@ -443,7 +502,10 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
     "a finite-linear branch's thickness stretch of A^-1, after its xi (circular: at the centre of the disc)")  \
   COL("areal_strain", NONE, 0, "areal strain", "areal strain (lambda/lambda_p)^2 - 1")                       \
   COL("film_voltage", V, 0, "film voltage", "voltage across the elastomer (with circuit.resistance > 0)")    \
-  COL("charge", C, 0, "charge", "charge on the electrodes (with circuit.resistance > 0)")
+  COL("charge", C, 0, "charge", "charge on the electrodes (with circuit.resistance > 0)")                   \
+  COL("stretch_rate", PER_S, 0, "stretch rate", "d lambda / dt (with [inertia], homogeneous: a state)")       \
+  COL("edge_velocity", M_PER_S, 0, "edge velocity",                                                           \
+    "radial velocity of the electrode edge (with [inertia], shape = circular)")
 
 /** Columns of a radial profile (shape = circular), per radial element
  *  from the centre to the ring. */

@@ -235,7 +235,8 @@ VSC_API const char *vsc_branch_kind_name(vsc_branch_kind kind);
 /** Voltage waveforms of [voltage] waveform = NAME. */
 typedef enum vsc_waveform_kind {
   VSC_WAVE_TRIANGLE = 0,  /**< 0 -> peak -> 0 at a constant ramp rate, repeated */
-  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar */
+  VSC_WAVE_SINE = 1,      /**< peak (1 - cos 2 pi f t)/2, or peak sin 2 pi f t when bipolar, or
+                               offset + amplitude sin 2 pi f t (the bias-plus-signal form) */
   VSC_WAVE_TRAPEZOID = 2, /**< ramp up, hold high, ramp down, hold low at 0 V, repeated */
   VSC_WAVE_STEP = 3,      /**< creep test: ramp to peak in rise_s, hold for hold_s (one cycle) */
   VSC_WAVE_CSV = 4        /**< measured trace from a CSV file, piecewise linear */
@@ -243,7 +244,8 @@ typedef enum vsc_waveform_kind {
 
 /** The supply voltage. Which keys a waveform uses (others are ignored):
  *  triangle: peak_V, ramp_V_per_s, cycles;
- *  sine: peak_V, frequency_Hz, cycles, bipolar;
+ *  sine: peak_V, frequency_Hz, cycles, bipolar; or instead of peak and
+ *    bipolar, offset_V and amplitude_V (V = offset + amplitude sin 2 pi f t);
  *  trapezoid: peak_V, ramp_V_per_s, hold_high_s, hold_low_s, cycles;
  *  step: peak_V, rise_s, hold_s;
  *  csv: file, period_s. */
@@ -263,6 +265,10 @@ typedef struct vsc_voltage_params {
                                 the INI reader makes a relative path in a file relative to that
                                 file's folder) */
   double period_s;     /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
+  double offset_V;     /**< sine, bias-plus-signal form: the bias, V (any sign; NaN: unset, 0 when amplitude_V
+                            is given) */
+  double amplitude_V;  /**< sine, bias-plus-signal form: the signal's amplitude, V (>= 0; NaN: unset, the
+                            peak form) */
 } vsc_voltage_params;
 
 /** Time integrator ([solver] method; docs/numerics.md). */
@@ -299,6 +305,13 @@ typedef struct vsc_geometry_params {
   int elements;              /**< radial mesh size for shape = circular (0: default) */
 } vsc_geometry_params;
 
+/** Inertia ([inertia]; docs/dynamics.md). Unset (NaN density): the
+ *  quasi-static model, exactly as without the section. */
+typedef struct vsc_inertia_params {
+  double density_kg_per_m3; /**< key density: mass density of the elastomer, kg/m^3 (VHB about 960); NaN: no
+                                 inertia */
+} vsc_inertia_params;
+
 /** External circuit. */
 typedef struct vsc_circuit_params {
   double resistance_ohm; /**< series resistance between supply and actuator, ohm (default 0) */
@@ -322,6 +335,8 @@ typedef struct vsc_config {
   /* [electrode] */
   double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
   vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
+  double electrode_density_kg_per_m3; /**< key electrode.density: mass density of a solid electrode layer,
+                                           kg/m^3 (NaN: unset); required with inertia when H2 > 0 */
   /* [voltage] */
   vsc_voltage_params voltage; /**< applied voltage */
   /* [solver] */
@@ -330,6 +345,8 @@ typedef struct vsc_config {
   vsc_geometry_params geometry; /**< actuator shape */
   /* [circuit] */
   vsc_circuit_params circuit; /**< external circuit */
+  /* [inertia] */
+  vsc_inertia_params inertia; /**< mass of the membrane (docs/dynamics.md) */
 } vsc_config;
 
 /** Initialise a configuration with every required key unset (NaN / 0) and
@@ -527,8 +544,17 @@ typedef struct vsc_cycle {
 typedef enum vsc_instability_kind {
   VSC_INSTAB_NONE = 0,
   VSC_INSTAB_PULL_IN = 1,  /**< fold of the equilibrium branch: the equilibrium Hessian stops being positive definite */
-  VSC_INSTAB_WRINKLING = 2 /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
+  VSC_INSTAB_WRINKLING = 2, /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
+  VSC_INSTAB_RUNAWAY = 3    /**< with [inertia]: the motion is unbounded, the stretch passed the runaway bound
+                                 VSC_RUNAWAY_RATIO x lambda_p (a law without a lock past its fold;
+                                 docs/dynamics.md) */
 } vsc_instability_kind;
+
+/** With [inertia], the stretch beyond which the motion counts as unbounded
+ *  (VSC_INSTAB_RUNAWAY): this multiple of the prestretch, an areal stretch
+ *  of 10^4 over the prestretched membrane (as VSC_FOLD_SCAN_RATIO). A law
+ *  that locks (Gent, Arruda-Boyce) never reaches it. */
+#define VSC_RUNAWAY_RATIO 100.0
 
 /** Where the run stopped at an instability (pull-in or wrinkling). */
 typedef struct vsc_instability {
@@ -546,6 +572,20 @@ typedef struct vsc_instability {
   double deformed_radius_m; /**< the same point's current radius r, m (NaN for homogeneous) */
   int direction;    /**< wrinkling: 1 the radial, 2 the hoop stress reached zero; 0 otherwise */
 } vsc_instability;
+
+/** A snap-through of an inertial model ([inertia]): the stretch entered the
+ *  softening region of the force balance at frozen dashpots (the stiffness
+ *  lambda f'(lambda) turned negative, docs/dynamics.md), outward past the
+ *  fold of the lower branch or inward past the minimum of the stiffened
+ *  one. The run goes on. In the slow limit it is the quasi-static pull-in. */
+typedef struct vsc_snap_through {
+  double time_s;    /**< time, s */
+  double voltage_V; /**< supply voltage then, V */
+  double stretch;   /**< lambda then (circular: r(A)/A at the electrode edge) */
+  double strain;    /**< areal strain then */
+  int cycle;        /**< 1-based cycle */
+  int direction;    /**< 0 out of the lower branch's basin, 1 back into it (a snap-back) */
+} vsc_snap_through;
 
 /** The periodic steady state (limit cycle) of the cycle map. */
 typedef struct vsc_steady {
@@ -591,6 +631,10 @@ VSC_API int vsc_result_n_cycles(const vsc_result *res);
 VSC_API const vsc_cycle *vsc_result_cycle(const vsc_result *res, int i);
 /** The instability that ended the run (occurred = 0 if none). Owned by res. */
 VSC_API const vsc_instability *vsc_result_instability(const vsc_result *res);
+/** Number of snap-throughs of the run (0 without [inertia]). */
+VSC_API size_t vsc_result_n_snap_throughs(const vsc_result *res);
+/** Snap-through i, 0-based in time order; NULL out of range. Owned by res. */
+VSC_API const vsc_snap_through *vsc_result_snap_through(const vsc_result *res, size_t i);
 /** The periodic steady state (found = 0 if not computed). Owned by res. */
 VSC_API const vsc_steady *vsc_result_steady(const vsc_result *res);
 /** Solver statistics of the run. Owned by res. */
@@ -882,6 +926,131 @@ VSC_API void vsc_sweep_options_default(vsc_sweep_options *o);
  *  have that status); VSC_EINVAL for bad arguments; VSC_ENOMEM. */
 VSC_API int vsc_sweep_run(const vsc_sweep *s, const vsc_sweep_options *opt, long first, long stride, long count,
                           vsc_sweep_row *rows, vsc_error *err);
+
+/* ------------------------------------------------------------------------
+ * Frequency response: the periodic steady state at each frequency of a
+ * sine (docs/dynamics.md).
+ *
+ * For every frequency the configuration's sine (either form) is driven at
+ * that frequency and its periodic steady state is found directly, by
+ * Newton's method on the one-period map of the whole state (shooting; the
+ * monodromy matrix by differences of the map), each frequency starting
+ * from the previous one's orbit: the cost does not grow with tau f. The
+ * Floquet multipliers are the eigenvalues of the monodromy matrix at the
+ * orbit. Harmonics are quadratures over the period on the integrator's
+ * dense solution. With [inertia], frequencies below the membrane's natural
+ * frequency / VSC_RESPONSE_QS_RATIO use the quasi-static model, which is
+ * its limit there to (f/f0)^2 <= 1e-6 (docs/dynamics.md).
+ *
+ *   vsc_response_point *pts = calloc(n, sizeof *pts);
+ *   vsc_response_options o; vsc_response_options_default(&o);
+ *   rc = vsc_response_run(&cfg, freqs_Hz, n, &o, pts, &err);
+ *
+ * Plain data in, plain structs out: a binding passes an array of
+ * frequencies and reads the points (schema-free fields below).
+ * ------------------------------------------------------------------------ */
+
+/** Below f0 / VSC_RESPONSE_QS_RATIO the response of the homogeneous
+ *  membrane with [inertia] is the quasi-static model's (the inertial force
+ *  is (f/f0)^2 of the elastic one: 1e-6 here). */
+#define VSC_RESPONSE_QS_RATIO 1000.0
+/** The same for shape = circular, f0 its lowest radial mode: the explicit
+ *  method resolves the mesh's highest mode, whose period is ~1/40 of the
+ *  lowest one's, so that an inertial period costs ~f0/f times more steps at
+ *  low frequency; below f0/30 the quasi-static model, (f/f0)^2 <= 1.1e-3
+ *  (those points say so in their note). vsc_response_options.qs_ratio
+ *  changes either. */
+#define VSC_RESPONSE_QS_RATIO_CIRCULAR 30.0
+/** Multipliers kept per point (the largest by modulus). */
+#define VSC_RESPONSE_MULTIPLIERS 8
+/** Size of vsc_response_point.note. */
+#define VSC_RESPONSE_NOTE_MAX 256
+
+/** Outcome at one frequency. */
+typedef enum vsc_response_status {
+  VSC_RESPONSE_OK = 0,           /**< the periodic orbit of the drive's period was found and is stable */
+  VSC_RESPONSE_INSTABILITY = 1,  /**< the orbit reaches an instability (pull-in of the quasi-static model,
+                                      wrinkling, a runaway): note says which */
+  VSC_RESPONSE_NOT_PERIODIC = 2, /**< the orbit of the drive's period exists but is unstable (a multiplier
+                                      outside the unit circle: period doubling, a fold): the response is not
+                                      periodic; the strain and energy fields are NaN, the multipliers set */
+  VSC_RESPONSE_FAILED = 3,       /**< the orbit was not determined (no convergence, an integration failure):
+                                      note says why; the fields are NaN */
+  VSC_RESPONSE_NOT_RUN = 4       /**< not computed (the run was stopped by the progress callback) */
+} vsc_response_status;
+
+/** Short name of a status: "ok", "instability", "not periodic", "failed",
+ *  "not run"; never NULL. */
+VSC_API const char *vsc_response_status_name(int status);
+
+/** The periodic steady state at one frequency. Strains are areal strains
+ *  (relative to the prestretched state); over one period from t = 0, the
+ *  start of the sine, strain(t) ~ strain_mean + sum_k A_k sin(2 pi k f t +
+ *  phi_k). Energies per cycle per unit reference volume of elastomer (as
+ *  the cycle energies of vsc_cycle). */
+typedef struct vsc_response_point {
+  double frequency_Hz;        /**< the drive's frequency, Hz */
+  int status;                 /**< a vsc_response_status */
+  double strain_mean;         /**< time average of the strain over the period */
+  double strain_amplitude;    /**< (strain_max - strain_min) / 2 */
+  double strain_max;          /**< largest strain over the period (of the continuous solution) */
+  double strain_min;          /**< smallest strain over the period */
+  double h1_amplitude;        /**< A_1, the first harmonic's amplitude (strain) */
+  double h1_phase_deg;        /**< phi_1, degrees in (-180, 180] */
+  double h2_amplitude;        /**< A_2 */
+  double h2_phase_deg;        /**< phi_2, degrees in (-180, 180] */
+  double heat_per_cycle_J_per_m3;            /**< viscous dissipation over the period, J/m^3 */
+  double electrical_work_per_cycle_J_per_m3; /**< electrical work into the film over the period, J/m^3 (equals
+                                                  the heat in the steady state) */
+  double floquet_max;         /**< largest |multiplier| of the one-period map at the orbit (< 1: stable) */
+  int n_multipliers;          /**< multipliers stored below (at most VSC_RESPONSE_MULTIPLIERS, the largest by
+                                   modulus, in decreasing modulus) */
+  double multiplier_re[VSC_RESPONSE_MULTIPLIERS]; /**< their real parts */
+  double multiplier_im[VSC_RESPONSE_MULTIPLIERS]; /**< their imaginary parts */
+  int inertial;               /**< 1: computed with the inertial model, 0: the quasi-static one */
+  int periods;                /**< one-period maps integrated for this point (the cost) */
+  long steps;                 /**< integrator steps for this point */
+  double map_residual;        /**< largest |P(x) - x| of the free states at the orbit (scaled, dimensionless) */
+  char note[VSC_RESPONSE_NOTE_MAX]; /**< why the status is not ok; for an ok point what the reader should know
+                                         (a quasi-static limit above (f/f0)^2 = 1e-6, snap-throughs per
+                                         period), else "" */
+} vsc_response_point;
+
+/** Called after each frequency with the points done and the total, never
+ *  concurrently; non-zero stops (the rest are VSC_RESPONSE_NOT_RUN). */
+typedef int (*vsc_response_callback)(size_t done, size_t total, void *user);
+
+/** How a response runs. */
+typedef struct vsc_response_options {
+  int jobs;                       /**< threads for the monodromy matrix's columns (default 1, at most 256); the
+                                       points are the same bit for bit for any number */
+  vsc_response_callback progress; /**< default NULL */
+  void *user;                     /**< passed to progress */
+  double qs_ratio;                /**< with [inertia], the quasi-static model below f0 / qs_ratio (default 0:
+                                       VSC_RESPONSE_QS_RATIO, VSC_RESPONSE_QS_RATIO_CIRCULAR for shape =
+                                       circular) */
+} vsc_response_options;
+
+/** Fill o with the defaults. */
+VSC_API void vsc_response_options_default(vsc_response_options *o);
+
+/** The periodic steady state of cfg (validated; its voltage a sine, in
+ *  either form) at each of the n frequencies (Hz, > 0), in the order given
+ *  (each starts from the previous one's orbit), into out[0 .. n). A point
+ *  that cannot be computed says so in its status, and the call still
+ *  returns VSC_OK (also when the callback stopped it: the points not
+ *  computed are VSC_RESPONSE_NOT_RUN). VSC_EINVAL for an unusable
+ *  configuration (not a sine, a frequency not > 0), VSC_ENOMEM. */
+VSC_API int vsc_response_run(const vsc_config *cfg, const double *frequencies_Hz, size_t n,
+                             const vsc_response_options *opt, vsc_response_point *out, vsc_error *err);
+
+/** Undamped natural frequency of the configuration with [inertia], Hz:
+ *  the membrane linearised about the equilibrium at the sine's offset
+ *  (peak form: its mean, peak/2 unipolar, 0 bipolar; another waveform: 0 V) with the dashpots
+ *  frozen at lambda_p, voltage controlled; shape = circular: the lowest
+ *  radial mode. NaN (and VSC_OK) without [inertia]; VSC_ENOEQUIL when there
+ *  is no stable equilibrium at the offset. */
+VSC_API int vsc_response_natural_frequency(const vsc_config *cfg, double *f0_Hz, vsc_error *err);
 
 /* ------------------------------------------------------------------------
  * Parameter identification: fit config keys to measured areal strain.
@@ -1574,7 +1743,7 @@ typedef enum vsc_field_kind {
 /** sizeof a public struct given by its C name: every struct of a schema
  *  group (vsc_group_desc.type: "vsc_summary", "vsc_cycle", ...) and
  *  "vsc_config", "vsc_error", "vsc_run_options", "vsc_sweep_options",
- *  "vsc_field_desc", "vsc_group_desc", "vsc_fit_params",
+ *  "vsc_response_options", "vsc_field_desc", "vsc_group_desc", "vsc_fit_params",
  *  "vsc_fit_progress", "vsc_fit_report", "vsc_ini_value"; in bytes; 0 for any other name or
  *  NULL. */
 VSC_API size_t vsc_struct_size(const char *type);
@@ -1582,7 +1751,10 @@ VSC_API size_t vsc_struct_size(const char *type);
 /** Layout of one field of a public struct: type is its C name (as for
  *  vsc_struct_size()), field the member name ("max_strain"). The fields of
  *  the schema groups' structs are those of the schema (vsc_schema_field(),
- *  by member); the others those a binding needs.
+ *  by member); the others those a binding needs (and of
+ *  vsc_response_point, which is a group, its multipliers: n_multipliers,
+ *  and multiplier_re, multiplier_im, arrays of doubles of the reported
+ *  size).
  *  Fills *offset (bytes from the start of the struct), *kind (a
  *  vsc_field_kind) and *size (bytes); any of them may be NULL.
  *  Returns VSC_OK, or VSC_EINVAL for an unknown type or field. */

@@ -216,3 +216,55 @@ def test_finite_linear_branches_equal_the_cli(tmp_path):
     assert d.first_max_strain > a.first_max_strain
     with pytest.raises(viscodea.ViscodeaError, match="not a key of kind = finite-linear"):
         viscodea.run_config(config, set={"branch.b1.jlim": 50})
+
+
+def cli_response(path, freq_args, sets=(), expect_rc=(0,)):
+    cmd = [CLI, "response", path, "--json"] + list(freq_args)
+    for dotted, value in sets:
+        cmd += ["--set", "%s=%s" % (dotted, value)]
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    assert out.returncode in expect_rc, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_response_equals_cli():
+    """viscodea.response() against `viscodea response --json`: the
+    loudspeaker with inertia through its resonance, every field equal."""
+    path = example("loudspeaker-hydrogel.ini")
+    cli = cli_response(path, ["--frequencies", "1e-3:1e4:8", "--log"])
+    freq = [p["frequency"] for p in cli["frequencies"]]
+    py = viscodea.response(path, freq)
+    assert py.to_dict() == without_parameters(cli)
+    assert py.natural_frequency == cli["natural_frequency"] and 100 < py.natural_frequency < 1000
+    assert list(py.h1_phase_deg) == [p["h1_phase_deg"] for p in cli["frequencies"]]
+
+
+def test_response_instability_equals_cli():
+    """A neo-Hookean membrane biased past its fold: every point an
+    instability with its note, no natural frequency; as the CLI has it."""
+    path = example("loudspeaker-hydrogel.ini")
+    sets = [("equilibrium.model", "neo-hookean"), ("branch.beta.model", "neo-hookean"),
+            ("electrode.thickness", "0"), ("voltage.offset", "4000"), ("voltage.amplitude", "1500")]
+    cli = cli_response(path, ["--frequencies", "10,100"], sets, expect_rc=(3,))
+    py = viscodea.response(path, [10, 100], set=dict(sets))
+    assert py.status == ["instability"] * 2 and py.natural_frequency is None
+    assert all(n for n in py.note) and np.isnan(py.h1_amplitude).all()
+    assert py.to_dict() == without_parameters(cli)
+
+
+def test_response_finite_linear_with_inertia_equals_cli():
+    """Wang et al.'s preset (three finite-linear branches) made a sine with
+    its density: viscodea.response() against `viscodea response --json`,
+    every field equal, every point ok; a run's history with inertia has the
+    branches' xi3 columns and the stretch rate, as the CLI's."""
+    path = example("vhb4910-wang2016.ini")
+    sets = [("voltage.waveform", "sine"), ("voltage.frequency", "1"), ("inertia.density", "1000"),
+            ("geometry.electrode_radius", "0.01")]
+    cli = cli_response(path, ["--frequencies", "1e-3:1e2:6", "--log"], sets)
+    freq = [p["frequency"] for p in cli["frequencies"]]
+    py = viscodea.response(path, freq, set=dict(sets))
+    assert py.to_dict() == without_parameters(cli)
+    assert py.status == ["ok"] * 6 and 500 < py.natural_frequency < 2000
+    h = viscodea.run(path, set=dict(sets + [("voltage.cycles", "1"), ("voltage.frequency", "20")])).history()
+    assert {"xi_b1", "xi3_b1", "xi3_b3", "stretch_rate"} <= set(h)
+    assert h["xi3_b2"][0] == 1 / 16 and h["stretch_rate"][0] == 0

@@ -9,6 +9,9 @@
     viscodea.sweep(cfg, vary={"voltage.peak": [2000, 3000, 4000]}, jobs=2).frame()
     viscodea.stability(cfg).instantaneous.critical_voltage
     viscodea.fit("examples/fit/joint.ini", free=["equilibrium.mu", "branch.beta.tau"])
+    r = viscodea.response("examples/loudspeaker-hydrogel.ini", np.logspace(-3, 4, 61))
+    r.natural_frequency  # Hz (None without [inertia])
+    r.h1_amplitude, r.h1_phase_deg, r.heat_per_cycle   # numpy arrays, one value per frequency
 
 docs/python.md is the guide; docs/output.md lists every field.
 
@@ -41,16 +44,17 @@ import collections.abc
 from . import errors
 # the private names the tests use (layout checks)
 from ._core import _CHARS, _DOUBLE, _INT, _LONG, _SIZE, _SONAME, _STRING, Record, _lib  # noqa: F401
-from ._commands import (COMMANDS, FitResult, Result, StabilityResult, SweepResult, Table, fit, run, run_config,
-                        stability, sweep)
+from ._commands import (COMMANDS, FitResult, Response, ResponseResult, Result, StabilityResult, SweepResult, Table,
+                        fit, response, response_config, run, run_config, stability, sweep)
 from .config import Config
 from .errors import (ConfigError, InputFileError, InputFormatError, MissingKeyError, NoConvergenceError,
                      NoEquilibriumError, NumericalError, OutOfMemoryError, SolverError, StoppedError,
                      UnknownKeyError, UnknownSectionError, ViscodeaError)
 
 __all__ = [
-    "Config", "run", "run_config", "fit", "sweep", "stability", "read_ini", "COMMANDS",
-    "Result", "FitResult", "SweepResult", "StabilityResult", "Table", "Record",
+    "Config", "run", "run_config", "fit", "sweep", "stability", "response", "response_config", "read_ini",
+    "COMMANDS", "Result", "FitResult", "SweepResult", "StabilityResult", "ResponseResult", "Response", "Table",
+    "Record",
     "ViscodeaError", "ConfigError", "UnknownKeyError", "UnknownSectionError", "MissingKeyError",
     "InputFormatError", "InputFileError", "NumericalError", "SolverError", "NoEquilibriumError",
     "NoConvergenceError", "StoppedError", "OutOfMemoryError",

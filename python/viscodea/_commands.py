@@ -1,4 +1,4 @@
-"""The commands: run, fit, sweep, stability, each a sequence of library
+"""The commands: run, fit, sweep, stability, response, each a sequence of library
 calls (the CLI's), and their results, built from the result schema.
 
 Every command is an entry of COMMANDS (name -> function); its result's
@@ -10,6 +10,8 @@ again from the call.
 """
 
 import ctypes
+import math
+import numbers
 import os
 
 from . import _core
@@ -18,6 +20,8 @@ from .config import _INI_DATASETS, as_config, _text
 
 _FIELD_ENERGY = 4
 _FIELD_STABILITY = 32
+_FIELD_EXTRA = 64
+_ENOEQUIL = -4
 _ENOCONV = -5
 
 
@@ -677,6 +681,169 @@ def _fit_result(lib, f, cfg, datasets, points, free):
 
 
 # ---------------------------------------------------------------------------
+# response
+# ---------------------------------------------------------------------------
+
+
+class ResponseResult:
+    """The frequency response (`viscodea response`): plain Python values and
+    numpy arrays, independent of the library; its fields are those of the
+    schema's response group, as `viscodea response --json` has them
+    (docs/output.md lists them with their units and meanings):
+
+    natural_frequency  Hz, None without [inertia] (or without an
+                       equilibrium at the offset)
+    frequency, strain_mean, strain_amplitude, strain_max, strain_min,
+    h1_amplitude, h1_phase_deg, h2_amplitude, h2_phase_deg,
+    heat_per_cycle, electrical_work_per_cycle [J/m^3], floquet_max
+                       numpy float arrays, one value per frequency (NaN
+                       where the JSON has null)
+    status             list of "ok", "instability", "not periodic", ...
+    note               list of str: why a status is not ok, or what an ok
+                       point's reader should know ("" when nothing)
+    multipliers        list of numpy complex arrays: the largest Floquet
+                       multipliers of each point, by decreasing modulus
+    inertial, periods, steps, map_residual
+                       numpy arrays of the diagnostics (the CSV's columns)
+    points()           the "frequencies" objects of the JSON, as Records
+    table()            the points as a Table (columns(), frame())
+    to_dict()          the keys of `viscodea response --json` but "parameters"
+    """
+
+    def __init__(self, lib, ptrs, f0_Hz):
+        np = _np()
+        sc = _core.schema()
+        grp = sc.group("response")
+        self.natural_frequency = _core.finite(f0_Hz)
+        self.version = lib.version
+        self._fields = [f for f in grp.fields if not f.flags & _core._FIELD_PRESENCE]
+        self._records = [sc.record("response", p) for p in ptrs]
+        off_n, _, _ = lib.field("vsc_response_point", "n_multipliers", _INT)
+        off_re, _, size = lib.field("vsc_response_point", "multiplier_re", _DOUBLE)
+        off_im, _, _ = lib.field("vsc_response_point", "multiplier_im", _DOUBLE)
+        cap = size // ctypes.sizeof(ctypes.c_double)
+        self.multipliers = []
+        for p in ptrs:
+            n = min(max(ctypes.c_int.from_address(p + off_n).value, 0), cap)
+            re = (ctypes.c_double * n).from_address(p + off_re)
+            im = (ctypes.c_double * n).from_address(p + off_im)
+            self.multipliers.append(np.array(re[:]) + 1j * np.array(im[:]))
+        for f in self._fields:
+            values = [r[f.name] for r in self._records]
+            if f.type == _core._TYPE_REAL:
+                values = np.array([math.nan if v is None else v for v in values], dtype=np.float64)
+            elif f.type == _core._TYPE_BOOL:
+                values = np.array(values, dtype=bool)
+            elif f.type == _core._TYPE_COUNT:
+                values = np.array(values, dtype=np.int64)
+            setattr(self, f.name, values)
+
+    def points(self):
+        """One Record per frequency, as the objects of "frequencies" in
+        `viscodea response --json`: the fields but the diagnostics, and
+        when the status is not ok its note, when not periodic the
+        multipliers as [re, im] pairs."""
+        out = []
+        for r, m in zip(self._records, self.multipliers):
+            d = Record((f.name, r[f.name]) for f in self._fields if not f.flags & _FIELD_EXTRA)
+            if r["status"] == "not periodic":
+                d["multipliers"] = [[z.real, z.imag] for z in m.tolist()]
+            if r["status"] != "ok":
+                d["note"] = r["note"]
+            out.append(d)
+        return out
+
+    def table(self):
+        """Every field of every point (the diagnostics too, as the CSV) as a Table."""
+        return Table(self._records, [f.name for f in self._fields])
+
+    def frame(self):
+        """The points as a pandas DataFrame (needs pandas)."""
+        return self.table().frame()
+
+    to_pandas = frame
+
+    def to_dict(self):
+        """The keys of `viscodea response --json` but "parameters": equal to its values."""
+        return {"natural_frequency": self.natural_frequency, "frequencies": to_plain(self.points()),
+                "version": self.version}
+
+    def __len__(self):
+        return len(self._records)
+
+    def __repr__(self):
+        return "<viscodea.ResponseResult: %d frequencies, natural_frequency=%r, %d ok>" % (
+            len(self), self.natural_frequency, sum(s == "ok" for s in self.status))
+
+
+#: the old name of ResponseResult
+Response = ResponseResult
+
+
+def response(config, frequencies, set=None, jobs=1, qs_ratio=None):
+    """The frequency response of a configuration (a Config, the path of an
+    INI file, or a dict of sections), as `viscodea response CONFIG
+    --frequencies ...` computes it (vsc_response_run): at each frequency
+    of its sine (voltage.waveform = sine, either form) the periodic steady
+    state, found by shooting, each frequency from the previous one's orbit
+    (docs/dynamics.md). The library runs with the GIL released.
+
+    frequencies  Hz, > 0: a sequence or numpy array (e.g. np.logspace(-3, 4, 61))
+    set          {"section.key": value} overrides, as for run()
+    jobs         threads for the monodromy matrices (the results do not depend on it)
+    qs_ratio     with [inertia], the quasi-static model below f0 / qs_ratio
+                 (None: the library's default, 1000; 30 for shape = circular)
+
+    Returns a ResponseResult. A frequency whose orbit reaches an
+    instability or is not periodic says so in its status; a ViscodeaError
+    is raised only for a configuration or arguments the library refuses.
+    """
+    np = _np()
+    try:
+        freq = np.array(frequencies, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        raise error("frequencies: expected numbers (Hz), got %r" % (frequencies,)) from None
+    if freq.size == 0:
+        raise error("frequencies: expected at least one frequency (Hz)")
+    if isinstance(jobs, bool) or not isinstance(jobs, numbers.Integral):
+        raise error("jobs: expected a whole number, got %r" % (jobs,))
+    if qs_ratio is not None and (isinstance(qs_ratio, bool) or not isinstance(qs_ratio, numbers.Real)
+                                 or not qs_ratio > 0):
+        raise error("qs_ratio: expected a ratio > 0, got %r" % (qs_ratio,))
+    cfg = as_config(config, set)
+    c, ini = cfg.validated()
+    lib = _core._lib()
+    L = lib.L
+    opt = Struct(lib, "vsc_response_options")
+    L.vsc_response_options_default(opt.ptr)
+    opt["jobs"] = int(jobs)
+    if qs_ratio is not None:
+        opt["qs_ratio"] = float(qs_ratio)
+    point_size = lib.size("vsc_response_point")
+    points = ctypes.create_string_buffer(point_size * freq.size)
+    err = Error(lib)
+    f0 = ctypes.c_double(math.nan)
+    # as `viscodea response`: no equilibrium at the offset, no natural frequency
+    rc = L.vsc_response_natural_frequency(c.ptr, ctypes.byref(f0), err.ptr)
+    if rc == _ENOEQUIL:
+        f0.value, rc = math.nan, _OK
+    if rc == _OK:
+        fp = freq.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        rc = L.vsc_response_run(c.ptr, fp, freq.size, opt.ptr, ctypes.addressof(points), err.ptr)
+    if rc != _OK:
+        raise cfg.fail(err, rc, ini)
+    base = ctypes.addressof(points)
+    return ResponseResult(lib, [base + i * point_size for i in range(freq.size)], f0.value)
+
+
+def response_config(config, frequencies, set=None, jobs=1, qs_ratio=None):
+    """response() of a configuration given as a nested dict of sections."""
+    from .config import Config
+
+    return response(Config.from_dict(config), frequencies, set=set, jobs=jobs, qs_ratio=qs_ratio)
+
+
+# ---------------------------------------------------------------------------
 # The command table
 # ---------------------------------------------------------------------------
 
@@ -688,4 +855,5 @@ COMMANDS = {
     "stability": stability,
     "sweep": sweep,
     "fit": fit,
+    "response": response,
 }

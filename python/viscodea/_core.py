@@ -170,6 +170,10 @@ _PROTOTYPES = {
     "vsc_fit_get_combination": (i_, [vp, i_, vp]),
     "vsc_fit_get_dataset": (i_, [vp, i_, vp]),
     # schema
+    "vsc_response_options_default": (None, [vp]),
+    "vsc_response_run": (i_, [vp, P(d_), sz, vp, vp, vp]),
+    "vsc_response_natural_frequency": (i_, [vp, P(d_), vp]),
+
     "vsc_schema_group": (vp, [i_]),
     "vsc_schema_n_fields": (i_, [i_]),
     "vsc_schema_field": (vp, [i_, i_]),

@@ -15,7 +15,7 @@ The convention (docs/cli.md, "Commands in the documentation"):
     block is not run;
   - the files a reader is assumed to have are provided: measured.csv and
     my-history.csv (a time history: examples/fit/grease.csv) and trace.csv
-    (a voltage trace).
+    (a voltage trace), and the folder docs/img/ (of the docs' figures).
 """
 
 import os
@@ -93,6 +93,7 @@ def scratch(tmp_path_factory):
     rows = ["time,voltage"] + [f"{t},{40.0 * (t % 40 if t % 40 <= 20 else 40 - t % 40) * 5:.1f}"
                                for t in range(0, 121)]
     (d / "trace.csv").write_text("\n".join(rows) + "\n")
+    (d / "docs" / "img").mkdir(parents=True)  # the folder of the figures the docs regenerate
     return d
 
 
