@@ -233,23 +233,21 @@ int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[V
   return j;
 }
 
-/* The radial profile at the radii in cs->r (an equilibrium) and dashpot
- * stretches xi. */
-static int profile_rows(vsc_circ_sys *cs, const double *xi, double voltage_V, double *rows) {
-  vsc_circ *m = cs->m;
+int vsc_circ_profile_rows(const vsc_circ *m, const double *r, const double *xi, size_t stride, double voltage_V,
+                          double *rows) {
   const size_t cols = 6 + (size_t)m->nv; /* a column per viscous state (vsc_circ_xi_columns) */
   for (int e = 0; e < m->ne; e++) {
     double *row = rows + (size_t)e * cols;
     double l1;
     double l2;
     double s[2];
-    vsc_circ_stretches(m, cs->r, e, &l1, &l2);
-    const double *xe = xi + (size_t)e * m->nv;
+    vsc_circ_stretches(m, r, e, &l1, &l2);
+    const double *xe = xi + (size_t)e * stride;
     if (vsc_circ_element(m, e, l1, l2, xe, voltage_V, s, NULL) != 0) {
       return -1;
     }
     row[0] = m->rm[e];
-    row[1] = 0.5 * (cs->r[e] + cs->r[e + 1]);
+    row[1] = 0.5 * (r[e] + r[e + 1]);
     row[2] = l1;
     row[3] = l2;
     const int nx = vsc_circ_xi_columns(m, xe, 0, row + 4);
@@ -336,7 +334,7 @@ static int c_profile(void *ctx, double voltage_V, const double *y, double *rows)
       return -1;
     }
   }
-  return profile_rows(cs, y + (cs->reduced ? cs->ni : 0), voltage_V, rows);
+  return vsc_circ_profile_rows(cs->m, cs->r, y + (cs->reduced ? cs->ni : 0), (size_t)cs->m->nv, voltage_V, rows);
 }
 
 /* Where the membrane slackens: the smallest principal stress of the last

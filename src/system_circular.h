@@ -61,12 +61,19 @@ int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[V
 int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys,
                             vsc_error *err);
 
-/* Equilibrium nodal radii (ne + 1 values into r) at state y and voltage V.
- * Returns 0, or -1 when no stable equilibrium was found. */
 /* The extremes (ops->extremes) of the circular membrane at the full nodal
  * radii r with the viscous states xi, stride doubles per element: the
  * quasi-static systems' and the inertial one's. */
 void vsc_circ_extremes(const vsc_circ *m, const double *r, const double *xi, size_t stride, vsc_extremes *x);
+
+/* The radial profile's rows (6 + nv columns per element: reference and
+ * deformed mid-radius, m; the two stretches; the viscous columns of
+ * vsc_circ_xi_columns; the radial and hoop stresses, Pa) at the full nodal
+ * radii r, with the viscous states xi, stride doubles per element, at the
+ * voltage V: the quasi-static systems' and the inertial one's. Returns 0, or
+ * -1 when an element's stress cannot be evaluated. */
+int vsc_circ_profile_rows(const vsc_circ *m, const double *r, const double *xi, size_t stride, double voltage_V,
+                          double *rows);
 
 int vsc_circ_sys_solve(vsc_circ_sys *cs, const double *y, double voltage_V, double *r, vsc_circ_eq *eq);
 

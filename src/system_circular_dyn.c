@@ -316,29 +316,8 @@ static int d_history_row(void *ctx, double voltage_V, const double *y, double *r
 
 static int d_profile(void *ctx, double voltage_V, const double *y, double *rows) {
   vsc_circ_dyn_sys *cd = ctx;
-  vsc_circ *m = cd->m;
-  const int cols = 6 + m->nv; /* a column per viscous state (vsc_circ_xi_columns) */
-  const double *xi = dashpots(cd, y);
   radii(cd, y, cd->r);
-  for (int e = 0; e < m->ne; e++) {
-    double *row = rows + (size_t)e * cols;
-    double l1;
-    double l2;
-    double s[2];
-    vsc_circ_stretches(m, cd->r, e, &l1, &l2);
-    const double *xe = xi + (size_t)e * cd->stride;
-    if (vsc_circ_element(m, e, l1, l2, xe, voltage_V, s, NULL) != 0) {
-      return -1;
-    }
-    row[0] = m->rm[e];
-    row[1] = 0.5 * (cd->r[e] + cd->r[e + 1]);
-    row[2] = l1;
-    row[3] = l2;
-    const int nx = vsc_circ_xi_columns(m, xe, 0, row + 4);
-    row[4 + nx] = s[0];
-    row[5 + nx] = s[1];
-  }
-  return 0;
+  return vsc_circ_profile_rows(cd->m, cd->r, dashpots(cd, y), (size_t)cd->stride, voltage_V, rows);
 }
 
 /* Stored energy: free energy at the state's radii and the kinetic energy,
