@@ -962,8 +962,9 @@ static int check_rows(const char *table_section, const char *prefix, const void 
     if (strcmp(k->section, table_section) != 0) {
       continue;
     }
+    /* the key's name is formatted for an error only (a valid
+     * configuration is checked at every run) */
     char dotted[96];
-    snprintf(dotted, sizeof dotted, "%s.%s", prefix, k->key);
     if (k->type == K_ENUM) {
       int v = 0;
       memcpy(&v, (const char *)base + k->offset, sizeof v);
@@ -972,12 +973,14 @@ static int check_rows(const char *table_section, const char *prefix, const void 
         e++;
       }
       if (e->name == NULL) {
+        snprintf(dotted, sizeof dotted, "%s.%s", prefix, k->key);
         return vsc_error_set(err, VSC_EINVAL, dotted, "%s: unknown value %d", dotted, v);
       }
       continue;
     }
     double v = 0.0;
     if (is_number(k) && read_number(k, base, &v) && !in_range(k, v)) {
+      snprintf(dotted, sizeof dotted, "%s.%s", prefix, k->key);
       return range_error(k, dotted, v, err);
     }
   }
@@ -1043,6 +1046,9 @@ static double spring_value(const vsc_spring *s, const spring_key *k) {
 
 /* A required spring key (its range is the table's). */
 static int need_spring(double v, const char *section, const char *key, vsc_error *err) {
+  if (!isnan(v)) {
+    return VSC_OK;
+  }
   char dotted[112];
   snprintf(dotted, sizeof dotted, "%s.%s", section, key);
   return need(v, dotted, err);
@@ -1112,10 +1118,13 @@ static double i1m3_equibiaxial(double a) {
 /* A required spring key above the value of what it limits at rest. */
 static int above_at_rest(double v, const char *section, const char *name, double bound, const char *what,
                          double stretch_at_rest, vsc_error *err) {
+  if (v > bound) { /* (NaN, a missing key, is not) */
+    return VSC_OK;
+  }
   char key[112];
   snprintf(key, sizeof key, "%s.%s", section, name);
   const int rc = need(v, key, err);
-  if (rc != VSC_OK || v > bound) {
+  if (rc != VSC_OK) {
     return rc;
   }
   return vsc_error_set(err, VSC_EINVAL, key, "%s = %g: must be > %.6g, the %s this spring already has at rest (stretch %.6g)",

@@ -152,7 +152,8 @@ static int rk_start(vsc_integ *in, double t0, double t1, const double *y0, doubl
   in->t = t0;
   in->t_prev = t0;
   memcpy(r->yp, r->y, (size_t)r->dim * sizeof *r->y);
-  gsl_odeiv2_step_reset(r->main_step);
+  /* no gsl_odeiv2_step_reset: rk8pd keeps nothing from one apply to the
+   * next (every stage is computed afresh from y and dydt_in) */
   r->h_acc = 0.0;
   r->e_acc = 0.0;
   r->f_rc = 0;

@@ -123,7 +123,7 @@ static int solve(vsc_homog_sys *hs, const double *y, double voltage_V,
  * exit assumes a start close to the root; a second solve from its answer
  * takes its full step). The dashpot form's solve starts from the last root
  * and needs no second one. */
-static int project(vsc_homog_sys *hs, const double *y, double voltage_V, vsc_eq *eq) {
+static int project_solve(vsc_homog_sys *hs, const double *y, double voltage_V, vsc_eq *eq) {
   double z[VSC_MAX_STATES];
   if (hs->ix) {
     memcpy(z, y, (size_t)(hs->iu + hs->rc) * sizeof *z);
@@ -145,6 +145,33 @@ static int project(vsc_homog_sys *hs, const double *y, double voltage_V, vsc_eq 
   }
   z[0] = eq->lam;
   return solve(hs, z, voltage_V, eq);
+}
+
+/* project_solve, or (index-reduced) the last one's answer when the state
+ * it reads (lambda, xi, u) and the voltage are bitwise those of the last
+ * one: the same answer and the same Newton count as solving again. */
+static int project(vsc_homog_sys *hs, const double *y, double voltage_V, vsc_eq *eq) {
+  const size_t nk = (size_t)(hs->iu + hs->rc);
+  if (!hs->ix) {
+    return project_solve(hs, y, voltage_V, eq);
+  }
+  if (hs->proj_valid && memcmp(&voltage_V, &hs->proj_v, sizeof voltage_V) == 0 &&
+      memcmp(y, hs->proj_y, nk * sizeof *y) == 0) {
+    *eq = hs->proj_eq;
+    hs->newton += hs->proj_iters;
+    return 0;
+  }
+  const long n0 = hs->newton;
+  hs->proj_valid = 0;
+  if (project_solve(hs, y, voltage_V, eq) != 0) {
+    return -1;
+  }
+  hs->proj_valid = 1;
+  hs->proj_v = voltage_V;
+  memcpy(hs->proj_y, y, nk * sizeof *y);
+  hs->proj_eq = *eq;
+  hs->proj_iters = hs->newton - n0;
+  return 0;
 }
 
 static int h_initial(void *ctx, double *y) {
@@ -700,6 +727,7 @@ static void build(vsc_homog_sys *hs, const vsc_config *cfg, int energy, int ix, 
   hs->newton = 0;
   hs->ix = ix;
   hs->newton_mode = 0;
+  hs->proj_valid = 0;
   hs->inv_lp = 1.0 / hs->m.lp;
   for (int b = 0; b < hs->m.nb; b++) {
     hs->inv_eta[b] = hs->m.fl[b] ? 0.0 : 1.0 / hs->m.eta_Pa_s[b]; /* finite-linear: no dashpot */

@@ -28,6 +28,7 @@
 #ifndef VSC_SYSTEM_HOMOG_H
 #define VSC_SYSTEM_HOMOG_H
 
+#include "equilibrium.h" /* vsc_eq */
 #include "homog.h"
 #include "system.h"
 
@@ -49,6 +50,14 @@ typedef struct vsc_homog_sys {
   double inv_lp;   /* 1 / lambda_p */
   double inv_eta[VSC_MAX_BRANCHES]; /* 1 / eta_b, 1/(Pa s) (maxwell branches) */
   double mscale;   /* scale of the stability margin (equilibrium.c): 1, lambda_p^-8 under charge control */
+  /* index-reduced: the last projection (system_homog.c, project), whose
+   * result a second one of the same state at the same voltage takes (a
+   * piece's end observed, then projected as the next piece's start) */
+  int proj_valid;
+  double proj_v;                  /* its voltage, V */
+  double proj_y[VSC_MAX_STATES];  /* its state (lambda, xi, u) */
+  vsc_eq proj_eq;                 /* its answer */
+  long proj_iters;                /* the Newton iterations it took */
   char names[2 * VSC_MAX_BRANCHES + 4][VSC_NAME_MAX + 8]; /* history: xi_NAME (and xi3_NAME, finite-linear) */
   const char *name_ptr[2 * VSC_MAX_BRANCHES + 4];
 } vsc_homog_sys;
