@@ -102,6 +102,30 @@ static int check_samples(const vsc_run_options *o, double t_end_s, vsc_error *er
  * maxwell branch's (docs/model.md, "Finite-linear branches") */
 #define FL_MAXWELL_TAU_RATIO 6.0
 
+/* The mean waveform piece, s (0 without pieces). */
+static double mean_piece_s(const vsc_waveform *wf) {
+  const int n = vsc_waveform_n_pieces(wf);
+  return n < 1 ? 0.0 : (vsc_waveform_piece(wf, n - 1).t1_s - vsc_waveform_piece(wf, 0).t0_s) / n;
+}
+
+/* A branch's relaxation time as a maxwell branch's, s: a finite-linear
+ * branch of time tau relaxes as a maxwell branch of time 6 tau. */
+static double branch_relaxation_s(const vsc_branch *b) {
+  return vsc_branch_tau_s(b) * (b->kind == VSC_BRANCH_FINITE_LINEAR ? FL_MAXWELL_TAU_RATIO : 1.0);
+}
+
+/* The charging time R C0 lambda_p^4 of a series resistance, s (0 without
+ * one), C0 the capacitance in the reference state. */
+static double charging_time_s(const vsc_config *cfg) {
+  if (!(cfg->circuit.resistance_ohm > 0.0)) {
+    return 0.0;
+  }
+  const double lp = cfg->prestretch;
+  const double r_ref = cfg->geometry.electrode_radius_m / lp;
+  const double c0_F = vsc_config_permittivity_F_per_m(cfg) * 3.14159265358979323846 * r_ref * r_ref / cfg->thickness_m;
+  return cfg->circuit.resistance_ohm * c0_F * lp * lp * lp * lp;
+}
+
 vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *wf) {
   switch (cfg->solver.method) {
   case VSC_METHOD_EXPLICIT:
@@ -121,30 +145,53 @@ vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *w
      * branch; docs/numerics.md) */
     return VSC_INTEG_RK8PD;
   }
-  const double piece = (vsc_waveform_piece(wf, n - 1).t1_s - vsc_waveform_piece(wf, 0).t0_s) / n;
+  const double piece = mean_piece_s(wf);
   const double frac =
       cfg->geometry.shape == VSC_SHAPE_CIRCULAR ? STIFF_TAU_FRACTION_CIRCULAR : STIFF_TAU_FRACTION;
   for (int b = 0; b < cfg->n_branches; b++) {
-    /* a finite-linear branch of time tau relaxes as a maxwell branch of
-     * time 6 tau (docs/model.md); measured: one such branch on the seed's
-     * triangle, the explicit method 1.33x faster (instructions) at
-     * 6 tau = 0.004 of the mean piece, BDF 1.4x at 0.0019 */
-    const double tau = vsc_branch_tau_s(&cfg->branch[b]) *
-                       (cfg->branch[b].kind == VSC_BRANCH_FINITE_LINEAR ? FL_MAXWELL_TAU_RATIO : 1.0);
-    if (tau < frac * piece) {
+    /* a finite-linear branch as a maxwell branch of 6 tau (docs/model.md);
+     * measured: one such branch on the seed's triangle, the explicit
+     * method 1.33x faster (instructions) at 6 tau = 0.004 of the mean
+     * piece, BDF 1.4x at 0.0019 */
+    if (branch_relaxation_s(&cfg->branch[b]) < frac * piece) {
       return VSC_INTEG_BDF;
     }
   }
-  if (cfg->circuit.resistance_ohm > 0.0) {
-    /* the charging time R C0 lambda_p^4, C0 the capacitance in the reference state */
-    const double lp = cfg->prestretch;
-    const double r_ref = cfg->geometry.electrode_radius_m / lp;
-    const double c0_F = vsc_config_permittivity_F_per_m(cfg) * 3.14159265358979323846 * r_ref * r_ref / cfg->thickness_m;
-    if (cfg->circuit.resistance_ohm * c0_F * lp * lp * lp * lp < STIFF_RC_FRACTION * piece) {
-      return VSC_INTEG_BDF;
-    }
+  if (cfg->circuit.resistance_ohm > 0.0 && charging_time_s(cfg) < STIFF_RC_FRACTION * piece) {
+    return VSC_INTEG_BDF;
   }
   return VSC_INTEG_RK8PD;
+}
+
+/* The homogeneous model's explicit calibration (system.h, vsc_explicit_tol;
+ * docs/numerics.md, "The explicit method's calibration") is widened by
+ *   s = min(SMOOTH_WIDEN_MAX, max(1, tau_min / piece)),
+ * tau_min the fastest relaxation (every branch as a maxwell one, and the
+ * charging time) and piece the mean waveform piece: F_max times s
+ * (rtol_exact unchanged: F = min(s F_max, rtol / rtol_exact) is 5000 at
+ * the default rtol 1e-9 and what it was at rtol <= 2e-10). Where every
+ * relaxation is slow against the pieces, the
+ * solution is smooth on the scale of the steps and rk8pd's estimate
+ * exceeds the strains' error by more: measured over tau 0.08 .. 3 s x
+ * ramp 40 .. 8000 V/s (both seed electrodes; tau over piece from 1e-3
+ * to 6), the worst strain error at the defaults with F_max = 1000 falls
+ * from 7e-8 (tau / piece < 0.02) to 3e-9 (1 .. 3) and 7e-10 (>= 3), and
+ * grows in proportion to F. So s is 1 wherever the error is largest (the
+ * worst case of the accuracy sweep is unchanged) and the seed (tau / piece
+ * = 25) runs at 5 F_max. */
+#define SMOOTH_WIDEN_MAX 5.0
+
+static void widen_explicit_tol(vsc_system *sys, const vsc_config *cfg, const vsc_waveform *wf) {
+  double tau = INFINITY;
+  for (int b = 0; b < cfg->n_branches; b++) {
+    tau = fmin(tau, branch_relaxation_s(&cfg->branch[b]));
+  }
+  if (cfg->circuit.resistance_ohm > 0.0) {
+    tau = fmin(tau, charging_time_s(cfg));
+  }
+  const double piece = mean_piece_s(wf);
+  const double s = piece > 0.0 ? fmin(SMOOTH_WIDEN_MAX, fmax(1.0, tau / piece)) : 1.0;
+  sys->explicit_tol.factor *= s;
 }
 
 static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wf,
@@ -169,6 +216,7 @@ int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf,
   } else if (m->kind == VSC_INTEG_RK8PD) {
     /* the explicit method integrates the index-reduced formulation */
     vsc_homog_system_reduced(&m->hs, cfg, energy, &m->sys);
+    widen_explicit_tol(&m->sys, cfg, wf);
   } else {
     vsc_homog_system(&m->hs, cfg, energy, &m->sys);
   }
