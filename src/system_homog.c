@@ -653,6 +653,11 @@ static int r_project(void *ctx, double voltage_V, double *y) {
     return -1;
   }
   y[0] = eq.lam;
+  /* the projected state is its own projection (on (1') to rounding): the
+   * piece start's observation takes it from here, not from one more
+   * Newton step that moves lambda by a unit of rounding */
+  hs->proj_y[0] = eq.lam;
+  hs->proj_iters = 0;
   hs->newton_mode = !(eq.margin > 2.0 * hs->margin_switch);
   return 0;
 }
