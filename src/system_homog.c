@@ -322,8 +322,8 @@ static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt,
 
 /* lambda' = num / R_lambda, num = -(sum_b R_xi_b xi_b' + R_X X'): the
  * numerator, and u' behind a resistance. */
-static double rate_numerator(const vsc_homog_sys *hs, double voltage_V, double dvdt, double lam, const double *y,
-                             const double *rate, const double *r_x, double *udot) {
+static inline double rate_numerator(const vsc_homog_sys *hs, double voltage_V, double dvdt, double lam,
+                                    const double *y, const double *rate, const double *r_x, double *udot) {
   const double c = hs->m.c_F_per_m3;
   const double l2 = lam * lam;
   const double l4 = l2 * l2;
@@ -586,7 +586,7 @@ static int r_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
   (void)t_s;
   vsc_homog_sys *hs = ctx;
   const vsc_homog *m = &hs->m;
-  double rate[VSC_HOMOG_MAX_VISCOUS];
+  double *rate = ydot + 1; /* the dashpots' rates, in place */
   double r_x[VSC_HOMOG_MAX_VISCOUS];
   double udot = 0.0;
   double lam = y[0];
@@ -636,9 +636,6 @@ static int r_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
     lam_rate = (hs->newton_mode || eq.beyond || !(eq.dR_dlam > 0.0)) ? 0.0 : num / eq.dR_dlam;
   }
   ydot[0] = lam_rate;
-  for (int k = 0; k < m->nv; k++) {
-    ydot[1 + k] = rate[k];
-  }
   if (hs->rc) {
     ydot[hs->iu] = udot;
   }
