@@ -53,6 +53,7 @@ set(VISCODEA_SOURCES
   src/driver.c
   src/tracker.c
   src/steady.c
+  src/fixed_point.c
   src/response.c
   src/variational.c
   src/quasistatic.c

@@ -44,6 +44,7 @@
 #include <string.h>
 
 #include "driver.h"
+#include "fixed_point.h"
 #include "internal.h"
 #include "model.h"
 #include "result.h"
@@ -466,215 +467,121 @@ static int monodromy(problem *p, const double *x, const double *px, double ts, i
 
 /* ---- Newton ----------------------------------------------------------------- */
 
+/* The shooting iteration (fixed_point.h) on F(x) = P(x) - x with the
+ * map at the tolerance scale ts, its Jacobian M - I from the monodromy M
+ * (by differences on the workers, or the variational equations). */
 typedef struct newton {
-  gsl_matrix *jac; /* F' = M - I */
-  gsl_matrix *lu;
-  gsl_permutation *perm;
-  double *work;    /* 6 n */
-  double *m;       /* n x n */
-  int jac_ok;
-  int iterations;
+  vsc_fp_work fp;
+  double *m;   /* n x n: the last monodromy */
+  double *cf;  /* n: F at the accuracy check's tolerance */
+  double *cdx; /* n: the check's Newton step */
+  problem *p;
+  double ts;
 } newton;
 
 static void newton_free(newton *nw) {
-  gsl_matrix_free(nw->jac);
-  gsl_matrix_free(nw->lu);
-  gsl_permutation_free(nw->perm);
-  free(nw->work);
+  vsc_fp_work_free(&nw->fp);
   free(nw->m);
+  free(nw->cf);
 }
 
-static int newton_alloc(newton *nw, int n) {
+static int newton_alloc(newton *nw, problem *p) {
   memset(nw, 0, sizeof *nw);
+  const int n = p->n;
   const size_t sn = (size_t)(n > 0 ? n : 1);
-  nw->jac = gsl_matrix_alloc(sn, sn);
-  nw->lu = gsl_matrix_alloc(sn, sn);
-  nw->perm = gsl_permutation_alloc(sn);
-  nw->work = malloc(6 * sn * sizeof *nw->work);
+  nw->p = p;
   nw->m = malloc(sn * sn * sizeof *nw->m);
-  if (!nw->jac || !nw->lu || !nw->perm || !nw->work || !nw->m) {
+  nw->cf = malloc(2 * sn * sizeof *nw->cf);
+  if (vsc_fp_work_alloc(&nw->fp, n) != 0) {
+    free(nw->m);
+    free(nw->cf);
+    return -1;
+  }
+  if (nw->m == NULL || nw->cf == NULL) {
     newton_free(nw);
     return -1;
   }
+  nw->cdx = nw->cf + sn;
   return 0;
 }
 
 /* jac = M - I from m */
-static void set_jac(newton *nw, int n) {
+static void set_jac(gsl_matrix *jac, const double *m, int n) {
   for (int i = 0; i < n; i++) {
     for (int j = 0; j < n; j++) {
-      gsl_matrix_set(nw->jac, (size_t)i, (size_t)j, nw->m[i * n + j] - (i == j ? 1.0 : 0.0));
-    }
-  }
-  nw->jac_ok = 1;
-}
-
-/* dx = -jac^-1 f; -1 when singular */
-static int step(newton *nw, const double *f, double *dx, int n) {
-  int sign = 0;
-  gsl_vector_const_view fv = gsl_vector_const_view_array(f, (size_t)n);
-  gsl_vector_view dv = gsl_vector_view_array(dx, (size_t)n);
-  if (gsl_matrix_memcpy(nw->lu, nw->jac) != 0 || gsl_linalg_LU_decomp(nw->lu, nw->perm, &sign) != 0 ||
-      gsl_linalg_LU_solve(nw->lu, nw->perm, &fv.vector, &dv.vector) != 0) {
-    return -1;
-  }
-  for (int i = 0; i < n; i++) {
-    dx[i] = -dx[i];
-    if (!isfinite(dx[i])) {
-      return -1;
-    }
-  }
-  return 0;
-}
-
-/* Broyden: J += ((df - J dx) dx^T) / (dx^T dx) */
-static void broyden(gsl_matrix *jac, const double *dx, const double *df, int n) {
-  double dd = 0.0;
-  for (int j = 0; j < n; j++) {
-    dd += dx[j] * dx[j];
-  }
-  if (!(dd > 0.0)) {
-    return;
-  }
-  for (int i = 0; i < n; i++) {
-    double jd = 0.0;
-    for (int j = 0; j < n; j++) {
-      jd += gsl_matrix_get(jac, (size_t)i, (size_t)j) * dx[j];
-    }
-    const double r = (df[i] - jd) / dd;
-    for (int j = 0; j < n; j++) {
-      gsl_matrix_set(jac, (size_t)i, (size_t)j, gsl_matrix_get(jac, (size_t)i, (size_t)j) + r * dx[j]);
+      gsl_matrix_set(jac, (size_t)i, (size_t)j, m[i * n + j] - (i == j ? 1.0 : 0.0));
     }
   }
 }
 
-/* The forward-difference Jacobian at x (f = F(x)). */
-static int refresh(problem *p, newton *nw, const double *x, const double *f, double ts) {
+static int fp_eval(void *ctx, const double *x, double *f) {
+  newton *nw = ctx;
+  return eval_f(nw->p, x, f, nw->ts);
+}
+
+/* The Jacobian at x (f = F(x)): the monodromy by forward differences or
+ * the variational equations. */
+static int fp_jacobian(void *ctx, const double *x, const double *f, gsl_matrix *jac) {
+  newton *nw = ctx;
+  problem *p = nw->p;
   const int n = p->n;
-  double *px = nw->work + 5 * n;
+  double *px = nw->cdx; /* free until the check */
   for (int i = 0; i < n; i++) {
     px[i] = f[i] + x[i];
   }
-  if ((p->use_var ? map_variational(p, x, px, ts, nw->m) : monodromy(p, x, px, ts, 0, nw->m)) != 0) {
+  if ((p->use_var ? map_variational(p, x, px, nw->ts, nw->m) : monodromy(p, x, px, nw->ts, 0, nw->m)) != 0) {
     return -1;
   }
-  set_jac(nw, n);
+  set_jac(jac, nw->m, n);
   return 0;
 }
 
+static double fp_size(void *ctx, const double *dx, const double *x) { return wnorm(((newton *)ctx)->p, dx, x); }
+
+static void fp_clear(void *ctx) {
+  problem *p = ((newton *)ctx)->p;
+  p->failed = 0;
+  p->unstable = 0;
+}
+
+static const vsc_fp_params shooting = {.max_iters = MAX_ITERS,
+                                       .xtol = XTOL,
+                                       .stall_xtol = STALL_XTOL,
+                                       .ftol = 0.0,
+                                       .halvings = HALVINGS,
+                                       .trust_step = TRUST_STEP,
+                                       .refresh_blocked = 1,
+                                       .rearm = 1};
+
 /* Newton-Broyden from x at tolerance scale ts: 1 converged (x the fixed
  * point, f = F there), 0 stalled or failed (p->unstable / p->failed). */
-static int newton_solve(problem *p, newton *nw, double *x, double *f, double ts) {
+static int newton_solve(newton *nw, double *x, double *f, double ts) {
+  problem *p = nw->p;
   const int n = p->n;
-  double *dx = nw->work;
-  double *xn = nw->work + n;
-  double *fn = nw->work + 2 * n;
-  double *df = nw->work + 3 * n;
+  nw->ts = ts;
   if (eval_f(p, x, f, ts) != 0) {
     return 0;
   }
-  int refreshed = 0;
-  if (!nw->jac_ok && p->jac_guess != NULL) {
+  if (!nw->fp.jac_ok && p->jac_guess != NULL) {
     /* the previous frequency's monodromy: refreshed when it stalls */
     memcpy(nw->m, p->jac_guess, (size_t)n * (size_t)n * sizeof *nw->m);
-    set_jac(nw, n);
+    set_jac(nw->fp.jac, nw->m, n);
+    nw->fp.jac_ok = 1;
     p->jac_guess = NULL;
   }
-  if (!nw->jac_ok) {
-    if (refresh(p, nw, x, f, ts) != 0) {
-      return 0;
-    }
-    refreshed = 1;
-  }
-  double prev = INFINITY;
-  for (int iter = 0; iter < MAX_ITERS; iter++) {
-    if (step(nw, f, dx, n) != 0) {
-      if (refreshed || refresh(p, nw, x, f, ts) != 0) {
-        return 0;
-      }
-      refreshed = 1;
-      continue;
-    }
-    const double s = wnorm(p, dx, x);
-    if (s <= XTOL) {
-      for (int i = 0; i < n; i++) {
-        x[i] += dx[i];
-      }
-      return 1;
-    }
-    if (!refreshed && s > TRUST_STEP) {
-      if (refresh(p, nw, x, f, ts) != 0) {
-        return 0;
-      }
-      refreshed = 1;
-      prev = INFINITY;
-      continue;
-    }
-    if (iter >= 2 && s > 0.5 * prev) {
-      if (s <= STALL_XTOL) {
-        return 1;
-      }
-      if (!refreshed) {
-        if (refresh(p, nw, x, f, ts) != 0) {
-          return 0;
-        }
-        refreshed = 1;
-        prev = INFINITY;
-        continue;
-      }
-      return 0;
-    }
-    prev = s;
-    int ok = 0;
-    for (int half = 0; half < HALVINGS && !ok; half++) {
-      for (int i = 0; i < n; i++) {
-        xn[i] = x[i] + dx[i];
-      }
-      p->failed = 0;
-      p->unstable = 0;
-      ok = eval_f(p, xn, fn, ts) == 0;
-      if (!ok) {
-        for (int i = 0; i < n; i++) {
-          dx[i] *= 0.5;
-        }
-      }
-    }
-    nw->iterations++;
-    if (!ok && !refreshed) {
-      /* no step along this direction can be integrated: a fresh Jacobian */
-      p->failed = 0;
-      p->unstable = 0;
-      if (refresh(p, nw, x, f, ts) != 0) {
-        return 0;
-      }
-      refreshed = 1;
-      prev = INFINITY;
-      continue;
-    }
-    if (!ok) {
-      return 0;
-    }
-    p->failed = 0;
-    p->unstable = 0;
-    for (int i = 0; i < n; i++) {
-      df[i] = fn[i] - f[i];
-    }
-    broyden(nw->jac, dx, df, n);
-    refreshed = 0;
-    memcpy(x, xn, (size_t)n * sizeof *x);
-    memcpy(f, fn, (size_t)n * sizeof *f);
-  }
-  return 0;
+  const vsc_fp_map map = {.ctx = nw, .eval = fp_eval, .jacobian = fp_jacobian, .size = fp_size, .clear = fp_clear};
+  return vsc_fp_solve(&map, &shooting, &nw->fp, x, f, 1);
 }
 
 /* The accuracy check of a converged x (steady.c's): the monodromy by
  * central differences and F with the map REFINE times tighter, and the
  * Newton step with them. Returns its weighted size, INFINITY when it
  * cannot be taken, -1 when a map failed. nw->m holds that monodromy. */
-static double check(problem *p, newton *nw, const double *x, double ts) {
+static double check(newton *nw, const double *x, double ts) {
+  problem *p = nw->p;
   const int n = p->n;
-  double *f = nw->work + 4 * n;
-  double *dx = nw->work + 5 * n;
+  double *f = nw->cf;
+  double *dx = nw->cdx;
   if (p->use_var) {
     /* P and its monodromy in one integration */
     if (map_variational(p, x, f, ts * REFINE, nw->m) != 0) {
@@ -686,39 +593,41 @@ static double check(problem *p, newton *nw, const double *x, double ts) {
   } else if (monodromy(p, x, NULL, ts * REFINE, 1, nw->m) != 0 || eval_f(p, x, f, ts * REFINE) != 0) {
     return -1.0;
   }
-  set_jac(nw, n);
-  return step(nw, f, dx, n) == 0 ? wnorm(p, dx, x) : INFINITY;
+  set_jac(nw->fp.jac, nw->m, n);
+  nw->fp.jac_ok = 1;
+  return vsc_fp_newton_step(&nw->fp, f, dx) == 0 ? wnorm(p, dx, x) : INFINITY;
 }
 
 /* The fixed point from x (in place): 1 found, 0 not (p says why, *note
  * when it is the accuracy). *ts_out: the tolerance of the checked map. */
-static int shoot(problem *p, newton *nw, double *x, double *f, double *ts_out, char *note, size_t note_n) {
+static int shoot(newton *nw, double *x, double *f, double *ts_out, char *note, size_t note_n) {
+  problem *p = nw->p;
   const double rtol = p->cfg.solver.rtol;
   double err_fp = NAN;
   for (int level = 0; level < LEVELS; level++) {
     const double ts = p->tol0 * pow(REFINE, level);
     *ts_out = ts * REFINE;
     const int more = level + 1 < LEVELS && rtol * ts * REFINE * REFINE >= RTOL_FLOOR;
-    const int conv = newton_solve(p, nw, x, f, ts);
+    const int conv = newton_solve(nw, x, f, ts);
     if (p->unstable || p->failed) {
       return 0;
     }
     if (!conv) {
       if (more) {
-        nw->jac_ok = 0;
+        nw->fp.jac_ok = 0;
         continue;
       }
-      snprintf(note, note_n, "the shooting iteration did not converge (%d iterations)", nw->iterations);
+      snprintf(note, note_n, "the shooting iteration did not converge (%d iterations)", nw->fp.iterations);
       return 0;
     }
-    err_fp = check(p, nw, x, ts);
+    err_fp = check(nw, x, ts);
     if (err_fp < 0.0) {
       return 0;
     }
     if (err_fp <= CHECK_TOL) {
       /* the check's Newton step, with the tighter map, is taken: the
        * orbit's start to the accuracy of that map */
-      const double *dx = nw->work + 5 * p->n;
+      const double *dx = nw->cdx;
       for (int i = 0; i < p->n; i++) {
         x[i] += dx[i];
       }
@@ -1214,7 +1123,7 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
   problem p;
   int rc = problem_new(&p, cfg0, f, inertial, jobs, err);
   newton nw;
-  if (rc == VSC_OK && newton_alloc(&nw, p.n) != 0) {
+  if (rc == VSC_OK && newton_alloc(&nw, &p) != 0) {
     rc = vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory for the response");
   }
   if (rc != VSC_OK) {
@@ -1233,7 +1142,7 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
   double ts = p.tol0;
   int found = 1;
   if (n > 0) {
-    found = shoot(&p, &nw, x, fx, &ts, pt->note, sizeof pt->note);
+    found = shoot(&nw, x, fx, &ts, pt->note, sizeof pt->note);
   }
   pt->periods = 0;
   if (!found) {
@@ -1247,7 +1156,7 @@ static int one_point(const vsc_config *cfg0, double f, int inertial, int jobs, o
     prev->valid = 0;
   } else {
     if (n > 0) {
-      pt->map_residual = wnorm(&p, nw.work + 4 * n, x); /* F at the check's tolerance */
+      pt->map_residual = wnorm(&p, nw.cf, x); /* F at the check's tolerance */
       if (multipliers(nw.m, n, pt) != 0) {
         pt->floquet_max = NAN;
       }

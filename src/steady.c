@@ -34,6 +34,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixed_point.h"
 #include "viscodea/viscodea.h"
 
 #define STEADY_MAX_ITERS 40
@@ -86,14 +87,6 @@ typedef struct map_ctx {
 
 static int n_model(const vsc_system *sys) { return sys->n - sys->n_quad; }
 
-static double vmax(const double *v, int n) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++) {
-    m = fmax(m, fabs(v[i]));
-  }
-  return m;
-}
-
 /* x1 = P(x0) over the free states; tr (may be NULL) tracks the cycle. */
 static int eval_map(map_ctx *mc, const double *x0, double *x1, vsc_tracker *tr) {
   memcpy(mc->full, mc->base, (size_t)mc->sys->n * sizeof *mc->full);
@@ -129,26 +122,6 @@ static int eval_f(map_ctx *mc, const double *x, double *f, vsc_tracker *tr) {
   return 0;
 }
 
-/* dx = -J^-1 f (J row-major n x n; lu, perm: workspace). -1 when J is
- * singular. */
-static int newton_step(const gsl_matrix *jac, gsl_matrix *lu, gsl_permutation *perm, const double *f, double *dx,
-                       int n) {
-  int sign = 0;
-  gsl_vector_const_view fv = gsl_vector_const_view_array(f, (size_t)n);
-  gsl_vector_view dv = gsl_vector_view_array(dx, (size_t)n);
-  if (gsl_matrix_memcpy(lu, jac) != GSL_SUCCESS || gsl_linalg_LU_decomp(lu, perm, &sign) != GSL_SUCCESS ||
-      gsl_linalg_LU_solve(lu, perm, &fv.vector, &dv.vector) != GSL_SUCCESS) {
-    return -1;
-  }
-  for (int i = 0; i < n; i++) {
-    dx[i] = -dx[i];
-    if (!isfinite(dx[i])) {
-      return -1;
-    }
-  }
-  return 0;
-}
-
 /* Forward-difference Jacobian of F at x (f = F(x)). */
 static int fd_jacobian(map_ctx *mc, const double *x, const double *f, gsl_matrix *jac, double *xt, double *ft) {
   const int n = mc->n;
@@ -166,26 +139,37 @@ static int fd_jacobian(map_ctx *mc, const double *x, const double *f, gsl_matrix
   return 0;
 }
 
-/* Broyden: J += ((df - J dx) dx^T) / (dx^T dx) */
-static void broyden(gsl_matrix *jac, const double *dx, const double *df, int n) {
-  double dd = 0.0;
-  for (int j = 0; j < n; j++) {
-    dd += dx[j] * dx[j];
-  }
-  if (!(dd > 0.0)) {
-    return;
-  }
-  for (int i = 0; i < n; i++) {
-    double jd = 0.0;
-    for (int j = 0; j < n; j++) {
-      jd += gsl_matrix_get(jac, (size_t)i, (size_t)j) * dx[j];
-    }
-    const double r = (df[i] - jd) / dd;
-    for (int j = 0; j < n; j++) {
-      gsl_matrix_set(jac, (size_t)i, (size_t)j, gsl_matrix_get(jac, (size_t)i, (size_t)j) + r * dx[j]);
-    }
-  }
+/* The map of the Newton-Broyden iteration (fixed_point.h). */
+static int fp_eval(void *ctx, const double *x, double *f) { return eval_f(ctx, x, f, NULL); }
+
+static int fp_jacobian(void *ctx, const double *x, const double *f, gsl_matrix *jac) {
+  double xt[VSC_MAX_STATES];
+  double ft[VSC_MAX_STATES];
+  return fd_jacobian(ctx, x, f, jac, xt, ft);
 }
+
+/* the step relative to the state */
+static double fp_size(void *ctx, const double *dx, const double *x) {
+  const map_ctx *mc = ctx;
+  const double step = vsc_fp_vmax(dx, mc->n);
+  const double xm = vsc_fp_vmax(x, mc->n);
+  return xm > 0.0 ? step / xm : (step > 0.0 ? INFINITY : 0.0);
+}
+
+static void fp_clear(void *ctx) {
+  map_ctx *mc = ctx;
+  mc->failed = 0;
+  mc->unstable = 0;
+}
+
+static const vsc_fp_params newton = {.max_iters = STEADY_MAX_ITERS,
+                                     .xtol = STEADY_XTOL,
+                                     .stall_xtol = STEADY_STALL_XTOL,
+                                     .ftol = STEADY_FTOL,
+                                     .halvings = STEADY_HALVINGS,
+                                     .trust_step = INFINITY,
+                                     .refresh_blocked = 0,
+                                     .rearm = 0};
 
 /* The cycle's metrics into the steady state. */
 static void steady_from_cycle(vsc_steady *out, const vsc_cycle *c) {
@@ -226,136 +210,13 @@ static int tracked_cycle(map_ctx *mc, const double *x, double *f, vsc_steady *ou
   return 0;
 }
 
-/* Newton-Broyden from x at the map tolerance in mc: 1 converged (x the
- * fixed point, f = F there), 0 stalled or failed. jac: an initial
- * Jacobian (jac_ok) or computed here. */
-static int newton_solve(map_ctx *mc, double *x, double *f, int have_f, gsl_matrix *jac, int *jac_ok,
-                        gsl_matrix *lu, gsl_permutation *perm, double *work, vsc_steady *out) {
-  const int n = mc->n;
-  double *dx = work;
-  double *xn = work + n;
-  double *fn = work + 2 * n;
-  double *xt = work + 3 * n;
-  double *ft = work + 4 * n;
-  if (!have_f && eval_f(mc, x, f, NULL) != 0) {
-    return 0;
-  }
-  out->map_residual = vmax(f, n);
-  if (out->map_residual <= STEADY_FTOL * vmax(x, n)) {
-    return 1; /* already the fixed point (no voltage, or a run that ended on it) */
-  }
-  const int had_jac = *jac_ok;
-  if (!*jac_ok && fd_jacobian(mc, x, f, jac, xt, ft) != 0) {
-    return 0;
-  }
-  *jac_ok = 1;
-  double prev = INFINITY;
-  int refreshed = !had_jac;
-  for (int iter = 0; iter < STEADY_MAX_ITERS; iter++) {
-    if (newton_step(jac, lu, perm, f, dx, n) != 0) {
-      if (refreshed || fd_jacobian(mc, x, f, jac, xt, ft) != 0) {
-        return 0;
-      }
-      refreshed = 1;
-      continue;
-    }
-    const double xm = vmax(x, n);
-    const double step = vmax(dx, n);
-    if (step <= STEADY_XTOL * xm) {
-      /* the next step is below the tolerance: take it, unevaluated (the
-       * accuracy check evaluates the map there) */
-      for (int i = 0; i < n; i++) {
-        x[i] += dx[i];
-      }
-      return 1;
-    }
-    if (iter >= 2 && step > 0.5 * prev) {
-      /* no longer converging: the noise floor of P, or a poor Jacobian */
-      if (step <= STEADY_STALL_XTOL * xm) {
-        return 1;
-      }
-      if (!refreshed) {
-        if (fd_jacobian(mc, x, f, jac, xt, ft) != 0) {
-          return 0;
-        }
-        refreshed = 1;
-        prev = INFINITY;
-        continue;
-      }
-      return 0;
-    }
-    prev = step;
-    /* the step, halved while the map cannot be integrated from there (a
-     * Newton step into a state from which the cycle has no equilibrium) */
-    int ok = 0;
-    for (int half = 0; half < STEADY_HALVINGS && !ok; half++) {
-      for (int i = 0; i < n; i++) {
-        xn[i] = x[i] + dx[i];
-      }
-      mc->failed = 0;
-      mc->unstable = 0;
-      ok = eval_f(mc, xn, fn, NULL) == 0;
-      if (!ok) {
-        for (int i = 0; i < n; i++) {
-          dx[i] *= 0.5;
-        }
-      }
-    }
-    out->iterations++;
-    if (!ok) {
-      return 0;
-    }
-    for (int i = 0; i < n; i++) {
-      ft[i] = fn[i] - f[i];
-    }
-    broyden(jac, dx, ft, n);
-    memcpy(x, xn, (size_t)n * sizeof *x);
-    memcpy(f, fn, (size_t)n * sizeof *f);
-    out->map_residual = vmax(f, n);
-    if (out->map_residual <= STEADY_FTOL * vmax(x, n)) {
-      return 1;
-    }
-  }
-  return 0;
-}
-
 /* ---- small systems --------------------------------------------------------- */
-
-/* The Newton iteration's linear algebra: the Jacobian of F, its LU
- * factors, work for newton_solve. */
-typedef struct newton_ws {
-  gsl_matrix *jac;
-  gsl_matrix *lu;
-  gsl_permutation *perm;
-  double *work; /* 5 n */
-  int jac_ok;   /* jac holds a Jacobian */
-} newton_ws;
-
-static void ws_free(newton_ws *w) {
-  gsl_matrix_free(w->jac);
-  gsl_matrix_free(w->lu);
-  gsl_permutation_free(w->perm);
-  free(w->work);
-}
-
-static int ws_alloc(newton_ws *w, int n) {
-  w->jac = gsl_matrix_alloc((size_t)n, (size_t)n);
-  w->lu = gsl_matrix_alloc((size_t)n, (size_t)n);
-  w->perm = gsl_permutation_alloc((size_t)n);
-  w->work = malloc((size_t)(5 * n) * sizeof *w->work);
-  w->jac_ok = 0;
-  if (w->jac == NULL || w->lu == NULL || w->perm == NULL || w->work == NULL) {
-    ws_free(w);
-    return -1;
-  }
-  return 0;
-}
 
 /* The secant through the run's last cycle: F(x_prev) = x - x_prev (the run
  * computed P(x_prev) = x) and F(x), evaluated into f; the Jacobian as
  * Broyden's update of -I with it, which for one free state is the secant
  * itself. Returns -1 when the map cannot be evaluated. */
-static int secant_from_run(map_ctx *mc, const double *x, const double *x_prev, double *f, newton_ws *w) {
+static int secant_from_run(map_ctx *mc, const double *x, const double *x_prev, double *f, vsc_fp_work *w) {
   const int n = mc->n;
   if (eval_f(mc, x, f, NULL) != 0) {
     return -1;
@@ -368,7 +229,7 @@ static int secant_from_run(map_ctx *mc, const double *x, const double *x_prev, d
   }
   gsl_matrix_set_identity(w->jac);
   gsl_matrix_scale(w->jac, -1.0);
-  broyden(w->jac, dx, df, n);
+  vsc_fp_broyden(w->jac, dx, df, n);
   w->jac_ok = 1;
   for (int i = 0; i < n * n; i++) {
     w->jac_ok = w->jac_ok && isfinite(w->jac->data[i]);
@@ -380,7 +241,7 @@ static int secant_from_run(map_ctx *mc, const double *x, const double *x_prev, d
  * times tighter (that cycle tracked: the limit cycle's metrics into out).
  * Returns the step's size, INFINITY when it cannot be taken, -1 when the
  * map cannot be evaluated. */
-static double check_fixed_point(map_ctx *mc, const double *x, const double *f, newton_ws *w, vsc_steady *out) {
+static double check_fixed_point(map_ctx *mc, const double *x, const double *f, vsc_fp_work *w, vsc_steady *out) {
   const int n = mc->n;
   if (!w->jac_ok) {
     double xt[VSC_MAX_STATES];
@@ -399,7 +260,7 @@ static double check_fixed_point(map_ctx *mc, const double *x, const double *f, n
   if (rc != 0) {
     return -1.0;
   }
-  return newton_step(w->jac, w->lu, w->perm, ft, dx, n) == 0 ? vmax(dx, n) : INFINITY;
+  return vsc_fp_newton_step(w, ft, dx) == 0 ? vsc_fp_vmax(dx, n) : INFINITY;
 }
 
 /* Why the limit cycle was not found. */
@@ -431,6 +292,7 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
   memcpy(base, y_guess, (size_t)sys->n * sizeof *base);
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale, .full = full, .base = base,
                 .first = sys->n_alg, .n = n};
+  const vsc_fp_map map = {.ctx = &mc, .eval = fp_eval, .jacobian = fp_jacobian, .size = fp_size, .clear = fp_clear};
   double x[VSC_MAX_STATES];
   double f[VSC_MAX_STATES];
   memcpy(x, y_guess + sys->n_alg, (size_t)n * sizeof *x);
@@ -439,8 +301,8 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
     out->found = tracked_cycle(&mc, x, NULL, out) == 0;
     return VSC_OK;
   }
-  newton_ws w;
-  if (ws_alloc(&w, n) != 0) {
+  vsc_fp_work w;
+  if (vsc_fp_work_alloc(&w, n) != 0) {
     return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
   }
   /* One free state: the secant through the run's last cycle is the
@@ -462,7 +324,9 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
     if (have_f && secant_from_run(&mc, x, x_prev, f, &w) != 0) {
       break;
     }
-    converged = newton_solve(&mc, x, f, have_f, w.jac, &w.jac_ok, w.lu, w.perm, w.work, out);
+    converged = vsc_fp_solve(&map, &newton, &w, x, f, have_f);
+    out->iterations = w.iterations;
+    out->map_residual = w.residual;
     if (mc.unstable || mc.failed || (!converged && !more)) {
       converged = 0;
       break;
@@ -476,7 +340,7 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
       break;
     }
     fp_err = check_fixed_point(&mc, x, f, &w, out);
-    if (fp_err >= 0.0 && fp_err <= STEADY_MAX_REL_ERROR * vmax(x, n)) {
+    if (fp_err >= 0.0 && fp_err <= STEADY_MAX_REL_ERROR * vsc_fp_vmax(x, n)) {
       break; /* accurate */
     }
     converged = 0;
@@ -484,7 +348,7 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
       break;
     }
   }
-  ws_free(&w);
+  vsc_fp_work_free(&w);
   out->found = converged;
   if (!converged) {
     not_found_note(out, &mc, fp_err);
@@ -528,8 +392,8 @@ static int anderson(map_ctx *mc, double *y, vsc_steady *out) {
       fk[i] = g[i] - y[i];
       gk[i] = g[i];
     }
-    out->map_residual = vmax(fk, n);
-    if (out->map_residual <= AA_TOL * vmax(y, n)) {
+    out->map_residual = vsc_fp_vmax(fk, n);
+    if (out->map_residual <= AA_TOL * vsc_fp_vmax(y, n)) {
       out->found = 1;
       iter++;
       break;
