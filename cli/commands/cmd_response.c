@@ -408,11 +408,7 @@ static int write_all(const resp_args *a, const resp_data *d) {
 int cli_cmd_response(int argc, char **argv) {
   resp_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_response);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_response, &rc, a.help, 0)) {
     cli_args_free(&cli_spec_response, &a);
     return rc;
   }

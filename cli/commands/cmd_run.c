@@ -223,11 +223,7 @@ static int run_progress(const vsc_run_progress *rp, void *user) {
 int cli_cmd_run(int argc, char **argv) {
   run_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_run);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_run, &rc, a.help, 0)) {
     cli_args_free(&cli_spec_run, &a);
     return rc;
   }

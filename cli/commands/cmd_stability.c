@@ -182,11 +182,7 @@ static int check_outputs(const stab_args *a) {
 int cli_cmd_stability(int argc, char **argv) {
   stab_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_stability);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_stability, &rc, a.help, 0)) {
     cli_args_free(&cli_spec_stability, &a);
     return rc;
   }

@@ -719,11 +719,7 @@ int cli_cmd_fit(int argc, char **argv) {
   fit_state s;
   memset(&s, 0, sizeof s);
   int rc = parse_args(argc, argv, &s.a);
-  if (rc != CLI_EXIT_OK || s.a.help) {
-    if (s.a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_fit);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_fit, &rc, s.a.help, 0)) {
     free_state(&s);
     return rc;
   }

@@ -252,3 +252,17 @@ int cli_config_failure(const vsc_ini *ini, const char *prefix, vsc_error *err, i
   cli_print_error(prefix, err);
   return cli_exit_for_status(status);
 }
+
+int cli_parse_done(const cli_spec *spec, int *rc, int help, int quiet) {
+  if (*rc != CLI_EXIT_OK) {
+    return 1;
+  }
+  if (!help) {
+    return 0;
+  }
+  if (!quiet) {
+    cli_help(stdout, spec);
+    *rc = cli_finish_stdout();
+  }
+  return 1;
+}

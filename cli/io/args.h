@@ -69,6 +69,12 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, void *args);
 /* Frees the lists of args (of spec). */
 void cli_args_free(const cli_spec *spec, void *args);
 
+/* The common start of a command after its parse: 1 when the command is
+ * done, with *rc its exit status: the parse's error, or --help (help set)
+ * answered on stdout (unless quiet, e.g. an MPI rank but the first); 0 to
+ * go on. The caller frees its arguments either way. */
+int cli_parse_done(const cli_spec *spec, int *rc, int help, int quiet);
+
 /* `viscodea help COMMAND`: usage, about, the options (each option's line,
  * "  -o, --output FILE", its help aligned in a second column), epilogue. */
 void cli_help(FILE *out, const cli_spec *spec);

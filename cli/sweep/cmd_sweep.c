@@ -484,11 +484,7 @@ static int run_job(const sweep_args *a, sweep_job *j) {
 static int sweep_main(int argc, char **argv, int rank, int size) {
   sweep_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK && rank == 0) {
-      cli_help(stdout, &cli_spec_sweep);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_sweep, &rc, a.help, rank != 0)) {
     cli_args_free(&cli_spec_sweep, &a);
     return rc;
   }
