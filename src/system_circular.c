@@ -384,8 +384,10 @@ static int c_locate(void *ctx, int event, double voltage_V, const double *y, vsc
   return wrinkle_site(cs, site);
 }
 
-/* Free energy and charge at (y, V), solved from the warm start in
- * cs->r_cycle, which receives the solution. Leaves cs->hint alone: the
+static void state_radii(const vsc_circ_sys *cs, const double *y, double *r);
+
+/* Free energy and charge at (y, V), the equilibrium solved into
+ * cs->r_cycle from its warm start there. Leaves cs->hint alone: the
  * integration continues from exactly where it was. */
 static int stored_at(vsc_circ_sys *cs, const double *y, double voltage_V, double *f, double *q) {
   vsc_circ_eq eq;
@@ -407,9 +409,23 @@ static int c_cycle_energy(void *ctx, double v0, double lam0, const double *y0, d
   double q0;
   double f1;
   double q1;
-  /* r_cycle holds the equilibrium at the end of the last cycle, which is
-   * this one's start: one Newton iteration for y0, a warm start for y1. */
-  if (stored_at(cs, y0, v0, &f0, &q0) != 0 || stored_at(cs, y1, v1, &f1, &q1) != 0) {
+  /* Warm starts close to each root (a stiff membrane's Newton iteration
+   * from a far start can leave the admissible range): the index-reduced
+   * form's own radii; in the dashpot form, for the cycle's start the
+   * equilibrium at the end of the last cycle (r_cycle), for its end the
+   * integration's last root. */
+  if (cs->reduced) {
+    state_radii(cs, y0, cs->r_cycle);
+  }
+  if (stored_at(cs, y0, v0, &f0, &q0) != 0) {
+    return -1;
+  }
+  if (cs->reduced) {
+    state_radii(cs, y1, cs->r_cycle);
+  } else {
+    memcpy(cs->r_cycle, cs->hint, (size_t)(cs->m->ne + 1) * sizeof *cs->r_cycle);
+  }
+  if (stored_at(cs, y1, v1, &f1, &q1) != 0) {
     return -1;
   }
   cy->stored_energy_change_J_per_m3 = f1 - f0;

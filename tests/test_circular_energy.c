@@ -3,7 +3,7 @@
  *  - the balance electrical work = stored-energy change + dissipation (the
  *    ring is fixed: no mechanical work) for every cycle, to 1e-8 of the
  *    largest term at rtol 1e-13, at several voltages, both seed electrodes,
- *    two branches and a sine; the terms are computed independently
+ *    two branches, a sine and a branch near its Gent limit; the terms are computed independently
  *    (quadratures of q dV and of the 2-D dashpot dissipation, the stored
  *    energy from the equilibria at the cycle's ends), and the imbalance
  *    falls with the tolerance. (At rtol 1e-11 it is 1e-8 at 4 kV but 1e-7
@@ -107,6 +107,24 @@ static void test_balance(void) {
   cfg.voltage.frequency_Hz = 0.05;
   cfg.voltage.cycles = 3;
   CHECK(worst_balance(&cfg, "sine", &n) < 1e-8);
+  /* a branch close to its Gent limit (jlim 0.05) at 7 kV: the stored
+   * energy at the cycle's end is solved from a warm start close to its
+   * root (a Newton iteration from the cycle's start left the admissible
+   * range and the run failed with "no mechanical equilibrium"), at the
+   * default tolerances and at tight ones */
+  for (int k = 0; k < 2; k++) {
+    seed_circular(&cfg, VSC_SEED_CARBON_GREASE);
+    cfg.geometry.elements = 0; /* the default mesh */
+    if (k) {
+      tight(&cfg);
+    }
+    cfg.voltage.cycles = 1;
+    cfg.voltage.peak_V = 7000.0;
+    cfg.branch[0].spring.jlim = 0.05;
+    const double e = worst_balance(&cfg, k ? "stiff branch, tight" : "stiff branch, defaults", &n);
+    CHECK(n == 1);
+    CHECK(e < (k ? 1e-8 : 1e-5));
+  }
 }
 
 /* The imbalance is the integration error: it falls with the tolerance. */
