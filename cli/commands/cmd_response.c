@@ -419,7 +419,7 @@ int cli_cmd_response(int argc, char **argv) {
   vsc_response_point *pts = NULL;
   rc = parse_frequencies(a.freq_spec, a.log, &freq, &n);
   if (rc == CLI_EXIT_OK) {
-    rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
+    rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, CLI_LOAD_VALIDATE, &cfg, &ini);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);

@@ -229,7 +229,7 @@ int cli_cmd_run(int argc, char **argv) {
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, CLI_LOAD_VALIDATE | CLI_LOAD_RUN_COST, &cfg, &ini);
   if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
     cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
                "e.g. --set geometry.shape=circular");

@@ -188,7 +188,7 @@ int cli_cmd_stability(int argc, char **argv) {
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, CLI_LOAD_VALIDATE, &cfg, &ini);
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);
   }

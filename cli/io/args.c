@@ -215,7 +215,7 @@ void cli_help(FILE *out, const cli_spec *spec) {
   }
 }
 
-int cli_load_config(const char *path, int flags, const cli_list *sets, const cli_list *unsets, int validate,
+int cli_load_config(const char *path, int flags, const cli_list *sets, const cli_list *unsets, int load,
                     vsc_config *cfg, vsc_ini **ini) {
   vsc_error err;
   memset(&err, 0, sizeof err);
@@ -232,7 +232,7 @@ int cli_load_config(const char *path, int flags, const cli_list *sets, const cli
   if (rc == VSC_OK) {
     rc = vsc_ini_config(doc, cfg, flags, &err);
   }
-  if (rc == VSC_OK && validate) {
+  if (rc == VSC_OK && (load & CLI_LOAD_VALIDATE)) {
     rc = vsc_config_validate(cfg, &err);
   }
   if (rc != VSC_OK) {
@@ -240,7 +240,7 @@ int cli_load_config(const char *path, int flags, const cli_list *sets, const cli
     vsc_ini_free(doc);
     return exit_status;
   }
-  cli_warn_config(cfg, doc); /* a unit slip runs, with a warning */
+  cli_warn_config(cfg, doc, load & CLI_LOAD_RUN_COST); /* a unit slip runs, with a warning */
   *ini = doc;
   return CLI_EXIT_OK;
 }

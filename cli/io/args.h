@@ -82,13 +82,16 @@ void cli_help(FILE *out, const cli_spec *spec);
 /* Reads the configuration file at path with the library's INI reader
  * (vsc_ini_read; flags for vsc_ini_config(): VSC_INI_DATASETS for `fit`),
  * drops the --unset sections or keys (vsc_ini_unset; unsets may be NULL),
- * applies the --set arguments in order (vsc_ini_override), and, when
- * validate is set, validates, every error pointing at its line or
- * argument (vsc_ini_locate). On success *ini holds the document (the
+ * applies the --set arguments in order (vsc_ini_override), and, with
+ * CLI_LOAD_VALIDATE in load, validates, every error pointing at its line
+ * or argument (vsc_ini_locate); then warns of implausible values
+ * (cli_warn_config; of a long run only with CLI_LOAD_RUN_COST: a command
+ * that integrates the configured cycles). On success *ini holds the document (the
  * caller frees it with vsc_ini_free(): it locates later errors); on
  * failure prints the diagnostic, leaves *ini NULL and returns the exit
  * status (cli_exit_for_status). */
-int cli_load_config(const char *path, int flags, const cli_list *sets, const cli_list *unsets, int validate,
+enum { CLI_LOAD_VALIDATE = 1, CLI_LOAD_RUN_COST = 2 };
+int cli_load_config(const char *path, int flags, const cli_list *sets, const cli_list *unsets, int load,
                     vsc_config *cfg, vsc_ini **ini);
 
 /* A library failure after the configuration was read: an error about a

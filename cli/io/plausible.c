@@ -20,9 +20,9 @@ static void warn_key(const vsc_ini *ini, const char *key, const char *what) {
 
 static int warn_cost(const vsc_config *cfg, const vsc_ini *ini);
 
-int cli_warn_config(const vsc_config *cfg, const vsc_ini *ini) {
+int cli_warn_config(const vsc_config *cfg, const vsc_ini *ini, int run_cost) {
   const double h = cfg->thickness_m;
-  const int n = warn_cost(cfg, ini);
+  const int n = run_cost ? warn_cost(cfg, ini) : 0;
   if (h >= CLI_THICKNESS_MIN_M && h <= CLI_THICKNESS_MAX_M) {
     return n;
   }

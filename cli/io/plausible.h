@@ -26,9 +26,10 @@
 #define CLI_COST_WARN_S 60.0
 double cli_expected_cost_s(const vsc_config *cfg);
 
-/* The configuration's own values (the thickness, the expected cost); ini (may be NULL)
- * locates the line that set them. Returns the number of warnings. */
-int cli_warn_config(const vsc_config *cfg, const vsc_ini *ini);
+/* The configuration's own values (the thickness; the expected cost of a
+ * run when run_cost is set); ini (may be NULL) locates the line that set
+ * them. Returns the number of warnings. */
+int cli_warn_config(const vsc_config *cfg, const vsc_ini *ini, int run_cost);
 
 /* The run's fields at the peak (vsc_summary nominal_field, true_field).
  * Returns the number of warnings. */

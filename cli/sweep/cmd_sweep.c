@@ -178,7 +178,7 @@ static int default_threads(void) {
  * key fails only the cases that have it. */
 static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
   vsc_config base;
-  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, 0, &base, ini);
+  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, CLI_LOAD_RUN_COST, &base, ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }

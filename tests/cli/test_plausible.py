@@ -63,9 +63,15 @@ def test_expected_cost_warning(tmp_path):
     proc = run("run", HYDROGEL, *sets(*circ, "geometry.elements=100000"), "-o", tmp_path / "no" / "h.csv")
     assert proc.returncode == 2
     assert "--set geometry.elements=100000: 100000 elements: a run may take about" in proc.stderr, proc.stderr
-    proc = run("stability", HYDROGEL, *sets("voltage.cycles=10000000"))
-    assert proc.returncode == 0
+    proc = run("run", HYDROGEL, *sets("voltage.cycles=10000000"), "-o", tmp_path / "no" / "h.csv")
+    assert proc.returncode == 2
     assert "--set voltage.cycles=10000000: 10000000 cycles: a run may take about" in proc.stderr
+    # commands that do not integrate the configured cycles do not warn of them
+    for cmd in (["stability"], ["response", "--frequencies", "1"]):
+        extra = [] if cmd[0] == "stability" else ["voltage.waveform=sine", "voltage.frequency=1"]
+        proc = run(cmd[0], HYDROGEL, *cmd[1:], *sets("voltage.cycles=10000000", *extra))
+        assert proc.returncode == 0, proc.stderr
+        assert "may take" not in proc.stderr, proc.stderr
     # the presets and the default mesh: no warning
     for extra in ([], circ):
         proc = run("stability" if not extra else "run", HYDROGEL, *sets(*extra, "voltage.cycles=2"))
