@@ -25,6 +25,7 @@
 #include "io/args.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
+#include "io/progress.h"
 #include "plot/figures.h"
 #include "plot/plot.h"
 #include "viscodea/viscodea.h"
@@ -339,7 +340,8 @@ static int ini_datasets(fit_state *s) {
 }
 
 static int load_config(fit_state *s) {
-  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, &s->a.unsets, 1, &s->base, &s->ini);
+  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, &s->a.unsets, CLI_LOAD_VALIDATE | CLI_LOAD_RUN_COST,
+                               &s->base, &s->ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -386,14 +388,22 @@ static int build_datasets(fit_state *s) {
 
 /* ---- the fit ---------------------------------------------------------------------- */
 
+/* One line per iteration: the start, the rms and the point; the elapsed
+ * time, and once a start has ended the time left estimated from the
+ * starts done (a start's iterations are not known ahead). */
 static int on_progress(const vsc_fit_progress *p, void *user) {
   const fit_state *s = user;
-  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, s->a.prm.starts, p->iteration,
-          p->rms);
+  const int starts = s->a.prm.starts;
+  fprintf(stderr, "  start %d/%d  iteration %3d  rms %.4e ", p->start + 1, starts, p->iteration, p->rms);
   for (int j = 0; j < p->n_params; j++) {
     fprintf(stderr, " %s=%.6g", p->keys[j], p->values[j]);
   }
-  fputc('\n', stderr);
+  const double elapsed = cli_now_s() - s->progress_t0_s;
+  fprintf(stderr, "  (%.1f s", elapsed);
+  if (p->start > 0 && p->start < starts) {
+    fprintf(stderr, ", ETA %.0f s", elapsed / p->start * (starts - p->start));
+  }
+  fputs(")\n", stderr);
   return 0;
 }
 
@@ -438,6 +448,7 @@ static int setup_fit(fit_state *s) {
     return cli_exit_for_status(rc);
   }
   if (s->progress) {
+    s->progress_t0_s = cli_now_s();
     vsc_fit_set_callback(s->fit, on_progress, s);
   }
   return CLI_EXIT_OK;

@@ -72,6 +72,7 @@ typedef struct fit_state {
   int n_fp;
   vsc_fit *fit;
   int progress; /* print progress on stderr */
+  double progress_t0_s; /* cli_now_s() at the fit's start */
 } fit_state;
 
 /* fit_state.c: the free parameter named key, or NULL. */

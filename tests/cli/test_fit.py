@@ -154,7 +154,7 @@ def test_not_converged_exits_4_and_writes_no_config(history, tmp_path):
 def test_progress_on_a_terminal(history):
     master, slave = pty.openpty()
     p = subprocess.run([VISCODEA, "fit", str(CARBON), str(history), "--free", "equilibrium.mu",
-                        "--set", "voltage.cycles=10", "--set", "equilibrium.mu=30e3"],
+                        "--set", "voltage.cycles=10", "--set", "equilibrium.mu=30e3", "--starts", "2"],
                        stdout=subprocess.PIPE, stderr=slave, timeout=300)
     os.close(slave)
     err = b""
@@ -169,6 +169,13 @@ def test_progress_on_a_terminal(history):
     os.close(master)
     assert p.returncode == 0
     assert b"iteration   0" in err and b"equilibrium.mu=" in err
+    # the elapsed time on every line; an ETA once the first start has ended
+    lines = err.decode().splitlines()
+    first = [l for l in lines if "start 1/2" in l]
+    second = [l for l in lines if "start 2/2" in l]
+    assert first and second, err
+    assert all(l.rstrip().endswith(" s)") for l in first + second), err
+    assert not any("ETA" in l for l in first) and all("ETA" in l for l in second), err
 
 
 # ---- identifiability ----------------------------------------------------------------
