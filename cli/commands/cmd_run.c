@@ -223,17 +223,13 @@ static int run_progress(const vsc_run_progress *rp, void *user) {
 int cli_cmd_run(int argc, char **argv) {
   run_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_run);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_run, &rc, a.help, 0)) {
     cli_args_free(&cli_spec_run, &a);
     return rc;
   }
   vsc_config cfg;
   vsc_ini *ini = NULL;
-  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
+  rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, CLI_LOAD_VALIDATE | CLI_LOAD_RUN_COST, &cfg, &ini);
   if (rc == CLI_EXIT_OK && a.profiles != NULL && cfg.geometry.shape != VSC_SHAPE_CIRCULAR) {
     cli_errorf("run: --profiles needs geometry.shape = circular (the homogeneous model has no radius); "
                "e.g. --set geometry.shape=circular");
