@@ -408,11 +408,7 @@ static int write_all(const resp_args *a, const resp_data *d) {
 int cli_cmd_response(int argc, char **argv) {
   resp_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK) {
-      cli_help(stdout, &cli_spec_response);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_response, &rc, a.help, 0)) {
     cli_args_free(&cli_spec_response, &a);
     return rc;
   }
@@ -423,7 +419,7 @@ int cli_cmd_response(int argc, char **argv) {
   vsc_response_point *pts = NULL;
   rc = parse_frequencies(a.freq_spec, a.log, &freq, &n);
   if (rc == CLI_EXIT_OK) {
-    rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, 1, &cfg, &ini);
+    rc = cli_load_config(a.config.items[0], 0, &a.sets, &a.unsets, CLI_LOAD_VALIDATE, &cfg, &ini);
   }
   if (rc == CLI_EXIT_OK) {
     rc = check_outputs(&a);

@@ -178,7 +178,7 @@ static int default_threads(void) {
  * key fails only the cases that have it. */
 static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
   vsc_config base;
-  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, 0, &base, ini);
+  int rc = cli_load_config(a->config.items[0], 0, &a->sets, &a->unsets, CLI_LOAD_RUN_COST, &base, ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -484,11 +484,7 @@ static int run_job(const sweep_args *a, sweep_job *j) {
 static int sweep_main(int argc, char **argv, int rank, int size) {
   sweep_args a;
   int rc = parse_args(argc, argv, &a);
-  if (rc != CLI_EXIT_OK || a.help) {
-    if (a.help && rc == CLI_EXIT_OK && rank == 0) {
-      cli_help(stdout, &cli_spec_sweep);
-      rc = cli_finish_stdout();
-    }
+  if (cli_parse_done(&cli_spec_sweep, &rc, a.help, rank != 0)) {
     cli_args_free(&cli_spec_sweep, &a);
     return rc;
   }
