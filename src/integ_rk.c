@@ -207,7 +207,7 @@ static void after_step(rk_integ *r, double h, double e, int last, int planned) {
     } else if (r->j < SLOT_STEPS) {
       /* unstretched (the stretch is applied at every start), from the
        * error the unstretched step would have had, ~ e / s^(q+1) */
-      const double en = e / pow(r->slot_scale, r->order + 1);
+      const double en = r->slot_scale == 1.0 ? e : e / pow(r->slot_scale, r->order + 1);
       const double g = en > 1e-300 ? SAFETY / root_q(en, r->order) : MAX_GROW;
       sm->h[r->j] = h / r->slot_scale * (g > MAX_GROW ? MAX_GROW : (g < MAX_SHRINK ? MAX_SHRINK : g));
       if (last) {
