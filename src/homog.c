@@ -170,21 +170,6 @@ int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi,
   return 0;
 }
 
-double vsc_homog_dissipation(const vsc_homog *m, double lam, const double *xi, const double *rate) {
-  double d = 0.0;
-  for (int b = 0; b < m->nb; b++) {
-    const int k = m->off[b];
-    if (m->fl[b]) {
-      d += vsc_fl_dissipation(&m->flb[b], lam, xi + k, NULL, NULL);
-      continue;
-    }
-    /* xi_b' = xi_b sigma_b / eta_b: 2 sigma_b^2 / eta_b = 2 eta_b (xi_b' / xi_b)^2 */
-    const double r = rate[k] / xi[k];
-    d += 2.0 * m->eta_Pa_s[b] * r * r;
-  }
-  return d;
-}
-
 double vsc_homog_add_branch_energy(const vsc_homog *m, double lam, const double *xi, double f) {
   for (int b = 0; b < m->nb; b++) {
     const int k = m->off[b];

@@ -75,7 +75,21 @@ int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi,
 /* Viscous dissipation rate, W/m^3, from the states' rates: sum over the
  * maxwell branches of 2 sigma_b^2 / eta_b, over the finite-linear ones of
  * -dpsi/dz . dz/dt. */
-double vsc_homog_dissipation(const vsc_homog *m, double lam, const double *xi, const double *rate);
+/* (inline: an energy quadrature's integrand, in every right-hand side) */
+static inline double vsc_homog_dissipation(const vsc_homog *m, double lam, const double *xi, const double *rate) {
+  double d = 0.0;
+  for (int b = 0; b < m->nb; b++) {
+    const int k = m->off[b];
+    if (m->fl[b]) {
+      d += vsc_fl_dissipation(&m->flb[b], lam, xi + k, NULL, NULL);
+      continue;
+    }
+    /* xi_b' = xi_b sigma_b / eta_b: 2 sigma_b^2 / eta_b = 2 eta_b (xi_b' / xi_b)^2 */
+    const double r = rate[k] / xi[k];
+    d += 2.0 * m->eta_Pa_s[b] * r * r;
+  }
+  return d;
+}
 
 /* f plus the stored energy of the branches, J/m^3: f + W_1 + W_2 + ...,
  * W_b(lambda/xi_b) of a maxwell branch, psi_b of a finite-linear one,
