@@ -13,7 +13,14 @@
  *     it must move x by at most CHECK_TOL (weighted); if not, the solve is
  *     repeated with the map tighter, at most LEVELS times. That monodromy
  *     gives the Floquet multipliers (gsl_eigen_nonsymm);
- *   - the next frequency starts from this orbit.
+ *   - the next frequency starts from this orbit; an inertial point well
+ *     below f0 (f < f0 / QS_SEED_RATIO), or with no previous orbit, from
+ *     the quasi-static orbit at its own frequency, found first (the rest
+ *     state is a worse start): its slow dashpot states are already those
+ *     of the orbit, which a previous frequency's are not, and a Newton step
+ *     that moves them far also throws the fast mechanical pair far from its
+ *     quasi-static path (Wang et al.'s finite-linear set at 1-3 Hz with
+ *     f0 = 851 Hz wandered towards the lock and ran out of steps).
  * Every evaluation of P starts the integrator afresh (vsc_driver_forget):
  * P is a function of x and the tolerance alone, so that the columns of the
  * monodromy matrix, computed on jobs threads each with its own model and
@@ -88,6 +95,9 @@
 /* a multiplier counts as outside the unit circle beyond this (the
  * monodromy's difference error is ~1e-8) */
 #define FLOQUET_TOL 1e-5
+/* an inertial point below f0 / QS_SEED_RATIO starts from the quasi-static
+ * orbit at its frequency (above) */
+#define QS_SEED_RATIO 30.0
 
 const char *vsc_response_status_name(int status) {
   switch (status) {
@@ -1250,7 +1260,20 @@ int vsc_response_run(const vsc_config *cfg, const double *freq, size_t n, const 
                                                                    : VSC_RESPONSE_QS_RATIO;
   for (size_t i = 0; i < n; i++) {
     const int inertial = vsc_config_inertial(cfg) && !(freq[i] < f0 / ratio);
-    rc = one_point(cfg, freq[i], inertial, o.jobs, &prev, &out[i], err);
+    if (inertial && (freq[i] < f0 / QS_SEED_RATIO || !prev.valid)) {
+      /* the quasi-static orbit at this frequency as the start (above); its
+       * cost counts in the point's */
+      vsc_response_point seed;
+      rc = one_point(cfg, freq[i], 0, o.jobs, &prev, &seed, err);
+      if (rc != VSC_OK) {
+        break;
+      }
+      rc = one_point(cfg, freq[i], 1, o.jobs, &prev, &out[i], err);
+      out[i].periods += seed.periods;
+      out[i].steps += seed.steps;
+    } else {
+      rc = one_point(cfg, freq[i], inertial, o.jobs, &prev, &out[i], err);
+    }
     if (rc != VSC_OK) {
       break;
     }

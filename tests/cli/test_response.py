@@ -193,8 +193,7 @@ def test_finite_linear_with_inertia(tmp_path):
     assert header[:9] == ["time_s", "voltage_V", "stretch", "xi_b1", "xi3_b1", "xi_b2", "xi3_b2", "xi_b3",
                           "xi3_b3"]
     assert "stretch_rate_per_s" in header
-    # one frequency a decade: each orbit the next one's start (from a far
-    # guess the shooting can fail with this set: docs/dynamics.md, "Limitations")
+    # one frequency a decade: each orbit the next one's start
     proc = run("response", WANG, *sets(*WANG_DYNAMIC), "--frequencies", "1e-3:1e2:6", "--log", "--json")
     assert proc.returncode == 0, proc.stderr
     doc = strict_json(proc.stdout)
@@ -204,3 +203,34 @@ def test_finite_linear_with_inertia(tmp_path):
     for p in pts[:5]:
         assert abs(p["heat_per_cycle"] - p["electrical_work_per_cycle"]) < 1e-5 * p["heat_per_cycle"]
         assert p["floquet_max"] < 1
+
+
+def test_finite_linear_with_inertia_from_a_far_start():
+    """Wang et al.'s preset with its density: every frequency alone (no
+    previous orbit: the quasi-static orbit at its frequency is the start)
+    and 1 Hz straight after 10 mHz (below f0/30: the same) give the orbit
+    that a decade-by-decade sweep reaches, and it is within (f/f0)^2 of the
+    quasi-static response (docs/dynamics.md). These ended `failed` (the step
+    limit, rk8pd's smallest step) when a point started from the rest state
+    or the previous frequency's orbit."""
+    from cli_helpers import WANG
+
+    def points(*freqs, inertia=True):
+        extra = WANG_DYNAMIC if inertia else [s for s in WANG_DYNAMIC if not s.startswith("inertia.")]
+        proc = run("response", WANG, *sets(*extra), "--frequencies", ",".join(map(str, freqs)), "--json")
+        assert proc.returncode == 0, proc.stderr
+        doc = strict_json(proc.stdout)
+        assert all(p["status"] == "ok" for p in doc["frequencies"]), doc["frequencies"]
+        return doc, {p["frequency"]: p for p in doc["frequencies"]}
+
+    doc, swept = points(1e-2, 1e-1, 1, 10, 100)
+    f0 = doc["natural_frequency"]
+    _, jump = points(1e-2, 1)
+    _, qs = points(1, inertia=False)
+    for f in (1, 10, 100):
+        _, alone = points(f)
+        for other in ([jump[1]] if f == 1 else []) + [swept[f]]:
+            assert abs(alone[f]["h1_amplitude"] - other["h1_amplitude"]) < 1e-7 * other["h1_amplitude"]
+            assert abs(alone[f]["strain_mean"] - other["strain_mean"]) < 1e-7 * abs(other["strain_mean"])
+    q = (1 / f0) ** 2
+    assert abs(swept[1]["h1_amplitude"] - qs[1]["h1_amplitude"]) < 10 * q * qs[1]["h1_amplitude"]
