@@ -622,3 +622,5 @@ int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scal
   free(v);
   return rc;
 }
+
+const vsc_solver_params *vsc_driver_solver(const vsc_driver *d) { return &d->sp; }

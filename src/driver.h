@@ -47,6 +47,9 @@ int vsc_driver_forget(vsc_driver *d, vsc_error *err);
 /* The configured relative tolerance (before any rtol_scale). */
 double vsc_driver_rtol(const vsc_driver *d);
 
+/* The solver parameters the driver was made with. */
+const vsc_solver_params *vsc_driver_solver(const vsc_driver *d);
+
 /* Statistics accumulated over every call so far. */
 void vsc_driver_stats(const vsc_driver *d, vsc_stats *st);
 

@@ -270,8 +270,8 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
   if (inertial && sys->large && p->w[0].model.kind == VSC_INTEG_RK8PD && cfg0->geometry.shape == VSC_SHAPE_CIRCULAR) {
     p->use_var = 1;
     if ((rc = vsc_model_build(&p->var_model, &p->cfg, &p->wf, 0, err)) != VSC_OK ||
-        (rc = vsc_variational_new(&p->var, &p->var_model.sys, vsc_circ_dyn_jac_apply, &p->var_model.cd, err)) !=
-            VSC_OK ||
+        (rc = vsc_variational_new(&p->var, &p->var_model.sys, p->var_model.sys.jac_apply,
+                                   p->var_model.sys.jac_ctx, err)) != VSC_OK ||
         (rc = vsc_driver_new(&p->var.sys, &p->wf, &p->cfg.solver, VSC_INTEG_RK8PD, &p->var_d, err)) != VSC_OK) {
       return rc;
     }
@@ -287,45 +287,9 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
  * variational equations, piece by piece: M = Phi_k ... Phi_1. 0 or -1
  * (p records the failure). */
 static int map_variational(problem *p, const double *x, double *px, double ts, double *m) {
-  const int n = p->n;
-  const int off = vsc_variational_offset(&p->var);
-  const size_t nn = (size_t)n * (size_t)n;
-  double *tmp = malloc(nn * sizeof *tmp);
-  if (tmp == NULL) {
-    p->failed = 1;
-    vsc_error_set(&p->err, VSC_ENOMEM, NULL, "out of memory for the monodromy matrix");
-    return -1;
-  }
-  memset(p->var_full, 0, (size_t)p->var.sys.n * sizeof *p->var_full);
-  memcpy(p->var_full, x, (size_t)n * sizeof *x);
-  for (size_t i = 0; i < nn; i++) {
-    m[i] = 0.0;
-  }
-  for (int i = 0; i < n; i++) {
-    m[(size_t)i * (size_t)n + (size_t)i] = 1.0;
-  }
   vsc_error e;
-  int rc = vsc_driver_forget(p->var_d, &e);
   p->w[0].periods++;
-  for (int k = p->k0; k < p->k1 && rc == VSC_OK; k++) {
-    rc = vsc_driver_pieces(p->var_d, k, k + 1, p->var_full, ts, NULL, &e);
-    if (rc != VSC_OK) {
-      break;
-    }
-    /* M <- (I + D) M */
-    const double *d = p->var_full + off;
-    for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) {
-        double acc = m[(size_t)i * (size_t)n + (size_t)j];
-        for (int l = 0; l < n; l++) {
-          acc += d[(size_t)i * (size_t)n + (size_t)l] * m[(size_t)l * (size_t)n + (size_t)j];
-        }
-        tmp[(size_t)i * (size_t)n + (size_t)j] = acc;
-      }
-    }
-    memcpy(m, tmp, nn * sizeof *m);
-  }
-  free(tmp);
+  const int rc = vsc_variational_period(&p->var, p->var_d, p->k0, p->k1, x, p->var_full, ts, px, m, &e);
   if (rc != VSC_OK) {
     if (!p->unstable && !p->failed) {
       p->err = e;
@@ -334,7 +298,6 @@ static int map_variational(problem *p, const double *x, double *px, double ts, d
     p->failed |= rc != VSC_INSTABILITY;
     return -1;
   }
-  memcpy(px, p->var_full, (size_t)n * sizeof *px);
   return 0;
 }
 

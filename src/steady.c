@@ -35,6 +35,7 @@
 #include <string.h>
 
 #include "fixed_point.h"
+#include "variational.h"
 #include "viscodea/viscodea.h"
 
 #define STEADY_MAX_ITERS 40
@@ -71,6 +72,17 @@
 #define AA_TOL 1e-9
 #define AA_TOL_SCALE 1e-2
 
+/* The monodromy of a large system with a Jacobian (sys->jac_apply) from
+ * its variational equations: the wrapper, its own driver (the explicit
+ * method), work. */
+typedef struct var_map {
+  vsc_variational v;
+  vsc_driver *d;
+  double *full; /* v.sys.n */
+  double *px;   /* n */
+  double *m;    /* n x n */
+} var_map;
+
 typedef struct map_ctx {
   vsc_driver *d;
   const vsc_system *sys;
@@ -82,6 +94,8 @@ typedef struct map_ctx {
   int unstable;  /* the map reached a fold */
   int failed;    /* the integration failed */
   int evals;     /* cycles of the map */
+  const double *scale; /* n: a step's size is max |dx_j| / max(|x_j|, scale_j); NULL: max |dx| / max |x| */
+  var_map *var;  /* the Jacobian from the variational equations; NULL: by differences */
   vsc_error err;
 } map_ctx;
 
@@ -142,15 +156,48 @@ static int fd_jacobian(map_ctx *mc, const double *x, const double *f, gsl_matrix
 /* The map of the Newton-Broyden iteration (fixed_point.h). */
 static int fp_eval(void *ctx, const double *x, double *f) { return eval_f(ctx, x, f, NULL); }
 
-static int fp_jacobian(void *ctx, const double *x, const double *f, gsl_matrix *jac) {
-  double xt[VSC_MAX_STATES];
-  double ft[VSC_MAX_STATES];
-  return fd_jacobian(ctx, x, f, jac, xt, ft);
+/* F' = M - I, M the monodromy from the variational equations. */
+static int var_jacobian(map_ctx *mc, const double *x, gsl_matrix *jac) {
+  var_map *vm = mc->var;
+  int k0 = 0;
+  int k1 = 0;
+  vsc_waveform_cycle_pieces(mc->wf, 0, &k0, &k1);
+  mc->evals++;
+  const int rc = vsc_variational_period(&vm->v, vm->d, k0, k1, x, vm->full, mc->tol_scale, vm->px, vm->m, &mc->err);
+  if (rc != VSC_OK) {
+    mc->unstable |= rc == VSC_INSTABILITY;
+    mc->failed |= rc != VSC_INSTABILITY;
+    return -1;
+  }
+  const int n = mc->n;
+  for (int i = 0; i < n; i++) {
+    for (int j = 0; j < n; j++) {
+      gsl_matrix_set(jac, (size_t)i, (size_t)j, vm->m[(size_t)i * (size_t)n + (size_t)j] - (i == j ? 1.0 : 0.0));
+    }
+  }
+  return 0;
 }
 
-/* the step relative to the state */
+static int fp_jacobian(void *ctx, const double *x, const double *f, gsl_matrix *jac) {
+  map_ctx *mc = ctx;
+  if (mc->var != NULL) {
+    return var_jacobian(mc, x, jac);
+  }
+  double xt[VSC_MAX_STATES];
+  double ft[VSC_MAX_STATES];
+  return fd_jacobian(mc, x, f, jac, xt, ft);
+}
+
+/* the step relative to the state (or weighted by each state's scale) */
 static double fp_size(void *ctx, const double *dx, const double *x) {
   const map_ctx *mc = ctx;
+  if (mc->scale != NULL) {
+    double m = 0.0;
+    for (int j = 0; j < mc->n; j++) {
+      m = fmax(m, fabs(dx[j]) / fmax(fabs(x[j]), mc->scale[j]));
+    }
+    return m;
+  }
   const double step = vsc_fp_vmax(dx, mc->n);
   const double xm = vsc_fp_vmax(x, mc->n);
   return xm > 0.0 ? step / xm : (step > 0.0 ? INFINITY : 0.0);
@@ -242,25 +289,22 @@ static int secant_from_run(map_ctx *mc, const double *x, const double *x_prev, d
  * Returns the step's size, INFINITY when it cannot be taken, -1 when the
  * map cannot be evaluated. */
 static double check_fixed_point(map_ctx *mc, const double *x, const double *f, vsc_fp_work *w, vsc_steady *out) {
-  const int n = mc->n;
   if (!w->jac_ok) {
-    double xt[VSC_MAX_STATES];
-    double ft[VSC_MAX_STATES];
-    if (fd_jacobian(mc, x, f, w->jac, xt, ft) != 0) {
+    if (fp_jacobian(mc, x, f, w->jac) != 0) {
       return -1.0;
     }
     w->jac_ok = 1;
   }
   const double scale = mc->tol_scale;
   mc->tol_scale = scale * STEADY_REFINE;
-  double ft[VSC_MAX_STATES];
-  double dx[VSC_MAX_STATES];
+  double *ft = w->work;          /* free between solves */
+  double *dx = w->work + mc->n;
   const int rc = tracked_cycle(mc, x, ft, out);
   mc->tol_scale = scale;
   if (rc != 0) {
     return -1.0;
   }
-  return vsc_fp_newton_step(w, ft, dx) == 0 ? vsc_fp_vmax(dx, n) : INFINITY;
+  return vsc_fp_newton_step(w, ft, dx) == 0 ? fp_size(mc, dx, x) : INFINITY;
 }
 
 /* Why the limit cycle was not found. */
@@ -284,25 +328,35 @@ static void not_found_note(vsc_steady *out, const map_ctx *mc, double fp_err) {
   }
 }
 
-static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
-                        const double *y_prev, double map_tol_scale, vsc_steady *out, vsc_error *err) {
+/* Newton-Broyden on the cycle map from y_guess: a small system with its
+ * Jacobian by differences, or (var) a large one with the variational
+ * equations' and its steps weighted by scale. */
+static int steady_newton(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
+                         const double *y_prev, double map_tol_scale, var_map *var, const double *scale,
+                         vsc_steady *out, vsc_error *err) {
   const int n = n_model(sys) - sys->n_alg;
-  double full[VSC_MAX_STATES] = {0};
-  double base[VSC_MAX_STATES] = {0};
+  const size_t sn = (size_t)(n > 0 ? n : 1);
+  double *full = calloc(2 * (size_t)sys->n + 2 * sn, sizeof *full);
+  if (full == NULL) {
+    return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
+  }
+  double *base = full + sys->n;
+  double *x = base + sys->n;
+  double *f = x + sn;
   memcpy(base, y_guess, (size_t)sys->n * sizeof *base);
   map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale, .full = full, .base = base,
-                .first = sys->n_alg, .n = n};
+                .first = sys->n_alg, .n = n, .scale = scale, .var = var};
   const vsc_fp_map map = {.ctx = &mc, .eval = fp_eval, .jacobian = fp_jacobian, .size = fp_size, .clear = fp_clear};
-  double x[VSC_MAX_STATES];
-  double f[VSC_MAX_STATES];
   memcpy(x, y_guess + sys->n_alg, (size_t)n * sizeof *x);
   if (n == 0) {
     /* purely elastic: every cycle is the same; the first one is the limit */
     out->found = tracked_cycle(&mc, x, NULL, out) == 0;
+    free(full);
     return VSC_OK;
   }
   vsc_fp_work w;
   if (vsc_fp_work_alloc(&w, n) != 0) {
+    free(full);
     return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
   }
   /* One free state: the secant through the run's last cycle is the
@@ -340,7 +394,7 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
       break;
     }
     fp_err = check_fixed_point(&mc, x, f, &w, out);
-    if (fp_err >= 0.0 && fp_err <= STEADY_MAX_REL_ERROR * vsc_fp_vmax(x, n)) {
+    if (fp_err >= 0.0 && fp_err <= STEADY_MAX_REL_ERROR) {
       break; /* accurate */
     }
     converged = 0;
@@ -349,6 +403,7 @@ static int steady_small(vsc_driver *d, const vsc_system *sys, const vsc_waveform
     }
   }
   vsc_fp_work_free(&w);
+  free(full);
   out->found = converged;
   if (!converged) {
     not_found_note(out, &mc, fp_err);
@@ -476,11 +531,50 @@ static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform
   return VSC_OK;
 }
 
+/* A large system with its Jacobian and every model state free (the
+ * circular membrane with inertia): Newton on the cycle map with the
+ * monodromy from the variational equations, steps weighted by the states'
+ * absolute-tolerance scales. Anderson's iteration stalls there: the
+ * lightly damped radial modes are multipliers close to the unit circle. */
+static int steady_shooting(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
+                           double map_tol_scale, vsc_steady *out, vsc_error *err) {
+  const int n = n_model(sys);
+  var_map vm;
+  memset(&vm, 0, sizeof vm);
+  double *scale = malloc((size_t)n * sizeof *scale);
+  int rc = scale != NULL ? vsc_variational_new(&vm.v, sys, sys->jac_apply, sys->jac_ctx, err)
+                         : vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
+  if (rc == VSC_OK) {
+    rc = vsc_driver_new(&vm.v.sys, wf, vsc_driver_solver(d), VSC_INTEG_RK8PD, &vm.d, err);
+  }
+  if (rc == VSC_OK) {
+    vm.full = malloc(((size_t)vm.v.sys.n + (size_t)n + (size_t)n * (size_t)n) * sizeof *vm.full);
+    rc = vm.full != NULL ? VSC_OK : vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
+  }
+  if (rc == VSC_OK) {
+    vm.px = vm.full + vm.v.sys.n;
+    vm.m = vm.px + n;
+    for (int i = 0; i < n; i++) {
+      const double s = sys->atol_scale_v ? sys->atol_scale_v[i] : (i < VSC_MAX_STATES ? sys->atol_scale[i] : 1.0);
+      scale[i] = s > 0.0 ? s : 1.0;
+    }
+    rc = steady_newton(d, sys, wf, y_guess, NULL, map_tol_scale, &vm, scale, out, err);
+  }
+  free(vm.full);
+  vsc_driver_free(vm.d);
+  vsc_variational_free(&vm.v);
+  free(scale);
+  return rc;
+}
+
 int vsc_steady_solve(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
                      const double *y_prev, double map_tol_scale, vsc_steady *out, vsc_error *err) {
   memset(out, 0, sizeof *out);
+  if (sys->large && sys->jac_apply != NULL && sys->n_alg == 0) {
+    return steady_shooting(d, sys, wf, y_guess, map_tol_scale, out, err);
+  }
   if (sys->large || sys->n > VSC_MAX_STATES) {
     return steady_large(d, sys, wf, y_guess, map_tol_scale, out, err);
   }
-  return steady_small(d, sys, wf, y_guess, y_prev, map_tol_scale, out, err);
+  return steady_newton(d, sys, wf, y_guess, y_prev, map_tol_scale, NULL, NULL, out, err);
 }

@@ -157,6 +157,12 @@ typedef struct vsc_explicit_tol {
   double power;
 } vsc_explicit_tol;
 
+/* JS = J(t, y) S for the n model states of a system (S, JS: n x n,
+ * row-major: S[i n + j] = dy_i/dy0_j), f the right-hand side at y; 0, or
+ * -1 when the Jacobian cannot be evaluated (variational.h). */
+typedef int (*vsc_jac_apply_fn)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y,
+                                const double *f, const double *s, double *js);
+
 /* A zero-initialised field means its default: n_quad 0 (no quadratures),
  * n_events 0 (the two every system provides), atol_scale[i] 0 (1: a
  * stretch-like state), ops->cycle_energy NULL (energies NaN). */
@@ -177,6 +183,10 @@ typedef struct vsc_system {
                                         states beyond VSC_MAX_STATES (large systems) use 1; the
                                         quadratures are never in the error test */
   const double *atol_scale_v; /* when not NULL: the scales of all n states, instead of atol_scale */
+  vsc_jac_apply_fn jac_apply; /* a large system with every model state free (n_alg = 0): its Jacobian
+                                 applied to a matrix, for the monodromy of its period map (the limit
+                                 cycle by Newton, variational.h); NULL: none */
+  void *jac_ctx;
   int n_hist;    /* history columns provided by history_row */
   const char *const *hist_names; /* n_hist names with units */
   long *newton_iters; /* counter the system increments, may be NULL */

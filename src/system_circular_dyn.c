@@ -589,6 +589,8 @@ int vsc_circ_dyn_system(vsc_circ_dyn_sys *cd, const vsc_config *cfg, int energy,
   sys->n_quad = cd->nq;
   sys->large = 1;
   sys->atol_scale_v = cd->atol_v;
+  sys->jac_apply = vsc_circ_dyn_jac_apply;
+  sys->jac_ctx = cd;
   sys->n_events = VSC_EVENT_SWITCH + 1;
   sys->event_role[VSC_EVENT_MARGIN] = VSC_EVENT_ROLE_REPORT;
   sys->event_role[VSC_EVENT_SWITCH] = VSC_EVENT_ROLE_REPORT;

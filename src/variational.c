@@ -98,3 +98,44 @@ int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_app
   v->sys.warm_len = 0;
   return VSC_OK;
 }
+
+int vsc_variational_period(vsc_variational *v, vsc_driver *vd, int k0, int k1, const double *x0, double *full,
+                           double ts, double *px, double *m, vsc_error *err) {
+  const int n = v->n;
+  const int off = vsc_variational_offset(v);
+  const size_t nn = (size_t)n * (size_t)n;
+  double *tmp = malloc(nn * sizeof *tmp);
+  if (tmp == NULL) {
+    return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory for the monodromy matrix");
+  }
+  memset(full, 0, (size_t)v->sys.n * sizeof *full);
+  memcpy(full, x0, (size_t)n * sizeof *x0);
+  memset(m, 0, nn * sizeof *m);
+  for (int i = 0; i < n; i++) {
+    m[(size_t)i * (size_t)n + (size_t)i] = 1.0;
+  }
+  int rc = vsc_driver_forget(vd, err);
+  for (int k = k0; k < k1 && rc == VSC_OK; k++) {
+    rc = vsc_driver_pieces(vd, k, k + 1, full, ts, NULL, err);
+    if (rc != VSC_OK) {
+      break;
+    }
+    /* M <- (I + D) M */
+    const double *d = full + off;
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < n; j++) {
+        double acc = m[(size_t)i * (size_t)n + (size_t)j];
+        for (int l = 0; l < n; l++) {
+          acc += d[(size_t)i * (size_t)n + (size_t)l] * m[(size_t)l * (size_t)n + (size_t)j];
+        }
+        tmp[(size_t)i * (size_t)n + (size_t)j] = acc;
+      }
+    }
+    memcpy(m, tmp, nn * sizeof *m);
+  }
+  free(tmp);
+  if (rc == VSC_OK) {
+    memcpy(px, full, (size_t)n * sizeof *px);
+  }
+  return rc;
+}

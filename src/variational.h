@@ -16,13 +16,8 @@
 #ifndef VSC_VARIATIONAL_H
 #define VSC_VARIATIONAL_H
 
+#include "driver.h"
 #include "system.h"
-
-/* JS = J(t, y) S for the n model states (S, JS: n x n, row-major:
- * S[i n + j] = dy_i/dy0_j), f the right-hand side at y; 0, or -1 when the
- * Jacobian cannot be evaluated. */
-typedef int (*vsc_jac_apply_fn)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y,
-                                const double *f, const double *s, double *js);
 
 typedef struct vsc_variational {
   const vsc_system *inner;
@@ -44,5 +39,15 @@ void vsc_variational_free(vsc_variational *v);
 
 /* The offset of D in the wrapper's state. */
 int vsc_variational_offset(const vsc_variational *v);
+
+/* One period of the inner system from its model state x0 (v->n values;
+ * the inner quadratures from 0), pieces [k0, k1) on the driver vd of the
+ * wrapper (a fresh start: vsc_driver_forget), at tolerance scale ts: the
+ * state at the end into px (n), the monodromy dP/dx0 into m (n x n,
+ * row-major), the product of the pieces' propagators I + D. full: the
+ * wrapper's state (v->sys.n), work. VSC_OK, VSC_INSTABILITY (a stop
+ * event), or a failure (err). */
+int vsc_variational_period(vsc_variational *v, vsc_driver *vd, int k0, int k1, const double *x0, double *full,
+                           double ts, double *px, double *m, vsc_error *err);
 
 #endif

@@ -9,7 +9,11 @@
  *    both converge to one value, their gap falling as h^2;
  *  - the quasi-static circular model is its low-frequency limit: the
  *    response's first harmonic approaches the quasi-static one as (f/f0)^2;
- *  - the energy balance per cycle, with the kinetic energy. */
+ *  - the energy balance per cycle, with the kinetic energy;
+ *  - `run`'s limit cycle (Newton with the variational monodromy, steady.c)
+ *    against the frequency response's orbit at the drive's frequency (its
+ *    own shooting, response.c) with the seed's 400 s branch, and against
+ *    brute-force cycling with a 10 ms branch. */
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
@@ -240,10 +244,74 @@ static void test_energy(void) {
   vsc_result_free(r);
 }
 
+static vsc_result *run_steady(const vsc_config *cfg, int steady) {
+  vsc_run_options o;
+  vsc_run_options_default(&o);
+  o.record_history = 0;
+  o.compute_steady = steady;
+  o.compute_energy = 1;
+  vsc_result *r = NULL;
+  vsc_error err;
+  if (vsc_run(cfg, &o, &r, &err) != VSC_OK) {
+    fprintf(stderr, "run: %s\n", err.message);
+    CHECK(0);
+  }
+  return r;
+}
+
+static void test_steady(void) {
+  /* the seed's slow branch: the limit cycle against the response's orbit */
+  vsc_config cfg;
+  config(&cfg, 16);
+  cfg.voltage.frequency_Hz = 100.0;
+  cfg.voltage.cycles = 2;
+  vsc_result *r = run_steady(&cfg, 1);
+  vsc_response_point pt;
+  vsc_error err;
+  const double f = cfg.voltage.frequency_Hz;
+  CHECK(vsc_response_run(&cfg, &f, 1, NULL, &pt, &err) == VSC_OK);
+  CHECK(pt.status == VSC_RESPONSE_OK && pt.inertial == 1);
+  if (r != NULL) {
+    const vsc_steady *s = vsc_result_steady(r);
+    printf("limit cycle at 100 Hz, tau 400 s: found %d (%d iterations, %s), max strain %.12f; response %.12f, "
+           "min %.12f; dissipation %.10e, electrical work %.10e J/m^3\n",
+           s->found, s->iterations, s->note, s->max_strain, pt.strain_max, pt.strain_min, s->dissipation_J_per_m3,
+           s->electrical_work_J_per_m3);
+    CHECK(s->found);
+    CHECK_CLOSE(s->max_strain, pt.strain_max, 1e-8, 0.0);
+    /* (the electrical work, a small difference of the charging and
+     * discharging works, is not compared at the default tolerance) */
+    CHECK_CLOSE(s->dissipation_J_per_m3, pt.heat_per_cycle_J_per_m3, 1e-5, 0.0);
+  }
+  vsc_result_free(r);
+  /* a 10 ms branch: 150 cycles of 10 ms relax it (and the radial modes it
+   * damps) to rounding; the limit cycle is the last cycle's */
+  cfg.branch[0].tau_s = 0.01;
+  r = run_steady(&cfg, 1);
+  cfg.voltage.cycles = 150;
+  vsc_result *brute = run_steady(&cfg, 0);
+  if (r != NULL && brute != NULL) {
+    const vsc_steady *s = vsc_result_steady(r);
+    const vsc_cycle *last = vsc_result_cycle(brute, vsc_result_n_cycles(brute) - 1);
+    const vsc_cycle *before = vsc_result_cycle(brute, vsc_result_n_cycles(brute) - 2);
+    printf("limit cycle at 100 Hz, tau 10 ms: found %d (%d iterations), max %.12f residual %.12f; "
+           "cycle 150: %.12f %.12f (cycle 149: %.12f)\n",
+           s->found, s->iterations, s->max_strain, s->residual_strain, last->max_strain, last->residual_strain,
+           before->max_strain);
+    CHECK(s->found);
+    CHECK(fabs(last->max_strain - before->max_strain) < 1e-10); /* cycling has settled */
+    CHECK_CLOSE(s->max_strain, last->max_strain, 0.0, 1e-8);
+    CHECK_CLOSE(s->residual_strain, last->residual_strain, 0.0, 1e-8);
+  }
+  vsc_result_free(r);
+  vsc_result_free(brute);
+}
+
 int main(void) {
   test_bessel();
   test_eigenproblem();
   test_low_frequency_limit();
   test_energy();
+  test_steady();
   VTEST_DONE();
 }
