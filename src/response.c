@@ -13,7 +13,14 @@
  *     it must move x by at most CHECK_TOL (weighted); if not, the solve is
  *     repeated with the map tighter, at most LEVELS times. That monodromy
  *     gives the Floquet multipliers (gsl_eigen_nonsymm);
- *   - the next frequency starts from this orbit.
+ *   - the next frequency starts from this orbit; an inertial point well
+ *     below f0 (f < f0 / QS_SEED_RATIO), or with no previous orbit, from
+ *     the quasi-static orbit at its own frequency, found first (the rest
+ *     state is a worse start): its slow dashpot states are already those
+ *     of the orbit, which a previous frequency's are not, and a Newton step
+ *     that moves them far also throws the fast mechanical pair far from its
+ *     quasi-static path (Wang et al.'s finite-linear set at 1-3 Hz with
+ *     f0 = 851 Hz wandered towards the lock and ran out of steps).
  * Every evaluation of P starts the integrator afresh (vsc_driver_forget):
  * P is a function of x and the tolerance alone, so that the columns of the
  * monodromy matrix, computed on jobs threads each with its own model and
@@ -88,6 +95,9 @@
 /* a multiplier counts as outside the unit circle beyond this (the
  * monodromy's difference error is ~1e-8) */
 #define FLOQUET_TOL 1e-5
+/* an inertial point below f0 / QS_SEED_RATIO starts from the quasi-static
+ * orbit at its frequency (above) */
+#define QS_SEED_RATIO 30.0
 
 const char *vsc_response_status_name(int status) {
   switch (status) {
@@ -260,8 +270,8 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
   if (inertial && sys->large && p->w[0].model.kind == VSC_INTEG_RK8PD && cfg0->geometry.shape == VSC_SHAPE_CIRCULAR) {
     p->use_var = 1;
     if ((rc = vsc_model_build(&p->var_model, &p->cfg, &p->wf, 0, err)) != VSC_OK ||
-        (rc = vsc_variational_new(&p->var, &p->var_model.sys, vsc_circ_dyn_jac_apply, &p->var_model.cd, err)) !=
-            VSC_OK ||
+        (rc = vsc_variational_new(&p->var, &p->var_model.sys, p->var_model.sys.jac_apply,
+                                   p->var_model.sys.jac_ctx, err)) != VSC_OK ||
         (rc = vsc_driver_new(&p->var.sys, &p->wf, &p->cfg.solver, VSC_INTEG_RK8PD, &p->var_d, err)) != VSC_OK) {
       return rc;
     }
@@ -277,45 +287,9 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
  * variational equations, piece by piece: M = Phi_k ... Phi_1. 0 or -1
  * (p records the failure). */
 static int map_variational(problem *p, const double *x, double *px, double ts, double *m) {
-  const int n = p->n;
-  const int off = vsc_variational_offset(&p->var);
-  const size_t nn = (size_t)n * (size_t)n;
-  double *tmp = malloc(nn * sizeof *tmp);
-  if (tmp == NULL) {
-    p->failed = 1;
-    vsc_error_set(&p->err, VSC_ENOMEM, NULL, "out of memory for the monodromy matrix");
-    return -1;
-  }
-  memset(p->var_full, 0, (size_t)p->var.sys.n * sizeof *p->var_full);
-  memcpy(p->var_full, x, (size_t)n * sizeof *x);
-  for (size_t i = 0; i < nn; i++) {
-    m[i] = 0.0;
-  }
-  for (int i = 0; i < n; i++) {
-    m[(size_t)i * (size_t)n + (size_t)i] = 1.0;
-  }
   vsc_error e;
-  int rc = vsc_driver_forget(p->var_d, &e);
   p->w[0].periods++;
-  for (int k = p->k0; k < p->k1 && rc == VSC_OK; k++) {
-    rc = vsc_driver_pieces(p->var_d, k, k + 1, p->var_full, ts, NULL, &e);
-    if (rc != VSC_OK) {
-      break;
-    }
-    /* M <- (I + D) M */
-    const double *d = p->var_full + off;
-    for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) {
-        double acc = m[(size_t)i * (size_t)n + (size_t)j];
-        for (int l = 0; l < n; l++) {
-          acc += d[(size_t)i * (size_t)n + (size_t)l] * m[(size_t)l * (size_t)n + (size_t)j];
-        }
-        tmp[(size_t)i * (size_t)n + (size_t)j] = acc;
-      }
-    }
-    memcpy(m, tmp, nn * sizeof *m);
-  }
-  free(tmp);
+  const int rc = vsc_variational_period(&p->var, p->var_d, p->k0, p->k1, x, p->var_full, ts, px, m, &e);
   if (rc != VSC_OK) {
     if (!p->unstable && !p->failed) {
       p->err = e;
@@ -324,7 +298,6 @@ static int map_variational(problem *p, const double *x, double *px, double ts, d
     p->failed |= rc != VSC_INSTABILITY;
     return -1;
   }
-  memcpy(px, p->var_full, (size_t)n * sizeof *px);
   return 0;
 }
 
@@ -1250,7 +1223,20 @@ int vsc_response_run(const vsc_config *cfg, const double *freq, size_t n, const 
                                                                    : VSC_RESPONSE_QS_RATIO;
   for (size_t i = 0; i < n; i++) {
     const int inertial = vsc_config_inertial(cfg) && !(freq[i] < f0 / ratio);
-    rc = one_point(cfg, freq[i], inertial, o.jobs, &prev, &out[i], err);
+    if (inertial && (freq[i] < f0 / QS_SEED_RATIO || !prev.valid)) {
+      /* the quasi-static orbit at this frequency as the start (above); its
+       * cost counts in the point's */
+      vsc_response_point seed;
+      rc = one_point(cfg, freq[i], 0, o.jobs, &prev, &seed, err);
+      if (rc != VSC_OK) {
+        break;
+      }
+      rc = one_point(cfg, freq[i], 1, o.jobs, &prev, &out[i], err);
+      out[i].periods += seed.periods;
+      out[i].steps += seed.steps;
+    } else {
+      rc = one_point(cfg, freq[i], inertial, o.jobs, &prev, &out[i], err);
+    }
     if (rc != VSC_OK) {
       break;
     }
