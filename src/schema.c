@@ -252,6 +252,25 @@ static const group_entry *entry(int group) {
   return (group >= 0 && group < VSC_N_GROUPS) ? &groups[group] : NULL;
 }
 
+static const struct {
+  const char *name;
+  int value;
+} flag_names[] = {
+    {"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},         {"energy", VSC_FIELD_ENERGY},
+    {"table", VSC_FIELD_TABLE},       {"per_branch", VSC_FIELD_PER_BRANCH}, {"stability", VSC_FIELD_STABILITY},
+    {"extra", VSC_FIELD_EXTRA},
+};
+
+const char *vsc_schema_flag(int i, int *value) {
+  if (i < 0 || (size_t)i >= sizeof flag_names / sizeof flag_names[0]) {
+    return NULL;
+  }
+  if (value != NULL) {
+    *value = flag_names[i].value;
+  }
+  return flag_names[i].name;
+}
+
 const vsc_group_desc *vsc_schema_group(int group) {
   const group_entry *e = entry(group);
   return e ? &e->desc : NULL;

@@ -276,7 +276,35 @@ static void test_version(void) {
   CHECK(strcmp(vsc_status_name(VSC_EUNKNOWN_KEY), "VSC_EUNKNOWN_KEY") == 0 && vsc_status_name(12345) == NULL);
 }
 
+/* The flag table a binding reads: every VSC_FIELD_* once, by its name,
+ * distinct powers of two; and no flag of a field outside it. */
+static void test_flags(void) {
+  static const struct {
+    const char *name;
+    int value;
+  } want[] = {{"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},
+              {"energy", VSC_FIELD_ENERGY},     {"table", VSC_FIELD_TABLE},
+              {"per_branch", VSC_FIELD_PER_BRANCH}, {"stability", VSC_FIELD_STABILITY},
+              {"extra", VSC_FIELD_EXTRA}};
+  const int n = (int)(sizeof want / sizeof want[0]);
+  int all = 0;
+  for (int i = 0; i < n; i++) {
+    int v = 0;
+    const char *name = vsc_schema_flag(i, &v);
+    CHECK(name != NULL && strcmp(name, want[i].name) == 0 && v == want[i].value);
+    CHECK(v > 0 && (v & (v - 1)) == 0 && (all & v) == 0);
+    all |= v;
+  }
+  CHECK(vsc_schema_flag(n, NULL) == NULL && vsc_schema_flag(-1, NULL) == NULL);
+  for (int g = 0; g < VSC_N_GROUPS; g++) {
+    for (int i = 0; i < vsc_schema_n_fields(g); i++) {
+      CHECK((vsc_schema_field(g, i)->flags & ~all) == 0);
+    }
+  }
+}
+
 int main(void) {
+  test_flags();
   test_coverage();
   test_layout();
   test_names();

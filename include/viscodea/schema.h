@@ -114,6 +114,13 @@ enum vsc_field_flag {
                                   command's CSV nor a key of its JSON unless the command says so */
 };
 
+/** The field flags by name, for bindings (one definition: this enum):
+ *  flag i (0-based) as its name without the prefix, lower case
+ *  ("presence", "sweep", "energy", "table", "per_branch", "stability",
+ *  "extra"), and *value (may be NULL) its VSC_FIELD_* value; NULL past the
+ *  last. */
+VSC_API const char *vsc_schema_flag(int i, int *value);
+
 /** One field of the schema (vsc_schema_field()). Static data of the
  *  library: never freed, the same for every thread. */
 typedef struct vsc_field_desc {

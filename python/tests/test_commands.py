@@ -96,6 +96,29 @@ def test_fit_of_data_files_equals_cli(tmp_path):
     assert got.config_fitted.number("equilibrium.mu") == got.values["equilibrium.mu"]
 
 
+@needs_cli
+def test_fit_of_data_by_name_equals_cli(tmp_path):
+    """data={name: file}: the datasets named by the keys; otherwise the
+    fit of the CLI's positional DATA.csv, bit for bit; a name taken by a
+    [dataset.NAME] section, or a value that is not a path, is refused."""
+    text = open(example("fit", "joint.ini")).read().split("[dataset.grease]")[0]
+    cfg = tmp_path / "grease.ini"
+    cfg.write_text(text)
+    data = example("fit", "grease.csv")
+    free = ["equilibrium.mu", "branch.beta.mu"]
+    want = json.loads(cli("fit", cfg, data, "--free", ",".join(free), "--json").stdout)
+    got = viscodea.fit(str(cfg), data={"slow ramp": data}, free=free)
+    assert [d.name for d in got.datasets] == ["slow ramp"] and list(got.models) == ["slow ramp"]
+    d = got.to_dict()
+    assert d["datasets"][0]["name"] == "slow ramp"
+    d["datasets"][0]["name"] = "grease"
+    assert d == want
+    with pytest.raises(viscodea.ViscodeaError, match=r"dataset 'grease' is also a \[dataset.grease\] section"):
+        viscodea.fit(example("fit", "joint.ini"), data={"grease": data}, free=free)
+    with pytest.raises(viscodea.ViscodeaError, match="expected {name: file}"):
+        viscodea.fit(str(cfg), data={"a": 3}, free=free)
+
+
 def test_fit_progress_and_stop():
     seen = []
     viscodea.fit(example("fit", "joint.ini"), free=["equilibrium.mu"], progress=seen.append)

@@ -18,9 +18,6 @@ from . import _core
 from ._core import _DOUBLE, _INT, _LONG, _OK, _POINTER, Error, Record, Struct, call, error, to_plain
 from .config import _INI_DATASETS, as_config, _text
 
-_FIELD_ENERGY = 4
-_FIELD_STABILITY = 32
-_FIELD_EXTRA = 64
 _ENOEQUIL = -4
 _ENOCONV = -5
 
@@ -408,7 +405,7 @@ def sweep(config, vary, set=None, jobs=1, energy=False, stability=False, progres
         sc = _core.schema()
         idx = (ctypes.c_int * max(1, len(axes)))()
         out = []
-        skip = (0 if energy else _FIELD_ENERGY) | (0 if stability else _FIELD_STABILITY)
+        skip = (0 if energy else sc.flag("energy")) | (0 if stability else sc.flag("stability"))
         fields = [f.name for f in sc.group("sweep").fields if not (f.flags & skip)]
         for k in range(n):
             L.vsc_sweep_case_indices(sw.value, k, idx)
@@ -532,7 +529,9 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
     --starts N --seed N --max-iter N --json`).
 
     config    a Config or INI path; its [dataset.NAME] sections are datasets
-    data      data files (each a dataset with the configuration as it is), or None
+    data      data files (each a dataset with the configuration as it is, named after
+              its file as `viscodea fit CONFIG DATA.csv...` names it), {name: file} (the
+              same, named by the keys), or None
     free      the keys to fit ["equilibrium.mu", "branch.beta.tau"]
     bounds    {key: (low, high)}, None on a side for none
     linear    keys fitted in linear space
@@ -579,9 +578,20 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
         datasets.append((name, file, ovs, dc))
     if isinstance(data, (str, os.PathLike)):
         data = [data]
-    for path in data or []:
-        path = os.fspath(path)
-        datasets.append((_dataset_name(path, {d[0] for d in datasets}), path, {}, base))
+    if isinstance(data, dict):
+        # {name: file}: each a dataset of that name, with the configuration as it is
+        for name, path in data.items():
+            if not isinstance(name, str) or not isinstance(path, (str, os.PathLike)):
+                raise error("fit: data: expected {name: file} with str names and file paths, got %r: %r"
+                            % (name, path))
+            if name in {d[0] for d in datasets}:
+                raise error("fit: data: dataset '%s' is also a [dataset.%s] section of the configuration"
+                            % (name, name))
+            datasets.append((name, os.fspath(path), {}, base))
+    else:
+        for path in data or []:
+            path = os.fspath(path)
+            datasets.append((_dataset_name(path, {d[0] for d in datasets}), path, {}, base))
     if not datasets:
         raise error("fit: no data: give data=[files], or [dataset.NAME] sections in the configuration")
     f = ctypes.c_void_p()
@@ -716,7 +726,7 @@ class ResponseResult:
         grp = sc.group("response")
         self.natural_frequency = _core.finite(f0_Hz)
         self.version = lib.version
-        self._fields = [f for f in grp.fields if not f.flags & _core._FIELD_PRESENCE]
+        self._fields = [f for f in grp.fields if not f.flags & sc.flag("presence")]
         self._records = [sc.record("response", p) for p in ptrs]
         off_n, _, _ = lib.field("vsc_response_point", "n_multipliers", _INT)
         off_re, _, size = lib.field("vsc_response_point", "multiplier_re", _DOUBLE)
@@ -744,8 +754,9 @@ class ResponseResult:
         when the status is not ok its note, when not periodic the
         multipliers as [re, im] pairs."""
         out = []
+        extra = _core.schema().flag("extra")
         for r, m in zip(self._records, self.multipliers):
-            d = Record((f.name, r[f.name]) for f in self._fields if not f.flags & _FIELD_EXTRA)
+            d = Record((f.name, r[f.name]) for f in self._fields if not f.flags & extra)
             if r["status"] == "not periodic":
                 d["multipliers"] = [[z.real, z.imag] for z in m.tolist()]
             if r["status"] != "ok":

@@ -180,6 +180,7 @@ _PROTOTYPES = {
     "vsc_schema_match": (i_, [i_, cp, cp, sz]),
     "vsc_schema_present": (i_, [vp, vp]),
     "vsc_schema_value_name": (cp, [vp, i_, cp, sz]),
+    "vsc_schema_flag": (cp, [i_, P(i_)]),
 }
 
 _INT, _LONG, _DOUBLE, _CHARS, _STRING, _SIZE, _POINTER = 0, 1, 2, 3, 4, 5, 6
@@ -379,8 +380,6 @@ def error(message, status=_EINVAL, key=""):
 # ---------------------------------------------------------------------------
 
 _TYPE_REAL, _TYPE_COUNT, _TYPE_BOOL, _TYPE_ENUM, _TYPE_STATUS, _TYPE_TEXT, _TYPE_TERMS = range(7)
-_FIELD_PRESENCE = 1
-_FIELD_ENERGY = 4
 _NO_PRESENCE = ctypes.c_size_t(-1).value
 
 
@@ -439,7 +438,7 @@ class Field:
 class Group:
     """A group of the schema: index, name, key, command and fields."""
 
-    def __init__(self, lib, index, ptr):
+    def __init__(self, lib, index, ptr, presence_flag):
         self.index = index
         self.name = lib.read(ptr, "vsc_group_desc", "name", _STRING)
         self.key = lib.read(ptr, "vsc_group_desc", "key", _STRING)
@@ -448,8 +447,21 @@ class Group:
         self.meaning = lib.read(ptr, "vsc_group_desc", "meaning", _STRING)
         self.fields = [Field(lib, lib.L.vsc_schema_field(index, i)) for i in range(lib.L.vsc_schema_n_fields(index))]
         # presence fields that govern only the fields named "NAME.KEY"
-        self.nested_presence = {f.name for f in self.fields if f.flags & _FIELD_PRESENCE
+        self.nested_presence = {f.name for f in self.fields if f.flags & presence_flag
                                 and any(g.name.startswith(f.name + ".") for g in self.fields)}
+
+
+def _flags(lib):
+    """{name: value} of the field flags, from the library's table."""
+    out = {}
+    value = ctypes.c_int()
+    i = 0
+    while True:
+        name = lib.L.vsc_schema_flag(i, ctypes.byref(value))
+        if name is None:
+            return out
+        out[name.decode()] = value.value
+        i += 1
 
 
 class Schema:
@@ -457,15 +469,25 @@ class Schema:
 
     def __init__(self, lib):
         self.lib = lib
+        self.flags = _flags(lib)
         self.groups = {}
         g = 0
         while True:
             gp = lib.L.vsc_schema_group(g)
             if not gp:
                 break
-            grp = Group(lib, g, gp)
+            grp = Group(lib, g, gp, self.flag("presence"))
             self.groups[grp.name] = grp
             g += 1
+
+    def flag(self, name):
+        """The value of field flag NAME ("energy" is VSC_FIELD_ENERGY), as
+        the library defines it (vsc_schema_flag)."""
+        try:
+            return self.flags[name]
+        except KeyError:
+            raise ViscodeaError("%s has no field flag '%s': binding and library versions differ"
+                                % (self.lib.path, name)) from None
 
     def group(self, name):
         try:
@@ -493,7 +515,7 @@ class Schema:
         for f in fields:
             if f.flags & skip_flags:
                 continue
-            if f.flags & _FIELD_PRESENCE:
+            if f.flags & self.flag("presence"):
                 if f.name in grp.nested_presence and not lib.L.vsc_schema_present(f.ptr, ptr):
                     out[f.name] = None
                     absent.add(f.name)
