@@ -60,6 +60,10 @@ set(VISCODEA_SOURCES
   src/fit.c
   src/schema.c
   src/sweep.c
+  src/paper.c
+  src/paper_figures.c
+  src/paper_report.c
+  src/paper_text.c
   src/stability.c
   src/config_alloc.c)
 

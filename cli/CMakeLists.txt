@@ -24,9 +24,7 @@ add_library(viscodea_cli_core STATIC
   sweep/cmd_sweep.c
   sweep/sweep_csv.c
   paper/cmd_paper.c
-  paper/study.c
   paper/figures.c
-  paper/report.c
   io/args.c
   io/atomic_file.c
   io/csv_out.c

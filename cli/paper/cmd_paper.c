@@ -6,7 +6,8 @@
  * report.md: the parameters, a table of results per case, each claim of
  * the seed against what the model computes, and "what it would take"
  * studies for the claims the model does not reproduce.
- * The study, the figures and the report: paper.h. */
+ * The study, the report and the CSVs are the library's (vsc_paper_*); the
+ * figures are drawn here (figures.c). */
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
@@ -112,25 +113,42 @@ static int make_dirs(const char *path) {
   return 0;
 }
 
-#define N_OUTPUTS (3 * PAPER_N_FIGURES + 1)
+#define N_OUTPUTS (3 * VSC_PAPER_N_FIGURES_MAX + 1)
+#define VSC_PAPER_N_FIGURES_MAX 16
 
-static int write_all(paper *p, char *msg, size_t n) {
-  cli_figure *figs[PAPER_N_FIGURES] = {NULL};
+/* A text the library made (the report, a CSV): a cli_write_fn. */
+static int write_text(FILE *fp, const void *ctx) {
+  fputs(ctx, fp);
+  return ferror(fp) ? -1 : 0;
+}
+
+/* The texts of the outputs: report.md and each figure's CSV. */
+typedef struct paper_texts {
+  char *report;
+  char *csv[VSC_PAPER_N_FIGURES_MAX];
+} paper_texts;
+
+static int write_all(const vsc_paper *p, const char *dir, char *msg, size_t n) {
+  const int n_fig = vsc_paper_n_figures();
+  cli_figure *figs[VSC_PAPER_N_FIGURES_MAX] = {NULL};
+  paper_texts tx = {0};
   char paths[N_OUTPUTS][4096];
-  cli_plot_file pfs[2 * PAPER_N_FIGURES];
-  fig_csv csvs[PAPER_N_FIGURES];
+  cli_plot_file pfs[2 * VSC_PAPER_N_FIGURES_MAX];
   cli_output outs[N_OUTPUTS];
   int n_outs = 0;
-  int rc = CLI_EXIT_OK;
-  for (int i = 0; i < PAPER_N_FIGURES && rc == CLI_EXIT_OK; i++) {
-    if ((figs[i] = paper_build_figure(p, &paper_figures[i])) == NULL) {
-      cli_msgf(msg, n, "paper: out of memory building %s", paper_figures[i].name);
+  int rc = n_fig <= VSC_PAPER_N_FIGURES_MAX ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+  vsc_error err;
+  memset(&err, 0, sizeof err);
+  for (int i = 0; i < n_fig && rc == CLI_EXIT_OK; i++) {
+    const char *name = vsc_paper_figure_info(i)->name;
+    if ((figs[i] = paper_build_figure(p, i)) == NULL) {
+      cli_msgf(msg, n, "paper: out of memory building %s", name);
       rc = CLI_EXIT_NUMERIC;
       break;
     }
     const char *exts[2] = {"png", "svg"};
     for (int e = 0; e < 2; e++) {
-      cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/%s.%s", p->dir, paper_figures[i].name, exts[e]);
+      cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/%s.%s", dir, name, exts[e]);
       pfs[2 * i + e] = (cli_plot_file){figs[i], paths[n_outs]};
       if ((rc = cli_plot_check_format(paths[n_outs], msg, n)) != CLI_EXIT_OK) {
         break;
@@ -138,14 +156,23 @@ static int write_all(paper *p, char *msg, size_t n) {
       outs[n_outs] = (cli_output){paths[n_outs], cli_plot_write, &pfs[2 * i + e], NULL};
       n_outs++;
     }
-    cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/%s.csv", p->dir, paper_figures[i].name);
-    csvs[i] = (fig_csv){p, &paper_figures[i]};
-    outs[n_outs] = (cli_output){paths[n_outs], paper_write_figure_csv, &csvs[i], NULL};
-    n_outs++;
+    if (rc == CLI_EXIT_OK && vsc_paper_figure_csv(p, i, &tx.csv[i], &err) != VSC_OK) {
+      cli_msgf(msg, n, "%s", err.message);
+      rc = CLI_EXIT_NUMERIC;
+    }
+    if (rc == CLI_EXIT_OK) {
+      cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/%s.csv", dir, name);
+      outs[n_outs] = (cli_output){paths[n_outs], write_text, tx.csv[i], NULL};
+      n_outs++;
+    }
+  }
+  if (rc == CLI_EXIT_OK && vsc_paper_report(p, &tx.report, &err) != VSC_OK) {
+    cli_msgf(msg, n, "%s", err.message);
+    rc = CLI_EXIT_NUMERIC;
   }
   if (rc == CLI_EXIT_OK) {
-    cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/report.md", p->dir);
-    outs[n_outs] = (cli_output){paths[n_outs], paper_write_report, p, NULL};
+    cli_msgf(paths[n_outs], sizeof paths[n_outs], "%s/report.md", dir);
+    outs[n_outs] = (cli_output){paths[n_outs], write_text, tx.report, NULL};
     n_outs++;
     for (int i = 0; i < n_outs && rc == CLI_EXIT_OK; i++) {
       rc = cli_output_check(outs[i].path, NULL, 0, msg, n);
@@ -154,10 +181,38 @@ static int write_all(paper *p, char *msg, size_t n) {
   if (rc == CLI_EXIT_OK) {
     rc = cli_write_outputs(outs, (size_t)n_outs, msg, n);
   }
-  for (int i = 0; i < PAPER_N_FIGURES; i++) {
+  for (int i = 0; i < VSC_PAPER_N_FIGURES_MAX; i++) {
     cli_figure_free(figs[i]);
+    vsc_free(tx.csv[i]);
   }
+  vsc_free(tx.report);
   return rc;
+}
+
+/* The progress of the study: a line on stderr when it is a terminal, and
+ * the time the cases end (the first study step starts). */
+typedef struct paper_progress {
+  int show;
+  int total;
+  double studies_t0, studies_c0; /* wall and processor time as the studies start; NaN before */
+} paper_progress;
+
+static void show_step(const paper_progress *pp, int k, const char *what) {
+  if (pp->show) {
+    fprintf(stderr, "\rviscodea paper: case %d of %d: %-48.48s", k, pp->total, what);
+    fflush(stderr);
+  }
+}
+
+static int on_step(int done, int total, const char *what, void *user) {
+  paper_progress *pp = user;
+  pp->total = total + 1; /* and the figures and report */
+  if (done == vsc_paper_n_cases()) {
+    pp->studies_t0 = cli_now_s();
+    pp->studies_c0 = cpu_s();
+  }
+  show_step(pp, done + 1, what);
+  return 0;
 }
 
 int cli_cmd_paper(int argc, char **argv) {
@@ -176,17 +231,11 @@ int cli_cmd_paper(int argc, char **argv) {
     cli_errorf("paper: the output directory is empty");
     return CLI_EXIT_USAGE;
   }
-  paper *p = calloc(1, sizeof *p);
-  if (p == NULL) {
-    cli_errorf("paper: out of memory");
-    return CLI_EXIT_NUMERIC;
-  }
   /* "out/" and "out" name the same directory; paths are built as DIR/NAME */
   char dirbuf[4096];
   size_t dlen = strlen(dir);
   if (dlen >= sizeof dirbuf) {
     cli_errorf("paper: output directory name too long");
-    free(p);
     return CLI_EXIT_USAGE;
   }
   memcpy(dirbuf, dir, dlen + 1);
@@ -194,46 +243,56 @@ int cli_cmd_paper(int argc, char **argv) {
     dirbuf[--dlen] = '\0';
   }
   dir = dirbuf;
-  p->dir = dir;
-  p->progress = isatty(STDERR_FILENO);
-  p->progress_n = PAPER_N_CASES + 5;
+  paper_progress pp = {isatty(STDERR_FILENO), vsc_paper_n_cases() + 6, NAN, NAN};
   char msg[CLI_MSG_MAX];
+  vsc_paper *p = NULL;
+  double cases_s = 0, cases_cpu_s = 0, studies_s = 0, studies_cpu_s = 0, plot_s = 0, plot_cpu_s = 0;
   if (make_dirs(dir) != 0) {
     cli_msgf(msg, sizeof msg, "paper: cannot create the output directory '%s': %s", dir, strerror(errno));
     rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK) {
+    vsc_paper_options opt;
+    vsc_paper_options_default(&opt);
+    opt.progress = on_step;
+    opt.user = &pp;
+    vsc_error err;
+    memset(&err, 0, sizeof err);
     const double t0 = cli_now_s(), c0 = cpu_s();
-    rc = paper_run_cases(p, msg, sizeof msg);
-    p->cases_s = cli_now_s() - t0;
-    p->cases_cpu_s = cpu_s() - c0;
-    if (rc == CLI_EXIT_OK) {
-      paper_run_studies(p);
+    const int status = vsc_paper_run(&opt, &p, &err);
+    const double t1 = cli_now_s(), c1 = cpu_s();
+    if (status != VSC_OK) {
+      cli_msgf(msg, sizeof msg, "%s", err.message);
+      rc = status == VSC_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_NUMERIC;
+    } else {
+      cases_s = pp.studies_t0 - t0;
+      cases_cpu_s = pp.studies_c0 - c0;
+      studies_s = t1 - pp.studies_t0;
+      studies_cpu_s = c1 - pp.studies_c0;
     }
-    p->compute_s = cli_now_s() - t0;
-    p->compute_cpu_s = cpu_s() - c0;
   }
   if (rc == CLI_EXIT_OK) {
-    paper_progress(p, "figures and report");
+    show_step(&pp, pp.total, "figures and report");
     const double t1 = cli_now_s(), c1 = cpu_s();
-    rc = write_all(p, msg, sizeof msg);
-    p->plot_s = cli_now_s() - t1;
-    p->plot_cpu_s = cpu_s() - c1;
+    rc = write_all(p, dir, msg, sizeof msg);
+    plot_s = cli_now_s() - t1;
+    plot_cpu_s = cpu_s() - c1;
   }
-  paper_progress_done(p);
+  if (pp.show) {
+    fprintf(stderr, "\r%-100s\r", "");
+    fflush(stderr);
+  }
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
   } else {
-    printf("viscodea paper: %d cases (x2: without and with history) in %.3f s (CPU %.3f s), %d what-it-would-take runs in %.3f s (CPU %.3f s), "
-           "%d figures (PNG, SVG, CSV) and report.md in %.3f s (CPU %.3f s); see %s/report.md\n",
-           PAPER_N_CASES, p->cases_s, p->cases_cpu_s, p->n_runs - 2 * PAPER_N_CASES, p->compute_s - p->cases_s,
-           p->compute_cpu_s - p->cases_cpu_s, PAPER_N_FIGURES, p->plot_s, p->plot_cpu_s, dir);
+    const int n_cases = vsc_paper_n_cases();
+    printf("viscodea paper: %d cases (x2: without and with history) in %.3f s (CPU %.3f s), %d what-it-would-take "
+           "runs in %.3f s (CPU %.3f s), %d figures (PNG, SVG, CSV) and report.md in %.3f s (CPU %.3f s); see "
+           "%s/report.md\n",
+           n_cases, cases_s, cases_cpu_s, vsc_paper_n_runs(p) - 2 * n_cases, studies_s, studies_cpu_s,
+           vsc_paper_n_figures(), plot_s, plot_cpu_s, dir);
     rc = cli_finish_stdout();
   }
-  for (int i = 0; i < PAPER_N_CASES; i++) {
-    vsc_result_free(p->run[i].res);
-    vsc_result_free(p->run[i].hist);
-  }
-  free(p);
+  vsc_paper_free(p);
   return rc;
 }

@@ -1,8 +1,6 @@
 /* The figures of `viscodea paper` (paper.h), drawn with the plot helper
- * (plot/plot.h), and the CSVs of their data, whose columns are the result
- * schema's (time_s, voltage_V, areal_strain of the history; max_strain,
- * residual_strain of a cycle; the summary's steady_max_strain,
- * steady_residual_strain). */
+ * (plot/plot.h) from the library's study (vsc_paper_*): the series of each
+ * are those of its CSV (vsc_paper_figure_csv()). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -10,49 +8,20 @@
 #include "paper/paper.h"
 #include "plot/figures.h"
 
-const paper_figure paper_figures[PAPER_N_FIGURES] = {
-    {"fig2a", "Fig. 2(a): hydrogel electrodes, 4 kV, 250 V/s",
-     "areal strain against voltage in cycles 1, 2 and 30 (hydrogel, 4 kV, 250 V/s)", FIG_STRAIN_VOLTAGE,
-     {"hydrogel-4kV-250", NULL}, {1, 2, 30, 0}},
-    {"fig2b", "Fig. 2(b): hydrogel electrodes, 4 kV, 250 V/s",
-     "areal strain against time over the 30 cycles (hydrogel, 4 kV, 250 V/s)", FIG_STRAIN_TIME,
-     {"hydrogel-4kV-250", NULL}, {0}},
-    {"fig3a", "Fig. 3(a): maximum strain per cycle, 250 V/s",
-     "per-cycle maximum strain: hydrogel 4 kV, carbon grease 3.5 kV and 4 kV, all at 250 V/s; dashed: the "
-     "periodic steady state; bracket left of cycle 1: the shift",
-     FIG_MAXIMA, {"hydrogel-4kV-250", "carbon-grease-3.5kV-250", "carbon-grease-4kV-250", NULL}, {0}},
-    {"fig3b", "Fig. 3(b): carbon grease, 4 kV",
-     "per-cycle maximum strain at 250, 500 and 1000 V/s (carbon grease, 4 kV); dashed: the steady state; "
-     "bracket left of cycle 1: the shift, from the first-cycle maximum to the steady state",
-     FIG_MAXIMA, {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000", NULL}, {0}},
-    {"fig3c", "Fig. 3(c): hydrogel electrodes, 4 kV",
-     "per-cycle maximum strain at 250, 500 and 1000 V/s (hydrogel, 4 kV); dashed: the steady state; bracket "
-     "left of cycle 1: the shift, from the first-cycle maximum to the steady state",
-     FIG_MAXIMA, {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000", NULL}, {0}},
-    {"fig4", "Homogeneous against circular, 4 kV, 250 V/s",
-     "per-cycle maximum strain of the homogeneous model and of the circular boundary-value problem (electrode "
-     "10 mm, ring 30 mm, assumed), carbon grease and hydrogel, 4 kV, 250 V/s; dashed: the steady state",
-     FIG_MAXIMA,
-     {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250", "hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
-     {0}},
-    {"fig5", "Carbon grease, 4 kV: the shift over 30 cycles against the ramp rate",
-     "cycle-30 max minus first max against the ramp rate (carbon grease, 4 kV): measured (the seed), the seed's "
-     "model, Wang et al.'s three-branch VHB model at its prestretch 4 and at the seed's 3, the seed's with a slow "
-     "finite-linear branch",
-     FIG_SHIFTS, {NULL}, {0}},
-};
+/* The case named id. */
+static const vsc_paper_case *case_of(const char *id) { return vsc_paper_case_info(vsc_paper_case_find(id)); }
 
 /* The legend label of case c in figure f: only what varies between the
- * figure's cases (electrode, peak, ramp), so the legend stays short. */
-static void series_label(const paper_figure *f, const paper_case *c, char *out, size_t n) {
+ * figure's cases (electrode, shape, peak, ramp), so the legend stays short. */
+static void series_label(const vsc_paper_figure *f, const vsc_paper_case *c, char *out, size_t n) {
   int vary_e = 0, vary_v = 0, vary_r = 0, vary_s = 0;
-  const paper_case *c0 = paper_find_case(f->case_ids[0], NULL);
-  for (int k = 1; k < FIG_MAX_CASES && f->case_ids[k]; k++) {
-    const paper_case *ck = paper_find_case(f->case_ids[k], NULL);
+  const vsc_paper_case *c0 = case_of(f->case_ids[0]);
+  for (int k = 1; k < VSC_PAPER_FIG_MAX_CASES && f->case_ids[k]; k++) {
+    const vsc_paper_case *ck = case_of(f->case_ids[k]);
     vary_e |= strcmp(ck->electrode, c0->electrode) != 0;
     vary_v |= ck->peak_V != c0->peak_V;
     vary_r |= ck->ramp_V_per_s != c0->ramp_V_per_s;
-    vary_s |= ck->adjust != c0->adjust;
+    vary_s |= ck->circular != c0->circular;
   }
   out[0] = '\0';
   size_t used = 0;
@@ -60,8 +29,7 @@ static void series_label(const paper_figure *f, const paper_case *c, char *out, 
     used += (size_t)snprintf(out + used, n - used, "%s", c->electrode);
   }
   if (vary_s && used < n) {
-    used += (size_t)snprintf(out + used, n - used, "%s%s", used ? ", " : "",
-                             c->adjust == NULL ? "homogeneous" : "circular");
+    used += (size_t)snprintf(out + used, n - used, "%s%s", used ? ", " : "", c->circular ? "circular" : "homogeneous");
   }
   if (vary_v && used < n) {
     used += (size_t)snprintf(out + used, n - used, "%s%g kV", used ? ", " : "", c->peak_V / 1000.0);
@@ -74,14 +42,12 @@ static void series_label(const paper_figure *f, const paper_case *c, char *out, 
 /* The figure's title: the seed's figure and case, then what viscodea ran
  * for it: the model (homogeneous membrane, or the circular actuator with
  * its assumed geometry) and the prestretch, which the seed does not give. */
-static void figure_title(const paper *p, const paper_figure *f, char *out, size_t n) {
+static void figure_title(const vsc_paper *p, const vsc_paper_figure *f, char *out, size_t n) {
   int homogeneous = 0;
   const vsc_config *circ = NULL; /* a circular case's */
   double lp = NAN;
-  for (int k = 0; k < FIG_MAX_CASES && f->case_ids[k]; k++) {
-    int i = 0;
-    paper_find_case(f->case_ids[k], &i);
-    const vsc_config *cfg = &p->run[i].cfg;
+  for (int k = 0; k < VSC_PAPER_FIG_MAX_CASES && f->case_ids[k]; k++) {
+    const vsc_config *cfg = vsc_paper_case_config(p, vsc_paper_case_find(f->case_ids[k]));
     lp = cfg->prestretch;
     if (cfg->geometry.shape == VSC_SHAPE_CIRCULAR) {
       circ = cfg;
@@ -98,45 +64,14 @@ static void figure_title(const paper *p, const paper_figure *f, char *out, size_
   }
 }
 
-/* fig5's series: the measured shifts, the seed's model, Wang et al.'s at
- * each prestretch, the seed's with each slow branch. */
-#define SHIFT_SERIES (2 + PAPER_N_PUB_LP + PAPER_N_SLOW)
-
-/* Series k of fig5: its id (the CSV's), its label, its 30-cycle shifts
- * and its shifts at the three ramp rates (the measured one has no steady
- * shift: NaN). id and label of n bytes each. */
-static void shift_series(const paper *p, int k, char *id, char *label, size_t n, double s30[3], double shift[3]) {
-  static const char *const seed_ids[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500",
-                                          "carbon-grease-4kV-1000"};
-  if (k == 0) {
-    snprintf(id, n, "measured");
-    snprintf(label, n, "measured (the seed)");
-    for (int r = 0; r < 3; r++) {
-      s30[r] = paper_seed_cg_shift[r];
-      shift[r] = NAN;
-    }
-  } else if (k == 1) {
-    snprintf(id, n, "seed");
-    snprintf(label, n, "the seed's model");
-    for (int r = 0; r < 3; r++) {
-      const vsc_result *res = paper_result_of(p, seed_ids[r]);
-      s30[r] = vsc_result_last_max_strain(res) - vsc_result_first_max_strain(res);
-      shift[r] = vsc_result_shift(res);
-    }
-  } else if (k < 2 + PAPER_N_PUB_LP) {
-    snprintf(id, n, "wang2016-prestretch-%g", paper_pub_prestretch[k - 2]);
-    snprintf(label, n, "Wang et al. 2016, prestretch %g", paper_pub_prestretch[k - 2]);
-    paper_row_shifts(p->pub[k - 2][0], s30, shift);
-  } else {
-    const int i = k - 2 - PAPER_N_PUB_LP;
-    snprintf(id, n, "seed-slow-%g", paper_slow_tau_s[i]);
-    snprintf(label, n, "the seed's + slow branch (%g kPa, %g s)", PAPER_SLOW_MU_PA / 1e3, paper_slow_tau_s[i]);
-    paper_row_shifts(p->slow[i], s30, shift);
-  }
+/* The steady maximum strain; NaN without a steady state. */
+static double steady_max(const vsc_result *r) {
+  const vsc_steady *st = vsc_result_steady(r);
+  return st->found ? st->max_strain : NAN;
 }
 
 /* fig5: the 30-cycle shift of each series against the ramp rate. */
-static cli_figure *build_shifts(const paper *p, const paper_figure *f) {
+static cli_figure *build_shifts(const vsc_paper *p, const vsc_paper_figure *f) {
   cli_figure *fig = cli_figure_new(1);
   if (fig == NULL) {
     return NULL;
@@ -144,11 +79,11 @@ static cli_figure *build_shifts(const paper *p, const paper_figure *f) {
   char title[256];
   snprintf(title, sizeof title, "%s\nviscodea: homogeneous membrane, 30 cycles; nothing fitted", f->title);
   int ok = cli_panel_labels(fig, 0, title, "Ramp rate [V/s]", "Cycle-30 max - first max [-]") == 0;
-  for (int k = 0; ok && k < SHIFT_SERIES; k++) {
+  for (int k = 0; ok && k < vsc_paper_n_shift_series(); k++) {
     char id[96], label[96];
     double s30[3], shift[3];
-    shift_series(p, k, id, label, sizeof label, s30, shift);
-    ok = cli_panel_series(fig, 0, label, paper_ramps_V_per_s, s30, 3,
+    ok = vsc_paper_shift_series(p, k, id, label, sizeof label, s30, shift) == VSC_OK &&
+         cli_panel_series(fig, 0, label, vsc_paper_ramps(), s30, 3,
                           k == 0 ? CLI_PLOT_MARKERS : CLI_PLOT_LINE | CLI_PLOT_MARKERS) >= 0;
   }
   cli_panel_xrange(fig, 0, 0.0, 1100.0);
@@ -160,33 +95,9 @@ static cli_figure *build_shifts(const paper *p, const paper_figure *f) {
   return fig;
 }
 
-/* A CSV field: the number, or nothing when it is not finite. */
-static void put_number(FILE *fp, double v) {
-  if (isfinite(v)) {
-    fprintf(fp, ",%.17g", v);
-  } else {
-    fputc(',', fp);
-  }
-}
-
-static int write_shifts_csv(FILE *fp, const paper *p) {
-  fprintf(fp, "series,ramp_V_per_s,cycle30_shift,shift\n");
-  for (int k = 0; k < SHIFT_SERIES; k++) {
-    char id[96], label[96];
-    double s30[3], shift[3];
-    shift_series(p, k, id, label, sizeof label, s30, shift);
-    for (int r = 0; r < 3; r++) {
-      fprintf(fp, "%s,%.17g", id, paper_ramps_V_per_s[r]);
-      put_number(fp, s30[r]);
-      put_number(fp, shift[r]);
-      fputc('\n', fp);
-    }
-  }
-  return ferror(fp) ? -1 : 0;
-}
-
-cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
-  if (f->kind == FIG_SHIFTS) {
+cli_figure *paper_build_figure(const vsc_paper *p, int fi) {
+  const vsc_paper_figure *f = vsc_paper_figure_info(fi);
+  if (f->kind == VSC_PAPER_FIG_SHIFTS) {
     return build_shifts(p, f);
   }
   cli_figure *fig = cli_figure_new(1);
@@ -194,13 +105,13 @@ cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
     return NULL;
   }
   int ok = 1;
-  const paper_case *c0 = paper_find_case(f->case_ids[0], NULL);
-  const vsc_result *r0 = paper_history_of(p, f->case_ids[0]);
-  const double period = vsc_config_period_s(&p->run[c0 - paper_cases].cfg);
+  const int i0 = vsc_paper_case_find(f->case_ids[0]);
+  const vsc_result *r0 = vsc_paper_case_history(p, i0);
+  const double period = vsc_config_period_s(vsc_paper_case_config(p, i0));
   char title[512];
   figure_title(p, f, title, sizeof title);
   switch (f->kind) {
-  case FIG_STRAIN_VOLTAGE:
+  case VSC_PAPER_FIG_STRAIN_VOLTAGE:
     ok = cli_panel_labels(fig, 0, title, "Voltage [V]", "Areal strain [-]") == 0;
     for (int k = 0; ok && k < 4 && f->cycles[k]; k++) {
       char label[32];
@@ -209,31 +120,31 @@ cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
     }
     cli_panel_legend(fig, 0, CLI_LEGEND_TOP_LEFT);
     break;
-  case FIG_STRAIN_TIME:
+  case VSC_PAPER_FIG_STRAIN_TIME:
     ok = cli_panel_labels(fig, 0, title, "Time [s]", "Areal strain [-]") == 0 &&
          cli_fig_strain_history(fig, 0, r0, "simulation", CLI_PLOT_LINE) >= 0;
     cli_panel_legend(fig, 0, CLI_LEGEND_NONE);
     break;
-  case FIG_MAXIMA: {
+  case VSC_PAPER_FIG_MAXIMA: {
     ok = cli_panel_labels(fig, 0, title, "Cycle number [-]", "Maximum areal strain [-]") == 0;
     cli_panel_xinteger(fig, 0);
-    for (int k = 0; ok && k < FIG_MAX_CASES && f->case_ids[k]; k++) {
-      const paper_case *c = paper_find_case(f->case_ids[k], NULL);
-      const vsc_result *r = paper_history_of(p, c->id);
+    for (int k = 0; ok && k < VSC_PAPER_FIG_MAX_CASES && f->case_ids[k]; k++) {
+      const vsc_paper_case *c = case_of(f->case_ids[k]);
+      const vsc_result *r = vsc_paper_case_history(p, vsc_paper_case_find(c->id));
       char what[80], label[128];
       series_label(f, c, what, sizeof what);
       snprintf(label, sizeof label, "%s: shift %.3f", what, vsc_result_shift(r));
       const int si = cli_fig_maxima(fig, 0, r, label, 1, NULL);
       ok = si >= 0;
       /* the shift, drawn as a bracket left of cycle 1: first max to steady */
-      ok = ok && cli_panel_bracket(fig, 0, 0.3 + 0.25 * k, vsc_result_first_max_strain(r), paper_steady_max(r), si) == 0;
+      ok = ok && cli_panel_bracket(fig, 0, 0.3 + 0.25 * k, vsc_result_first_max_strain(r), steady_max(r), si) == 0;
       cli_panel_xrange(fig, 0, 0.0, vsc_result_n_cycles(r) + 1.0);
     }
     /* one legend entry for the dashed steady-state lines */
     ok = ok && cli_panel_hline(fig, 0, NAN, "periodic steady state", -1) == 0;
     break;
   }
-  case FIG_SHIFTS: /* build_shifts() */
+  default: /* VSC_PAPER_FIG_SHIFTS: build_shifts() */
     break;
   }
   if (!ok) {
@@ -241,82 +152,4 @@ cli_figure *paper_build_figure(const paper *p, const paper_figure *f) {
     return NULL;
   }
   return fig;
-}
-
-/* The CSV column of the schema's field name in group. */
-static const char *col(int group, const char *name) {
-  const vsc_field_desc *f = vsc_schema_field(group, vsc_schema_find(group, name));
-  return f ? f->column : "?";
-}
-
-/* The value of field name of a record of group, "%.17g". */
-static void put(FILE *fp, int group, const char *name, const void *record) {
-  fprintf(fp, ",%.17g", vsc_schema_number(vsc_schema_field(group, vsc_schema_find(group, name)), record));
-}
-
-int paper_write_figure_csv(FILE *fp, const void *ctx) {
-  const fig_csv *fc = ctx;
-  const paper_figure *f = fc->f;
-  const paper *p = fc->p;
-  if (f->kind == FIG_SHIFTS) {
-    return write_shifts_csv(fp, p);
-  }
-  const vsc_result *r0 = paper_history_of(p, f->case_ids[0]);
-  const double *d = vsc_result_history_data(r0);
-  const size_t cols = vsc_result_history_cols(r0);
-  const size_t tcol = cli_history_col(r0, "time"), vcol = cli_history_col(r0, "voltage"),
-               ecol = cli_history_col(r0, "areal_strain");
-  const int h = VSC_GROUP_HISTORY;
-  switch (f->kind) {
-  case FIG_STRAIN_VOLTAGE: {
-    int i0 = 0;
-    paper_find_case(f->case_ids[0], &i0);
-    const double period = vsc_config_period_s(&p->run[i0].cfg);
-    fprintf(fp, "case,%s,%s,%s,%s\n", col(VSC_GROUP_CYCLE, "cycle"), col(h, "time"), col(h, "voltage"),
-            col(h, "areal_strain"));
-    for (int k = 0; k < 4 && f->cycles[k]; k++) {
-      size_t a, b;
-      if (cli_history_cycle_rows(r0, period, f->cycles[k], &a, &b) != 0) {
-        return -1;
-      }
-      for (size_t i = a; i <= b; i++) {
-        fprintf(fp, "%s,%d,%.17g,%.17g,%.17g\n", f->case_ids[0], f->cycles[k], d[i * cols + tcol],
-                d[i * cols + vcol], d[i * cols + ecol]);
-      }
-    }
-    break;
-  }
-  case FIG_STRAIN_TIME:
-    fprintf(fp, "case,%s,%s,%s\n", col(h, "time"), col(h, "voltage"), col(h, "areal_strain"));
-    for (size_t i = 0; i < vsc_result_history_rows(r0); i++) {
-      fprintf(fp, "%s,%.17g,%.17g,%.17g\n", f->case_ids[0], d[i * cols + tcol], d[i * cols + vcol],
-              d[i * cols + ecol]);
-    }
-    break;
-  case FIG_MAXIMA:
-    /* the case (its electrode, peak and ramp), then each cycle's and the
-     * run's fields by their schema names */
-    fprintf(fp, "case,electrode,peak_V,ramp_V_per_s,%s,%s,%s,%s,%s\n", col(VSC_GROUP_CYCLE, "cycle"),
-            col(VSC_GROUP_CYCLE, "max_strain"), col(VSC_GROUP_CYCLE, "residual_strain"),
-            col(VSC_GROUP_SUMMARY, "steady_max_strain"), col(VSC_GROUP_SUMMARY, "steady_residual_strain"));
-    for (int k = 0; k < FIG_MAX_CASES && f->case_ids[k]; k++) {
-      const paper_case *c = paper_find_case(f->case_ids[k], NULL);
-      const vsc_result *r = paper_history_of(p, c->id);
-      vsc_summary sum;
-      vsc_result_summary(r, &sum);
-      for (int i = 0; i < vsc_result_n_cycles(r); i++) {
-        const vsc_cycle *cy = vsc_result_cycle(r, i);
-        fprintf(fp, "%s,%s,%.17g,%.17g,%d", c->id, c->electrode, c->peak_V, c->ramp_V_per_s, cy->cycle);
-        put(fp, VSC_GROUP_CYCLE, "max_strain", cy);
-        put(fp, VSC_GROUP_CYCLE, "residual_strain", cy);
-        put(fp, VSC_GROUP_SUMMARY, "steady_max_strain", &sum);
-        put(fp, VSC_GROUP_SUMMARY, "steady_residual_strain", &sum);
-        fputc('\n', fp);
-      }
-    }
-    break;
-  case FIG_SHIFTS: /* write_shifts_csv() */
-    break;
-  }
-  return ferror(fp) ? -1 : 0;
 }

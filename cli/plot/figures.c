@@ -68,27 +68,7 @@ const char *cli_base_name(const char *path) {
 }
 
 int cli_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first, size_t *last) {
-  const size_t rows = vsc_result_history_rows(res);
-  const size_t cols = vsc_result_history_cols(res);
-  const double *d = vsc_result_history_data(res) + cli_history_col(res, "time");
-  /* the sample at a cycle boundary belongs to both cycles: a relative
-   * slack absorbs the rounding of the boundary times */
-  const double slack = 1e-9 * period_s;
-  const double t0 = (c - 1) * period_s - slack, t1 = c * period_s + slack;
-  size_t i = 0;
-  while (i < rows && d[i * cols] < t0) {
-    i++;
-  }
-  size_t j = i;
-  while (j < rows && d[j * cols] <= t1) {
-    j++;
-  }
-  if (j <= i + 1 || d[(j - 1) * cols] < c * period_s - slack) {
-    return -1;
-  }
-  *first = i;
-  *last = j - 1;
-  return 0;
+  return vsc_result_history_cycle_rows(res, period_s, c, first, last);
 }
 
 /* Copies column col of rows [a, b] into a new array. */

@@ -29,7 +29,8 @@ void cli_fig_title(char *out, size_t n, const char *first_line, const char *cons
 /* The last component of a path, for titles and legends. */
 const char *cli_base_name(const char *path);
 
-/* Rows [*first, *last] of the history that belong to cycle c (1-based):
+/* Rows [*first, *last] of the history that belong to cycle c (1-based)
+ * (the library's vsc_result_history_cycle_rows()):
  * time within [(c-1) T, c T]. 0, or -1 when the history does not reach
  * that cycle. */
 int cli_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first, size_t *last);

@@ -1711,6 +1711,161 @@ VSC_API int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc
                                  vsc_fit_data_kind *kind, double *x, double *y, vsc_error *err);
 
 /* ------------------------------------------------------------------------
+ * The seed paper's study (`viscodea paper`, docs/paper.md).
+ *
+ * The cases of the seed (its Fig. 2 and 3, and the circular actuator on
+ * the same parameters), each run as `viscodea run PRESET --json` runs it,
+ * and the "what it would take" studies: bisections on the hydrogel's
+ * modulus and thickness, and grids on the library's sweep (relaxation
+ * time, prestretch, a published multi-branch model, a slow branch). The
+ * results are read with the accessors below; the report (report.md) and
+ * the CSV of each figure's data are produced here as text, so that every
+ * caller (the CLI, the Python binding) writes the same bytes. Drawing the
+ * figures is the caller's (the CLI with PLplot, Python with matplotlib):
+ * a figure's series are its CSV's data.
+ * ------------------------------------------------------------------------ */
+
+/** A study (vsc_paper_run()). Opaque; vsc_paper_free(). */
+typedef struct vsc_paper vsc_paper;
+
+/** One case of the study (static data of the library). */
+typedef struct vsc_paper_case {
+  const char *id;        /**< names it in the tables and the CSVs ("hydrogel-4kV-250") */
+  const char *electrode; /**< "hydrogel" or "carbon grease" */
+  int seed;              /**< the seed preset it starts from (vsc_seed_case) */
+  double peak_V;         /**< voltage.peak, V */
+  double ramp_V_per_s;   /**< voltage.ramp, V/s */
+  int circular;          /**< 1: geometry.shape = circular (vsc_paper_case_config() has the radii) */
+} vsc_paper_case;
+
+/** The kinds of figure of the study. */
+typedef enum vsc_paper_figure_kind {
+  VSC_PAPER_FIG_STRAIN_VOLTAGE = 0, /**< strain against voltage over the listed cycles of one case */
+  VSC_PAPER_FIG_STRAIN_TIME = 1,    /**< strain against time over the whole run of one case */
+  VSC_PAPER_FIG_MAXIMA = 2,         /**< per-cycle maximum strain against cycle number, a series per case */
+  VSC_PAPER_FIG_SHIFTS = 3          /**< the carbon-grease 30-cycle shift against the ramp rate, a series
+                                         per model (vsc_paper_shift_series()) */
+} vsc_paper_figure_kind;
+
+#define VSC_PAPER_FIG_MAX_CASES 4 /**< cases of one figure, at most */
+
+/** One figure of the study (static data of the library). */
+typedef struct vsc_paper_figure {
+  const char *name;  /**< file stem: NAME.png, NAME.svg, NAME.csv */
+  const char *title; /**< its first title line ("Fig. 2(a): ...") */
+  const char *what;  /**< one sentence for the report */
+  int kind;          /**< a vsc_paper_figure_kind */
+  const char *case_ids[VSC_PAPER_FIG_MAX_CASES]; /**< its cases, NULL-terminated when fewer */
+  int cycles[4];     /**< VSC_PAPER_FIG_STRAIN_VOLTAGE: the cycles drawn, 0-terminated */
+} vsc_paper_figure;
+
+/** Number of cases; case i's description (NULL out of range); the index
+ *  of the case named id (-1 when none). */
+VSC_API int vsc_paper_n_cases(void);
+VSC_API const vsc_paper_case *vsc_paper_case_info(int i);
+VSC_API int vsc_paper_case_find(const char *id);
+/** Number of figures; figure i's description (NULL out of range). */
+VSC_API int vsc_paper_n_figures(void);
+VSC_API const vsc_paper_figure *vsc_paper_figure_info(int i);
+
+/** Called as each step of the study starts (a case, then each study),
+ *  never concurrently: done steps of total, what names the step.
+ *  Non-zero stops the study (VSC_ESTOPPED). */
+typedef int (*vsc_paper_callback)(int done, int total, const char *what, void *user);
+
+/** How the study runs. */
+typedef struct vsc_paper_options {
+  vsc_paper_callback progress; /**< default NULL */
+  void *user;                  /**< passed to progress */
+} vsc_paper_options;
+
+/** Fill o with the defaults. */
+VSC_API void vsc_paper_options_default(vsc_paper_options *o);
+
+/** Run the study (opt may be NULL: the defaults). VSC_OK and *out; a case
+ *  that fails is a numerical failure of its status (err: "case ID
+ *  failed: ..."), VSC_ESTOPPED when the callback stopped it, VSC_ENOMEM;
+ *  *out NULL then. A study run that fails is a result of the study (its
+ *  row's status), not a failure. */
+VSC_API int vsc_paper_run(const vsc_paper_options *opt, vsc_paper **out, vsc_error *err);
+/** Free a study; NULL is accepted. */
+VSC_API void vsc_paper_free(vsc_paper *p);
+
+/** Case i's configuration, as run; NULL out of range. */
+VSC_API const vsc_config *vsc_paper_case_config(const vsc_paper *p, int i);
+/** Case i's result exactly as `viscodea run PRESET --json` (energy
+ *  accounted, no history); NULL out of range. */
+VSC_API const vsc_result *vsc_paper_case_result(const vsc_paper *p, int i);
+/** Case i's result with its history, exactly as `viscodea run PRESET
+ *  --json -o FILE` (recording a history moves the results within the
+ *  solver's tolerance, so the study runs each case twice); NULL out of
+ *  range. */
+VSC_API const vsc_result *vsc_paper_case_history(const vsc_paper *p, int i);
+/** Every vsc_run() of the study (cases and studies). */
+VSC_API int vsc_paper_n_runs(const vsc_paper *p);
+
+/** A parameter of the hydrogel case found by bisection (vsc_paper_bisection_of()). */
+typedef struct vsc_paper_bisection {
+  char name[32];                /**< "electrode_mu_half", "electrode_mu_35", "electrode_thickness_half",
+                                     "electrode_thickness_35" */
+  char parameter[32];           /**< its key: "electrode.mu" or "electrode.thickness" */
+  double target_max_strain;     /**< the steady max strain sought: half of carbon grease at 4 kV (_half), or
+                                     carbon grease at 3.5 kV (_35), 250 V/s */
+  double value;                 /**< the parameter's value (Pa or m) that gives it; NaN when not found */
+  double achieved_max_strain;   /**< the steady max strain at value */
+  int runs;                     /**< runs of the bisection */
+  char note[160];               /**< why it was not found (empty when it was) */
+} vsc_paper_bisection;
+
+/** Number of bisections (4); bisection i of p (NULL out of range). */
+VSC_API int vsc_paper_n_bisections(void);
+VSC_API const vsc_paper_bisection *vsc_paper_bisection_of(const vsc_paper *p, int i);
+
+/** One grid of the study, a sweep of the library (static data). Its rows
+ *  are the product of its axes, the last axis fastest, as vsc_sweep_run()
+ *  orders them. */
+typedef struct vsc_paper_grid {
+  const char *name;     /**< "relaxation_time", "prestretch", "wang2016", "slow_branch" */
+  const char *what;     /**< one sentence */
+  int n_axes;           /**< its axes (at most 3) */
+  const char *keys[3];  /**< each axis's key */
+  int counts[3];        /**< each axis's number of values */
+  const double *values[3]; /**< each axis's values */
+} vsc_paper_grid;
+
+/** Number of grids; grid g's description (NULL out of range); its rows
+ *  in p (*n_rows their number; NULL out of range). */
+VSC_API int vsc_paper_n_grids(void);
+VSC_API const vsc_paper_grid *vsc_paper_grid_info(int g);
+VSC_API const vsc_sweep_row *vsc_paper_grid_rows(const vsc_paper *p, int g, long *n_rows);
+
+/** fig5's series (VSC_PAPER_FIG_SHIFTS): their number, and series k: its
+ *  id (the CSV's) and legend label (n bytes each), its 30-cycle shifts
+ *  (cycle-30 max - first max) and its shifts (steady - first) at the ramp
+ *  rates of vsc_paper_ramps() (NaN where none: the measured series has no
+ *  steady shift; a failed run). VSC_OK or VSC_ERANGE. */
+VSC_API int vsc_paper_n_shift_series(void);
+VSC_API int vsc_paper_shift_series(const vsc_paper *p, int k, char *id, char *label, size_t n, double s30[3],
+                                   double shift[3]);
+/** The study's three ramp rates, V/s (250, 500, 1000). */
+VSC_API const double *vsc_paper_ramps(void);
+
+/** report.md: VSC_OK and *out (NUL-terminated, free it with vsc_free()),
+ *  or VSC_ENOMEM. */
+VSC_API int vsc_paper_report(const vsc_paper *p, char **out, vsc_error *err);
+/** The CSV of figure i's data (the series it draws; its columns are the
+ *  result schema's): VSC_OK and *out (vsc_free()), VSC_ERANGE for no such
+ *  figure, VSC_EINVAL when a case's history lacks a cycle, VSC_ENOMEM. */
+VSC_API int vsc_paper_figure_csv(const vsc_paper *p, int i, char **out, vsc_error *err);
+
+/** The rows [*first, *last] of res's history in cycle c (1-based) of a
+ *  waveform of period period_s, both boundary samples included (a
+ *  relative slack of 1e-9 periods absorbs their rounding). 0, or -1 when
+ *  the history does not cover the cycle. */
+VSC_API int vsc_result_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first,
+                                          size_t *last);
+
+/* ------------------------------------------------------------------------
  * Language bindings: heap configurations and struct layouts.
  *
  * For callers that cannot embed the structs above (Python's ctypes): the
