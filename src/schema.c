@@ -55,6 +55,7 @@ static vsc_field_desc history_fields[] = {VSC_HISTORY_COLUMNS(COL_)};
 static vsc_field_desc profile_column_fields[] = {VSC_PROFILE_COLUMNS(COL_)};
 static vsc_field_desc snap_fields[] = {VSC_SNAP_THROUGH_FIELDS(ROW_, vsc_snap_through)};
 static vsc_field_desc response_fields[] = {VSC_RESPONSE_FIELDS(ROW_, vsc_response_point)};
+static vsc_field_desc paper_bisection_fields[] = {VSC_PAPER_BISECTION_FIELDS(ROW_, vsc_paper_bisection)};
 static vsc_field_desc fit_fields[] = {VSC_FIT_FIELDS(ROW_, vsc_fit_summary)};
 static vsc_field_desc fit_parameter_fields[] = {VSC_FIT_PARAMETER_FIELDS(ROW_, vsc_fit_parameter)};
 static vsc_field_desc fit_direction_fields[] = {VSC_FIT_DIRECTION_FIELDS(ROW_, vsc_fit_direction)};
@@ -166,6 +167,12 @@ static group_entry groups[VSC_N_GROUPS] = {
       "when the status is not ok, with the Floquet multipliers when not periodic)",
       "response"},
      response_fields},
+    {{"paper_bisection", "bisections", "vsc_paper_bisection", sizeof(vsc_paper_bisection),
+      N_(paper_bisection_fields),
+      "one bisection of `viscodea paper`'s \"what it would take\" study: the hydrogel electrode's modulus or "
+      "thickness at which the hydrogel case's steady max strain reaches a target (docs/paper.md)",
+      "paper"},
+     paper_bisection_fields},
 };
 
 static pthread_once_t schema_once = PTHREAD_ONCE_INIT;

@@ -163,7 +163,8 @@ typedef enum vsc_group {
   VSC_GROUP_FIT_DATASET = 15,    /**< vsc_fit_dataset_result: one dataset ("datasets") */
   VSC_GROUP_SNAP_THROUGH = 16,   /**< vsc_snap_through: one snap-through of a run with inertia ("snap_throughs") */
   VSC_GROUP_RESPONSE = 17,       /**< vsc_response_point: one frequency of `viscodea response` */
-  VSC_N_GROUPS = 18              /**< number of groups */
+  VSC_GROUP_PAPER_BISECTION = 18, /**< vsc_paper_bisection: one bisection of the paper's study */
+  VSC_N_GROUPS = 19              /**< number of groups */
 } vsc_group;
 
 /** A group (vsc_schema_group()). Static data of the library. */
@@ -369,6 +370,25 @@ VSC_API double vsc_schema_number(const vsc_field_desc *field, const void *record
   X(T, "strain", strain, REAL, NONE, NULL, 0, "strain", "areal strain then")                               \
   X(T, "direction", direction, ENUM, NONE, "out|back", 0, "direction",                                       \
     "out of the basin of the lower branch, or back into it (docs/dynamics.md)")
+
+/** vsc_paper_bisection: one bisection of `viscodea paper`'s study
+ *  (vsc_paper_bisection_of()). */
+#define VSC_PAPER_BISECTION_FIELDS(X, T)                                                                    \
+  X(T, "name", name, TEXT, NONE, NULL, 0, "bisection",                                                      \
+    "electrode_mu_half, electrode_mu_35, electrode_thickness_half or electrode_thickness_35: the parameter " \
+    "and the target")                                                                                      \
+  X(T, "parameter", parameter, TEXT, NONE, NULL, 0, "parameter",                                            \
+    "the key bisected on the hydrogel case (4 kV, 250 V/s): electrode.mu or electrode.thickness")          \
+  X(T, "target_max_strain", target_max_strain, REAL, NONE, NULL, 0, "target steady max strain",             \
+    "the steady max strain sought: half of carbon grease's at 4 kV (_half) or carbon grease's at 3.5 kV "   \
+    "(_35), 250 V/s")                                                                                      \
+  X(T, "value", value, REAL, NONE, NULL, 0, "value",                                                        \
+    "the parameter's value that gives it, in its key's SI unit (Pa for electrode.mu, m for "                \
+    "electrode.thickness); null when not found")                                                           \
+  X(T, "achieved_max_strain", achieved_max_strain, REAL, NONE, NULL, 0, "achieved steady max strain",       \
+    "the steady max strain at that value")                                                                 \
+  X(T, "runs", runs, INT, NONE, NULL, 0, "runs", "runs of the bisection")                                   \
+  X(T, "note", note, TEXT, NONE, NULL, 0, "note", "why it was not found (empty when it was)")
 
 /** vsc_response_point: one object of "frequencies" (`viscodea response
  *  --json`), one row of its CSV. */
