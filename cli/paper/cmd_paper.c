@@ -20,6 +20,7 @@
 #include "cli.h"
 #include "io/args.h"
 #include "io/atomic_file.h"
+#include "io/json_out.h"
 #include "io/progress.h"
 #include "paper/paper.h"
 #include "plot/plot.h"
@@ -36,18 +37,21 @@ static double cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
 typedef struct paper_args {
   cli_list none; /* no positional argument */
   const char *dir;
+  int json;
   int help;
 } paper_args;
 
 #define A_(member) offsetof(paper_args, member)
 static const cli_opt paper_opts[] = {
     {"--dir", "-d", CLI_OPT_TEXT, "OUTDIR", A_(dir), 0, 0, "output directory"},
+    {"--json", NULL, CLI_OPT_FLAG, NULL, A_(json), 0, 0,
+     "print the study's numbers as JSON on stdout (docs/paper.md) instead of the timing line"},
     {"--help", "-h", CLI_OPT_HELP, NULL, A_(help), 0, 0, "show this help"},
 };
 
 const cli_spec cli_spec_paper = {
     "paper",
-    "[-d OUTDIR]",
+    "[-d OUTDIR] [--json]",
     "Reproduce the seed paper's study on its embedded parameters (lambda_p = 3\n"
     "assumed: the seed does not state it) and write into OUTDIR (default\n"
     "./viscodea-paper/, created if missing):\n"
@@ -70,6 +74,8 @@ const cli_spec cli_spec_paper = {
     0,
     0,
     NULL,
+    "--json prints the study's numbers: each case's `run --json`, the\n"
+    "bisections and the grids' sweep rows (docs/paper.md).\n"
     "Progress goes to stderr when it is a terminal. Files are replaced\n"
     "atomically, all of them or none.\n"
     "\n"
@@ -189,6 +195,90 @@ static int write_all(const vsc_paper *p, const char *dir, char *msg, size_t n) {
   return rc;
 }
 
+/* ---- --json ------------------------------------------------------------------ */
+
+/* The sweep row's fields a grid computes (no energy, no stability: those
+ * would be null in every row). */
+static int add_grid_row(cJSON *o, const vsc_sweep_row *row) {
+  for (int i = 0; i < vsc_schema_n_fields(VSC_GROUP_SWEEP); i++) {
+    const vsc_field_desc *f = vsc_schema_field(VSC_GROUP_SWEEP, i);
+    if (!(f->flags & (VSC_FIELD_ENERGY | VSC_FIELD_STABILITY)) && cli_json_add_field(o, f, row) != 0) {
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int add_grids(cJSON *root, const vsc_paper *p) {
+  cJSON *arr = cJSON_AddArrayToObject(root, "grids");
+  int ok = arr != NULL;
+  for (int g = 0; ok && g < vsc_paper_n_grids(); g++) {
+    const vsc_paper_grid *gr = vsc_paper_grid_info(g);
+    cJSON *o = cJSON_CreateObject();
+    ok = o != NULL && cJSON_AddItemToArray(arr, o) && cJSON_AddStringToObject(o, "name", gr->name) &&
+         cJSON_AddStringToObject(o, "what", gr->what);
+    cJSON *axes = ok ? cJSON_AddArrayToObject(o, "axes") : NULL;
+    ok = ok && axes != NULL;
+    for (int a = 0; ok && a < gr->n_axes; a++) {
+      cJSON *ax = cJSON_CreateObject();
+      cJSON *vals = cJSON_CreateArray();
+      ok = ax != NULL && vals != NULL && cJSON_AddItemToArray(axes, ax) && cJSON_AddStringToObject(ax, "key", gr->keys[a]) &&
+           cJSON_AddItemToObject(ax, "values", vals);
+      for (int i = 0; ok && i < gr->counts[a]; i++) {
+        cJSON *v = cli_json_create_number(gr->values[a][i]);
+        ok = v != NULL && cJSON_AddItemToArray(vals, v);
+      }
+    }
+    long n = 0;
+    const vsc_sweep_row *rows = vsc_paper_grid_rows(p, g, &n);
+    cJSON *ra = ok ? cJSON_AddArrayToObject(o, "rows") : NULL;
+    ok = ok && ra != NULL;
+    for (long k = 0; ok && k < n; k++) {
+      cJSON *r = cJSON_CreateObject();
+      ok = r != NULL && cJSON_AddItemToArray(ra, r) && add_grid_row(r, &rows[k]) == 0;
+    }
+  }
+  return ok ? 0 : -1;
+}
+
+/* The `viscodea paper --json` object (docs/paper.md): "version", "cases"
+ * ({"id", "electrode", "peak", "ramp", "circular", "result": the case's
+ * `run --json`}), "bisections" (VSC_GROUP_PAPER_BISECTION records),
+ * "grids" ({"name", "what", "axes": [{"key", "values"}], "rows": sweep
+ * rows}), "runs". NULL when out of memory. */
+static cJSON *paper_json(const vsc_paper *p) {
+  cJSON *root = cJSON_CreateObject();
+  int ok = root != NULL && cJSON_AddStringToObject(root, "version", vsc_version()) != NULL;
+  cJSON *cases = ok ? cJSON_AddArrayToObject(root, "cases") : NULL;
+  ok = ok && cases != NULL;
+  for (int i = 0; ok && i < vsc_paper_n_cases(); i++) {
+    const vsc_paper_case *c = vsc_paper_case_info(i);
+    cJSON *o = cJSON_CreateObject();
+    cJSON *res = cli_json_run(vsc_paper_case_config(p, i), vsc_paper_case_result(p, i));
+    ok = o != NULL && res != NULL && cJSON_AddItemToArray(cases, o) && cJSON_AddStringToObject(o, "id", c->id) &&
+         cJSON_AddStringToObject(o, "electrode", c->electrode) && cli_json_add_number(o, "peak", c->peak_V) == 0 &&
+         cli_json_add_number(o, "ramp", c->ramp_V_per_s) == 0 && cJSON_AddBoolToObject(o, "circular", c->circular) &&
+         cJSON_AddItemToObject(o, "result", res);
+    if (!ok) {
+      cJSON_Delete(res);
+    }
+  }
+  const vsc_group_desc *bd = vsc_schema_group(VSC_GROUP_PAPER_BISECTION);
+  cJSON *bis = ok ? cJSON_AddArrayToObject(root, bd->key) : NULL;
+  ok = ok && bis != NULL;
+  for (int i = 0; ok && i < vsc_paper_n_bisections(); i++) {
+    cJSON *o = cJSON_CreateObject();
+    ok = o != NULL && cJSON_AddItemToArray(bis, o) &&
+         cli_json_add_fields(o, VSC_GROUP_PAPER_BISECTION, vsc_paper_bisection_of(p, i)) == 0;
+  }
+  ok = ok && add_grids(root, p) == 0 && cJSON_AddNumberToObject(root, "runs", vsc_paper_n_runs(p)) != NULL;
+  if (!ok) {
+    cJSON_Delete(root);
+    return NULL;
+  }
+  return root;
+}
+
 /* The progress of the study: a line on stderr when it is a terminal, and
  * the time the cases end (the first study step starts). */
 typedef struct paper_progress {
@@ -284,6 +374,13 @@ int cli_cmd_paper(int argc, char **argv) {
   }
   if (rc != CLI_EXIT_OK) {
     cli_errorf("%s", msg);
+  } else if (a.json) {
+    cJSON *json = paper_json(p);
+    rc = json != NULL && cli_json_print(stdout, json) == 0 ? cli_finish_stdout() : CLI_EXIT_NUMERIC;
+    if (json == NULL) {
+      cli_errorf("paper: out of memory writing the JSON");
+    }
+    cJSON_Delete(json);
   } else {
     const int n_cases = vsc_paper_n_cases();
     printf("viscodea paper: %d cases (x2: without and with history) in %.3f s (CPU %.3f s), %d what-it-would-take "
