@@ -100,6 +100,26 @@ static const field_def field_table[] = {
     F(vsc_group_desc, n_fields, VSC_FIELD_INT),
     F(vsc_group_desc, meaning, VSC_FIELD_STRING),
     F(vsc_group_desc, command, VSC_FIELD_STRING),
+    F(vsc_paper_options, progress, VSC_FIELD_POINTER),
+    F(vsc_paper_options, user, VSC_FIELD_POINTER),
+    F(vsc_paper_case, id, VSC_FIELD_STRING),
+    F(vsc_paper_case, electrode, VSC_FIELD_STRING),
+    F(vsc_paper_case, seed, VSC_FIELD_INT),
+    F(vsc_paper_case, peak_V, VSC_FIELD_DOUBLE),
+    F(vsc_paper_case, ramp_V_per_s, VSC_FIELD_DOUBLE),
+    F(vsc_paper_case, circular, VSC_FIELD_INT),
+    F(vsc_paper_figure, name, VSC_FIELD_STRING),
+    F(vsc_paper_figure, title, VSC_FIELD_STRING),
+    F(vsc_paper_figure, what, VSC_FIELD_STRING),
+    F(vsc_paper_figure, kind, VSC_FIELD_INT),
+    F(vsc_paper_figure, case_ids, VSC_FIELD_STRING), /* VSC_PAPER_FIG_MAX_CASES of them */
+    F(vsc_paper_figure, cycles, VSC_FIELD_INT),      /* 4 of them */
+    F(vsc_paper_grid, name, VSC_FIELD_STRING),
+    F(vsc_paper_grid, what, VSC_FIELD_STRING),
+    F(vsc_paper_grid, n_axes, VSC_FIELD_INT),
+    F(vsc_paper_grid, keys, VSC_FIELD_STRING),     /* 3 of them */
+    F(vsc_paper_grid, counts, VSC_FIELD_INT),      /* 3 of them */
+    F(vsc_paper_grid, values, VSC_FIELD_POINTER),  /* 3 of them: const double * */
 };
 #undef F
 #define N_FIELDS (sizeof field_table / sizeof field_table[0])
@@ -116,6 +136,8 @@ static const type_def type_table[] = {
     {"vsc_response_options", sizeof(vsc_response_options)},
     {"vsc_fit_params", sizeof(vsc_fit_params)}, {"vsc_fit_progress", sizeof(vsc_fit_progress)},
     {"vsc_fit_report", sizeof(vsc_fit_report)}, {"vsc_ini_value", sizeof(vsc_ini_value)},
+    {"vsc_paper_options", sizeof(vsc_paper_options)}, {"vsc_paper_case", sizeof(vsc_paper_case)},
+    {"vsc_paper_figure", sizeof(vsc_paper_figure)}, {"vsc_paper_grid", sizeof(vsc_paper_grid)},
 };
 #define N_TYPES (sizeof type_table / sizeof type_table[0])
 

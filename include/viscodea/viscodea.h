@@ -1899,7 +1899,8 @@ typedef enum vsc_field_kind {
  *  group (vsc_group_desc.type: "vsc_summary", "vsc_cycle", ...) and
  *  "vsc_config", "vsc_error", "vsc_run_options", "vsc_sweep_options",
  *  "vsc_response_options", "vsc_field_desc", "vsc_group_desc", "vsc_fit_params",
- *  "vsc_fit_progress", "vsc_fit_report", "vsc_ini_value"; in bytes; 0 for any other name or
+ *  "vsc_fit_progress", "vsc_fit_report", "vsc_ini_value", "vsc_paper_options", "vsc_paper_case",
+ *  "vsc_paper_figure", "vsc_paper_grid"; in bytes; 0 for any other name or
  *  NULL. */
 VSC_API size_t vsc_struct_size(const char *type);
 

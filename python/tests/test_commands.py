@@ -394,7 +394,7 @@ def test_error_classes_follow_the_status():
 
 
 def test_command_table():
-    assert set(viscodea.COMMANDS) == {"run", "fit", "sweep", "stability", "response"}
+    assert set(viscodea.COMMANDS) == {"run", "fit", "sweep", "stability", "response", "paper"}
     sc = viscodea._core.schema()
     # every command with result groups in the schema has its function
     assert {g.command for g in sc.groups.values() if g.command} <= set(viscodea.COMMANDS)

@@ -46,20 +46,25 @@ from . import errors
 from ._core import _CHARS, _DOUBLE, _INT, _LONG, _SIZE, _SONAME, _STRING, Record, _lib  # noqa: F401
 from ._commands import (COMMANDS, FitResult, Response, ResponseResult, Result, StabilityResult, SweepResult, Table,
                         fit, response, response_config, run, run_config, stability, sweep)
+from ._paper import PaperGrid, PaperResult, paper
 from .config import Config
 from .errors import (ConfigError, InputFileError, InputFormatError, MissingKeyError, NoConvergenceError,
                      NoEquilibriumError, NumericalError, OutOfMemoryError, SolverError, StoppedError,
                      UnknownKeyError, UnknownSectionError, ViscodeaError)
 
 __all__ = [
-    "Config", "run", "run_config", "fit", "sweep", "stability", "response", "response_config", "read_ini",
+    "Config", "run", "run_config", "fit", "sweep", "stability", "response", "response_config", "paper", "read_ini",
     "COMMANDS", "Result", "FitResult", "SweepResult", "StabilityResult", "ResponseResult", "Response", "Table",
+    "PaperResult", "PaperGrid",
     "Record",
     "ViscodeaError", "ConfigError", "UnknownKeyError", "UnknownSectionError", "MissingKeyError",
     "InputFormatError", "InputFileError", "NumericalError", "SolverError", "NoEquilibriumError",
     "NoConvergenceError", "StoppedError", "OutOfMemoryError",
     "library_path", "version", "STATUS", "errors",
 ]
+
+
+COMMANDS["paper"] = paper  # after _commands: paper's results are its Result and Table
 
 
 def library_path():

@@ -860,7 +860,8 @@ def response_config(config, frequencies, set=None, jobs=1, qs_ratio=None):
 
 #: Every command of the binding by its CLI name. A command is a function
 #: of (config, keyword options) whose result carries the fields of the
-#: schema groups of that command (vsc_group_desc.command).
+#: schema groups of that command (vsc_group_desc.command); paper, of
+#: (outdir, keyword options), is added by the package (_paper.py).
 COMMANDS = {
     "run": run,
     "stability": stability,

@@ -64,6 +64,7 @@ P = ctypes.POINTER
 #: Callback types of the library (viscodea.h).
 SWEEP_CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_long, ctypes.c_long, ctypes.c_void_p)
 FIT_CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p)
+PAPER_CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_void_p)
 
 # name -> (restype, argtypes)
 _PROTOTYPES = {
@@ -181,6 +182,25 @@ _PROTOTYPES = {
     "vsc_schema_present": (i_, [vp, vp]),
     "vsc_schema_value_name": (cp, [vp, i_, cp, sz]),
     "vsc_schema_flag": (cp, [i_, P(i_)]),
+    # the seed paper's study
+    "vsc_paper_options_default": (None, [vp]),
+    "vsc_paper_run": (i_, [vp, P(vp), vp]),
+    "vsc_paper_free": (None, [vp]),
+    "vsc_paper_n_cases": (i_, []),
+    "vsc_paper_case_info": (vp, [i_]),
+    "vsc_paper_case_config": (vp, [vp, i_]),
+    "vsc_paper_case_result": (vp, [vp, i_]),
+    "vsc_paper_case_history": (vp, [vp, i_]),
+    "vsc_paper_n_runs": (i_, [vp]),
+    "vsc_paper_n_bisections": (i_, []),
+    "vsc_paper_bisection_of": (vp, [vp, i_]),
+    "vsc_paper_n_grids": (i_, []),
+    "vsc_paper_grid_info": (vp, [i_]),
+    "vsc_paper_grid_rows": (vp, [vp, i_, P(lng)]),
+    "vsc_paper_n_figures": (i_, []),
+    "vsc_paper_figure_info": (vp, [i_]),
+    "vsc_paper_figure_csv": (i_, [vp, i_, P(vp), vp]),
+    "vsc_paper_report": (i_, [vp, P(vp), vp]),
 }
 
 _INT, _LONG, _DOUBLE, _CHARS, _STRING, _SIZE, _POINTER = 0, 1, 2, 3, 4, 5, 6
