@@ -166,6 +166,11 @@ class PaperResult:
         texts.update(("%s.csv" % k, v) for k, v in self.csv.items())
         plt = _pyplot(figures)
         os.makedirs(outdir, exist_ok=True)
+        targets = list(texts) + ([n + ".png" for n in self.figures] if plt is not None else [])
+        for name in targets:  # what would make a rename fail, before anything is written
+            path = os.path.join(outdir, name)
+            if os.path.isdir(path):
+                raise IsADirectoryError("paper: %s is a directory" % path)
         tmps = []
         try:
             for name, text in texts.items():
@@ -181,8 +186,13 @@ class PaperResult:
                 if os.path.exists(tmp):
                     os.unlink(tmp)
             raise
-        for tmp, path in tmps:
-            os.replace(tmp, path)
+        try:
+            for tmp, path in tmps:
+                os.replace(tmp, path)
+        finally:
+            for tmp, _ in tmps:
+                if os.path.exists(tmp):
+                    os.unlink(tmp)
         return [path for _, path in tmps]
 
     def _draw(self, plt, name, path):
