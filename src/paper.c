@@ -76,28 +76,18 @@ static const vsc_paper_grid grids[PAPER_N_GRIDS] = {
      {paper_slow_tau_s, paper_ramps_V_per_s, NULL}},
 };
 
-/* examples/vhb4910-wang2016.ini, key by key (tests/cli/test_paper.py
- * checks the report's numbers against runs of that file) */
-static const char *const wang2016[][3] = {
-    {"elastomer", "thickness", "1e-3"},          {"elastomer", "prestretch", "4"},
-    {"elastomer", "relative_permittivity", "4.8"}, {"equilibrium", "model", "arruda-boyce"},
-    {"equilibrium", "mu", "15.36e3"},            {"equilibrium", "lambda_lock", "5.99"},
-    {"branch.b1", "kind", "finite-linear"},      {"branch.b1", "mu", "26.06e3"},
-    {"branch.b1", "tau", "0.6074"},              {"branch.b2", "kind", "finite-linear"},
-    {"branch.b2", "mu", "26.53e3"},              {"branch.b2", "tau", "6.56"},
-    {"branch.b3", "kind", "finite-linear"},      {"branch.b3", "mu", "10.83e3"},
-    {"branch.b3", "tau", "61.25"},               {"electrode", "thickness", "0"},
-    {"voltage", "waveform", "triangle"},         {"voltage", "peak", "4000"},
-    {"voltage", "ramp", "250"},                  {"voltage", "cycles", "30"},
-};
+/* examples/vhb4910-wang2016.ini, its text embedded at build time
+ * (CMakeLists.txt): the file is the one source of these keys */
+#include "paper_wang2016_ini.h"
 
 int paper_config_wang2016(vsc_config *cfg, vsc_error *err) {
-  vsc_config_init(cfg);
-  for (size_t i = 0; i < sizeof wang2016 / sizeof wang2016[0]; i++) {
-    const int rc = vsc_config_set(cfg, wang2016[i][0], wang2016[i][1], wang2016[i][2], err);
-    if (rc != VSC_OK) {
-      return rc;
-    }
+  vsc_ini *ini = NULL;
+  int rc = vsc_ini_parse(paper_wang2016_ini, sizeof paper_wang2016_ini - 1, "examples/vhb4910-wang2016.ini", NULL,
+                         &ini, err);
+  rc = rc == VSC_OK ? vsc_ini_config(ini, cfg, 0, err) : rc;
+  vsc_ini_free(ini);
+  if (rc != VSC_OK) {
+    return rc;
   }
   vsc_config hg;
   vsc_config_init_seed(&hg, VSC_SEED_HYDROGEL);

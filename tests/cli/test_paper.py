@@ -239,7 +239,7 @@ def test_bad_usage_exits_1():
 
 
 # The section "A published multi-branch VHB model": Wang et al.'s set
-# (examples/vhb4910-wang2016.ini; paper embeds its keys) at two
+# (examples/vhb4910-wang2016.ini; the library embeds the file) at two
 # prestretches, carbon grease and the seed's hydrogel layer, and the seed's
 # carbon grease with one slow finite-linear branch. Each row against
 # `viscodea run` of the preset file with the same keys set.
