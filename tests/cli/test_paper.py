@@ -349,3 +349,48 @@ def test_shifts_csv_equal_the_runs(paper, runs, pub_runs):
         for tau in (500, 2000):
             doc = pub_runs[("slow", tau, ramp)]
             assert float(by[(f"seed-slow-{tau}", ramp)]["shift"]) == doc["shift"]
+
+
+@pytest.fixture(scope="module")
+def paper_json(tmp_path_factory):
+    proc = run("paper", "-d", tmp_path_factory.mktemp("json"), "--json")
+    assert proc.returncode == 0, proc.stderr
+    return strict_json(proc.stdout)
+
+
+def test_json_cases_are_run_json_of_the_presets(paper_json, runs):
+    """paper --json: each case's "result" is `viscodea run PRESET --set
+    ... --json`, every key and number (the parameters too: the embedded
+    seed set is the presets')."""
+    assert [c["id"] for c in paper_json["cases"]] == list(CASES)
+    for c in paper_json["cases"]:
+        preset, peak, ramp, *ring = CASES[c["id"]]
+        assert (c["peak"], c["ramp"], c["circular"]) == (peak, ramp, bool(ring))
+        assert c["result"] == runs[c["id"]], c["id"]
+
+
+def test_json_grids_are_run_json_of_the_preset(paper_json, pub_runs):
+    """The wang2016 grid's rows (prestretch x electrode thickness x ramp,
+    the last fastest) are `viscodea run` of examples/vhb4910-wang2016.ini
+    with those keys set; the bisections are present and found."""
+    grids = {g["name"]: g for g in paper_json["grids"]}
+    assert list(grids) == ["relaxation_time", "prestretch", "wang2016", "slow_branch"]
+    g = grids["wang2016"]
+    assert [a["key"] for a in g["axes"]] == ["elastomer.prestretch", "electrode.thickness", "voltage.ramp"]
+    assert [a["values"] for a in g["axes"]] == [[4, 3], [0, 0.0005], list(RAMPS)]
+    k = 0
+    for lp in (4, 3):
+        for electrode in ("carbon grease", "hydrogel"):
+            for ramp in RAMPS:
+                row, doc = g["rows"][k], pub_runs[(f"Wang et al. (λp = {lp})", electrode, ramp)]
+                for key in ("first_max_strain", "last_max_strain", "steady_max_strain", "shift"):
+                    assert row[key] == doc[key], (lp, electrode, ramp, key)
+                assert row["status"] == "ok" and row["instability_time"] is None
+                k += 1
+    for tau_i, tau in enumerate((500, 2000)):
+        for r, ramp in enumerate(RAMPS):
+            assert grids["slow_branch"]["rows"][3 * tau_i + r]["shift"] == pub_runs[("slow", tau, ramp)]["shift"]
+    assert [b["note"] for b in paper_json["bisections"]] == [""] * 4
+    assert all(b["achieved_max_strain"] <= b["target_max_strain"] for b in paper_json["bisections"])
+    assert paper_json["runs"] == sum(b["runs"] for b in paper_json["bisections"]) + 2 * len(CASES) + sum(
+        len(g["rows"]) for g in grids.values())
