@@ -309,12 +309,8 @@ int cli_cmd_paper(int argc, char **argv) {
   paper_args a;
   int rc = cli_parse(&cli_spec_paper, argc, argv, &a);
   cli_args_free(&cli_spec_paper, &a);
-  if (rc != CLI_EXIT_OK) {
+  if (cli_parse_done(&cli_spec_paper, &rc, a.help, 0)) {
     return rc;
-  }
-  if (a.help) {
-    cli_help(stdout, &cli_spec_paper);
-    return cli_finish_stdout();
   }
   const char *dir = a.dir ? a.dir : "viscodea-paper";
   if (dir[0] == '\0') {
