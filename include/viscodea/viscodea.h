@@ -1759,13 +1759,15 @@ typedef struct vsc_paper_figure {
   int cycles[4];     /**< VSC_PAPER_FIG_STRAIN_VOLTAGE: the cycles drawn, 0-terminated */
 } vsc_paper_figure;
 
-/** Number of cases; case i's description (NULL out of range); the index
- *  of the case named id (-1 when none). */
+/** Number of cases of the study. */
 VSC_API int vsc_paper_n_cases(void);
+/** Case i's description (0-based, in the report's order); NULL out of range. */
 VSC_API const vsc_paper_case *vsc_paper_case_info(int i);
+/** The index of the case named id; -1 when none. */
 VSC_API int vsc_paper_case_find(const char *id);
-/** Number of figures; figure i's description (NULL out of range). */
+/** Number of figures of the study. */
 VSC_API int vsc_paper_n_figures(void);
+/** Figure i's description; NULL out of range. */
 VSC_API const vsc_paper_figure *vsc_paper_figure_info(int i);
 
 /** Called as each step of the study starts (a case, then each study),
@@ -1817,8 +1819,9 @@ typedef struct vsc_paper_bisection {
   char note[160];               /**< why it was not found (empty when it was) */
 } vsc_paper_bisection;
 
-/** Number of bisections (4); bisection i of p (NULL out of range). */
+/** Number of bisections of the study (4). */
 VSC_API int vsc_paper_n_bisections(void);
+/** Bisection i of p (a record of the schema group VSC_GROUP_PAPER_BISECTION); NULL out of range. */
 VSC_API const vsc_paper_bisection *vsc_paper_bisection_of(const vsc_paper *p, int i);
 
 /** One grid of the study, a sweep of the library (static data). Its rows
@@ -1833,18 +1836,21 @@ typedef struct vsc_paper_grid {
   const double *values[3]; /**< each axis's values */
 } vsc_paper_grid;
 
-/** Number of grids; grid g's description (NULL out of range); its rows
- *  in p (*n_rows their number; NULL out of range). */
+/** Number of grids of the study. */
 VSC_API int vsc_paper_n_grids(void);
+/** Grid g's description; NULL out of range. */
 VSC_API const vsc_paper_grid *vsc_paper_grid_info(int g);
+/** Grid g's rows in p (records of VSC_GROUP_SWEEP, owned by p), *n_rows
+ *  (may be NULL) their number; NULL out of range. */
 VSC_API const vsc_sweep_row *vsc_paper_grid_rows(const vsc_paper *p, int g, long *n_rows);
 
-/** fig5's series (VSC_PAPER_FIG_SHIFTS): their number, and series k: its
- *  id (the CSV's) and legend label (n bytes each), its 30-cycle shifts
- *  (cycle-30 max - first max) and its shifts (steady - first) at the ramp
- *  rates of vsc_paper_ramps() (NaN where none: the measured series has no
- *  steady shift; a failed run). VSC_OK or VSC_ERANGE. */
+/** Number of fig5's series (VSC_PAPER_FIG_SHIFTS). */
 VSC_API int vsc_paper_n_shift_series(void);
+/** fig5's series k: its id (the CSV's) and legend label (n bytes each),
+ *  its 30-cycle shifts (cycle-30 max - first max) and its shifts (steady -
+ *  first) at the ramp rates of vsc_paper_ramps() (NaN where none: the
+ *  measured series has no steady shift; a failed run). VSC_OK or
+ *  VSC_ERANGE. */
 VSC_API int vsc_paper_shift_series(const vsc_paper *p, int k, char *id, char *label, size_t n, double s30[3],
                                    double shift[3]);
 /** The study's three ramp rates, V/s (250, 500, 1000). */
