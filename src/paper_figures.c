@@ -5,6 +5,7 @@
  * Drawing them is the caller's. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "paper.h"
@@ -186,9 +187,7 @@ int vsc_paper_figure_csv(const vsc_paper *p, int fi, char **out, vsc_error *err)
     for (int k = 0; k < 4 && f->cycles[k]; k++) {
       size_t a, b;
       if (vsc_result_history_cycle_rows(r0, period, f->cycles[k], &a, &b) != 0) {
-        paper_text_finish(&t, out, err);
-        vsc_free(*out);
-        *out = NULL;
+        free(t.p);
         return vsc_error_set(err, VSC_EINVAL, "", "paper: %s: the history of %s has no cycle %d", f->name,
                              f->case_ids[0], f->cycles[k]);
       }

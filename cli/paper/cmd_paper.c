@@ -119,8 +119,8 @@ static int make_dirs(const char *path) {
   return 0;
 }
 
-#define N_OUTPUTS (3 * VSC_PAPER_N_FIGURES_MAX + 1)
-#define VSC_PAPER_N_FIGURES_MAX 16
+#define PAPER_MAX_FIGURES 16 /* vsc_paper_n_figures(), at most */
+#define N_OUTPUTS (3 * PAPER_MAX_FIGURES + 1)
 
 /* A text the library made (the report, a CSV): a cli_write_fn. */
 static int write_text(FILE *fp, const void *ctx) {
@@ -131,18 +131,22 @@ static int write_text(FILE *fp, const void *ctx) {
 /* The texts of the outputs: report.md and each figure's CSV. */
 typedef struct paper_texts {
   char *report;
-  char *csv[VSC_PAPER_N_FIGURES_MAX];
+  char *csv[PAPER_MAX_FIGURES];
 } paper_texts;
 
 static int write_all(const vsc_paper *p, const char *dir, char *msg, size_t n) {
   const int n_fig = vsc_paper_n_figures();
-  cli_figure *figs[VSC_PAPER_N_FIGURES_MAX] = {NULL};
+  cli_figure *figs[PAPER_MAX_FIGURES] = {NULL};
   paper_texts tx = {0};
   char paths[N_OUTPUTS][4096];
-  cli_plot_file pfs[2 * VSC_PAPER_N_FIGURES_MAX];
+  cli_plot_file pfs[2 * PAPER_MAX_FIGURES];
   cli_output outs[N_OUTPUTS];
   int n_outs = 0;
-  int rc = n_fig <= VSC_PAPER_N_FIGURES_MAX ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+  if (n_fig > PAPER_MAX_FIGURES) {
+    cli_msgf(msg, n, "paper: the library has %d figures, more than this command's %d", n_fig, PAPER_MAX_FIGURES);
+    return CLI_EXIT_NUMERIC;
+  }
+  int rc = CLI_EXIT_OK;
   vsc_error err;
   memset(&err, 0, sizeof err);
   for (int i = 0; i < n_fig && rc == CLI_EXIT_OK; i++) {
@@ -187,7 +191,7 @@ static int write_all(const vsc_paper *p, const char *dir, char *msg, size_t n) {
   if (rc == CLI_EXIT_OK) {
     rc = cli_write_outputs(outs, (size_t)n_outs, msg, n);
   }
-  for (int i = 0; i < VSC_PAPER_N_FIGURES_MAX; i++) {
+  for (int i = 0; i < PAPER_MAX_FIGURES; i++) {
     cli_figure_free(figs[i]);
     vsc_free(tx.csv[i]);
   }
@@ -349,7 +353,7 @@ int cli_cmd_paper(int argc, char **argv) {
     const double t1 = cli_now_s(), c1 = cpu_s();
     if (status != VSC_OK) {
       cli_msgf(msg, sizeof msg, "%s", err.message);
-      rc = status == VSC_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_NUMERIC;
+      rc = CLI_EXIT_NUMERIC; /* a case failed, or out of memory */
     } else {
       cases_s = pp.studies_t0 - t0;
       cases_cpu_s = pp.studies_c0 - c0;
