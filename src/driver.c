@@ -502,7 +502,20 @@ static int one_step(vsc_driver *d, vsc_tracker *tr, double t1, double *y, double
   double gb[VSC_MAX_EVENTS];
   const double ta = vsc_integ_t(d->in);
   int rc;
-  if ((rc = vsc_integ_step(d->in, err)) != VSC_OK || (rc = check_steps(d, err)) != VSC_OK) {
+  if ((rc = vsc_integ_step(d->in, err)) != VSC_OK) {
+    /* a failed step at the stiffening limit (an overdriven membrane with
+     * inertia, whose stiffness diverges there) is that limit */
+    if (tr != NULL && rc == VSC_ESOLVER) {
+      vsc_error why;
+      memset(&why, 0, sizeof why);
+      if (vsc_tracker_failure(tr, d->piece, ta, vsc_integ_y(d->in), &why) == VSC_ELIMIT) {
+        *err = why;
+        return VSC_ELIMIT;
+      }
+    }
+    return rc;
+  }
+  if ((rc = check_steps(d, err)) != VSC_OK) {
     return rc;
   }
   const double tb = vsc_integ_t(d->in);

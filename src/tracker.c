@@ -269,6 +269,17 @@ static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int 
   return VSC_OK;
 }
 
+int vsc_tracker_failure(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err) {
+  double film = 0.0;
+  double stretch = 0.0;
+  double strain = 0.0;
+  const double v = volts(t, k, time_s);
+  if (t->sys->ops->observe(t->sys->ctx, v, y, &stretch, &strain, &film) != 0) {
+    return VSC_OK;
+  }
+  return check_state(t, k, time_s, v, film, y, err) == VSC_ELIMIT ? VSC_ELIMIT : VSC_OK;
+}
+
 int vsc_tracker_piece_start(vsc_tracker *t, int k, int first, const double *y, vsc_error *err) {
   const vsc_piece pc = vsc_waveform_piece(t->wf, k);
   t->grid_t0 = pc.t0_s;

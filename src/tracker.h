@@ -78,6 +78,10 @@ int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vs
  * VSC_EVENT_SNAP_BACK (reported by an inertial model), a snap-through out
  * of the lower branch's basin or back into it, which is recorded. */
 int vsc_tracker_event(vsc_tracker *t, int k, int event, double time_s, const double *y, vsc_error *err);
+/* After a failed step from the last accepted state y at time_s:
+ * VSC_ELIMIT (err filled) when y is at the strain-stiffening limit, which
+ * is then the failure's cause; VSC_OK otherwise (the failure stands). */
+int vsc_tracker_failure(vsc_tracker *t, int k, double time_s, const double *y, vsc_error *err);
 /* A terminal event (pull-in or wrinkling) at time_s: the run ends. */
 int vsc_tracker_instability(vsc_tracker *t, int k, int event, double time_s, const double *y,
                             const vsc_event_site *site, vsc_error *err);

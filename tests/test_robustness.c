@@ -755,7 +755,9 @@ static void test_stiffening_limit(void) {
   vsc_result_free(r);
   /* With inertia (no equilibrium solved: the state itself is checked) a
    * 30 kV sine drives the membrane to the lock within its first quarter
-   * period: VSC_ELIMIT, no result; at 3 kV a result. */
+   * period: VSC_ELIMIT, no result; at 3 kV a result. At 1 MV and 10 MV the
+   * step size collapses at the lock before a step ends there: the failed
+   * step's start is checked, VSC_ELIMIT too (not an integrator failure). */
   vsc_config_init_seed(&c, VSC_SEED_CARBON_GREASE);
   c.inertia.density_kg_per_m3 = 960.0;
   c.geometry.electrode_radius_m = 0.01;
@@ -764,12 +766,12 @@ static void test_stiffening_limit(void) {
   c.voltage.offset_V = 0.0;
   c.voltage.frequency_Hz = 50.0;
   c.voltage.cycles = 1;
-  const double amps[] = {3e3, 3e4};
-  for (int i = 0; i < 2; i++) {
+  const double amps[] = {3e3, 3e4, 1e6, 1e7};
+  for (int i = 0; i < 4; i++) {
     c.voltage.amplitude_V = amps[i];
     r = run(&c, &rc, &err);
     printf("with inertia, a %.0f V sine: status %d%s%s\n", amps[i], rc, rc ? ": " : "", rc ? err.message : "");
-    CHECK(rc == (i ? VSC_ELIMIT : VSC_OK) && (r == NULL) == (i == 1));
+    CHECK(rc == (i ? VSC_ELIMIT : VSC_OK) && (r == NULL) == (i >= 1));
     CHECK(i == 0 || strstr(err.message, "spring") != NULL);
     vsc_result_free(r);
   }
