@@ -278,6 +278,24 @@ const char *vsc_schema_flag(int i, int *value) {
   return flag_names[i].name;
 }
 
+static const struct {
+  const char *name;
+  int value;
+} type_names[] = {
+    {"real", VSC_TYPE_REAL}, {"count", VSC_TYPE_COUNT}, {"bool", VSC_TYPE_BOOL},   {"enum", VSC_TYPE_ENUM},
+    {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT}, {"terms", VSC_TYPE_TERMS},
+};
+
+const char *vsc_schema_value_type(int i, int *value) {
+  if (i < 0 || (size_t)i >= sizeof type_names / sizeof type_names[0]) {
+    return NULL;
+  }
+  if (value != NULL) {
+    *value = type_names[i].value;
+  }
+  return type_names[i].name;
+}
+
 const vsc_group_desc *vsc_schema_group(int group) {
   const group_entry *e = entry(group);
   return e ? &e->desc : NULL;

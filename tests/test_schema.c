@@ -296,6 +296,20 @@ static void test_flags(void) {
     all |= v;
   }
   CHECK(vsc_schema_flag(n, NULL) == NULL && vsc_schema_flag(-1, NULL) == NULL);
+  /* the value types by name: every vsc_value_type once, none other */
+  const struct {
+    const char *name;
+    int value;
+  } types[] = {{"real", VSC_TYPE_REAL}, {"count", VSC_TYPE_COUNT}, {"bool", VSC_TYPE_BOOL},
+               {"enum", VSC_TYPE_ENUM}, {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT},
+               {"terms", VSC_TYPE_TERMS}};
+  const int nt = (int)(sizeof types / sizeof types[0]);
+  for (int i = 0; i < nt; i++) {
+    int v = -1;
+    const char *name = vsc_schema_value_type(i, &v);
+    CHECK(name != NULL && strcmp(name, types[i].name) == 0 && v == types[i].value);
+  }
+  CHECK(vsc_schema_value_type(nt, NULL) == NULL && vsc_schema_value_type(-1, NULL) == NULL);
   for (int g = 0; g < VSC_N_GROUPS; g++) {
     for (int i = 0; i < vsc_schema_n_fields(g); i++) {
       CHECK((vsc_schema_field(g, i)->flags & ~all) == 0);

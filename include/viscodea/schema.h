@@ -121,6 +121,12 @@ enum vsc_field_flag {
  *  last. */
 VSC_API const char *vsc_schema_flag(int i, int *value);
 
+/** The value types by name, for a binding that must not copy them: type
+ *  i (0-based) as its name without the prefix, lower case ("real",
+ *  "count", "bool", "enum", "status", "text", "terms"), and *value (may be
+ *  NULL) its vsc_value_type; NULL past the last. */
+VSC_API const char *vsc_schema_value_type(int i, int *value);
+
 /** One field of the schema (vsc_schema_field()). Static data of the
  *  library: never freed, the same for every thread. */
 typedef struct vsc_field_desc {

@@ -410,3 +410,24 @@ def test_frames_where_pandas_is_installed():
         return
     df = res.frame()
     assert list(df["max_strain"]) == [c.max_strain for c in res.cycles]
+
+
+def test_schema_names_come_from_the_library():
+    """The field flags and value types are the library's tables
+    (vsc_schema_flag, vsc_schema_value_type): every field's type and flags
+    are among them, and a name the library does not have is an error that
+    says the versions differ, not a silent default."""
+    sc = viscodea._core.schema()
+    assert set(sc.types) == {"real", "count", "bool", "enum", "status", "text", "terms"}
+    assert len(set(sc.types.values())) == len(sc.types)
+    every_flag = 0
+    for v in sc.flags.values():
+        every_flag |= v
+    for g in sc.groups.values():
+        for f in g.fields:
+            assert f.type in sc.types.values(), (g.name, f.name)
+            assert f.flags & ~every_flag == 0, (g.name, f.name)
+    with pytest.raises(viscodea.ViscodeaError, match="versions differ"):
+        sc.type("complex")
+    with pytest.raises(viscodea.ViscodeaError, match="versions differ"):
+        sc.flag("no-such-flag")

@@ -740,11 +740,11 @@ class ResponseResult:
             self.multipliers.append(np.array(re[:]) + 1j * np.array(im[:]))
         for f in self._fields:
             values = [r[f.name] for r in self._records]
-            if f.type == _core._TYPE_REAL:
+            if f.type == sc.type("real"):
                 values = np.array([math.nan if v is None else v for v in values], dtype=np.float64)
-            elif f.type == _core._TYPE_BOOL:
+            elif f.type == sc.type("bool"):
                 values = np.array(values, dtype=bool)
-            elif f.type == _core._TYPE_COUNT:
+            elif f.type == sc.type("count"):
                 values = np.array(values, dtype=np.int64)
             setattr(self, f.name, values)
 

@@ -182,6 +182,7 @@ _PROTOTYPES = {
     "vsc_schema_present": (i_, [vp, vp]),
     "vsc_schema_value_name": (cp, [vp, i_, cp, sz]),
     "vsc_schema_flag": (cp, [i_, P(i_)]),
+    "vsc_schema_value_type": (cp, [i_, P(i_)]),
     # the seed paper's study
     "vsc_paper_options_default": (None, [vp]),
     "vsc_paper_run": (i_, [vp, P(vp), vp]),
@@ -399,7 +400,6 @@ def error(message, status=_EINVAL, key=""):
 # The result schema
 # ---------------------------------------------------------------------------
 
-_TYPE_REAL, _TYPE_COUNT, _TYPE_BOOL, _TYPE_ENUM, _TYPE_STATUS, _TYPE_TEXT, _TYPE_TERMS = range(7)
 _NO_PRESENCE = ctypes.c_size_t(-1).value
 
 
@@ -471,13 +471,14 @@ class Group:
                                 and any(g.name.startswith(f.name + ".") for g in self.fields)}
 
 
-def _flags(lib):
-    """{name: value} of the field flags, from the library's table."""
+def _named(table):
+    """{name: value} of one of the library's named tables (vsc_schema_flag,
+    vsc_schema_value_type)."""
     out = {}
     value = ctypes.c_int()
     i = 0
     while True:
-        name = lib.L.vsc_schema_flag(i, ctypes.byref(value))
+        name = table(i, ctypes.byref(value))
         if name is None:
             return out
         out[name.decode()] = value.value
@@ -489,7 +490,10 @@ class Schema:
 
     def __init__(self, lib):
         self.lib = lib
-        self.flags = _flags(lib)
+        self.flags = _named(lib.L.vsc_schema_flag)
+        self.types = _named(lib.L.vsc_schema_value_type)
+        self._text, self._terms, self._real, self._bool = (self.type(t) for t in ("text", "terms", "real", "bool"))
+        self._named_types = (self.type("enum"), self.type("status"))
         self.groups = {}
         g = 0
         while True:
@@ -507,6 +511,15 @@ class Schema:
             return self.flags[name]
         except KeyError:
             raise ViscodeaError("%s has no field flag '%s': binding and library versions differ"
+                                % (self.lib.path, name)) from None
+
+    def type(self, name):
+        """The value of value type NAME ("real" is VSC_TYPE_REAL), as the
+        library defines it (vsc_schema_value_type)."""
+        try:
+            return self.types[name]
+        except KeyError:
+            raise ViscodeaError("%s has no value type '%s': binding and library versions differ"
                                 % (self.lib.path, name)) from None
 
     def group(self, name):
@@ -554,19 +567,19 @@ class Schema:
         not finite), an int, a bool, an enum's name (None for an empty one),
         a str, or for TERMS {term: coefficient} of its non-zero entries."""
         lib = self.lib
-        if f.type == _TYPE_TEXT:
+        if f.type == self._text:
             raw = ctypes.string_at(ptr + f.offset, f.size)
             return raw.split(b"\0", 1)[0].decode("utf-8", "replace")
-        if f.type == _TYPE_TERMS:
+        if f.type == self._terms:
             n = len(terms or ())
             arr = (ctypes.c_double * (f.size // 8)).from_address(ptr + f.offset)
             return Record((terms[j], finite(arr[j])) for j in range(min(n, len(arr))) if arr[j] != 0.0)
         v = lib._KINDS[f.kind].from_address(ptr + f.offset).value
-        if f.type == _TYPE_REAL:
+        if f.type == self._real:
             return finite(v)
-        if f.type == _TYPE_BOOL:
+        if f.type == self._bool:
             return v != 0
-        if f.type in (_TYPE_ENUM, _TYPE_STATUS):
+        if f.type in self._named_types:
             buf = ctypes.create_string_buffer(64)
             name = lib.L.vsc_schema_value_name(f.ptr, v, buf, len(buf))
             return name.decode() if name is not None else None
