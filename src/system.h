@@ -165,7 +165,7 @@ typedef int (*vsc_jac_apply_fn)(void *ctx, double t_s, double voltage_V, double 
 
 /* A zero-initialised field means its default: n_quad 0 (no quadratures),
  * n_events 0 (the two every system provides), atol_scale[i] 0 (1: a
- * stretch-like state), ops->cycle_energy NULL (energies NaN). */
+ * stretch-like state), energy 0 (no accounting: energies NaN). */
 typedef struct vsc_system {
   const vsc_system_ops *ops;
   void *ctx;
@@ -176,6 +176,7 @@ typedef struct vsc_system {
   int n_alg;     /* the first n_alg states are fixed by ops->project from the others: not unknowns of
                     the limit cycle (0 for the dashpot formulation, 1 for the index-reduced one) */
   int warm_len;  /* doubles of warm start (ops->warm_save), 0 for none */
+  int energy;    /* 1: energy accounting (the quadratures integrated, ops->cycle_energy called); 0: energies NaN */
   vsc_explicit_tol explicit_tol; /* the explicit method's calibration (above) */
   int large;     /* 1: no dense Jacobian (CVODE: fixed point or Newton-GMRES; the limit cycle:
                     Anderson acceleration instead of Newton on the cycle map) */

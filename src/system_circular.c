@@ -455,21 +455,6 @@ static void c_warm_restore(void *ctx, const double *buf) {
   cs->last_crit = (int)buf[n1 + 1];
 }
 
-static const vsc_system_ops circ_ops_energy = {
-    .initial = c_initial,
-    .rhs = c_rhs,
-    .jac = NULL,
-    .events = c_events,
-    .observe = c_observe,
-    .history_row = c_history_row,
-    .cycle_energy = c_cycle_energy,
-    .locate = c_locate,
-    .profile = c_profile,
-    .extremes = c_extremes,
-    .warm_save = c_warm_save,
-    .warm_restore = c_warm_restore,
-};
-
 static const vsc_system_ops circ_ops = {
     .initial = c_initial,
     .rhs = c_rhs,
@@ -477,7 +462,7 @@ static const vsc_system_ops circ_ops = {
     .events = c_events,
     .observe = c_observe,
     .history_row = c_history_row,
-    .cycle_energy = NULL, /* energy accounting off: NaN energies, no quadratures */
+    .cycle_energy = c_cycle_energy,
     .locate = c_locate,
     .profile = c_profile,
     .extremes = c_extremes,
@@ -709,26 +694,13 @@ static int cr_restart(void *ctx, double voltage_V, double *y) {
   return 0;
 }
 
-static const vsc_system_ops circ_reduced_ops_energy = {
-    .initial = cr_initial,
-    .rhs = cr_rhs,
-    .events = cr_events,
-    .observe = cr_observe,
-    .history_row = c_history_row,
-    .cycle_energy = c_cycle_energy,
-    .locate = c_locate,
-    .profile = c_profile,
-    .extremes = c_extremes,
-    .project = cr_project,
-    .restart = cr_restart,
-};
-
 static const vsc_system_ops circ_reduced_ops = {
     .initial = cr_initial,
     .rhs = cr_rhs,
     .events = cr_events,
     .observe = cr_observe,
     .history_row = c_history_row,
+    .cycle_energy = c_cycle_energy,
     .locate = c_locate,
     .profile = c_profile,
     .extremes = c_extremes,
@@ -797,7 +769,8 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_sys
   for (int i = 0; i < n_hist + n_prof; i++) {
     cs->name_ptr[i] = cs->names[i];
   }
-  sys->ops = energy ? &circ_ops_energy : &circ_ops;
+  sys->ops = &circ_ops;
+  sys->energy = energy;
   sys->ctx = cs;
   sys->n = vsc_circ_n_state(m) + cs->nq;
   sys->n_quad = cs->nq;
@@ -836,7 +809,8 @@ int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy,
     /* radii in m; stretches; energies in units of the modulus */
     cs->atol_v[i] = i < cs->ni ? RADIUS_ATOL_SCALE * m->ring_m : i < cs->ni + nx ? 1.0 : m->mu_ref_Pa;
   }
-  sys->ops = energy ? &circ_reduced_ops_energy : &circ_reduced_ops;
+  sys->ops = &circ_reduced_ops;
+  sys->energy = energy;
   sys->atol_scale_v = cs->atol_v;
   sys->warm_len = 0;
   sys->n_alg = cs->ni;

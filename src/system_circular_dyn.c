@@ -391,17 +391,6 @@ static const vsc_system_ops dyn_ops = {
     .profile = d_profile,
 };
 
-static const vsc_system_ops dyn_ops_no_energy = {
-    .initial = d_initial,
-    .rhs = d_rhs,
-    .events = d_events,
-    .observe = d_observe,
-    .extremes = d_extremes,
-    .history_row = d_history_row,
-    .locate = d_locate,
-    .profile = d_profile,
-};
-
 void vsc_circ_dyn_free(vsc_circ_dyn_sys *cd) {
   if (cd == NULL) {
     return;
@@ -583,7 +572,8 @@ int vsc_circ_dyn_system(vsc_circ_dyn_sys *cd, const vsc_config *cfg, int energy,
                     : i < 2 * cd->ni + cd->nx     ? 1.0
                                                   : m->mu_ref_Pa;
   }
-  sys->ops = energy ? &dyn_ops : &dyn_ops_no_energy;
+  sys->ops = &dyn_ops;
+  sys->energy = energy;
   sys->ctx = cd;
   sys->n = n;
   sys->n_quad = cd->nq;

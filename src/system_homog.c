@@ -655,17 +655,6 @@ static const vsc_system_ops reduced_ops = {
     .restart = r_restart,
 };
 
-static const vsc_system_ops reduced_ops_no_energy = {
-    .initial = h_initial,
-    .rhs = r_rhs,
-    .events = h_events,
-    .observe = h_observe,
-    .extremes = h_extremes,
-    .history_row = h_history_row,
-    .project = r_project,
-    .restart = r_restart,
-};
-
 static const vsc_system_ops homog_ops = {
     .initial = h_initial,
     .rhs = h_rhs,
@@ -675,19 +664,6 @@ static const vsc_system_ops homog_ops = {
     .extremes = h_extremes,
     .history_row = h_history_row,
     .cycle_energy = h_cycle_energy,
-    .warm_save = h_warm_save,
-    .warm_restore = h_warm_restore,
-};
-
-static const vsc_system_ops homog_ops_no_energy = {
-    .initial = h_initial,
-    .rhs = h_rhs,
-    .jac = h_jac,
-    .events = h_events,
-    .observe = h_observe,
-    .extremes = h_extremes,
-    .history_row = h_history_row,
-    .cycle_energy = NULL,
     .warm_save = h_warm_save,
     .warm_restore = h_warm_restore,
 };
@@ -757,13 +733,15 @@ static void build(vsc_homog_sys *hs, const vsc_config *cfg, int energy, int ix, 
 
 void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy, vsc_system *sys) {
   build(hs, cfg, energy, 0, sys);
-  sys->ops = energy ? &homog_ops : &homog_ops_no_energy;
+  sys->ops = &homog_ops;
+  sys->energy = energy;
   sys->warm_len = 1;
 }
 
 void vsc_homog_system_reduced(vsc_homog_sys *hs, const vsc_config *cfg, int energy, vsc_system *sys) {
   build(hs, cfg, energy, 1, sys);
-  sys->ops = energy ? &reduced_ops : &reduced_ops_no_energy;
+  sys->ops = &reduced_ops;
+  sys->energy = energy;
   sys->n_events = VSC_EVENT_SWITCH + 1;
   sys->n_alg = 1;
   /* lambda's drift off (1') is not damped by the index-reduced equations

@@ -467,16 +467,6 @@ static const vsc_system_ops inertial_ops = {
     .locate = i_locate,
 };
 
-static const vsc_system_ops inertial_ops_no_energy = {
-    .initial = i_initial,
-    .rhs = i_rhs,
-    .events = i_events,
-    .observe = i_observe,
-    .extremes = i_extremes,
-    .history_row = i_history_row,
-    .locate = i_locate,
-};
-
 int vsc_inertial_natural_frequency(const vsc_config *cfg, double voltage_V, double *f0_Hz, double *lam0,
                                    vsc_error *err) {
   vsc_homog m;
@@ -549,7 +539,8 @@ void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy
   for (int i = 0; i < j; i++) {
     is->name_ptr[i] = is->names[i];
   }
-  sys->ops = energy ? &inertial_ops : &inertial_ops_no_energy;
+  sys->ops = &inertial_ops;
+  sys->energy = energy;
   sys->ctx = is;
   sys->n_quad = is->nq;
   sys->n = is->iq + is->nq;

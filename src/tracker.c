@@ -452,7 +452,7 @@ static int push_cycle(vsc_tracker *t, int k, const vsc_piece *pc, double stretch
   c->stored_energy_change_J_per_m3 = NAN;
   c->resistor_heat_J_per_m3 = NAN;
   t->one_done = 1;
-  if (t->sys->ops->cycle_energy) {
+  if (t->sys->energy && t->sys->ops->cycle_energy) {
     const double v1 = volts(t, k, pc->t1_s);
     if (t->sys->ops->cycle_energy(t->sys->ctx, t->v0, t->lam0, t->y0, v1, stretch, y, t->quad, c) != 0) {
       return fail(err, VSC_ENOEQUIL, "equilibrium solve failed in the energy balance");
