@@ -233,7 +233,7 @@ def test_sweep_releases_the_gil_and_reports_progress():
     running.set()
     try:
         t0 = time.perf_counter()
-        rows = viscodea.sweep(cfg, vary={"branch.beta.tau": "100:900:400"}, jobs=1)
+        rows = viscodea.sweep(cfg, vary={"branch.beta.tau": "100:900:1200"}, jobs=1)
         t1 = time.perf_counter()
     finally:
         running.clear()
@@ -241,7 +241,7 @@ def test_sweep_releases_the_gil_and_reports_progress():
     # The other thread ran while the library worked: a call holding the GIL
     # would leave it no tick between the call's first and last few ms.
     inside = [x for x in ticks if t0 + 0.02 < x < t1 - 0.02]
-    assert len(rows) == 400 and t1 - t0 > 0.1, "the sweep is too short to tell"
+    assert len(rows) == 1200 and t1 - t0 > 0.1, "the sweep is too short to tell"
     assert len(inside) >= 10, (len(inside), t1 - t0)
     vary = {"branch.beta.tau": list(range(100, 900, 50))}
     seen = []
