@@ -152,7 +152,8 @@ static int rk_start(vsc_integ *in, double t0, double t1, const double *y0, doubl
   in->t = t0;
   in->t_prev = t0;
   memcpy(r->yp, r->y, (size_t)r->dim * sizeof *r->y);
-  gsl_odeiv2_step_reset(r->main_step);
+  /* no gsl_odeiv2_step_reset: rk8pd keeps nothing from one apply to the
+   * next (every stage is computed afresh from y and dydt_in) */
   r->h_acc = 0.0;
   r->e_acc = 0.0;
   r->f_rc = 0;
@@ -206,7 +207,7 @@ static void after_step(rk_integ *r, double h, double e, int last, int planned) {
     } else if (r->j < SLOT_STEPS) {
       /* unstretched (the stretch is applied at every start), from the
        * error the unstretched step would have had, ~ e / s^(q+1) */
-      const double en = e / pow(r->slot_scale, r->order + 1);
+      const double en = r->slot_scale == 1.0 ? e : e / pow(r->slot_scale, r->order + 1);
       const double g = en > 1e-300 ? SAFETY / root_q(en, r->order) : MAX_GROW;
       sm->h[r->j] = h / r->slot_scale * (g > MAX_GROW ? MAX_GROW : (g < MAX_SHRINK ? MAX_SHRINK : g));
       if (last) {
