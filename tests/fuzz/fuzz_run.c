@@ -14,7 +14,7 @@
  * numerical problem must be an error, never a NaN printed as a result.
  * A sine is also given to the frequency response (vsc_response_run) at its
  * own frequency, the cost capped the same way (solver.max_steps per
- * frequency): every point has a documented status, an ok one finite
+ * frequency, 5000; 500 for the circular membrane with inertia): every point has a documented status, an ok one finite
  * values and a floquet_max below 1 + 1e-5, a point that is not ok a note. */
 #include <math.h>
 #include <string.h>
@@ -109,8 +109,13 @@ static void check_quasistatic(const vsc_config *cfg) {
 
 static void check_response(const vsc_config *cfg) {
   vsc_config c = *cfg;
-  if (c.solver.max_steps > 5000) {
-    c.solver.max_steps = 5000;
+  /* the circular membrane with inertia: a step of its variational
+   * equations (the monodromy) costs tens of right-hand sides of the state
+   * (measured on an 8-element input: 5000 steps 1.4 s in the release
+   * build, past libFuzzer's 10 s per input under the sanitizers) */
+  const long cap = c.geometry.shape == VSC_SHAPE_CIRCULAR && !isnan(c.inertia.density_kg_per_m3) ? 500 : 5000;
+  if (c.solver.max_steps > cap) {
+    c.solver.max_steps = cap;
   }
   vsc_response_point pt;
   vsc_error err;
