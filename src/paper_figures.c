@@ -35,7 +35,7 @@ const vsc_paper_figure paper_figures[PAPER_N_FIGURES] = {
      VSC_PAPER_FIG_MAXIMA,
      {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250", "hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
      {0}},
-    {"fig5", "Carbon grease, 4 kV: the shift over 30 cycles against the ramp rate",
+    {"fig5", "Carbon grease, 4 kV: the 30-cycle shift against the ramp rate",
      "cycle-30 max minus first max against the ramp rate (carbon grease, 4 kV): measured (the seed), the seed's "
      "model, Wang et al.'s three-branch VHB model at its prestretch 4 and at the seed's 3, the seed's with a slow "
      "finite-linear branch",
