@@ -121,11 +121,7 @@ static void set_weights(vsc_driver *d) {
   warm_restore(d);
   for (int i = 0; i < d->n_ctl; i++) {
     const int j = i - d->off;
-    double sc = (j >= 0 && j < VSC_MAX_STATES && sys->atol_scale[j] > 0.0) ? sys->atol_scale[j] : 1.0;
-    if (j >= 0 && sys->atol_scale_v != NULL && sys->atol_scale_v[j] > 0.0) {
-      sc = sys->atol_scale_v[j];
-    }
-    d->atol[i] = d->sp.atol * sc;
+    d->atol[i] = d->sp.atol * (j >= 0 ? vsc_system_state_scale(sys, j) : 1.0);
     d->rest[i] = d->ybuf[i];
   }
   d->tol_factor = 1.0;

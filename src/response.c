@@ -260,9 +260,7 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
   }
   sys->ops->initial(sys->ctx, p->base);
   for (int j = 0; j < p->n; j++) {
-    const int i = p->first + j;
-    double s = sys->atol_scale_v ? sys->atol_scale_v[i] : (i < VSC_MAX_STATES ? sys->atol_scale[i] : 1.0);
-    p->scale[j] = s > 0.0 ? s : 1.0;
+    p->scale[j] = vsc_system_state_scale(sys, p->first + j);
   }
   p->tol0 = p->w[0].model.kind == VSC_INTEG_RK8PD ? TOL_SCALE_EXPLICIT : TOL_SCALE_CVODE;
   /* a large inertial model (the circular membrane): the variational
@@ -270,8 +268,7 @@ static int problem_new(problem *p, const vsc_config *cfg0, double f, int inertia
   if (inertial && sys->large && p->w[0].model.kind == VSC_INTEG_RK8PD && cfg0->geometry.shape == VSC_SHAPE_CIRCULAR) {
     p->use_var = 1;
     if ((rc = vsc_model_build(&p->var_model, &p->cfg, &p->wf, 0, err)) != VSC_OK ||
-        (rc = vsc_variational_new(&p->var, &p->var_model.sys, p->var_model.sys.jac_apply,
-                                   p->var_model.sys.jac_ctx, err)) != VSC_OK ||
+        (rc = vsc_variational_new(&p->var, &p->var_model.sys, err)) != VSC_OK ||
         (rc = vsc_driver_new(&p->var.sys, &p->wf, &p->cfg.solver, VSC_INTEG_RK8PD, &p->var_d, err)) != VSC_OK) {
       return rc;
     }

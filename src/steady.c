@@ -542,7 +542,7 @@ static int steady_shooting(vsc_driver *d, const vsc_system *sys, const vsc_wavef
   var_map vm;
   memset(&vm, 0, sizeof vm);
   double *scale = malloc((size_t)n * sizeof *scale);
-  int rc = scale != NULL ? vsc_variational_new(&vm.v, sys, sys->jac_apply, sys->jac_ctx, err)
+  int rc = scale != NULL ? vsc_variational_new(&vm.v, sys, err)
                          : vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
   if (rc == VSC_OK) {
     rc = vsc_driver_new(&vm.v.sys, wf, vsc_driver_solver(d), VSC_INTEG_RK8PD, &vm.d, err);
@@ -555,8 +555,7 @@ static int steady_shooting(vsc_driver *d, const vsc_system *sys, const vsc_wavef
     vm.px = vm.full + vm.v.sys.n;
     vm.m = vm.px + n;
     for (int i = 0; i < n; i++) {
-      const double s = sys->atol_scale_v ? sys->atol_scale_v[i] : (i < VSC_MAX_STATES ? sys->atol_scale[i] : 1.0);
-      scale[i] = s > 0.0 ? s : 1.0;
+      scale[i] = vsc_system_state_scale(sys, i);
     }
     rc = steady_newton(d, sys, wf, y_guess, NULL, map_tol_scale, &vm, scale, out, err);
   }

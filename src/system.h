@@ -195,4 +195,15 @@ typedef struct vsc_system {
   const char *const *prof_names; /* prof_cols names with units */
 } vsc_system;
 
+/* The absolute-tolerance scale of state i: atol_scale_v[i] when given and
+ * positive, else atol_scale[i] when positive, else 1 (a stretch-like
+ * state). The driver's error weights, and the weights of the period maps'
+ * steps (steady.c, response.c, variational.c), are this. */
+static inline double vsc_system_state_scale(const vsc_system *sys, int i) {
+  if (sys->atol_scale_v != NULL && sys->atol_scale_v[i] > 0.0) {
+    return sys->atol_scale_v[i];
+  }
+  return (i < VSC_MAX_STATES && sys->atol_scale[i] > 0.0) ? sys->atol_scale[i] : 1.0;
+}
+
 #endif

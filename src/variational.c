@@ -26,7 +26,7 @@ static int v_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
   for (int i = 0; i < n; i++) {
     v->s[i * n + i] += 1.0;
   }
-  return v->jac_apply(v->jac_ctx, t_s, voltage_V, dvdt, y, ydot, v->s, ydot + vsc_variational_offset(v)) == 0 ? 0
+  return v->inner->jac_apply(v->inner->jac_ctx, t_s, voltage_V, dvdt, y, ydot, v->s, ydot + vsc_variational_offset(v)) == 0 ? 0
                                                                                                             : 1;
 }
 
@@ -56,12 +56,12 @@ void vsc_variational_free(vsc_variational *v) {
   memset(v, 0, sizeof *v);
 }
 
-int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_apply_fn jac_apply, void *jac_ctx,
-                        vsc_error *err) {
+int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_error *err) {
   memset(v, 0, sizeof *v);
+  if (inner->jac_apply == NULL) {
+    return vsc_error_set(err, VSC_EINVAL, NULL, "the variational equations need the system's jac_apply");
+  }
   v->inner = inner;
-  v->jac_apply = jac_apply;
-  v->jac_ctx = jac_ctx;
   v->n = inner->n - inner->n_quad;
   v->nq_in = inner->n_quad;
   const size_t nn = (size_t)v->n * (size_t)v->n;
@@ -73,12 +73,7 @@ int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_app
     return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory for the variational equations");
   }
   for (size_t i = 0; i < total; i++) {
-    const int j = (int)i;
-    double s = 1.0;
-    if (j < inner->n) {
-      s = inner->atol_scale_v ? inner->atol_scale_v[j] : (j < VSC_MAX_STATES ? inner->atol_scale[j] : 1.0);
-    }
-    v->atol_v[i] = s > 0.0 ? s : 1.0;
+    v->atol_v[i] = (int)i < inner->n ? vsc_system_state_scale(inner, (int)i) : 1.0;
   }
   v->ops = (vsc_system_ops){
       .initial = v_initial,
@@ -95,6 +90,8 @@ int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_app
   v->sys.n_quad = inner->n_quad + (int)nn;
   v->sys.atol_scale_v = v->atol_v;
   v->sys.large = 1;
+  v->sys.jac_apply = NULL; /* the wrapper's own state has no Jacobian to apply */
+  v->sys.jac_ctx = NULL;
   v->sys.warm_len = 0;
   return VSC_OK;
 }

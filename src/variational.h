@@ -20,9 +20,7 @@
 #include "system.h"
 
 typedef struct vsc_variational {
-  const vsc_system *inner;
-  vsc_jac_apply_fn jac_apply;
-  void *jac_ctx;
+  const vsc_system *inner; /* with its jac_apply and jac_ctx */
   vsc_system sys;     /* the wrapper */
   vsc_system_ops ops;
   int n;              /* model states of the inner system */
@@ -31,10 +29,10 @@ typedef struct vsc_variational {
   double *s;          /* n x n scratch: I + D */
 } vsc_variational;
 
-/* VSC_OK or VSC_ENOMEM. The inner system and the jac context must outlive
- * the wrapper; free with vsc_variational_free. */
-int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_jac_apply_fn jac_apply, void *jac_ctx,
-                        vsc_error *err);
+/* VSC_OK, VSC_EINVAL (the inner system applies no Jacobian) or
+ * VSC_ENOMEM. The inner system (and its jac_ctx) must outlive the wrapper;
+ * free with vsc_variational_free. */
+int vsc_variational_new(vsc_variational *v, const vsc_system *inner, vsc_error *err);
 void vsc_variational_free(vsc_variational *v);
 
 /* The offset of D in the wrapper's state. */

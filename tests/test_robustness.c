@@ -820,20 +820,27 @@ static void check_unchanged_and_stop(const vsc_config *c, vsc_run_options *o, pr
   CHECK(stopped == NULL && l->calls == 10 && strstr(err.message, "progress callback") != NULL);
 }
 
+/* vsc_run of c with the progress logged into l (o: the options used, for
+ * check_unchanged_and_stop). */
+static vsc_result *run_logged(const vsc_config *c, vsc_run_options *o, progress_log *l) {
+  vsc_run_options_default(o);
+  CHECK(o->progress == NULL && o->user == NULL);
+  memset(l, 0, sizeof *l);
+  o->progress = log_progress;
+  o->user = l;
+  vsc_result *r = NULL;
+  vsc_error err;
+  CHECK(vsc_run(c, o, &r, &err) == VSC_OK);
+  return r;
+}
+
 static void test_progress_callback(void) {
   vsc_config c;
   vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
   c.voltage.cycles = 4;
   vsc_run_options o;
-  vsc_run_options_default(&o);
-  CHECK(o.progress == NULL && o.user == NULL);
   progress_log l;
-  memset(&l, 0, sizeof l);
-  o.progress = log_progress;
-  o.user = &l;
-  vsc_result *r = NULL;
-  vsc_error err;
-  CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+  vsc_result *r = run_logged(&c, &o, &l);
   const double end = 4.0 * 2.0 * c.voltage.peak_V / c.voltage.ramp_V_per_s;
   CHECK(r != NULL && l.calls > 4 && l.calls < vsc_result_stats(r)->steps); /* the steady state steps too */
   CHECK(l.backwards == 0 && l.last_s == end && l.end_s == end);
@@ -863,14 +870,8 @@ static void test_progress_callback_inertia(void) {
     c.voltage.frequency_Hz = 50.0;
     c.voltage.cycles = 2;
     vsc_run_options o;
-    vsc_run_options_default(&o);
     progress_log l;
-    memset(&l, 0, sizeof l);
-    o.progress = log_progress;
-    o.user = &l;
-    vsc_result *r = NULL;
-    vsc_error err;
-    CHECK(vsc_run(&c, &o, &r, &err) == VSC_OK);
+    vsc_result *r = run_logged(&c, &o, &l);
     const double end = 2.0 / 50.0;
     CHECK(r != NULL && l.calls > 2 && l.calls <= vsc_result_stats(r)->steps);
     CHECK(l.backwards == 0 && fabs(l.last_s - end) <= 1e-12 * end && l.end_s == l.last_s);

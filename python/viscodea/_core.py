@@ -504,30 +504,25 @@ class Schema:
             self.groups[grp.name] = grp
             g += 1
 
+    def _named(self, table, what, name):
+        try:
+            return table[name]
+        except KeyError:
+            raise ViscodeaError("%s has no %s '%s': binding and library versions differ"
+                                % (self.lib.path, what, name)) from None
+
     def flag(self, name):
         """The value of field flag NAME ("energy" is VSC_FIELD_ENERGY), as
         the library defines it (vsc_schema_flag)."""
-        try:
-            return self.flags[name]
-        except KeyError:
-            raise ViscodeaError("%s has no field flag '%s': binding and library versions differ"
-                                % (self.lib.path, name)) from None
+        return self._named(self.flags, "field flag", name)
 
     def type(self, name):
         """The value of value type NAME ("real" is VSC_TYPE_REAL), as the
         library defines it (vsc_schema_value_type)."""
-        try:
-            return self.types[name]
-        except KeyError:
-            raise ViscodeaError("%s has no value type '%s': binding and library versions differ"
-                                % (self.lib.path, name)) from None
+        return self._named(self.types, "value type", name)
 
     def group(self, name):
-        try:
-            return self.groups[name]
-        except KeyError:
-            raise ViscodeaError("%s has no result group '%s': binding and library versions differ"
-                                % (self.lib.path, name)) from None
+        return self._named(self.groups, "result group", name)
 
     def index(self, group):
         return self.group(group).index
