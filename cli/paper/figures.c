@@ -56,7 +56,7 @@ static void figure_title(const vsc_paper *p, const vsc_paper_figure *f, char *ou
     }
   }
   if (circ != NULL) {
-    snprintf(out, n, "%s\nviscodea: %s (%g mm electrode, %g mm ring); assumed: prestretch %g, geometry", f->title,
+    snprintf(out, n, "%s\nviscodea: %s, %g mm electrode, %g mm ring, prestretch %g (all assumed)", f->title,
              homogeneous ? "homogeneous and circular" : "circular actuator", 1e3 * circ->geometry.electrode_radius_m,
              1e3 * circ->geometry.ring_radius_m, lp);
   } else {
