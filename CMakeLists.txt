@@ -58,6 +58,7 @@ set(VISCODEA_SOURCES
   src/variational.c
   src/quasistatic.c
   src/run.c
+  src/parallel.c
   src/fit.c
   src/schema.c
   src/sweep.c

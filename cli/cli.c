@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 void cli_errorf(const char *fmt, ...) {
   va_list ap;
@@ -170,4 +171,17 @@ void cli_print_error(const char *prefix, const vsc_error *err) {
   } else {
     cli_errorf("%s%s", prefix ? prefix : "", err->message);
   }
+}
+
+/* The threads by default: OMP_NUM_THREADS when it is a positive whole
+ * number (the variable a user of parallel programs sets), else the cores. */
+int cli_default_threads(void) {
+  const char *env = getenv("OMP_NUM_THREADS");
+  char *end = NULL;
+  const long n = env ? strtol(env, &end, 10) : 0;
+  if (env && end != env && (*end == '\0' || *end == ',') && n >= 1 && n <= CLI_MAX_THREADS) {
+    return (int)n;
+  }
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  return cores >= 1 ? (int)(cores < CLI_MAX_THREADS ? cores : CLI_MAX_THREADS) : 1;
 }

@@ -63,4 +63,12 @@ void cli_format_double(char *buf, size_t n, double v);
  * returns CLI_EXIT_OK or CLI_EXIT_IO. */
 int cli_finish_stdout(void);
 
+/* The most threads of -j (the library's limit for a sweep and a fit). */
+#define CLI_MAX_THREADS 4096
+
+/* The threads of `sweep -j` and `fit -j` by default: OMP_NUM_THREADS when
+ * it is a positive whole number (the variable a user of parallel programs
+ * sets), else the number of cores online; at most CLI_MAX_THREADS. */
+int cli_default_threads(void);
+
 #endif /* VISCODEA_CLI_H */

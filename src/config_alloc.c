@@ -70,6 +70,7 @@ static const field_def field_table[] = {
     F(vsc_fit_params, starts, VSC_FIELD_INT),
     F(vsc_fit_params, start_spread, VSC_FIELD_DOUBLE),
     F(vsc_fit_params, seed, VSC_FIELD_LONG), /* unsigned long: the size and alignment of long */
+    F(vsc_fit_params, jobs, VSC_FIELD_INT),
     F(vsc_fit_progress, start, VSC_FIELD_INT),
     F(vsc_fit_progress, iteration, VSC_FIELD_INT),
     F(vsc_fit_progress, rms, VSC_FIELD_DOUBLE),

@@ -18,6 +18,16 @@
  * docs/fit.md), and the noise contributes O(rtol / h). If one side of a
  * difference fails (an instability, say), the other side is used alone.
  *
+ * Threads. With vsc_fit_params.jobs > 1 the simulations of one Jacobian
+ * (2 x parameters x datasets) or of one residual vector (its datasets)
+ * run as the tasks of a parallel for (parallel.h), each into its own slice
+ * of its own vector with its own error; the bookkeeping (the evaluation
+ * and failure counters, the first failure's message, the one-sided
+ * fallback) is then done on the calling thread in the order a single
+ * thread runs them, so that every number of the report is the same for
+ * any jobs. The minimiser, the callback and the errors stay on the
+ * calling thread.
+ *
  * Failed evaluations. A trial point at which a simulation fails or ends in
  * an instability before the last data point gets every residual equal to
  * FAIL_RESIDUAL (far above any strain misfit), so the trust-region step is
@@ -50,11 +60,13 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_vector.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
+#include "parallel.h"
 #include "viscodea/viscodea.h"
 
 /* Residual (areal strain) given to every point of a failed evaluation. */
@@ -83,6 +95,14 @@ typedef struct fit_param {
   double glo, ghi;
 } fit_param;
 
+/* One evaluation of the residuals (every dataset at one parameter vector):
+ * the unit a single thread runs in order and the reduction counts. */
+typedef struct evaluation {
+  double p[VSC_FIT_MAX_PARAMS]; /* physical parameters */
+  double *r;                    /* n_points: its residual vector */
+  atomic_int first_fail;        /* lowest dataset that failed so far; n_ds while none */
+} evaluation;
+
 struct vsc_fit {
   fit_dataset *ds;
   int n_ds, cap_ds;
@@ -98,8 +118,18 @@ struct vsc_fit {
   size_t n_points;
   long evals, failed;
   char fail_msg[384]; /* first failure of the current run */
-  double *scratch;    /* n_points, for the Jacobian */
+  double *scratch;    /* 3 n_points: the centre of a one-sided difference */
+  /* the tasks of the parallel for: EVAL_SLOTS(n_par) evaluations (the
+   * Jacobian's 2 n_par, then the residual vector's), n_ds tasks each */
+  evaluation *ev;
+  double *jac_r;      /* 2 n_par x n_points: the Jacobian's residual vectors */
+  int *task_rc;       /* per task (slot * n_ds + dataset) */
+  vsc_error *task_err;
 };
+
+/* Evaluation slots: 2 per parameter for the Jacobian, the last for a
+ * residual vector. */
+#define EVAL_SLOTS(n_par) (2 * (n_par) + 1)
 
 
 #define VSC_FIT_REASON_TEXT_(name, outcome, detail) outcome detail,
@@ -130,6 +160,7 @@ void vsc_fit_params_default(vsc_fit_params *p) {
   p->starts = 1;
   p->start_spread = 0.5;
   p->seed = 1;
+  p->jobs = 1;
 }
 
 int vsc_fit_new(vsc_fit **out, vsc_error *err) {
@@ -156,6 +187,10 @@ void vsc_fit_free(vsc_fit *fit) {
   }
   free(fit->ds);
   free(fit->scratch);
+  free(fit->ev);
+  free(fit->jac_r);
+  free(fit->task_rc);
+  free(fit->task_err);
   free(fit);
 }
 
@@ -360,6 +395,10 @@ int vsc_fit_set_params(vsc_fit *fit, const vsc_fit_params *p, vsc_error *err) {
   }
   if (!(p->start_spread > 0.0 && isfinite(p->start_spread))) {
     return vsc_error_set(err, VSC_EINVAL, "start_spread", "start_spread = %g: must be > 0", p->start_spread);
+  }
+  if (p->jobs < 1 || p->jobs > VSC_PARALLEL_MAX_JOBS) {
+    return vsc_error_set(err, VSC_EINVAL, "jobs", "jobs = %d: expected 1 to %d threads", p->jobs,
+                         VSC_PARALLEL_MAX_JOBS);
   }
   fit->prm = *p;
   return VSC_OK;
@@ -580,31 +619,90 @@ static void physical(const vsc_fit *fit, const double *u, double *p) {
   }
 }
 
-/* r = model - data over all datasets. Returns VSC_OK, or the first
- * failure's status with r filled by FAIL_RESIDUAL. */
-static int residuals(vsc_fit *fit, const double *u, double *r, vsc_error *err) {
-  double p[VSC_FIT_MAX_PARAMS];
-  physical(fit, u, p);
+/* ---- the simulations of evaluations, as tasks ------------------------- */
+
+typedef struct sim_loop {
+  vsc_fit *fit;
+  int slot0; /* task t is dataset t % n_ds of evaluation slot0 + t / n_ds */
+} sim_loop;
+
+/* One task: dataset d of its evaluation, unless a lower dataset of the
+ * same evaluation has failed already (the reduction stops there, as one
+ * thread does: skipping it only saves the work). */
+static void sim_task(void *ctx, int t, int thread) {
+  (void)thread;
+  const sim_loop *l = ctx;
+  vsc_fit *fit = l->fit;
+  const int slot = l->slot0 + t / fit->n_ds;
+  const int d = t % fit->n_ds;
+  const int k = slot * fit->n_ds + d;
+  evaluation *ev = &fit->ev[slot];
+  if (atomic_load(&ev->first_fail) < d) {
+    fit->task_rc[k] = VSC_OK; /* not looked at */
+    return;
+  }
+  const fit_dataset *ds = &fit->ds[d];
+  memset(&fit->task_err[k], 0, sizeof fit->task_err[k]);
+  fit->task_rc[k] = simulate(fit, ds, ev->p, ev->r + ds->offset, &fit->task_err[k]);
+  if (fit->task_rc[k] != VSC_OK) {
+    int low = atomic_load(&ev->first_fail);
+    while (d < low && !atomic_compare_exchange_weak(&ev->first_fail, &low, d)) {
+    }
+  }
+}
+
+/* Sets evaluation slot up at u (its physical parameters, its vector r). */
+static void eval_at(vsc_fit *fit, int slot, const double *u, double *r) {
+  evaluation *ev = &fit->ev[slot];
+  physical(fit, u, ev->p);
+  ev->r = r;
+  atomic_store(&ev->first_fail, fit->n_ds);
+}
+
+/* Runs evaluations slot0 .. slot0 + count - 1 on the fit's threads. */
+static void run_evals(vsc_fit *fit, int slot0, int count) {
+  sim_loop l = {fit, slot0};
+  vsc_parallel_for(count * fit->n_ds, fit->prm.jobs, sim_task, &l);
+}
+
+/* The bookkeeping of evaluation slot once its tasks have run, as one
+ * thread running its datasets in order does it: r = model - data, or
+ * FAIL_RESIDUAL everywhere and the first failing dataset's status and
+ * message (err, and fit->fail_msg for the run's first). */
+static int reduce_eval(vsc_fit *fit, int slot, vsc_error *err) {
+  const evaluation *ev = &fit->ev[slot];
   fit->evals++;
   for (int d = 0; d < fit->n_ds; d++) {
     const fit_dataset *ds = &fit->ds[d];
-    double *ri = r + ds->offset;
-    const int rc = simulate(fit, ds, p, ri, err);
-    if (rc != VSC_OK) {
+    const int k = slot * fit->n_ds + d;
+    if (fit->task_rc[k] != VSC_OK) {
       fit->failed++;
       if (fit->fail_msg[0] == '\0') {
-        snprintf(fit->fail_msg, sizeof fit->fail_msg, "dataset '%s': %.320s", ds->name, err->message);
+        snprintf(fit->fail_msg, sizeof fit->fail_msg, "dataset '%s': %.320s", ds->name, fit->task_err[k].message);
+      }
+      if (err != NULL) {
+        *err = fit->task_err[k];
       }
       for (size_t i = 0; i < fit->n_points; i++) {
-        r[i] = FAIL_RESIDUAL;
+        ev->r[i] = FAIL_RESIDUAL;
       }
-      return rc;
+      return fit->task_rc[k];
     }
+    double *ri = ev->r + ds->offset;
     for (size_t i = 0; i < ds->n; i++) {
       ri[i] -= ds->y[i];
     }
   }
   return VSC_OK;
+}
+
+/* r = model - data over all datasets (each a task). Returns VSC_OK, or the
+ * first failure's status with r filled by FAIL_RESIDUAL. */
+static int residuals(vsc_fit *fit, const double *u, double *r, vsc_error *err) {
+  const int slot = EVAL_SLOTS(fit->n_par) - 1;
+  eval_at(fit, slot, u, r);
+  run_evals(fit, slot, 1);
+  return reduce_eval(fit, slot, err);
 }
 
 static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
@@ -616,30 +714,44 @@ static int f_cb(const gsl_vector *x, void *params, gsl_vector *f) {
   return GSL_SUCCESS;
 }
 
+/* Central-difference step of parameter j at u. In log space without
+ * bounds u = ln p, whose size is the key's unit (ln 4e-11 F/m = -24), not
+ * a scale: the step is fd_step itself, a relative change of p. A step of
+ * fd_step |u| there made the Jacobian's truncation error ~(fd_step u)^2
+ * (6e-6 relative for the permittivity), above the level at which a
+ * dependence between columns is detected. */
+static double fd_step_of(const vsc_fit *fit, int j, double u) {
+  const fit_param fp = resolved_param(fit, j);
+  const int log_free = fp.space == VSC_FIT_LOG && !fp.has_lo && !fp.has_hi;
+  return fit->prm.fd_step * (log_free ? 1.0 : fmax(1.0, fabs(u)));
+}
+
+/* The Jacobian: the 2 n_par evaluations u +- h_j e_j as one parallel
+ * loop, then column by column in order: central differences, or one-sided
+ * from the centre (evaluated then, as one thread does) when a side failed. */
 static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
   eval_ctx *ec = params;
   vsc_fit *fit = ec->fit;
   const size_t n = fit->n_points;
-  double u[VSC_FIT_MAX_PARAMS];
-  memcpy(u, gsl_vector_const_ptr(x, 0), (size_t)fit->n_par * sizeof *u);
-  double *rp = fit->scratch;
-  double *rm = fit->scratch + n;
-  vsc_error err;
-  for (int j = 0; j < fit->n_par; j++) {
-    /* In log space without bounds u = ln p, whose size is the key's unit
-     * (ln 4e-11 F/m = -24), not a scale: the step is fd_step itself, a
-     * relative change of p. A step of fd_step |u| there made the Jacobian's
-     * truncation error ~(fd_step u)^2 (6e-6 relative for the permittivity),
-     * above the level at which a dependence between columns is detected. */
-    const fit_param fp = resolved_param(fit, j);
-    const int log_free = fp.space == VSC_FIT_LOG && !fp.has_lo && !fp.has_hi;
-    const double h = fit->prm.fd_step * (log_free ? 1.0 : fmax(1.0, fabs(u[j])));
+  const int np = fit->n_par;
+  double u[VSC_FIT_MAX_PARAMS], h[VSC_FIT_MAX_PARAMS];
+  memcpy(u, gsl_vector_const_ptr(x, 0), (size_t)np * sizeof *u);
+  for (int j = 0; j < np; j++) {
+    h[j] = fd_step_of(fit, j, u[j]);
     const double uj = u[j];
-    u[j] = uj + h;
-    const int okp = residuals(fit, u, rp, &err) == VSC_OK;
-    u[j] = uj - h;
-    const int okm = residuals(fit, u, rm, &err) == VSC_OK;
+    u[j] = uj + h[j];
+    eval_at(fit, 2 * j, u, fit->jac_r + (size_t)(2 * j) * n);
+    u[j] = uj - h[j];
+    eval_at(fit, 2 * j + 1, u, fit->jac_r + (size_t)(2 * j + 1) * n);
     u[j] = uj;
+  }
+  run_evals(fit, 0, 2 * np);
+  vsc_error err;
+  for (int j = 0; j < np; j++) {
+    const double *rp = fit->jac_r + (size_t)(2 * j) * n;
+    const double *rm = fit->jac_r + (size_t)(2 * j + 1) * n;
+    const int okp = reduce_eval(fit, 2 * j, &err) == VSC_OK;
+    const int okm = reduce_eval(fit, 2 * j + 1, &err) == VSC_OK;
     double *r0 = NULL;
     if (!okp || !okm) {
       r0 = fit->scratch + 2 * n;
@@ -648,9 +760,9 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
       }
     }
     for (size_t i = 0; i < n; i++) {
-      const double d = (okp && okm) ? (rp[i] - rm[i]) / (2.0 * h)
-                       : okp        ? (rp[i] - r0[i]) / h
-                                    : (r0[i] - rm[i]) / h;
+      const double d = (okp && okm) ? (rp[i] - rm[i]) / (2.0 * h[j])
+                       : okp        ? (rp[i] - r0[i]) / h[j]
+                                    : (r0[i] - rm[i]) / h[j];
       gsl_matrix_set(J, i, (size_t)j, d);
     }
   }
@@ -1193,14 +1305,27 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   r->dof = (int)(n - p);
 
   free(fit->scratch);
+  free(fit->ev);
+  free(fit->jac_r);
+  free(fit->task_rc);
+  free(fit->task_err);
+  const size_t slots = (size_t)EVAL_SLOTS(fit->n_par);
   fit->scratch = malloc(3 * n * sizeof *fit->scratch);
+  fit->ev = malloc(slots * sizeof *fit->ev);
+  fit->jac_r = malloc(2 * p * n * sizeof *fit->jac_r);
+  fit->task_rc = malloc(slots * (size_t)fit->n_ds * sizeof *fit->task_rc);
+  fit->task_err = malloc(slots * (size_t)fit->n_ds * sizeof *fit->task_err);
+  if (fit->scratch == NULL || fit->ev == NULL || fit->jac_r == NULL || fit->task_rc == NULL ||
+      fit->task_err == NULL) {
+    return vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
+  }
   double u0[VSC_FIT_MAX_PARAMS];
   for (size_t j = 0; j < p; j++) {
     const fit_param fp = resolved_param(fit, (int)j);
     u0[j] = u_of_g(&fp, g_of_p(&fp, fp.p0));
   }
   /* The starting point must simulate: otherwise say why, now. */
-  if (fit->scratch != NULL && (rc = residuals(fit, u0, fit->scratch, err)) != VSC_OK) {
+  if ((rc = residuals(fit, u0, fit->scratch, err)) != VSC_OK) {
     char msg[sizeof err->message];
     snprintf(msg, sizeof msg, "%s", fit->fail_msg);
     return vsc_error_set(err, VSC_EINVAL, "", "the simulation fails at the starting values: %s", msg);
@@ -1221,7 +1346,7 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   start_outcome cur, best;
   cur.J = gsl_matrix_alloc(n, p);
   best.J = gsl_matrix_alloc(n, p);
-  if (fit->scratch == NULL || w == NULL || rng == NULL || cur.J == NULL || best.J == NULL) {
+  if (w == NULL || rng == NULL || cur.J == NULL || best.J == NULL) {
     rc = vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
     goto done;
   }

@@ -45,7 +45,6 @@
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_linalg.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +53,7 @@
 #include "fixed_point.h"
 #include "internal.h"
 #include "model.h"
+#include "parallel.h"
 #include "result.h"
 #include "system_circular_dyn.h"
 #include "tracker.h"
@@ -354,7 +354,7 @@ static double wnorm(const problem *p, const double *dx, const double *x) {
 
 typedef struct fd_task {
   problem *p;
-  int w;            /* worker */
+  int stripe;       /* columns stripe, stripe + n_w, ... */
   const double *x;  /* the point */
   const double *px; /* P(x) (forward differences) */
   double ts;
@@ -364,9 +364,12 @@ typedef struct fd_task {
   vsc_error err;
 } fd_task;
 
-static void fd_columns(fd_task *t) {
+/* One stripe of columns (task) on the worker of the thread that runs it:
+ * P does not depend on the worker (every map starts afresh). */
+static void fd_columns(void *ctx, int task, int thread) {
+  fd_task *t = (fd_task *)ctx + task;
   problem *p = t->p;
-  worker *w = &p->w[t->w];
+  worker *w = &p->w[thread];
   const int n = p->n;
   double *buf = malloc((size_t)(3 * n) * sizeof *buf);
   if (buf == NULL) {
@@ -376,7 +379,7 @@ static void fd_columns(fd_task *t) {
   double *xp = buf;
   double *pa = buf + n;
   double *pb = buf + 2 * n;
-  for (int j = t->w; j < n && t->rc == VSC_OK; j += p->n_w) {
+  for (int j = t->stripe; j < n && t->rc == VSC_OK; j += p->n_w) {
     const double h = (t->central ? FD_CENTRAL : FD_FORWARD) * fmax(fabs(t->x[j]), p->scale[j]);
     memcpy(xp, t->x, (size_t)n * sizeof *xp);
     xp[j] = t->x[j] + h;
@@ -395,33 +398,17 @@ static void fd_columns(fd_task *t) {
   free(buf);
 }
 
-static void *fd_thread(void *arg) {
-  fd_columns(arg);
-  return NULL;
-}
-
 /* dP/dx at x into m (row-major n x n): forward differences from px = P(x),
- * or central ones; the columns split over the workers. 0 or -1. */
+ * or central ones; the columns in n_w stripes on as many threads
+ * (parallel.h), one worker each. 0 or -1 (the lowest failing stripe's
+ * message in p->err). */
 static int monodromy(problem *p, const double *x, const double *px, double ts, int central, double *m) {
   fd_task task[MAX_JOBS];
-  pthread_t th[MAX_JOBS];
-  int started[MAX_JOBS] = {0};
   const int nt = p->n_w < p->n ? p->n_w : (p->n > 0 ? p->n : 1);
   for (int k = 0; k < nt; k++) {
-    task[k] = (fd_task){.p = p, .w = k, .x = x, .px = px, .ts = ts, .central = central, .m = m, .rc = VSC_OK};
+    task[k] = (fd_task){.p = p, .stripe = k, .x = x, .px = px, .ts = ts, .central = central, .m = m, .rc = VSC_OK};
   }
-  for (int k = 1; k < nt; k++) {
-    started[k] = pthread_create(&th[k], NULL, fd_thread, &task[k]) == 0;
-    if (!started[k]) {
-      task[k].rc = vsc_error_set(&task[k].err, VSC_ENOMEM, NULL, "cannot start a thread");
-    }
-  }
-  fd_columns(&task[0]);
-  for (int k = 1; k < nt; k++) {
-    if (started[k]) {
-      pthread_join(th[k], NULL);
-    }
-  }
+  vsc_parallel_for(nt, nt, fd_columns, task);
   for (int k = 0; k < nt; k++) {
     if (task[k].rc != VSC_OK) {
       if (!p->unstable && !p->failed) {

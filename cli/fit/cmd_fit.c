@@ -65,6 +65,12 @@ static const cli_opt fit_opts[] = {
      "bounds); the best is reported (default 1)"},
     {"--seed", NULL, CLI_OPT_LONG, "N", A_(seed), 0, 2147483647L, "seed of the random starts (default 1)"},
     {"--max-iter", NULL, CLI_OPT_LONG, "N", A_(max_iter), 1, 100000, "iterations per start (default 100)"},
+    {"--threads", "-j", CLI_OPT_LONG, "N", A_(threads), 1, CLI_MAX_THREADS,
+     "run N simulations at a time: the Jacobian's\n"
+     "2 x parameters x datasets, a residual's datasets\n"
+     "(default: OMP_NUM_THREADS, else the number of\n"
+     "cores, as for sweep). The result does not depend\n"
+     "on N, to the last bit."},
     {"--xtol", NULL, CLI_OPT_REAL, "X", A_(xtol), 0, 0, "small-step convergence test (default 1e-8)"},
     {"--gtol", NULL, CLI_OPT_REAL, "X", A_(gtol), 0, 0, "small-gradient convergence test (default 1e-10)"},
     {"--output", "-o", CLI_OPT_TEXT, "FILE", A_(output), 0, 0,
@@ -139,6 +145,7 @@ static int parse_args(int argc, char **argv, fit_args *a) {
   a->prm.max_iterations = (int)a->max_iter;
   a->prm.xtol = a->xtol;
   a->prm.gtol = a->gtol;
+  a->prm.jobs = a->threads > 0 ? (int)a->threads : cli_default_threads();
   a->config = a->positional.items[0];
   a->data = a->positional.items + 1;
   a->n_data = a->positional.n - 1;

@@ -51,6 +51,7 @@ typedef struct fit_args {
   const char *plot;      /* --plot FILE.png|svg|pdf */
   const char *residuals; /* --residuals FILE.csv */
   long starts, seed, max_iter; /* into prm */
+  long threads;          /* -j; 0: cli_default_threads() */
   double xtol, gtol;
   vsc_fit_params prm;
 } fit_args;

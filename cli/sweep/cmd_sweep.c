@@ -60,7 +60,7 @@ static const cli_opt sweep_opts[] = {
      "the --set overrides: --unset branch.beta (the\n"
      "elastomer without its Maxwell branch). Repeatable"},
     {"--set", NULL, CLI_OPT_LIST, "SECTION.KEY=VALUE", A_(sets), 0, 0, "override one key of CONFIG.ini for every case"},
-    {"--threads", "-j", CLI_OPT_LONG, "N", A_(threads), 1, 4096,
+    {"--threads", "-j", CLI_OPT_LONG, "N", A_(threads), 1, CLI_MAX_THREADS,
      "run N cases at a time (default: OMP_NUM_THREADS,\n"
      "else the number of cores; 1 per MPI rank under\n"
      "mpirun). The output does not depend on N."},
@@ -157,19 +157,6 @@ static int parse_args(int argc, char **argv, sweep_args *a) {
     }
   }
   return CLI_EXIT_OK;
-}
-
-/* The threads by default: OMP_NUM_THREADS when it is a positive whole
- * number (the variable a user of parallel programs sets), else the cores. */
-static int default_threads(void) {
-  const char *env = getenv("OMP_NUM_THREADS");
-  char *end = NULL;
-  const long n = env ? strtol(env, &end, 10) : 0;
-  if (env && end != env && (*end == '\0' || *end == ',') && n >= 1 && n <= 4096) {
-    return (int)n;
-  }
-  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  return cores >= 1 ? (int)(cores < 4096 ? cores : 4096) : 1;
 }
 
 /* Reads the file, applies --set and --vary, and checks the first case: a
@@ -516,7 +503,7 @@ static int sweep_main(int argc, char **argv, int rank, int size) {
   j.plot = (rank == 0 && plot.value != NULL) ? &plot : NULL;
   j.rank = rank;
   j.size = size;
-  j.threads = a.threads > 0 ? (int)a.threads : (size > 1 ? 1 : default_threads());
+  j.threads = a.threads > 0 ? (int)a.threads : (size > 1 ? 1 : cli_default_threads());
   j.chunk = chunk_cases(a.chunk, size);
   if (rc == CLI_EXIT_OK && job_alloc(&j) != 0) {
     cli_errorf("sweep: out of memory");

@@ -1123,6 +1123,9 @@ typedef struct vsc_fit_params {
   int starts;          /**< number of starts (default 1): start 0 is the configured values, the others random (see start_spread) */
   double start_spread; /**< random starts: the transformed value g plus start_spread * N(0,1) (default 0.5: a factor e^0.5 in log space), or uniform inside two bounds */
   unsigned long seed;  /**< seed of the random starts (default 1): the fit is deterministic */
+  int jobs;            /**< threads for the simulations of a residual or Jacobian evaluation (default 1, at most
+                            4096): the Jacobian's 2 x parameters x datasets runs, a residual's datasets; every
+                            number of the report is the same, bit for bit, for any jobs */
 } vsc_fit_params;
 
 /** Fill p with the documented defaults. */
