@@ -11,6 +11,8 @@ endforeach()
 # the shooting tests with inertia: 3.3 s normally, some 25 times that under
 # `make asan`; a time limit that catches a run-away, not a slow machine
 set_tests_properties(test_fl_dynamics PROPERTIES TIMEOUT 300)
+# the fit on several threads reads examples/fit/joint.ini and its data
+target_compile_definitions(test_fit_jobs PRIVATE VISCODEA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # Independent scipy implementation against the CLI on the presets
 # (Debian's /usr/bin/python3 with python3-scipy and python3-pytest).
