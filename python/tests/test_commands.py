@@ -77,6 +77,26 @@ def test_fit_equals_cli_json(free, options, expect):
     assert list(got.values) == free and all(got.values[k] == p.value for k, p in zip(free, got.parameters))
 
 
+def test_fit_jobs_give_the_same_result():
+    """jobs = 2 (the library's threads for the Jacobian's simulations) gives
+    the fit of jobs = 1, every number to the last bit; jobs is checked."""
+    free = ["equilibrium.mu", "branch.beta.mu", "branch.beta.tau", "electrode.mu"]
+    path = example("fit", "joint.ini")
+    one = viscodea.fit(path, free=free, jobs=1)
+    two = viscodea.fit(path, free=free, jobs=2)
+    assert one.converged and one.evaluations > 20 and one.iterations >= 3
+    assert repr(two.to_dict()) == repr(one.to_dict())
+    assert all(np.array_equal(two.models[d][2], one.models[d][2]) for d in one.models)
+    for bad in (0, 10 ** 6):
+        with pytest.raises(viscodea.ViscodeaError) as e:
+            viscodea.fit(path, free=free, jobs=bad)
+        assert "jobs = %d" % bad in e.value.message and "1 to 4096" in e.value.message
+    for bad in (1.5, True, "2"):
+        with pytest.raises(viscodea.ViscodeaError) as e:
+            viscodea.fit(path, free=free, jobs=bad)
+        assert "jobs" in e.value.message
+
+
 @needs_cli
 def test_fit_of_data_files_equals_cli(tmp_path):
     """Files given as data: a dataset each with the configuration as it

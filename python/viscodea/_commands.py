@@ -523,10 +523,10 @@ def _read_points(lib, path, name, cfg, where=None):
 
 
 def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, max_iter=100, xtol=None, gtol=None,
-        set=None, progress=None):
+        set=None, progress=None, jobs=1):
     """Fit configuration keys to measured areal strain (`viscodea fit
     CONFIG [DATA.csv...] --free KEY,... --bound KEY=LO:HI --linear KEY
-    --starts N --seed N --max-iter N --json`).
+    --starts N --seed N --max-iter N -j N --json`).
 
     config    a Config or INI path; its [dataset.NAME] sections are datasets
     data      data files (each a dataset with the configuration as it is, named after
@@ -536,10 +536,15 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
     bounds    {key: (low, high)}, None on a side for none
     linear    keys fitted in linear space
     progress  progress(Record(start, iteration, rms, values)) after each iteration; true stops
+    jobs      threads for the simulations of each Jacobian and residual evaluation (the
+              result does not depend on it, to the last bit); progress is still called
+              on the calling thread
 
     Returns a FitResult, also when the fit did not converge or the data do
     not determine every key (converged / identified say so, as the JSON).
     """
+    if isinstance(jobs, bool) or not isinstance(jobs, numbers.Integral):
+        raise error("fit: jobs: expected a whole number, got %r" % (jobs,))
     lib = _core._lib()
     L = lib.L
     cfg = as_config(config, set)
@@ -625,6 +630,7 @@ def fit(config, data=None, free=(), bounds=None, linear=(), starts=1, seed=1, ma
         prm["starts"] = int(starts)
         prm["seed"] = (_LONG, int(seed))
         prm["max_iterations"] = int(max_iter)
+        prm["jobs"] = int(jobs)
         if xtol is not None:
             prm["xtol"] = float(xtol)
         if gtol is not None:

@@ -24,6 +24,27 @@ def params(js):
 
 # ---- recovery ------------------------------------------------------------------
 
+def test_threads_give_the_same_json_byte_for_byte():
+    """fit -j N runs the Jacobian's simulations on N threads and reduces them
+    in one order: every number of --json is the same for any N."""
+    outs = {}
+    for j in ("1", "2", "3"):
+        r = run("fit", JOINT, "--free", FOUR, "--json", "-j", j)
+        assert r.returncode == 0, r.stderr
+        outs[j] = r.stdout
+    js = strict_json(outs["1"])
+    assert js["converged"] is True and js["evaluations"] > 20 and js["iterations"] >= 3
+    assert outs["2"] == outs["1"] and outs["3"] == outs["1"]
+    # the default (OMP_NUM_THREADS, else the cores) and the long name: the same
+    r = run("fit", JOINT, "--free", FOUR, "--json", "--threads", "2")
+    assert r.returncode == 0 and r.stdout == outs["1"]
+    r = run("fit", JOINT, "--free", FOUR, "--json")
+    assert r.returncode == 0 and r.stdout == outs["1"]
+    for bad in ("0", "4097", "two"):
+        r = run("fit", JOINT, "--free", FOUR, "-j", bad)
+        assert r.returncode == 1 and "-j " + bad in r.stderr and "1 to 4096" in r.stderr, r.stderr
+
+
 def test_joint_example_recovers_the_seed(tmp_path):
     out = tmp_path / "fitted.ini"
     plot = tmp_path / "fit.png"

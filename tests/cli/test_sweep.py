@@ -216,6 +216,7 @@ def test_stability_bad_plot_name(tmp_path):
 @pytest.mark.parametrize("command, options", [
     ("sweep", ["--vary", "--set", "-j", "--threads", "--energy", "--chunk", "-o", "--output", "mpirun"]),
     ("stability", ["--set", "-o", "--output", "--plot", "--points"]),
+    ("fit", ["--free", "--starts", "-j", "--threads", "--json"]),
 ])
 def test_help_and_docs_cover_options(command, options):
     from cli_helpers import DOCS
