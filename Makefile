@@ -109,13 +109,13 @@ fuzz: fuzz-build
 fuzz-ci: fuzz-build
 	FUZZ_FLAGS=-seed=1 FUZZ_RUNS=200000 FUZZ_FRESH=1 ./scripts/fuzz.sh build-fuzz 120
 
-# ThreadSanitizer build of the library's reentrancy test (pthreads). Not the
-# OpenMP sweep test: libgomp is not instrumented, so TSan cannot see its
-# barriers and reports false races.
+# ThreadSanitizer build of the library's reentrancy test and of the fit on
+# several threads (pthreads). Not the OpenMP sweep test: libgomp is not
+# instrumented, so TSan cannot see its barriers and reports false races.
 tsan:
 	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS="-fsanitize=thread -fno-omit-frame-pointer"
-	cmake --build build-tsan -j$(JOBS) --target test_threads
-	cd build-tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R test_threads
+	cmake --build build-tsan -j$(JOBS) --target test_threads test_fit_jobs
+	cd build-tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R '^(test_threads|test_fit_jobs)$$'
 
 clean:
 	rm -rf $(BUILD) build-asan build-tsan build-fuzz

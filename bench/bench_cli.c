@@ -5,7 +5,8 @@
  * wait4: on a shared machine it does not count the time other processes
  * run): an empty process for scale, `viscodea
  * --version` (start-up: the dynamic loader and the libraries), `viscodea
- * run PRESET --json` and the joint fit of examples/fit/joint.ini.
+ * run PRESET --json` and the joint fit of examples/fit/joint.ini on one
+ * thread and on two (`-j 1`, `-j 2`; CPU time is that of every thread).
  *
  * Usage: bench_cli VISCODEA EXAMPLES_DIR [N]   (N default 20; the fit 5)
  * One JSON line per command. */
@@ -83,11 +84,18 @@ int main(int argc, char **argv) {
   char *tru[] = {"/bin/true", NULL};
   char *ver[] = {argv[1], "--version", NULL};
   char *run[] = {argv[1], "run", preset, "--json", NULL};
-  char *fit[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu", NULL};
+  /* the fit on one thread (the issue's per-process figure) and on two
+   * (the CLI's default is the number of cores) */
+  char *fit[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
+                 "-j", "1", NULL};
+  char *fit2[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
+                  "-j", "2", NULL};
   report("/bin/true", n, tru);
   report("viscodea --version", n, ver);
   report("viscodea run paper-hydrogel.ini --json", n, run);
-  report("viscodea fit fit/joint.ini --free equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
+  report("viscodea fit fit/joint.ini --free equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu -j 1",
          n > 5 ? 5 : n, fit);
+  report("viscodea fit fit/joint.ini --free equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu -j 2",
+         n > 5 ? 5 : n, fit2);
   return 0;
 }

@@ -1,13 +1,15 @@
 #define _POSIX_C_SOURCE 200809L
 /* Time of a three-parameter fit (equilibrium.mu, branch.beta.mu,
  * branch.beta.tau) to a 30-cycle carbon-grease history: 300 points, noise
- * 1e-3 in strain, started 30 %, -30 % and x2 away from the truth. Best of
- * five repetitions, with the iterations and residual evaluations (each one
- * 30-cycle vsc_run), wall and CPU time. Output: one JSON line, like
- * bench_run. */
+ * 1e-3 in strain, started 30 %, -30 % and x2 away from the truth, on one
+ * thread and on two (vsc_fit_params.jobs). Best of five repetitions each,
+ * interleaved, with the iterations and residual evaluations (each one
+ * 30-cycle vsc_run), wall and CPU time (of every thread). Output: one JSON
+ * line per jobs, like bench_run; exit 1 if the two reports differ. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "viscodea/viscodea.h"
@@ -69,11 +71,17 @@ int main(void) {
   start.branch[0].spring.mu_Pa *= 0.7;
   start.branch[0].tau_s *= 2.0;
   const char *keys[] = {"equilibrium.mu", "branch.beta.mu", "branch.beta.tau"};
-  double best = 1e30, best_cpu = 1e30;
-  vsc_fit_report rep;
-  for (int k = 0; k < 5; k++) {
+  /* jobs = 1, then 2 (vsc_fit_params.jobs: the Jacobian's 6 simulations
+   * on two threads; the report is the same) */
+  double best[2] = {1e30, 1e30}, best_cpu[2] = {1e30, 1e30};
+  vsc_fit_report rep[2];
+  for (int k = 0; k < 10; k++) {
+    const int jj = k % 2; /* interleaved */
     vsc_fit *f = NULL;
-    if (vsc_fit_new(&f, &err) != VSC_OK ||
+    vsc_fit_params prm;
+    vsc_fit_params_default(&prm);
+    prm.jobs = jj + 1;
+    if (vsc_fit_new(&f, &err) != VSC_OK || vsc_fit_set_params(f, &prm, &err) != VSC_OK ||
         vsc_fit_add_dataset(f, "grease", &start, VSC_FIT_HISTORY, t, y, N, &err) != VSC_OK) {
       fprintf(stderr, "bench_fit: %s\n", err.message);
       return 1;
@@ -86,15 +94,15 @@ int main(void) {
     const int rc = vsc_fit_run(f, &err);
     const double dt = now_s() - t0;
     const double dc = cpu_s() - c0;
-    best_cpu = dc < best_cpu ? dc : best_cpu;
+    best_cpu[jj] = dc < best_cpu[jj] ? dc : best_cpu[jj];
     if (rc != VSC_OK) {
       fprintf(stderr, "bench_fit: %s\n", err.message);
       vsc_fit_free(f);
       return 1;
     }
-    rep = *vsc_fit_get_report(f);
+    rep[jj] = *vsc_fit_get_report(f);
     vsc_fit_free(f);
-    best = dt < best ? dt : best;
+    best[jj] = dt < best[jj] ? dt : best[jj];
   }
   /* one residual evaluation alone, for scale */
   double one = 1e30;
@@ -107,11 +115,18 @@ int main(void) {
     one = dt < one ? dt : one;
   }
   const double one_cpu = (cpu_s() - c0) / 20;
-  printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"points\":%d,\"seconds\":%.6g,\"cpu_seconds\":"
-         "%.6g,"
-         "\"iterations\":%d,\"evaluations\":%ld,\"cpu_seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,"
-         "\"one_run_cpu_seconds\":%.6g,\"rms\":%.4g,\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
-         N, best, best_cpu, rep.iterations, rep.evaluations, best_cpu / (double)rep.evaluations, one, one_cpu,
-         rep.rms, rep.value[2], rep.ci_low[2], rep.ci_high[2]);
+  for (int jj = 0; jj < 2; jj++) {
+    printf("{\"impl\":\"c\",\"case\":\"fit-3-params-30-cycles\",\"jobs\":%d,\"points\":%d,\"seconds\":%.6g,"
+           "\"cpu_seconds\":%.6g,"
+           "\"iterations\":%d,\"evaluations\":%ld,\"cpu_seconds_per_evaluation\":%.6g,\"one_run_seconds\":%.6g,"
+           "\"one_run_cpu_seconds\":%.6g,\"rms\":%.4g,\"tau_s\":%.6g,\"tau_ci95\":[%.6g,%.6g]}\n",
+           jj + 1, N, best[jj], best_cpu[jj], rep[jj].iterations, rep[jj].evaluations,
+           best_cpu[jj] / (double)rep[jj].evaluations, one, one_cpu, rep[jj].rms, rep[jj].value[2], rep[jj].ci_low[2],
+           rep[jj].ci_high[2]);
+  }
+  if (memcmp(&rep[0], &rep[1], sizeof rep[0]) != 0) {
+    fprintf(stderr, "bench_fit: the reports of jobs 1 and 2 differ\n");
+    return 1;
+  }
   return 0;
 }
