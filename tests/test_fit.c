@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fit_synth.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
 
@@ -50,40 +51,6 @@ static double gaussian(noise_gen *g) {
   const double u1 = uniform01(g);
   const double u2 = uniform01(g);
   return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
-}
-
-/* Areal strain of cfg at times t[0..n-1]; 0 on success. */
-static int strain_at(const vsc_config *cfg, const double *t, size_t n, double *out) {
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_history = 0;
-  o.compute_steady = 0;
-  o.sample_times_s = t;
-  o.n_sample_times = n;
-  vsc_result *r = NULL;
-  vsc_error e;
-  if (vsc_run(cfg, &o, &r, &e) != VSC_OK || vsc_result_sample_rows(r) != n) {
-    fprintf(stderr, "strain_at: %s\n", e.message);
-    vsc_result_free(r);
-    return -1;
-  }
-  /* by name: with a circuit, film voltage and charge follow the strain */
-  const size_t cols = vsc_result_history_cols(r);
-  size_t col = cols;
-  for (size_t c = 0; c < cols; c++) {
-    if (strcmp(vsc_result_history_name(r, c), "areal_strain") == 0) {
-      col = c;
-    }
-  }
-  if (col == cols) {
-    vsc_result_free(r);
-    return -1;
-  }
-  for (size_t i = 0; i < n; i++) {
-    out[i] = vsc_result_sample_data(r)[i * cols + col];
-  }
-  vsc_result_free(r);
-  return 0;
 }
 
 /* Per-cycle maxima of cfg. */

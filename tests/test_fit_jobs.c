@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fit_synth.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
 
@@ -188,30 +189,6 @@ static double fold_time(const vsc_config *c) {
   }
   vsc_result_free(r);
   return t;
-}
-
-/* The areal strain of c at t[0 .. n-1]; 0 or -1. */
-static int strain_at(const vsc_config *c, const double *t, size_t n, double *y) {
-  vsc_run_options o;
-  vsc_run_options_default(&o);
-  o.record_history = 0;
-  o.compute_steady = 0;
-  o.sample_times_s = t;
-  o.n_sample_times = n;
-  vsc_result *r = NULL;
-  vsc_error e;
-  int rc = vsc_run(c, &o, &r, &e) >= 0 && vsc_result_sample_rows(r) == n ? 0 : -1;
-  const size_t cols = r ? vsc_result_history_cols(r) : 0;
-  size_t col = cols;
-  for (size_t c = 0; c < cols; c++) {
-    col = strcmp(vsc_result_history_name(r, c), "areal_strain") == 0 ? c : col;
-  }
-  rc = col < cols ? rc : -1;
-  for (size_t i = 0; rc == 0 && i < n; i++) {
-    y[i] = vsc_result_sample_data(r)[i * cols + col];
-  }
-  vsc_result_free(r);
-  return rc;
 }
 
 /* The permittivity raised by e^h folds the membrane earlier (the pull-in
