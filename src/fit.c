@@ -118,7 +118,7 @@ struct vsc_fit {
   size_t n_points;
   long evals, failed;
   char fail_msg[384]; /* first failure of the current run */
-  double *scratch;    /* 3 n_points: the centre of a one-sided difference */
+  double *scratch;    /* n_points: the start's and the best point's residuals, a one-sided difference's centre */
   /* the tasks of the parallel for: EVAL_SLOTS(n_par) evaluations (the
    * Jacobian's 2 n_par, then the residual vector's), n_ds tasks each */
   evaluation *ev;
@@ -754,7 +754,7 @@ static int df_cb(const gsl_vector *x, void *params, gsl_matrix *J) {
     const int okm = reduce_eval(fit, 2 * j + 1, &err) == VSC_OK;
     double *r0 = NULL;
     if (!okp || !okm) {
-      r0 = fit->scratch + 2 * n;
+      r0 = fit->scratch;
       if ((!okp && !okm) || residuals(fit, u, r0, &err) != VSC_OK) {
         return GSL_EBADFUNC;
       }
@@ -1310,7 +1310,7 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   free(fit->task_rc);
   free(fit->task_err);
   const size_t slots = (size_t)EVAL_SLOTS(fit->n_par);
-  fit->scratch = malloc(3 * n * sizeof *fit->scratch);
+  fit->scratch = malloc(n * sizeof *fit->scratch);
   fit->ev = malloc(slots * sizeof *fit->ev);
   fit->jac_r = malloc(2 * p * n * sizeof *fit->jac_r);
   fit->task_rc = malloc(slots * (size_t)fit->n_ds * sizeof *fit->task_rc);
