@@ -8,6 +8,11 @@
  * standard: h * max(0.2, 0.9 r^(-1/q)) after a rejection, h * min(5,
  * 0.9 r^(-1/(q+1))) when r < 0.5, q the method's order.
  *
+ * First step of a piece: the remembered steps (slots, below); else the
+ * step the controller wanted at the end of the previous piece (the
+ * solution's scale does not change at a waveform's kink, only its
+ * derivative); else, for the first piece, the initial-step estimate.
+ *
  * Dense output: rk8pd has none, so the state at t inside the last step
  * [t_prev, t_cur] is a side step of length t - t_prev from the accepted
  * step's start (its state and derivative kept), taken by a second rk8pd
@@ -49,6 +54,7 @@ typedef struct rk_integ {
   double t1;         /* end of the piece */
   double h;          /* next step to try */
   double h_acc, e_acc; /* the last accepted step and its error (predictive control) */
+  double carry;        /* the step the controller wanted at the last piece's end, 0 before the first */
   slot_mem *slots;     /* n_slots */
   int n_slots;
   int slot;            /* of the piece being integrated, -1 for none */
@@ -103,7 +109,14 @@ static int f_failure(rk_integ *r, vsc_error *err) {
 }
 
 /* Initial step (Hairer, Norsett & Wanner, Solving ODEs I, II.4), in the
- * error weights of the test. f at (t0, y0) is in r->f. */
+ * error weights of the test. f at (t0, y0) is in r->f. At a state with
+ * no scale of its own (at rest, or with f = 0: the seed's start at V = 0)
+ * the first guess h0 = 1e-6 of the piece says nothing, and the step is
+ * the estimate from the second derivative, h1, instead of Hairer's
+ * min(100 h0, h1): 100 h0 started the seed's first ramp at 1e-4 of its
+ * length, and the five-fold growth per step (and per cycle, through the
+ * remembered steps) took six steps and five cycles to reach the steps the
+ * error allows. */
 static int initial_step(rk_integ *r, double t0, vsc_error *err) {
   const double len = r->t1 - t0;
   double d0 = 0.0;
@@ -133,7 +146,8 @@ static int initial_step(rk_integ *r, double t0, vsc_error *err) {
   }
   const double dm = fmax(d1, d2);
   const double h1 = dm <= 1e-15 ? fmax(1e-6 * len, 1e-3 * h0) : pow(0.01 / dm, 1.0 / (r->order + 1));
-  r->h = fmin(fmin(100.0 * h0, h1), len);
+  const int guessed = d0 < 1e-5 || d1 < 1e-5;
+  r->h = fmin(guessed ? h1 : fmin(100.0 * h0, h1), len);
   return VSC_OK;
 }
 
@@ -178,6 +192,10 @@ static int rk_start(vsc_integ *in, double t0, double t1, const double *y0, doubl
     r->h = fmin(sm->h[0] * r->slot_scale, t1 - t0);
     return VSC_OK;
   }
+  if (r->carry > 0.0) {
+    r->h = fmin(r->carry, t1 - t0);
+    return VSC_OK;
+  }
   return initial_step(r, t0, err);
 }
 
@@ -196,6 +214,9 @@ static void after_step(rk_integ *r, double h, double e, int last, int planned) {
     quot = gus > quot ? gus : quot;
   }
   quot = quot < 1.0 / MAX_GROW ? 1.0 / MAX_GROW : (quot > 1.0 / MAX_SHRINK ? 1.0 / MAX_SHRINK : quot);
+  /* for the next piece: the larger of the step planned before the last one
+   * was cut to the piece's end and what the last one's error allows */
+  r->carry = last ? fmax(r->h, h / quot) : h / quot;
   r->h_acc = h;
   r->e_acc = e > 1e-10 ? e : 1e-10;
   if (r->slot >= 0) {
@@ -338,6 +359,7 @@ static int rk_set_slots(vsc_integ *in, int slots, vsc_error *err) {
     }
     r->n_slots = slots;
   }
+  r->carry = 0.0; /* a new run of pieces */
   return VSC_OK;
 }
 

@@ -167,19 +167,25 @@ vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *w
  * docs/numerics.md, "The explicit method's calibration") is widened by
  *   s = min(SMOOTH_WIDEN_MAX, max(1, tau_min / piece)),
  * tau_min the fastest relaxation (every branch as a maxwell one, and the
- * charging time) and piece the mean waveform piece: F_max times s
- * (rtol_exact unchanged: F = min(s F_max, rtol / rtol_exact) is 5000 at
- * the default rtol 1e-9 and what it was at rtol <= 2e-10). Where every
- * relaxation is slow against the pieces, the
- * solution is smooth on the scale of the steps and rk8pd's estimate
- * exceeds the strains' error by more: measured over tau 0.08 .. 3 s x
- * ramp 40 .. 8000 V/s (both seed electrodes; tau over piece from 1e-3
- * to 6), the worst strain error at the defaults with F_max = 1000 falls
- * from 7e-8 (tau / piece < 0.02) to 3e-9 (1 .. 3) and 7e-10 (>= 3), and
- * grows in proportion to F. So s is 1 wherever the error is largest (the
- * worst case of the accuracy sweep is unchanged) and the seed (tau / piece
- * = 25) runs at 5 F_max. */
-#define SMOOTH_WIDEN_MAX 5.0
+ * charging time) and piece the mean waveform piece: F_max times s, and
+ * the tolerance ramp's knee moved by max(1, s / 5), so that
+ *   F = min(s F_max, max(1, s / 5) rtol / rtol_exact)
+ * is s F_max at the default rtol 1e-9 (up to 20000), what it was for
+ * s <= 5 at every rtol, and at most 4 times that below the default.
+ * Where every relaxation is slow against the pieces, the solution is
+ * smooth on the scale of the steps and rk8pd's estimate exceeds the
+ * strains' error by more: measured over tau 0.08 .. 3 s x ramp 40 .. 8000
+ * V/s (both seed electrodes; tau over piece from 1e-3 to 6), the worst
+ * strain error at the defaults with F_max = 1000 falls from 7e-8 (tau /
+ * piece < 0.02) to 3e-9 (1 .. 3) and 7e-10 (>= 3), and grows in
+ * proportion to F. So s is 1 wherever the error is largest (the worst
+ * case of the accuracy sweep is unchanged) and the seed (tau / piece = 25)
+ * runs at 20 F_max: its strains within 5e-10 of the tight reference
+ * (test_accuracy), its energy balance within 2.5e-5 of the cycle's
+ * dissipation (docs/energy.md). */
+#define SMOOTH_WIDEN_MAX 20.0
+/* s beyond which the ramp's knee moves with it */
+#define SMOOTH_WIDEN_KNEE 5.0
 
 static void widen_explicit_tol(vsc_system *sys, const vsc_config *cfg, const vsc_waveform *wf) {
   double tau = INFINITY;
@@ -192,6 +198,7 @@ static void widen_explicit_tol(vsc_system *sys, const vsc_config *cfg, const vsc
   const double piece = mean_piece_s(wf);
   const double s = piece > 0.0 ? fmin(SMOOTH_WIDEN_MAX, fmax(1.0, tau / piece)) : 1.0;
   sys->explicit_tol.factor *= s;
+  sys->explicit_tol.exact_rtol /= fmax(1.0, s / SMOOTH_WIDEN_KNEE);
 }
 
 static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wf,
