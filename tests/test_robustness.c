@@ -219,14 +219,15 @@ static void test_stiff_adams_hits_step_limit(void) {
 }
 
 static void test_step_limit_whole_run(void) {
-  /* The limit is on the whole run, not one CVODE call: 1e4 short cycles
-   * take ~9 steps each (well under the limit per piece) but 9e4 in all. */
+  /* The limit is on the whole run, not one piece: 1e4 short cycles take
+   * one step per piece (two per cycle, far under the limit per piece) but
+   * 2e4 in all. */
   vsc_config c;
   vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
   c.voltage.peak_V = 100.0;
   c.voltage.ramp_V_per_s = 1e4;
   c.voltage.cycles = 10000;
-  c.solver.max_steps = 20000;
+  c.solver.max_steps = 15000;
   int rc = 0;
   vsc_error err;
   vsc_result *r = run(&c, &rc, &err);
