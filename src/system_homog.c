@@ -34,7 +34,7 @@ enum { Q_ELEC = VSC_HQ_ELEC, Q_DISS = VSC_HQ_DISS, Q_HEAT = VSC_HQ_HEAT };
  * dA/dlambda at lambda (as vsc_homog_A), the dashpot rates and dR/dxi_b
  * (as vsc_homog_dashpots), and (drate, may be NULL) d rate_b / d lambda.
  * Returns -1 outside the admissible range. */
-static int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, double *A, double *A1,
+static inline __attribute__((always_inline)) int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, double *A, double *A1,
                          double *rate, double *dR_dxi, double *drate) {
   const vsc_homog *m = &hs->m;
   double s = 0.0;
