@@ -83,6 +83,46 @@ int vsc_result_history_cycle_rows(const vsc_result *res, double period_s, int c,
 
 int vsc_paper_n_shift_series(void) { return SHIFT_SERIES; }
 
+/* The case named id. */
+static const vsc_paper_case *case_of(const char *id) { return vsc_paper_case_info(vsc_paper_case_find(id)); }
+
+int vsc_paper_case_label(int i, const char *case_id, char *out, size_t n) {
+  const vsc_paper_figure *f = vsc_paper_figure_info(i);
+  const vsc_paper_case *c = case_id ? case_of(case_id) : NULL;
+  if (out == NULL || n == 0 || f == NULL || c == NULL || f->case_ids[0] == NULL) {
+    if (out != NULL && n > 0) {
+      out[0] = '\0';
+    }
+    return VSC_ERANGE;
+  }
+  /* only what varies between the figure's cases (electrode, shape, peak,
+   * ramp), so that the legend stays short */
+  int vary_e = 0, vary_v = 0, vary_r = 0, vary_s = 0;
+  const vsc_paper_case *c0 = case_of(f->case_ids[0]);
+  for (int k = 1; k < VSC_PAPER_FIG_MAX_CASES && f->case_ids[k]; k++) {
+    const vsc_paper_case *ck = case_of(f->case_ids[k]);
+    vary_e |= strcmp(ck->electrode, c0->electrode) != 0;
+    vary_v |= ck->peak_V != c0->peak_V;
+    vary_r |= ck->ramp_V_per_s != c0->ramp_V_per_s;
+    vary_s |= ck->circular != c0->circular;
+  }
+  out[0] = '\0';
+  size_t used = 0;
+  if (vary_e) {
+    used += (size_t)snprintf(out + used, n - used, "%s", c->electrode);
+  }
+  if (vary_s && used < n) {
+    used += (size_t)snprintf(out + used, n - used, "%s%s", used ? ", " : "", c->circular ? "circular" : "homogeneous");
+  }
+  if (vary_v && used < n) {
+    used += (size_t)snprintf(out + used, n - used, "%s%g kV", used ? ", " : "", c->peak_V / 1000.0);
+  }
+  if ((vary_r || used == 0) && used < n) {
+    snprintf(out + used, n - used, "%s%g V/s", used ? ", " : "", c->ramp_V_per_s);
+  }
+  return VSC_OK;
+}
+
 int vsc_paper_shift_series(const vsc_paper *p, int k, char *id, char *label, size_t n, double s30[3],
                            double shift[3]) {
   static const char *const seed_ids[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500",

@@ -158,7 +158,45 @@ static int on_step(int done, int total, const char *what, void *user) {
   return s->stop_at >= 0 && done >= s->stop_at;
 }
 
+/* The index of the figure named name. */
+static int figure_index(const char *name) {
+  for (int i = 0; i < vsc_paper_n_figures(); i++) {
+    if (strcmp(vsc_paper_figure_info(i)->name, name) == 0) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+/* A legend label says what varies between the figure's cases, and only
+ * that: the electrode and peak in fig3a (one ramp), the ramp in fig3b. */
+static void test_case_labels(void) {
+  char buf[128];
+  const int a = figure_index("fig3a");
+  const int b = figure_index("fig3b");
+  CHECK(a >= 0 && b >= 0);
+  const char *cases_a[3] = {"hydrogel-4kV-250", "carbon-grease-3.5kV-250", "carbon-grease-4kV-250"};
+  const char *want_a[3] = {"hydrogel, 4 kV", "carbon grease, 3.5 kV", "carbon grease, 4 kV"};
+  for (int k = 0; k < 3; k++) {
+    CHECK(vsc_paper_case_label(a, cases_a[k], buf, sizeof buf) == VSC_OK);
+    CHECK(strcmp(buf, want_a[k]) == 0);
+  }
+  const char *cases_b[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000"};
+  const char *want_b[3] = {"250 V/s", "500 V/s", "1000 V/s"};
+  for (int k = 0; k < 3; k++) {
+    CHECK(vsc_paper_case_label(b, cases_b[k], buf, sizeof buf) == VSC_OK);
+    CHECK(strcmp(buf, want_b[k]) == 0);
+  }
+  /* truncated to the buffer, NUL-terminated */
+  char small[6];
+  CHECK(vsc_paper_case_label(a, cases_a[1], small, sizeof small) == VSC_OK && strcmp(small, "carbo") == 0);
+  strcpy(buf, "x");
+  CHECK(vsc_paper_case_label(vsc_paper_n_figures(), cases_a[0], buf, sizeof buf) == VSC_ERANGE && buf[0] == '\0');
+  CHECK(vsc_paper_case_label(a, "no-such-case", buf, sizeof buf) == VSC_ERANGE);
+}
+
 int main(void) {
+  test_case_labels();
   vsc_paper_options opt;
   vsc_paper_options_default(&opt);
   seen s = {0, -1, 0, -1};

@@ -11,34 +11,6 @@
 /* The case named id. */
 static const vsc_paper_case *case_of(const char *id) { return vsc_paper_case_info(vsc_paper_case_find(id)); }
 
-/* The legend label of case c in figure f: only what varies between the
- * figure's cases (electrode, shape, peak, ramp), so the legend stays short. */
-static void series_label(const vsc_paper_figure *f, const vsc_paper_case *c, char *out, size_t n) {
-  int vary_e = 0, vary_v = 0, vary_r = 0, vary_s = 0;
-  const vsc_paper_case *c0 = case_of(f->case_ids[0]);
-  for (int k = 1; k < VSC_PAPER_FIG_MAX_CASES && f->case_ids[k]; k++) {
-    const vsc_paper_case *ck = case_of(f->case_ids[k]);
-    vary_e |= strcmp(ck->electrode, c0->electrode) != 0;
-    vary_v |= ck->peak_V != c0->peak_V;
-    vary_r |= ck->ramp_V_per_s != c0->ramp_V_per_s;
-    vary_s |= ck->circular != c0->circular;
-  }
-  out[0] = '\0';
-  size_t used = 0;
-  if (vary_e) {
-    used += (size_t)snprintf(out + used, n - used, "%s", c->electrode);
-  }
-  if (vary_s && used < n) {
-    used += (size_t)snprintf(out + used, n - used, "%s%s", used ? ", " : "", c->circular ? "circular" : "homogeneous");
-  }
-  if (vary_v && used < n) {
-    used += (size_t)snprintf(out + used, n - used, "%s%g kV", used ? ", " : "", c->peak_V / 1000.0);
-  }
-  if ((vary_r || used == 0) && used < n) {
-    snprintf(out + used, n - used, "%s%g V/s", used ? ", " : "", c->ramp_V_per_s);
-  }
-}
-
 /* The figure's title: the seed's figure and case, then what viscodea ran
  * for it: the model (homogeneous membrane, or the circular actuator with
  * its assumed geometry) and the prestretch, which the seed does not give. */
@@ -132,7 +104,7 @@ cli_figure *paper_build_figure(const vsc_paper *p, int fi) {
       const vsc_paper_case *c = case_of(f->case_ids[k]);
       const vsc_result *r = vsc_paper_case_history(p, vsc_paper_case_find(c->id));
       char what[80], label[128];
-      series_label(f, c, what, sizeof what);
+      vsc_paper_case_label(fi, c->id, what, sizeof what);
       snprintf(label, sizeof label, "%s: shift %.3f", what, vsc_result_shift(r));
       const int si = cli_fig_maxima(fig, 0, r, label, 1, NULL);
       ok = si >= 0;

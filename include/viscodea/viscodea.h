@@ -1769,6 +1769,11 @@ VSC_API int vsc_paper_case_find(const char *id);
 VSC_API int vsc_paper_n_figures(void);
 /** Figure i's description; NULL out of range. */
 VSC_API const vsc_paper_figure *vsc_paper_figure_info(int i);
+/** The legend label of case case_id in figure i, as `viscodea paper` draws
+ *  it: only what varies between the figure's cases (electrode, shape, peak,
+ *  ramp), e.g. "carbon grease, 3.5 kV"; into out (n bytes). VSC_OK, or
+ *  VSC_ERANGE (out empty) for a figure or case that does not exist. */
+VSC_API int vsc_paper_case_label(int i, const char *case_id, char *out, size_t n);
 
 /** Called as each step of the study starts (a case, then each study),
  *  never concurrently: done steps of total, what names the step.

@@ -100,6 +100,21 @@ def test_bisections_and_grids(study):
     assert {r.status for r in res.grids["wang2016"].rows} == {"ok"}
 
 
+def test_legend_labels_are_the_clis(study):
+    """The legends say what varies between a figure's cases (the library's
+    vsc_paper_case_label, which the CLI draws too), and fig5's series are
+    named by the library's labels, not the CSV's ids."""
+    _, res, _ = study
+    assert res.figures["fig3a"].labels == {"hydrogel-4kV-250": "hydrogel, 4 kV",
+                                           "carbon-grease-3.5kV-250": "carbon grease, 3.5 kV",
+                                           "carbon-grease-4kV-250": "carbon grease, 4 kV"}
+    assert list(res.figures["fig3b"].labels.values()) == ["250 V/s", "500 V/s", "1000 V/s"]
+    fig5 = res.figures["fig5"].labels
+    ids = list(dict.fromkeys(res.series("fig5")["series"]))
+    assert sorted(fig5) == sorted(ids)
+    assert all(fig5[i] and fig5[i] != i for i in ids if i != "measured")
+
+
 def test_pngs_drawn_with_matplotlib(study):
     pytest.importorskip("matplotlib")
     from matplotlib import image

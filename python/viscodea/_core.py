@@ -200,6 +200,9 @@ _PROTOTYPES = {
     "vsc_paper_grid_rows": (vp, [vp, i_, P(lng)]),
     "vsc_paper_n_figures": (i_, []),
     "vsc_paper_figure_info": (vp, [i_]),
+    "vsc_paper_case_label": (i_, [i_, cp, cp, sz]),
+    "vsc_paper_n_shift_series": (i_, []),
+    "vsc_paper_shift_series": (i_, [vp, i_, cp, cp, sz, P(d_), P(d_)]),
     "vsc_paper_figure_csv": (i_, [vp, i_, P(vp), vp]),
     "vsc_paper_report": (i_, [vp, P(vp), vp]),
 }

@@ -67,7 +67,8 @@ class PaperResult:
     case_info    {id: Record(id, electrode, peak [V], ramp [V/s], circular)}
     bisections   [Record]: the "what it would take" bisections (schema group paper_bisection)
     grids        {name: PaperGrid}: relaxation_time, prestretch, wang2016, slow_branch
-    figures      {name: Record(name, title, what, kind, cases, cycles)}
+    figures      {name: Record(name, title, what, kind, cases, cycles, labels)}: labels {case or
+                 series id: its legend label, as `viscodea paper` draws it}
     csv          {figure name: text of NAME.csv}, as `viscodea paper` writes it
     report       the text of report.md
     runs         every simulation of the study
@@ -118,10 +119,12 @@ class PaperResult:
             ids = _array(lib, fp, "vsc_paper_figure", "case_ids", _STRING, ctypes.c_char_p)
             cycles = _array(lib, fp, "vsc_paper_figure", "cycles", _INT, ctypes.c_int)
             kind = lib.read(fp, "vsc_paper_figure", "kind", _INT)
+            cases = [c.decode() for c in ids if c]
             self.figures[name] = Record(
                 name=name, title=lib.read(fp, "vsc_paper_figure", "title", _STRING),
                 what=lib.read(fp, "vsc_paper_figure", "what", _STRING), kind=_FIG_KINDS.get(kind, kind),
-                cases=[c.decode() for c in ids if c], cycles=[c for c in cycles if c])
+                cases=cases, cycles=[c for c in cycles if c],
+                labels=_shift_labels(L, p) if kind == _FIG_SHIFTS else {c: _case_label(L, i, c) for c in cases})
             self.csv[name] = _text(lib, L.vsc_paper_figure_csv, p, i)
         self.report = _text(lib, L.vsc_paper_report, p)
         self.runs = L.vsc_paper_n_runs(p)
@@ -215,7 +218,8 @@ class PaperResult:
             elif f.kind == "maxima":
                 for case in f.cases:
                     m = d["case"] == case
-                    line, = ax.plot(d["cycle"][m], d["max_strain"][m], "o-", ms=3, label=case)
+                    label = "%s: shift %.3f" % (f.labels[case], self.histories[case].shift)
+                    line, = ax.plot(d["cycle"][m], d["max_strain"][m], "o-", ms=3, label=label)
                     steady = d["steady_max_strain"][m]
                     if len(steady) and np.isfinite(steady[0]):
                         ax.axhline(steady[0], ls="--", color=line.get_color())
@@ -224,7 +228,8 @@ class PaperResult:
             else:
                 for s in dict.fromkeys(d["series"]):
                     m = d["series"] == s
-                    ax.plot(d["ramp_V_per_s"][m], d["cycle30_shift"][m], "o" if s == "measured" else "o-", label=s)
+                    ax.plot(d["ramp_V_per_s"][m], d["cycle30_shift"][m], "o" if s == "measured" else "o-",
+                            label=f.labels.get(s, s))
                 ax.set(xlabel="Ramp rate [V/s]", ylabel="Cycle-30 max - first max [-]", xlim=(0, 1100))
                 ax.legend(fontsize="small")
             ax.set_title(f.title, fontsize="medium")
@@ -236,6 +241,24 @@ class PaperResult:
 
     def __repr__(self):
         return "<viscodea.PaperResult: %d cases, %d runs>" % (len(self.cases), self.runs)
+
+
+def _case_label(L, fig, case):
+    """The legend label of case in figure fig, the CLI's (vsc_paper_case_label)."""
+    buf = ctypes.create_string_buffer(128)
+    L.vsc_paper_case_label(fig, case.encode(), buf, len(buf))
+    return buf.value.decode()
+
+
+def _shift_labels(L, p):
+    """fig5's series: {id (the CSV's): legend label}, the CLI's."""
+    out = {}
+    for k in range(L.vsc_paper_n_shift_series()):
+        sid, label = ctypes.create_string_buffer(128), ctypes.create_string_buffer(128)
+        s30, shift = (ctypes.c_double * 3)(), (ctypes.c_double * 3)()
+        if L.vsc_paper_shift_series(p, k, sid, label, len(label), s30, shift) == _OK:
+            out[sid.value.decode()] = label.value.decode()
+    return out
 
 
 def _temp(outdir, name, data):
