@@ -193,7 +193,10 @@ static int rk_start(vsc_integ *in, double t0, double t1, const double *y0, doubl
     return VSC_OK;
   }
   if (r->carry > 0.0) {
-    r->h = fmin(r->carry, t1 - t0);
+    /* not cut to the piece here: a piece shorter than the step ends in one
+     * (rk_step cuts it) and hands the step on uncut, so that a run of short
+     * pieces (a csv trace) does not shrink it for the long one after them */
+    r->h = r->carry;
     return VSC_OK;
   }
   return initial_step(r, t0, err);

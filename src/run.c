@@ -108,6 +108,24 @@ static double mean_piece_s(const vsc_waveform *wf) {
   return n < 1 ? 0.0 : (vsc_waveform_piece(wf, n - 1).t1_s - vsc_waveform_piece(wf, 0).t0_s) / n;
 }
 
+/* The piece an instant of the waveform lies in, on average over its time,
+ * s: sum L^2 / sum L over the pieces' lengths L (0 without pieces). The
+ * mean piece for pieces of one length; for a trace of many short pieces
+ * and a few long ones (a csv ramp sampled every 10 ms, then a hold) the
+ * long ones, in which most of the steps are taken. */
+static double time_weighted_piece_s(const vsc_waveform *wf) {
+  const int n = vsc_waveform_n_pieces(wf);
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (int k = 0; k < n; k++) {
+    const vsc_piece pc = vsc_waveform_piece(wf, k);
+    const double len = pc.t1_s - pc.t0_s;
+    sum += len;
+    sum2 += len * len;
+  }
+  return sum > 0.0 ? sum2 / sum : 0.0;
+}
+
 /* A branch's relaxation time as a maxwell branch's, s: a finite-linear
  * branch of time tau relaxes as a maxwell branch of time 6 tau. */
 static double branch_relaxation_s(const vsc_branch *b) {
@@ -167,7 +185,9 @@ vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *w
  * docs/numerics.md, "The explicit method's calibration") is widened by
  *   s = min(SMOOTH_WIDEN_MAX, max(1, tau_min / piece)),
  * tau_min the fastest relaxation (every branch as a maxwell one, and the
- * charging time) and piece the mean waveform piece: F_max times s, and
+ * charging time) and piece the time-weighted mean piece (above; the
+ * pieces of a triangle, a sine or a csv trace of equal samples are all of
+ * one length): F_max times s, and
  * the tolerance ramp's knee moved by max(1, s / 5), so that
  *   F = min(s F_max, max(1, s / 5) rtol / rtol_exact)
  * is s F_max at the default rtol 1e-9 (up to 20000), what it was for
@@ -195,7 +215,7 @@ static void widen_explicit_tol(vsc_system *sys, const vsc_config *cfg, const vsc
   if (cfg->circuit.resistance_ohm > 0.0) {
     tau = fmin(tau, charging_time_s(cfg));
   }
-  const double piece = mean_piece_s(wf);
+  const double piece = time_weighted_piece_s(wf);
   const double s = piece > 0.0 ? fmin(SMOOTH_WIDEN_MAX, fmax(1.0, tau / piece)) : 1.0;
   sys->explicit_tol.factor *= s;
   sys->explicit_tol.exact_rtol /= fmax(1.0, s / SMOOTH_WIDEN_KNEE);

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L
 /* The accuracy of the default tolerances over the parameter space the
  * tests and examples cover, not tuned on the seed's two cases: every
  * per-cycle maximum and residual strain and the limit cycle's within 1e-6
@@ -15,6 +16,7 @@
  *   before the error weights were taken relative to the rest state). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "viscodea/viscodea.h"
@@ -61,15 +63,18 @@ static double max_diff(const vsc_result *a, const vsc_result *b) {
 
 static double worst = 0.0;
 
-static void check_case(const char *what, const vsc_config *c, int steady) {
+/* The case's error at the defaults against rtol 1e-12 (asserted below
+ * DEFAULT_ACCURACY); -1 when a run failed. */
+static double check_case(const char *what, const vsc_config *c, int steady) {
   vsc_config tight = *c;
   tight.solver.rtol = 1e-12;
   tight.solver.atol = 1e-14;
   vsc_result *a = run(c, steady);
   vsc_result *b = run(&tight, steady);
   CHECK(a != NULL && b != NULL);
+  double e = -1.0;
   if (a && b) {
-    const double e = max_diff(a, b);
+    e = max_diff(a, b);
     printf("%-44s error %.2e  (%ld steps; at rtol 1e-12: %ld)\n", what, e, vsc_result_stats(a)->steps,
            vsc_result_stats(b)->steps);
     CHECK(e < DEFAULT_ACCURACY);
@@ -77,6 +82,40 @@ static void check_case(const char *what, const vsc_config *c, int steady) {
   }
   vsc_result_free(a);
   vsc_result_free(b);
+  return e;
+}
+
+/* A csv trace of many short pieces and two long ones: a ramp to 3 kV
+ * sampled every 10 ms, a 200 s hold, the ramp down, a 200 s hold at 0.
+ * The calibration's widening takes the piece an instant lies in on
+ * average (src/run.c): 200 s here, tau / piece = 2. With the plain mean
+ * piece (2 s over the 202 pieces) it ran at the widening's cap of 20 and
+ * its error was 4.3e-8, against 2.4e-9 now. */
+static void csv_trace(void) {
+  char path[] = "/tmp/viscodea-accuracy-XXXXXX";
+  const int fd = mkstemp(path);
+  CHECK(fd >= 0);
+  if (fd < 0) {
+    return;
+  }
+  FILE *fp = fdopen(fd, "w");
+  fputs("time,voltage\n", fp);
+  for (int i = 0; i <= 100; i++) {
+    fprintf(fp, "%g,%g\n", 0.01 * i, 30.0 * i);
+  }
+  fputs("200,3000\n", fp);
+  for (int i = 1; i <= 100; i++) {
+    fprintf(fp, "%g,%g\n", 200.0 + 0.01 * i, 3000.0 - 30.0 * i);
+  }
+  fputs("400,0\n", fp);
+  fclose(fp);
+  vsc_config c;
+  vsc_config_init_seed(&c, VSC_SEED_HYDROGEL);
+  c.voltage.waveform = VSC_WAVE_CSV;
+  snprintf(c.voltage.file, sizeof c.voltage.file, "%s", path);
+  const double e = check_case("csv trace: 10 ms ramps, 200 s holds", &c, 0);
+  CHECK(e >= 0.0 && e < 1e-8);
+  remove(path);
 }
 
 static void sweep_tau_ramp(void) {
@@ -165,6 +204,7 @@ int main(void) {
   branches(3);
   branches(10);
   others();
+  csv_trace();
   long_creep();
   printf("worst error of the defaults: %.2e (asserted < %g)\n", worst, DEFAULT_ACCURACY);
   VTEST_DONE();
