@@ -77,8 +77,8 @@ static void bench(const char *name, int elements, int steady, int profiles, int 
   }
   printf("{\"impl\":\"c\",\"case\":\"%s\",\"elements\":%d,\"steady\":%s,\"profiles\":%s,\"energy\":%s,\"seconds\":%.6g,"
          "\"steps\":%ld,\"rhs_evals\":%ld,\"root_evals\":%ld,\"newton_iters\":%ld}\n",
-         name, elements, steady ? "true" : "false", profiles ? "true" : "false", energy ? "true" : "false", best, st.steps, st.rhs_evals,
-         st.root_evals, st.newton_iters);
+         name, elements, steady ? "true" : "false", profiles ? "true" : "false", energy ? "true" : "false", best,
+         st.steps, st.rhs_evals, st.root_evals, st.newton_iters);
 }
 
 int main(void) {

@@ -87,9 +87,9 @@ int main(int argc, char **argv) {
   /* the fit on one thread (the issue's per-process figure) and on two
    * (the CLI's default is the number of cores) */
   char *fit[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
-                 "-j", "1", NULL};
+                 "-j",    "1",   NULL};
   char *fit2[] = {argv[1], "fit", joint, "--free", "equilibrium.mu,branch.beta.mu,branch.beta.tau,electrode.mu",
-                  "-j", "2", NULL};
+                  "-j",    "2",   NULL};
   report("/bin/true", n, tru);
   report("viscodea --version", n, ver);
   report("viscodea run paper-hydrogel.ini --json", n, run);

@@ -22,12 +22,8 @@ static double clock_s(clockid_t id) {
 
 /* Wall time, and the process's CPU time: on a shared machine the second is
  * the one that does not depend on the other jobs. */
-static double now_s(void) {
-  return clock_s(CLOCK_MONOTONIC);
-}
-static double cpu_s(void) {
-  return clock_s(CLOCK_PROCESS_CPUTIME_ID);
-}
+static double now_s(void) { return clock_s(CLOCK_MONOTONIC); }
+static double cpu_s(void) { return clock_s(CLOCK_PROCESS_CPUTIME_ID); }
 
 /* Deterministic Gaussian noise (64-bit LCG, Box-Muller). */
 static double gaussian(unsigned long long *s) {

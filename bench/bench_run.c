@@ -83,8 +83,9 @@ int main(void) {
   enum { N_CASES = 8, SWEEP = 1000 };
   bench_case bc[N_CASES];
   memset(bc, 0, sizeof bc);
-  const char *names[N_CASES] = {"paper-hydrogel", "paper-carbon-grease", "paper-hydrogel", "paper-carbon-grease",
-                                "paper-hydrogel", "paper-carbon-grease", "ten-branches-tau-4-4e4", "ten-branches-tau-4-4e4"};
+  const char *names[N_CASES] = {"paper-hydrogel",         "paper-carbon-grease",   "paper-hydrogel",
+                                "paper-carbon-grease",    "paper-hydrogel",        "paper-carbon-grease",
+                                "ten-branches-tau-4-4e4", "ten-branches-tau-4-4e4"};
   const int steady[N_CASES] = {1, 1, 1, 1, 0, 0, 1, 0};
   const int energy[N_CASES] = {0, 0, 1, 1, 0, 0, 0, 0};
   for (int i = 0; i < N_CASES; i++) {

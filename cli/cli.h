@@ -11,11 +11,11 @@
 /* Exit statuses, documented in --help, docs/cli.md and docs/viscodea.1.
  * Scripts branch on them, so their meaning never changes. */
 enum cli_exit {
-  CLI_EXIT_OK = 0,          /* success */
-  CLI_EXIT_USAGE = 1,       /* bad command line or configuration */
-  CLI_EXIT_IO = 2,          /* cannot read an input or write an output */
-  CLI_EXIT_INSTABILITY = 3, /* the run ended at an instability; outputs were written */
-  CLI_EXIT_NUMERIC = 4,     /* the simulation failed numerically (or memory ran out) */
+  CLI_EXIT_OK = 0,            /* success */
+  CLI_EXIT_USAGE = 1,         /* bad command line or configuration */
+  CLI_EXIT_IO = 2,            /* cannot read an input or write an output */
+  CLI_EXIT_INSTABILITY = 3,   /* the run ended at an instability; outputs were written */
+  CLI_EXIT_NUMERIC = 4,       /* the simulation failed numerically (or memory ran out) */
   CLI_EXIT_NOT_IDENTIFIED = 5 /* (fit) converged, but the data do not determine every free parameter */
 };
 
@@ -30,8 +30,8 @@ enum cli_exit {
  * plus one line in the command table in main.c and its file in
  * cli/CMakeLists.txt. */
 struct cli_spec;
-#define CLI_COMMAND(name)                        \
-  int cli_cmd_##name(int argc, char **argv);     \
+#define CLI_COMMAND(name)                    \
+  int cli_cmd_##name(int argc, char **argv); \
   extern const struct cli_spec cli_spec_##name
 
 /* The one map from a library status to an exit status, for every command:

@@ -16,12 +16,12 @@ typedef struct cli_command {
 
 /* The commands, in the order --help lists them: X(NAME, summary), one line
  * each (cli/cmd_NAME.c implements NAME). */
-#define COMMAND_TABLE(X)                                                                                     \
-  X(run, "simulate one configuration and report per-cycle strains")                                         \
-  X(paper, "reproduce the seed paper's study: figures and a reproduction report")                           \
-  X(fit, "fit configuration parameters to measured areal strain")                                          \
-  X(sweep, "run the Cartesian product of parameter values, one CSV row per case")                           \
-  X(stability, "quasi-static voltage-stretch curves and critical (pull-in) voltages")                        \
+#define COMMAND_TABLE(X)                                                              \
+  X(run, "simulate one configuration and report per-cycle strains")                   \
+  X(paper, "reproduce the seed paper's study: figures and a reproduction report")     \
+  X(fit, "fit configuration parameters to measured areal strain")                     \
+  X(sweep, "run the Cartesian product of parameter values, one CSV row per case")     \
+  X(stability, "quasi-static voltage-stretch curves and critical (pull-in) voltages") \
   X(response, "frequency response by periodic steady states (harmonics, heat, Floquet multipliers)")
 
 #define DECLARE_(name, summary) CLI_COMMAND(name);
@@ -67,9 +67,7 @@ static void print_usage(FILE *out) {
         out);
 }
 
-static void print_version(void) {
-  printf("viscodea %s (library %s)\n", VSC_VERSION_STRING, vsc_version());
-}
+static void print_version(void) { printf("viscodea %s (library %s)\n", VSC_VERSION_STRING, vsc_version()); }
 
 int main(int argc, char **argv) {
   if (argc < 2) {

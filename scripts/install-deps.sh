@@ -17,4 +17,4 @@ $SUDO apt-get install -y --no-install-recommends \
   python3 python3-numpy python3-scipy python3-pytest python3-matplotlib \
   python3-pandas python3-pip python3-venv python3-wheel python3-setuptools python3-nbclient python3-nbformat \
   python3-ipykernel \
-  doxygen valgrind clang libclang-rt-14-dev
+  doxygen valgrind clang libclang-rt-14-dev clang-format

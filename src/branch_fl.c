@@ -25,8 +25,7 @@ static double phi(double x) { return (x - 1.0) - log1p(x - 1.0); }
 static double h(double x) { return (x - 1.0) * (x - 1.0) / x; }
 static double dh(double x) { return 1.0 - 1.0 / (x * x); }
 
-int vsc_fl_stress(const vsc_fl *f, double lam, const double *z, double *sigma, double *d1, double *d2,
-                  double *ds_dz) {
+int vsc_fl_stress(const vsc_fl *f, double lam, const double *z, double *sigma, double *d1, double *d2, double *ds_dz) {
   if (!(lam > 0.0) || !(z[0] > 0.0) || !(z[1] > 0.0)) {
     return -1;
   }

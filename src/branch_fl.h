@@ -31,9 +31,9 @@
 #define VSC_FL_STATES_CIRC 3  /* (z_radial, z_hoop, z_thickness) per element */
 
 typedef struct vsc_fl {
-  double g_Pa;       /* G, Pa: key mu */
-  double inv_tau;    /* 1 / tau, 1/s */
-  double lp;         /* the prestretch, where the branch is relaxed */
+  double g_Pa;    /* G, Pa: key mu */
+  double inv_tau; /* 1 / tau, 1/s */
+  double lp;      /* the prestretch, where the branch is relaxed */
 } vsc_fl;
 
 /* From a validated finite-linear branch and the prestretch. */
@@ -48,8 +48,7 @@ void vsc_fl_rest(double *z, int n);
  * r = lambda / lp, and its first two derivatives in lambda (Pa; d2 may be
  * NULL); ds_dz[2] = dsigma/dz (Pa; may be NULL). -1 when lambda or a state
  * is not positive. */
-int vsc_fl_stress(const vsc_fl *f, double lam, const double *z, double *sigma, double *d1, double *d2,
-                  double *ds_dz);
+int vsc_fl_stress(const vsc_fl *f, double lam, const double *z, double *sigma, double *d1, double *d2, double *ds_dz);
 
 /* dz/dt (1/s) and, when drate_dlam is not NULL, d(dz_k/dt)/dlambda; the
  * rate of z_k depends on z_k only, d(dz_k/dt)/dz_k = -1/tau. */

@@ -184,8 +184,8 @@ void vsc_circ_stretches(const vsc_circ *m, const double *r, int e, double *l1, d
   *l2 = (r[e] + r[e + 1]) / (2.0 * m->rm[e]);
 }
 
-int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2, const double *xi_e, double voltage_V,
-                     double *s, double *k) {
+int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2, const double *xi_e, double voltage_V, double *s,
+                     double *k) {
   double w1[2];
   double w2[3];
   double *pw2 = k ? w2 : NULL;
@@ -327,9 +327,7 @@ int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2, const double 
   return 0;
 }
 
-double vsc_circ_weight(const vsc_circ *m, int e) {
-  return 2.0 * m->rm[e] * m->h[e] / (m->a_ref_m * m->a_ref_m);
-}
+double vsc_circ_weight(const vsc_circ *m, int e) { return 2.0 * m->rm[e] * m->h[e] / (m->a_ref_m * m->a_ref_m); }
 
 int vsc_circ_stored(const vsc_circ *m, const double *r, const double *xi, double voltage_V, double *free_J_per_m3,
                     double *charge_C_per_m3) {

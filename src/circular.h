@@ -34,10 +34,10 @@
 #define VSC_CIRC_DEFAULT_ELEMENTS 32
 
 typedef struct vsc_circ {
-  int nb;      /* branches */
-  int nv;      /* viscous states per element: 2 per maxwell branch (xi_b1, xi_b2), 3 per finite-linear one */
-  int ne;      /* elements */
-  int ne_disc; /* elements 0 .. ne_disc-1 are electroded (R < A) */
+  int nb;            /* branches */
+  int nv;            /* viscous states per element: 2 per maxwell branch (xi_b1, xi_b2), 3 per finite-linear one */
+  int ne;            /* elements */
+  int ne_disc;       /* elements 0 .. ne_disc-1 are electroded (R < A) */
   double lp;         /* prestretch */
   double c_F_per_m3; /* eps / H0^2 */
   double w;          /* electrode weight H2 lp^2 / H0 (0: compliant) */
@@ -57,16 +57,16 @@ typedef struct vsc_circ {
   double *rm; /* ne element midpoints, m */
   double *h;  /* ne element lengths, m */
   /* workspace of the equilibrium solve (interior nodes 1..ne-1) */
-  double *g;     /* gradient of Pi / (2 pi H0), N/m... Pa m */
-  double *kd;    /* Hessian diagonal */
-  double *ko;    /* Hessian off-diagonal (j, j+1) */
-  double *piv;   /* LDL^T pivots */
-  double *mul;   /* LDL^T multipliers */
-  double *dx;    /* Newton step / solve buffer */
-  double *rt;    /* trial nodal radii (ne + 1) */
-  double *rc;    /* current Newton iterate (ne + 1) */
-  double *s;     /* 2 per element: total nominal stresses at the last assembly, Pa */
-  double *k;     /* 3 per element: ds1/dl1, ds1/dl2, ds2/dl2 at the last assembly, Pa */
+  double *g;   /* gradient of Pi / (2 pi H0), N/m... Pa m */
+  double *kd;  /* Hessian diagonal */
+  double *ko;  /* Hessian off-diagonal (j, j+1) */
+  double *piv; /* LDL^T pivots */
+  double *mul; /* LDL^T multipliers */
+  double *dx;  /* Newton step / solve buffer */
+  double *rt;  /* trial nodal radii (ne + 1) */
+  double *rc;  /* current Newton iterate (ne + 1) */
+  double *s;   /* 2 per element: total nominal stresses at the last assembly, Pa */
+  double *k;   /* 3 per element: ds1/dl1, ds1/dl2, ds2/dl2 at the last assembly, Pa */
 } vsc_circ;
 
 /* Build from a validated configuration with shape = circular. Returns
@@ -90,15 +90,13 @@ void vsc_circ_rest(const vsc_circ *m, double *xi);
 int vsc_circ_xi_columns(const vsc_circ *m, const double *xi_e, int centre, double *row);
 
 /* Stretches of element e from nodal radii r (ne + 1). */
-void vsc_circ_stretches(const vsc_circ *m, const double *r, int e,
-                        double *l1, double *l2);
+void vsc_circ_stretches(const vsc_circ *m, const double *r, int e, double *l1, double *l2);
 
 /* Total nominal stresses (s[2], Pa) and tangent (k[3] = ds1/dl1, ds1/dl2,
  * ds2/dl2, Pa) of element e at stretches (l1, l2), viscous states xi_e
  * (nv), voltage V. k may be NULL. Returns -1 outside the admissible
  * range (a stretch <= 0, a Gent limit or an Arruda-Boyce lock reached). */
-int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2,
-                     const double *xi_e, double voltage_V, double *s,
+int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2, const double *xi_e, double voltage_V, double *s,
                      double *k);
 
 /* Rates of element e's viscous states (nv values, 1/s): a maxwell
@@ -115,9 +113,8 @@ int vsc_circ_element(const vsc_circ *m, int e, double l1, double l2,
  * per unit reference volume, -sum_b dW_b/dxi_b . dxi_b/dt
  * = sum_b sum_i t_i (dxi_i/dt)/xi_i (i = 1, 2, 3; W/m^3, >= 0) for the
  * maxwell branches, -dpsi/dz . dz/dt for the finite-linear ones. */
-int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2,
-                   const double *xi_e, double voltage_V, double dvdt_V_per_s,
-                   double *rate, double *dsdt, double *diss_W_per_m3);
+int vsc_circ_rates(const vsc_circ *m, int e, double l1, double l2, const double *xi_e, double voltage_V,
+                   double dvdt_V_per_s, double *rate, double *dsdt, double *diss_W_per_m3);
 
 /* Quadrature weight of element e per unit reference volume of the
  * electroded disc: 2 R_e h_e / A^2 (the weights of the disc's elements sum
@@ -131,8 +128,7 @@ double vsc_circ_weight(const vsc_circ *m, int e);
  *   F = sum_e weight_e (W_alpha + sum_b W_b + [disc] w W_gamma)
  *       + q V / 2,    q = c V sum_disc weight_e l1^2 l2^2  (C/m^3).
  * Returns -1 outside the admissible range. */
-int vsc_circ_stored(const vsc_circ *m, const double *r, const double *xi,
-                    double voltage_V, double *free_J_per_m3,
+int vsc_circ_stored(const vsc_circ *m, const double *r, const double *xi, double voltage_V, double *free_J_per_m3,
                     double *charge_C_per_m3);
 
 /* Outcome of the equilibrium solve. */
@@ -150,8 +146,7 @@ typedef struct vsc_circ_eq {
  * solution and m->s, m->k, m->piv its stresses and factorisation. Returns
  * 0 when a stable equilibrium was found, -1 when not (past a fold, or no
  * convergence): r is then left at the input guess. */
-int vsc_circ_equilibrium(vsc_circ *m, const double *xi, double voltage_V,
-                         double *r, vsc_circ_eq *out);
+int vsc_circ_equilibrium(vsc_circ *m, const double *xi, double voltage_V, double *r, vsc_circ_eq *out);
 
 /* The gradient, stresses and tangents at nodal radii r (not an
  * equilibrium: the index-reduced formulation's state) into m->g, m->s,

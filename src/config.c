@@ -4,9 +4,9 @@
  * that the INI reader, the fitter, sweeps and the Python binding address
  * parameters the same way ("branch.beta.tau"). */
 #include <ctype.h>
-#include <stddef.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -162,26 +162,25 @@ typedef struct enum_name {
 } enum_name;
 
 static const enum_name spring_models[] = {{"gent", VSC_SPRING_GENT},
-                                         {"neo-hookean", VSC_SPRING_NEO_HOOKEAN},
-                                         {"neohookean", VSC_SPRING_NEO_HOOKEAN},
-                                         {"mooney-rivlin", VSC_SPRING_MOONEY_RIVLIN},
-                                         {"yeoh", VSC_SPRING_YEOH},
-                                         {"ogden", VSC_SPRING_OGDEN},
-                                         {"arruda-boyce", VSC_SPRING_ARRUDA_BOYCE},
-                                         {NULL, 0}};
+                                          {"neo-hookean", VSC_SPRING_NEO_HOOKEAN},
+                                          {"neohookean", VSC_SPRING_NEO_HOOKEAN},
+                                          {"mooney-rivlin", VSC_SPRING_MOONEY_RIVLIN},
+                                          {"yeoh", VSC_SPRING_YEOH},
+                                          {"ogden", VSC_SPRING_OGDEN},
+                                          {"arruda-boyce", VSC_SPRING_ARRUDA_BOYCE},
+                                          {NULL, 0}};
 
 static const enum_name branch_kinds[] = {
     {"maxwell", VSC_BRANCH_MAXWELL}, {"finite-linear", VSC_BRANCH_FINITE_LINEAR}, {NULL, 0}};
 
-static const enum_name waveforms[] = {{"triangle", VSC_WAVE_TRIANGLE},
-                                     {"sine", VSC_WAVE_SINE},
-                                     {"trapezoid", VSC_WAVE_TRAPEZOID},
-                                     {"step", VSC_WAVE_STEP},
-                                     {"csv", VSC_WAVE_CSV},
-                                     {NULL, 0}};
-static const enum_name methods[] = {
-    {"auto", VSC_METHOD_AUTO}, {"adams", VSC_METHOD_ADAMS}, {"bdf", VSC_METHOD_BDF},
-    {"explicit", VSC_METHOD_EXPLICIT}, {NULL, 0}};
+static const enum_name waveforms[] = {
+    {"triangle", VSC_WAVE_TRIANGLE}, {"sine", VSC_WAVE_SINE}, {"trapezoid", VSC_WAVE_TRAPEZOID},
+    {"step", VSC_WAVE_STEP},         {"csv", VSC_WAVE_CSV},   {NULL, 0}};
+static const enum_name methods[] = {{"auto", VSC_METHOD_AUTO},
+                                    {"adams", VSC_METHOD_ADAMS},
+                                    {"bdf", VSC_METHOD_BDF},
+                                    {"explicit", VSC_METHOD_EXPLICIT},
+                                    {NULL, 0}};
 static const enum_name shapes[] = {{"homogeneous", VSC_SHAPE_HOMOGENEOUS}, {"circular", VSC_SHAPE_CIRCULAR}, {NULL, 0}};
 
 /* open: which bounds are excluded. */
@@ -206,8 +205,10 @@ typedef struct key_def {
 #define CFG(field) offsetof(vsc_config, field)
 #define BR(field) offsetof(vsc_branch, field)
 /* A number: type, field, range, open bounds, flags, note. */
-#define NUM(sec, key, type, field, lo, hi, open, flags, note) {sec, key, type, field, lo, hi, open, flags, note, NULL}
-#define ENUM(sec, key, field, names) {sec, key, K_ENUM, field, 0, 0, 0, 0, NULL, names}
+#define NUM(sec, key, type, field, lo, hi, open, flags, note) \
+  { sec, key, type, field, lo, hi, open, flags, note, NULL }
+#define ENUM(sec, key, field, names) \
+  { sec, key, K_ENUM, field, 0, 0, 0, 0, NULL, names }
 static const key_def key_table[] = {
     NUM("elastomer", "thickness", K_DOUBLE, CFG(thickness_m), 0, INF, OPEN_LO, 0, "m"),
     NUM("elastomer", "prestretch", K_DOUBLE, CFG(prestretch), 1, INF, OPEN_LO, 0, "equibiaxial prestretch"),
@@ -288,15 +289,14 @@ typedef struct spring_key {
 #define L_OGDEN LAW(VSC_SPRING_OGDEN)
 #define L_AB LAW(VSC_SPRING_ARRUDA_BOYCE)
 /* key, field, range, open bounds, note; the laws that read it, its unit, the Ogden term */
-#define SPRING_KEY(key, field, lo, hi, open, note, laws, unit, term)                                           \
-  {NUM("spring", key, K_DOUBLE, SP(field), lo, hi, open, 0, note), laws, unit, term}
+#define SPRING_KEY(key, field, lo, hi, open, note, laws, unit, term) \
+  { NUM("spring", key, K_DOUBLE, SP(field), lo, hi, open, 0, note), laws, unit, term }
 #define OGDEN_TERM(n)                                                                                           \
-  SPRING_KEY("mu" #n, ogden_mu_Pa[(n) - 1], 0, INF, OPEN_LO,                                                    \
-             "Pa: Ogden term " #n "'s share of the initial shear modulus; in W = sum 2 mu_p/alpha_p^2 (...) a "  \
+  SPRING_KEY("mu" #n, ogden_mu_Pa[(n)-1], 0, INF, OPEN_LO,                                                      \
+             "Pa: Ogden term " #n "'s share of the initial shear modulus; in W = sum 2 mu_p/alpha_p^2 (...) a " \
              "term stiffens for either sign of alpha_p when mu_p > 0",                                          \
              L_OGDEN, "Pa", n),                                                                                 \
-  SPRING_KEY("alpha" #n, ogden_alpha[(n) - 1], -50, 50, 0, "Ogden term " #n "'s exponent, nonzero", L_OGDEN,    \
-             "", n)
+      SPRING_KEY("alpha" #n, ogden_alpha[(n)-1], -50, 50, 0, "Ogden term " #n "'s exponent, nonzero", L_OGDEN, "", n)
 static const spring_key spring_keys[] = {
     {ENUM("spring", "model", SP(model), spring_models), ~0u, "", 0},
     SPRING_KEY("mu", mu_Pa, 0, INF, OPEN_LO, "shear modulus, Pa", L_GENT | L_NH | L_AB, "Pa", 0),
@@ -308,9 +308,13 @@ static const spring_key spring_keys[] = {
                L_MR, "Pa", 0),
     SPRING_KEY("c20", c20_Pa, -INF, INF, 0, "Pa", L_YEOH, "Pa", 0),
     SPRING_KEY("c30", c30_Pa, 0, INF, 0, "Pa; with c30 < 0 the stress falls at large strain", L_YEOH, "Pa", 0),
-    OGDEN_TERM(1), OGDEN_TERM(2), OGDEN_TERM(3), OGDEN_TERM(4), OGDEN_TERM(5), OGDEN_TERM(6),
-    SPRING_KEY("lambda_lock", lambda_lock, 1, 1e4, OPEN_LO, "Arruda-Boyce locking stretch of the chains", L_AB, "",
-               0),
+    OGDEN_TERM(1),
+    OGDEN_TERM(2),
+    OGDEN_TERM(3),
+    OGDEN_TERM(4),
+    OGDEN_TERM(5),
+    OGDEN_TERM(6),
+    SPRING_KEY("lambda_lock", lambda_lock, 1, 1e4, OPEN_LO, "Arruda-Boyce locking stretch of the chains", L_AB, "", 0),
 };
 #define N_SPRING_KEYS (sizeof spring_keys / sizeof spring_keys[0])
 
@@ -385,8 +389,6 @@ static void law_keys(vsc_spring_model model, char *buf, size_t n) {
   join(words, k, buf, n);
 }
 
-
-
 /* ---- ranges ------------------------------------------------------------- */
 
 static int read_number(const key_def *k, const void *base, double *v);
@@ -429,8 +431,8 @@ static int range_error(const key_def *k, const char *dotted, double v, vsc_error
   } else {
     snprintf(value, sizeof value, "%.0f", v);
   }
-  return vsc_error_set(err, VSC_EINVAL, dotted, "%s = %s: must be %s%s%s%s", dotted, value, range,
-                       k->note ? " (" : "", k->note ? k->note : "", k->note ? ")" : "");
+  return vsc_error_set(err, VSC_EINVAL, dotted, "%s = %s: must be %s%s%s%s", dotted, value, range, k->note ? " (" : "",
+                       k->note ? k->note : "", k->note ? ")" : "");
 }
 
 static int parse_double(const key_def *k, const char *dotted, const char *value, double *out, vsc_error *err) {
@@ -616,8 +618,6 @@ static const key_def *lookup(const char *section, const char *key, const char **
   return NULL;
 }
 
-
-
 /* VSC_EUNKNOWN_SECTION for [section], with a did-you-mean; key names the
  * error (the dotted key of a vsc_config_set(), or the section). */
 static int unknown_section(const char *section, const char *key, vsc_error *err) {
@@ -686,8 +686,9 @@ static int unknown(const char *section, const char *key, const char *table_secti
       used += (size_t)w;
     }
     join(own, n_own, list, sizeof list);
-    return vsc_error_set(err, VSC_EUNKNOWN_KEY, dotted, "unknown key '%s' in [%s]%s; known keys: %s%smodel and, by model, %s",
-                         key, section, hint, list, n_own ? ", " : "", laws);
+    return vsc_error_set(err, VSC_EUNKNOWN_KEY, dotted,
+                         "unknown key '%s' in [%s]%s; known keys: %s%smodel and, by model, %s", key, section, hint,
+                         list, n_own ? ", " : "", laws);
   }
   join(words, n, list, sizeof list);
   return vsc_error_set(err, VSC_EUNKNOWN_KEY, dotted, "unknown key '%s' in [%s]%s; known keys: %s", key, section, hint,
@@ -794,7 +795,7 @@ static int split_key(const char *dotted, char *section, size_t ns, char *key, si
   const char *dot = dotted ? strrchr(dotted, '.') : NULL;
   if (dot == NULL || dot == dotted || dot[1] == '\0' || (size_t)(dot - dotted) >= ns || strlen(dot + 1) >= nk) {
     return vsc_error_set(err, VSC_EINVAL, dotted ? dotted : "", "'%s': expected SECTION.KEY",
-                     dotted ? dotted : "(null)");
+                         dotted ? dotted : "(null)");
   }
   memcpy(section, dotted, (size_t)(dot - dotted));
   section[dot - dotted] = '\0';
@@ -1008,7 +1009,7 @@ static int check_rows(const char *table_section, const char *prefix, const void 
 
 static int check_ranges(const vsc_config *cfg, vsc_error *err) {
   static const char *const plain[] = {"elastomer", "equilibrium", "electrode", "voltage",
-                                      "solver",    "geometry",    "circuit",     "inertia"};
+                                      "solver",    "geometry",    "circuit",   "inertia"};
   for (size_t i = 0; i < sizeof plain / sizeof plain[0]; i++) {
     const int rc = check_rows(plain[i], plain[i], cfg, err);
     if (rc != VSC_OK) {
@@ -1127,8 +1128,9 @@ static int above_at_rest(double v, const char *section, const char *name, double
   if (rc != VSC_OK) {
     return rc;
   }
-  return vsc_error_set(err, VSC_EINVAL, key, "%s = %g: must be > %.6g, the %s this spring already has at rest (stretch %.6g)",
-                       key, v, bound, what, stretch_at_rest);
+  return vsc_error_set(err, VSC_EINVAL, key,
+                       "%s = %g: must be > %.6g, the %s this spring already has at rest (stretch %.6g)", key, v, bound,
+                       what, stretch_at_rest);
 }
 
 /* A spring: no key of another law, the law's required keys, and the
@@ -1246,8 +1248,8 @@ static int check_branch(const vsc_branch *br, vsc_error *err) {
   }
   if (!has_tau && !has_eta) {
     snprintf(key, sizeof key, "%s.tau", section);
-    return vsc_error_set(err, VSC_EMISSING, key,
-                         "missing required key %s (relaxation time, s; or %s.viscosity, Pa s)", key, section);
+    return vsc_error_set(err, VSC_EMISSING, key, "missing required key %s (relaxation time, s; or %s.viscosity, Pa s)",
+                         key, section);
   }
   return VSC_OK;
 }
@@ -1313,7 +1315,8 @@ static int check_voltage(const vsc_voltage_params *v, vsc_error *err) {
     }
     return need_cycles(v, err);
   case VSC_WAVE_STEP:
-    if ((rc = need(v->rise_s, "voltage.rise", err)) != VSC_OK || (rc = need(v->hold_s, "voltage.hold", err)) != VSC_OK) {
+    if ((rc = need(v->rise_s, "voltage.rise", err)) != VSC_OK ||
+        (rc = need(v->hold_s, "voltage.hold", err)) != VSC_OK) {
       return rc;
     }
     return VSC_OK;

@@ -28,8 +28,8 @@
 /* What an event does when it is located (system.h): the default roles. */
 enum { EV_TERMINAL = VSC_EVENT_ROLE_STOP, EV_REPORT = VSC_EVENT_ROLE_REPORT, EV_SWITCH = VSC_EVENT_ROLE_RESTART };
 static const int default_role[VSC_MAX_EVENTS] = {
-    [VSC_EVENT_MARGIN] = EV_TERMINAL, [VSC_EVENT_DSTRAIN] = EV_REPORT, [VSC_EVENT_DFILM] = EV_REPORT,
-    [VSC_EVENT_WRINKLE] = EV_TERMINAL, [VSC_EVENT_SWITCH] = EV_SWITCH, [VSC_EVENT_RUNAWAY] = EV_TERMINAL,
+    [VSC_EVENT_MARGIN] = EV_TERMINAL,  [VSC_EVENT_DSTRAIN] = EV_REPORT, [VSC_EVENT_DFILM] = EV_REPORT,
+    [VSC_EVENT_WRINKLE] = EV_TERMINAL, [VSC_EVENT_SWITCH] = EV_SWITCH,  [VSC_EVENT_RUNAWAY] = EV_TERMINAL,
     [VSC_EVENT_SNAP_BACK] = EV_REPORT};
 /* reported events of one step: each event at most once, and a minimum */
 #define MAX_REPORTS (VSC_MAX_EVENTS + 1)
@@ -41,28 +41,26 @@ struct vsc_driver {
   vsc_integ_kind kind;
   vsc_integ *in;
   gsl_root_fsolver *root;
-  int piece;   /* piece being integrated: selects V(t) */
+  int piece;      /* piece being integrated: selects V(t) */
   vsc_formula fm; /* its formula */
-  int off;     /* 1: a dummy state ahead of the system's (a system with no state but quadratures) */
-  int dim;     /* integrator's vector: off + sys->n */
-  int n_ctl;   /* error-controlled states: off + sys->n - sys->n_quad (or the quadratures, quad_ctl) */
-  int quad_ctl; /* the quadratures are controlled states (a system with no other state) */
+  int off;        /* 1: a dummy state ahead of the system's (a system with no state but quadratures) */
+  int dim;        /* integrator's vector: off + sys->n */
+  int n_ctl;      /* error-controlled states: off + sys->n - sys->n_quad (or the quadratures, quad_ctl) */
+  int quad_ctl;   /* the quadratures are controlled states (a system with no other state) */
   int n_ev;
   int role[VSC_MAX_EVENTS]; /* each event's role: the system's, else the default */
-  double *atol, *rest; /* n_ctl each, at rtol_scale 1 */
-  double *atol_s;      /* scaled */
-  double *ybuf;        /* dim: dense output */
-  double *ydot;        /* dim: scratch for quadrature rates */
-  double *warm;        /* warm_len */
-  double tol_factor;   /* the controller's tolerances over the requested ones (above) */
-  int n_slots;         /* most pieces of a cycle (0: no step memory) */
+  double *atol, *rest;      /* n_ctl each, at rtol_scale 1 */
+  double *atol_s;           /* scaled */
+  double *ybuf;             /* dim: dense output */
+  double *ydot;             /* dim: scratch for quadrature rates */
+  double *warm;             /* warm_len */
+  double tol_factor;        /* the controller's tolerances over the requested ones (above) */
+  int n_slots;              /* most pieces of a cycle (0: no step memory) */
   long root_evals;
-  long steps_before;   /* integrator steps counted at the last check */
+  long steps_before; /* integrator steps counted at the last check */
 };
 
-static int fail(vsc_error *err, int status, const char *msg) {
-  return vsc_error_set(err, status, NULL, "%s", msg);
-}
+static int fail(vsc_error *err, int status, const char *msg) { return vsc_error_set(err, status, NULL, "%s", msg); }
 
 static int n_events(const vsc_system *sys) { return sys->n_events ? sys->n_events : 2; }
 
@@ -136,14 +134,13 @@ static void set_weights(vsc_driver *d) {
   }
 }
 
-int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf, const vsc_solver_params *sp,
-                   vsc_integ_kind kind, vsc_driver **out, vsc_error *err) {
+int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf, const vsc_solver_params *sp, vsc_integ_kind kind,
+                   vsc_driver **out, vsc_error *err) {
   *out = NULL;
   const int nm = sys->n - sys->n_quad;
   /* (any number of quadratures: a tracker sums at most VSC_MAX_QUAD, the
    * variational equations' are read by their caller) */
-  if (sys->n_quad < 0 || nm < 0 || (sys->n_events != 0 && sys->n_events < 2) ||
-      sys->n_events > VSC_MAX_EVENTS ||
+  if (sys->n_quad < 0 || nm < 0 || (sys->n_events != 0 && sys->n_events < 2) || sys->n_events > VSC_MAX_EVENTS ||
       (sys->warm_len > 0 && (sys->ops->warm_save == NULL || sys->ops->warm_restore == NULL))) {
     return fail(err, VSC_EINVAL, "inconsistent system description for the integrator");
   }
@@ -355,8 +352,7 @@ static int start(vsc_driver *d, double t0, double t1, const double *y0, double s
  * and the report. The system locates it from the state at t after an
  * evaluation at t_before, in one warm start: a fold is told from a failed
  * solve by the margin of the last solve that succeeded (system.h). */
-static int instability(vsc_driver *d, vsc_tracker *tr, int ev, double t, double t_before, double *y,
-                       vsc_error *err) {
+static int instability(vsc_driver *d, vsc_tracker *tr, int ev, double t, double t_before, double *y, vsc_error *err) {
   double g[VSC_MAX_EVENTS];
   double dv = 0.0;
   const double vb = volts(d, t_before, &dv);
@@ -439,9 +435,9 @@ static void sort_times(double *t, int *e, int n) {
  * event (a failed equilibrium solve past a fold reports the other
  * functions as +1): the functions are evaluated again just before the
  * stop, and what changed sign before it is located there. */
-static int find_events(vsc_driver *d, const vsc_tracker *tr, double ta, double tb, const double *ga,
-                       const double *gb, double *t_stop, double *t_before, int *ev_stop, double *t_rep, int *e_rep,
-                       int *n_rep, vsc_error *err) {
+static int find_events(vsc_driver *d, const vsc_tracker *tr, double ta, double tb, const double *ga, const double *gb,
+                       double *t_stop, double *t_before, int *ev_stop, double *t_rep, int *e_rep, int *n_rep,
+                       vsc_error *err) {
   int located[VSC_MAX_EVENTS] = {0};
   double g_mid[VSC_MAX_EVENTS];
   double t_hi = tb;
@@ -608,8 +604,7 @@ static int one_piece(vsc_driver *d, int k, int first, double *y, double scale, v
   return rc;
 }
 
-int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scale, vsc_tracker *tr,
-                      vsc_error *err) {
+int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scale, vsc_tracker *tr, vsc_error *err) {
   for (int i = 0; i < d->n_ctl; i++) {
     d->atol_s[i] = d->atol[i] * rtol_scale * d->tol_factor;
   }

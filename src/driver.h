@@ -24,8 +24,8 @@ typedef struct vsc_driver vsc_driver;
 
 /* Integrator kind for sys (sys and wf must outlive the driver). Returns
  * VSC_OK or a negative status (err filled). */
-int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf, const vsc_solver_params *sp,
-                   vsc_integ_kind kind, vsc_driver **out, vsc_error *err);
+int vsc_driver_new(const vsc_system *sys, const vsc_waveform *wf, const vsc_solver_params *sp, vsc_integ_kind kind,
+                   vsc_driver **out, vsc_error *err);
 void vsc_driver_free(vsc_driver *d);
 
 /* Integrate pieces [k0, k1) from state y (sys->n values), updated in place
@@ -35,8 +35,7 @@ void vsc_driver_free(vsc_driver *d);
  * multiplies the configured tolerances (1 for the run itself). The
  * quadratures of sys are set to 0 at every piece start; the tracker sums
  * them per cycle. k0 must be the first piece of a cycle. */
-int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scale, vsc_tracker *tr,
-                      vsc_error *err);
+int vsc_driver_pieces(vsc_driver *d, int k0, int k1, double *y, double rtol_scale, vsc_tracker *tr, vsc_error *err);
 
 /* Forget the steps remembered from earlier cycles (the explicit method
  * starts each piece from the steps the same piece took the last time):

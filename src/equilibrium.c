@@ -18,8 +18,7 @@
 #define EARLY_REL 1e-7
 #define EARLY_MARGIN 1e-2
 
-int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power,
-             double *f, double *fp) {
+int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power, double *f, double *fp) {
   double a = 0.0;
   double a1 = 0.0;
   if (vsc_homog_A(m, lam, xi, &a, &a1, NULL) != 0) {
@@ -38,8 +37,7 @@ int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power,
 }
 
 /* D = lambda A' - p A (sign of f_p') and D' = lambda A'' + (1 - p) A'. */
-static int eval_d(const vsc_homog *m, double lam, const double *xi, int power,
-                  double *d, double *dd) {
+static int eval_d(const vsc_homog *m, double lam, const double *xi, int power, double *d, double *dd) {
   double a = 0.0;
   double a1 = 0.0;
   double a2 = 0.0;
@@ -64,8 +62,8 @@ static double margin_scale(const vsc_homog *m, int power) {
 
 /* Zero of D in [lo, hi] with D(lo) > 0 >= D(hi): Newton safeguarded by
  * bisection. */
-static int locate_fold(const vsc_homog *m, const double *xi, int power, double lo,
-                       double hi, double *lam_fold, int *iters) {
+static int locate_fold(const vsc_homog *m, const double *xi, int power, double lo, double hi, double *lam_fold,
+                       int *iters) {
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < 200; it++) {
     double d = 0.0;
@@ -92,8 +90,8 @@ static int locate_fold(const vsc_homog *m, const double *xi, int power, double l
   return -1;
 }
 
-int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo,
-                int *found, double *lam_fold, double *f_fold) {
+int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo, int *found, double *lam_fold,
+                double *f_fold) {
   /* Without a lock (every spring's stress finite at any stretch) the scan
    * ends at VSC_FOLD_SCAN_RATIO lambda_p: no fold below it. */
   const double lock = vsc_homog_lambda_limit(m, xi);
@@ -136,8 +134,7 @@ int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo,
   return -1;
 }
 
-int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power,
-                 double hint, vsc_eq *out) {
+int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power, double hint, vsc_eq *out) {
   const double target = m->c_F_per_m3 * drive * drive;
   const double mscale = margin_scale(m, power);
   const double lim = vsc_homog_lambda_limit(m, xi);
@@ -160,8 +157,8 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power,
     }
   }
 
-  double lo = 0.0;    /* verified point on the branch with f < target */
-  double hi = lim;    /* verified bound: f >= target there, or the fold */
+  double lo = 0.0; /* verified point on the branch with f < target */
+  double hi = lim; /* verified bound: f >= target there, or the fold */
   int hi_verified = 0;
   out->beyond = 0;
   for (;;) {
@@ -186,9 +183,7 @@ int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power,
     if (next <= lo || next >= hi) {
       /* Overshoot: bisect between verified points only, never towards an
        * unexplored bound, which may lie beyond a fold. */
-      next = (hi_verified && lo > 0.0) ? 0.5 * (lo + hi)
-             : (next >= hi) ? 0.5 * (lam + hi)
-                            : 0.5 * (lam + lo);
+      next = (hi_verified && lo > 0.0) ? 0.5 * (lo + hi) : (next >= hi) ? 0.5 * (lam + hi) : 0.5 * (lam + lo);
     }
     if (fabs(next - lam) <= REL_TOL * lam) {
       /* the last update too: the root to rounding, whatever the start

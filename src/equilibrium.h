@@ -18,8 +18,8 @@
 #include "homog.h"
 
 enum {
-  VSC_EQ_VOLTAGE = 4,  /* X = V, the film voltage */
-  VSC_EQ_CHARGE = -4   /* X = u = V lambda^4, the charge over C0 */
+  VSC_EQ_VOLTAGE = 4, /* X = V, the film voltage */
+  VSC_EQ_CHARGE = -4  /* X = u = V lambda^4, the charge over C0 */
 };
 
 typedef struct vsc_eq {
@@ -36,17 +36,15 @@ typedef struct vsc_eq {
  * followed, and every iterate checks f_p' > 0, so that the solution never
  * jumps across a fold to another root.
  * Returns 0, or -1 when no admissible iterate could be found. */
-int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power,
-                 double hint, vsc_eq *out);
+int vsc_eq_solve(const vsc_homog *m, const double *xi, double drive, int power, double hint, vsc_eq *out);
 
 /* First fold of f_p above a stretch where f_p' > 0: lam_lo must have
  * f_p' > 0. Scans upward with the same step cap; *found = 0 when f_p' stays
  * positive up to the admissible limit (no fold). */
-int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo,
-                int *found, double *lam_fold, double *f_fold);
+int vsc_eq_fold(const vsc_homog *m, const double *xi, int power, double lam_lo, int *found, double *lam_fold,
+                double *f_fold);
 
 /* f_p(lambda) = A lambda^-p (Pa) and f_p' (Pa per unit stretch). */
-int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power,
-             double *f, double *fp);
+int vsc_eq_f(const vsc_homog *m, double lam, const double *xi, int power, double *f, double *fp);
 
 #endif

@@ -122,15 +122,14 @@ struct vsc_fit {
   /* the tasks of the parallel for: EVAL_SLOTS(n_par) evaluations (the
    * Jacobian's 2 n_par, then the residual vector's), n_ds tasks each */
   evaluation *ev;
-  double *jac_r;      /* 2 n_par x n_points: the Jacobian's residual vectors */
-  int *task_rc;       /* per task (slot * n_ds + dataset) */
+  double *jac_r; /* 2 n_par x n_points: the Jacobian's residual vectors */
+  int *task_rc;  /* per task (slot * n_ds + dataset) */
   vsc_error *task_err;
 };
 
 /* Evaluation slots: 2 per parameter for the Jacobian, the last for a
  * residual vector. */
 #define EVAL_SLOTS(n_par) (2 * (n_par) + 1)
-
 
 #define VSC_FIT_REASON_TEXT_(name, outcome, detail) outcome detail,
 static const char *const reason_text[] = {VSC_FIT_REASON_TABLE(VSC_FIT_REASON_TEXT_)};
@@ -146,8 +145,8 @@ const char *vsc_fit_reason_string(vsc_fit_reason reason) {
 }
 
 const char *vsc_fit_determination_name(vsc_fit_determination d) {
-  static const char *const names[] = {"determined", "no_effect",  "combination_only",
-                                      "poorly_determined", "at_bound", "no_errors"};
+  static const char *const names[] = {"determined",        "no_effect", "combination_only",
+                                      "poorly_determined", "at_bound",  "no_errors"};
   const int n = (int)(sizeof names / sizeof names[0]);
   return ((int)d >= 0 && (int)d < n) ? names[d] : "unknown";
 }
@@ -218,31 +217,29 @@ static int check_points(const char *name, const vsc_config *cfg, vsc_fit_data_ki
   }
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]) || !isfinite(y[i])) {
-      return vsc_error_set(err, VSC_EINVAL, "", "dataset '%s', point %zu: x = %g, y = %g: values must be finite",
-                       name, i, x[i], y[i]);
+      return vsc_error_set(err, VSC_EINVAL, "", "dataset '%s', point %zu: x = %g, y = %g: values must be finite", name,
+                           i, x[i], y[i]);
     }
     if (i > 0 && !(x[i] > x[i - 1])) {
-      return vsc_error_set(err, VSC_EINVAL, "",
-                       "dataset '%s', point %zu: %s %.17g after %.17g: must increase strictly", name, i,
-                       kind == VSC_FIT_HISTORY ? "time" : "cycle", x[i], x[i - 1]);
+      return vsc_error_set(err, VSC_EINVAL, "", "dataset '%s', point %zu: %s %.17g after %.17g: must increase strictly",
+                           name, i, kind == VSC_FIT_HISTORY ? "time" : "cycle", x[i], x[i - 1]);
     }
     if (kind == VSC_FIT_HISTORY) {
       if (x[i] < 0.0 || x[i] > t_end) {
         return vsc_error_set(err, VSC_EINVAL, "",
-                         "dataset '%s', point %zu: time %.17g s is outside the run [0, %.17g] s", name, i,
-                         x[i], t_end);
+                             "dataset '%s', point %zu: time %.17g s is outside the run [0, %.17g] s", name, i, x[i],
+                             t_end);
       }
     } else if (x[i] != floor(x[i]) || x[i] < 1.0 || x[i] > cycles) {
-      return vsc_error_set(err, VSC_EINVAL, "",
-                       "dataset '%s', point %zu: cycle %g must be a whole number in 1 .. %d", name, i, x[i],
-                       cycles);
+      return vsc_error_set(err, VSC_EINVAL, "", "dataset '%s', point %zu: cycle %g must be a whole number in 1 .. %d",
+                           name, i, x[i], cycles);
     }
   }
   return VSC_OK;
 }
 
-int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config *cfg, vsc_fit_data_kind kind,
-                        const double *x, const double *y, size_t n, vsc_error *err) {
+int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config *cfg, vsc_fit_data_kind kind, const double *x,
+                        const double *y, size_t n, vsc_error *err) {
   if (fit == NULL || cfg == NULL || name == NULL || (n > 0 && (x == NULL || y == NULL))) {
     return vsc_error_set(err, VSC_EINVAL, "", "vsc_fit_add_dataset: NULL argument");
   }
@@ -308,8 +305,8 @@ static int check_key_in(const fit_param *fp, const fit_dataset *ds, double *valu
   return VSC_OK;
 }
 
-int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space, double lower,
-                          double upper, vsc_error *err) {
+int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space, double lower, double upper,
+                          vsc_error *err) {
   if (fit == NULL || dotted_key == NULL) {
     return vsc_error_set(err, VSC_EINVAL, "", "vsc_fit_add_parameter: NULL argument");
   }
@@ -339,7 +336,7 @@ int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space sp
       return rc;
     }
     return vsc_error_set(err, VSC_EINVAL, dotted_key,
-                     "%s is not a real-valued key (integers and choices cannot be fitted)", dotted_key);
+                         "%s is not a real-valued key (integers and choices cannot be fitted)", dotted_key);
   }
   if (fit->n_ds > 0) {
     fit_param tmp;
@@ -356,8 +353,8 @@ int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space sp
   const int has_lo = !isnan(lower) && lower > -INFINITY;
   const int has_hi = !isnan(upper) && upper < INFINITY;
   if (has_lo && has_hi && !(lower < upper)) {
-    return vsc_error_set(err, VSC_EINVAL, dotted_key, "%s: lower bound %g must be below the upper bound %g",
-                     dotted_key, lower, upper);
+    return vsc_error_set(err, VSC_EINVAL, dotted_key, "%s: lower bound %g must be below the upper bound %g", dotted_key,
+                         lower, upper);
   }
   fit_param *fp = &fit->par[fit->n_par];
   memset(fp, 0, sizeof *fp);
@@ -378,8 +375,7 @@ int vsc_fit_set_params(vsc_fit *fit, const vsc_fit_params *p, vsc_error *err) {
     return vsc_error_set(err, VSC_EINVAL, "", "vsc_fit_set_params: NULL argument");
   }
   if (p->max_iterations < 1) {
-    return vsc_error_set(err, VSC_EINVAL, "max_iterations", "max_iterations = %d: must be >= 1",
-                     p->max_iterations);
+    return vsc_error_set(err, VSC_EINVAL, "max_iterations", "max_iterations = %d: must be >= 1", p->max_iterations);
   }
   if (!(p->xtol > 0.0 && p->xtol < 1.0)) {
     return vsc_error_set(err, VSC_EINVAL, "xtol", "xtol = %g: must be in (0, 1)", p->xtol);
@@ -413,17 +409,11 @@ void vsc_fit_set_callback(vsc_fit *fit, vsc_fit_callback cb, void *user) {
 
 /* ---- transforms ---------------------------------------------------------- */
 
-static double g_of_p(const fit_param *fp, double p) {
-  return fp->space == VSC_FIT_LOG ? log(p) : p / fp->scale;
-}
+static double g_of_p(const fit_param *fp, double p) { return fp->space == VSC_FIT_LOG ? log(p) : p / fp->scale; }
 
-static double p_of_g(const fit_param *fp, double g) {
-  return fp->space == VSC_FIT_LOG ? exp(g) : g * fp->scale;
-}
+static double p_of_g(const fit_param *fp, double g) { return fp->space == VSC_FIT_LOG ? exp(g) : g * fp->scale; }
 
-static double logistic(double u) {
-  return u >= 0.0 ? 1.0 / (1.0 + exp(-u)) : exp(u) / (1.0 + exp(u));
-}
+static double logistic(double u) { return u >= 0.0 ? 1.0 / (1.0 + exp(-u)) : exp(u) / (1.0 + exp(u)); }
 
 static double g_of_u(const fit_param *fp, double u, double *dg_du) {
   if (fp->has_lo && fp->has_hi) {
@@ -477,7 +467,7 @@ static int prepare_params(vsc_fit *fit, vsc_error *err) {
     }
     if (isnan(fp->p0)) {
       return vsc_error_set(err, VSC_EMISSING, fp->key, "free parameter %s has no starting value in dataset '%s'",
-                       fp->key, fit->ds[0].name);
+                           fp->key, fit->ds[0].name);
     }
     vsc_fit_space space = fp->space;
     if (space == VSC_FIT_AUTO) {
@@ -485,13 +475,13 @@ static int prepare_params(vsc_fit *fit, vsc_error *err) {
     }
     if (space == VSC_FIT_LOG && !(fp->p0 > 0.0)) {
       return vsc_error_set(err, VSC_EINVAL, fp->key, "free parameter %s = %g: log space needs a positive start",
-                       fp->key, fp->p0);
+                           fp->key, fp->p0);
     }
     fp->scale = fp->p0 != 0.0 ? fabs(fp->p0) : 1.0;
     if ((fp->has_lo && !(fp->p0 > fp->lower)) || (fp->has_hi && !(fp->p0 < fp->upper))) {
       return vsc_error_set(err, VSC_EINVAL, fp->key,
-                       "free parameter %s: start %g is not strictly inside its bounds [%g, %g]", fp->key,
-                       fp->p0, fp->lower, fp->upper);
+                           "free parameter %s: start %g is not strictly inside its bounds [%g, %g]", fp->key, fp->p0,
+                           fp->lower, fp->upper);
     }
     /* resolve AUTO once; the caller's choice stays in fp->space for the next run */
     fit_param resolved = *fp;
@@ -531,8 +521,7 @@ typedef struct eval_ctx {
  * VSC_OK when every point was simulated. */
 /* Dataset ds's configuration with the parameters p (physical) written in
  * and the run cut to the cycles the data need. */
-static int dataset_config(const vsc_fit *fit, const fit_dataset *ds, const double *p, vsc_config *cfg,
-                          vsc_error *err) {
+static int dataset_config(const vsc_fit *fit, const fit_dataset *ds, const double *p, vsc_config *cfg, vsc_error *err) {
   *cfg = ds->cfg;
   for (int j = 0; j < fit->n_par; j++) {
     int rc = vsc_config_set_number(cfg, fit->par[j].key, p[j], err);
@@ -557,8 +546,7 @@ static int dataset_config(const vsc_fit *fit, const fit_dataset *ds, const doubl
   return VSC_OK;
 }
 
-static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, double *model,
-                    vsc_error *err) {
+static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, double *model, vsc_error *err) {
   vsc_config cfg;
   int rc = dataset_config(fit, ds, p, &cfg, err);
   if (rc != VSC_OK) {
@@ -604,8 +592,8 @@ static int simulate(const vsc_fit *fit, const fit_dataset *ds, const double *p, 
   if (got < ds->n) {
     const vsc_instability *in = vsc_result_instability(res);
     vsc_error_set(err, VSC_INSTABILITY, "",
-              "the run ended in an instability at t = %g s (cycle %d) before the last data point", in->time_s,
-              in->cycle);
+                  "the run ended in an instability at t = %g s (cycle %d) before the last data point", in->time_s,
+                  in->cycle);
     out = VSC_INSTABILITY;
   }
   vsc_result_free(res);
@@ -825,8 +813,7 @@ static int one_start(vsc_fit *fit, int start, const double *u0, gsl_multifit_nli
     if (status == GSL_ENOPROG) {
       /* No reducing step: converged if the tests hold here, else stuck. */
       int info = 0;
-      if (gsl_multifit_nlinear_test(fit->prm.xtol, fit->prm.gtol, 0.0, &info, w) == GSL_SUCCESS &&
-          info != 0) {
+      if (gsl_multifit_nlinear_test(fit->prm.xtol, fit->prm.gtol, 0.0, &info, w) == GSL_SUCCESS && info != 0) {
         out->converged = 1;
         out->reason = info == 1 ? VSC_FIT_SMALL_STEP : VSC_FIT_SMALL_GRADIENT;
       } else {
@@ -1171,8 +1158,7 @@ static void errors(vsc_fit *fit, const start_outcome *best) {
       const double sg = r->sigma * sqrt(var);
       r->halfwidth_g[j] = in_null ? INFINITY : t * sg;
       if (in_null) {
-        r->determination[j] =
-            !(colnorm[col[j]] > VSC_FIT_RANK_RTOL * s1) ? VSC_FIT_NO_EFFECT : VSC_FIT_COMBINATION;
+        r->determination[j] = !(colnorm[col[j]] > VSC_FIT_RANK_RTOL * s1) ? VSC_FIT_NO_EFFECT : VSC_FIT_COMBINATION;
       } else if (t * sg > VSC_FIT_HALFWIDTH_MAX) {
         r->determination[j] = VSC_FIT_POORLY_DETERMINED;
       } else {
@@ -1293,7 +1279,7 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   fit->n_points = n;
   if (n <= (size_t)fit->n_par) {
     return vsc_error_set(err, VSC_EINVAL, "", "%zu data point(s) for %d free parameter(s): need at least %d", n,
-                     fit->n_par, fit->n_par + 1);
+                         fit->n_par, fit->n_par + 1);
   }
   int rc = prepare_params(fit, err);
   if (rc != VSC_OK) {
@@ -1315,8 +1301,7 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
   fit->jac_r = malloc(2 * p * n * sizeof *fit->jac_r);
   fit->task_rc = malloc(slots * (size_t)fit->n_ds * sizeof *fit->task_rc);
   fit->task_err = malloc(slots * (size_t)fit->n_ds * sizeof *fit->task_err);
-  if (fit->scratch == NULL || fit->ev == NULL || fit->jac_r == NULL || fit->task_rc == NULL ||
-      fit->task_err == NULL) {
+  if (fit->scratch == NULL || fit->ev == NULL || fit->jac_r == NULL || fit->task_rc == NULL || fit->task_err == NULL) {
     return vsc_error_set(err, VSC_ENOMEM, "", "out of memory");
   }
   double u0[VSC_FIT_MAX_PARAMS];
@@ -1409,8 +1394,7 @@ int vsc_fit_run(vsc_fit *fit, vsc_error *err) {
     memset(err, 0, sizeof *err);
   } else {
     const char *why = reason_detail[best.reason];
-    rc = vsc_error_set(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", why, r->note[0] ? "; " : "",
-                   r->note);
+    rc = vsc_error_set(err, VSC_ENOCONV, "", "the fit did not converge: %s%s%s", why, r->note[0] ? "; " : "", r->note);
   }
 done:
   gsl_matrix_free(cur.J);
@@ -1422,21 +1406,15 @@ done:
 
 /* ---- results --------------------------------------------------------------- */
 
-const vsc_fit_report *vsc_fit_get_report(const vsc_fit *fit) {
-  return fit ? &fit->rep : NULL;
-}
+const vsc_fit_report *vsc_fit_get_report(const vsc_fit *fit) { return fit ? &fit->rep : NULL; }
 
-int vsc_fit_n_params(const vsc_fit *fit) {
-  return fit ? fit->n_par : 0;
-}
+int vsc_fit_n_params(const vsc_fit *fit) { return fit ? fit->n_par : 0; }
 
 const char *vsc_fit_param_key(const vsc_fit *fit, int i) {
   return (fit && i >= 0 && i < fit->n_par) ? fit->par[i].key : NULL;
 }
 
-int vsc_fit_n_datasets(const vsc_fit *fit) {
-  return fit ? fit->n_ds : 0;
-}
+int vsc_fit_n_datasets(const vsc_fit *fit) { return fit ? fit->n_ds : 0; }
 
 const char *vsc_fit_dataset_name(const vsc_fit *fit, int d) {
   return (fit && d >= 0 && d < fit->n_ds) ? fit->ds[d].name : NULL;

@@ -80,8 +80,8 @@ int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc_config 
     }
     if (hist && (x[i] < 0.0 || x[i] > t_end)) {
       return vsc_error_at(err, VSC_EINVAL, "", file, line,
-                          "time %.10g s is outside the configured run: 0 to %.10g s (%d cycle%s)", x[i], t_end,
-                          cycles, cycles == 1 ? "" : "s");
+                          "time %.10g s is outside the configured run: 0 to %.10g s (%d cycle%s)", x[i], t_end, cycles,
+                          cycles == 1 ? "" : "s");
     }
     if (!hist && (x[i] != floor(x[i]) || x[i] < 1.0 || x[i] > cycles)) {
       return vsc_error_at(err, VSC_EINVAL, "", file, line,

@@ -36,11 +36,11 @@ typedef struct vsc_fp_map {
 
 typedef struct vsc_fp_params {
   int max_iters;
-  double xtol;       /* converged: the next step's size at most this */
-  double stall_xtol; /* stalled (the step no longer halves) but accepted at most this */
-  double ftol;       /* converged: max|F| <= ftol max|x|; 0: not used */
-  int halvings;      /* a step from which the map cannot be integrated: halved at most this often */
-  double trust_step; /* a step beyond it from an inherited Jacobian refreshes the Jacobian first (INFINITY: never) */
+  double xtol;         /* converged: the next step's size at most this */
+  double stall_xtol;   /* stalled (the step no longer halves) but accepted at most this */
+  double ftol;         /* converged: max|F| <= ftol max|x|; 0: not used */
+  int halvings;        /* a step from which the map cannot be integrated: halved at most this often */
+  double trust_step;   /* a step beyond it from an inherited Jacobian refreshes the Jacobian first (INFINITY: never) */
   int refresh_blocked; /* no halving can be integrated: refresh the Jacobian and go on (else stop) */
   int rearm;           /* an accepted step allows the next refresh (else one refresh per solve) */
 } vsc_fp_params;
@@ -51,9 +51,9 @@ typedef struct vsc_fp_work {
   gsl_matrix *jac; /* F'(x) or its Broyden approximation */
   gsl_matrix *lu;
   gsl_permutation *perm;
-  double *work;   /* 4 n */
-  int jac_ok;     /* jac holds a Jacobian (an inherited one counts) */
-  int iterations; /* accepted steps, over every solve */
+  double *work;    /* 4 n */
+  int jac_ok;      /* jac holds a Jacobian (an inherited one counts) */
+  int iterations;  /* accepted steps, over every solve */
   double residual; /* max|F| at the last evaluated iterate */
 } vsc_fp_work;
 

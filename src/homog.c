@@ -67,8 +67,7 @@ double vsc_homog_lambda_limit(const vsc_homog *m, const double *xi) {
   return lim;
 }
 
-int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
-                double *A1, double *A2) {
+int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A, double *A1, double *A2) {
   double s = 0.0;
   double s1 = 0.0;
   double s2 = 0.0;
@@ -137,8 +136,7 @@ static int fl_dashpots(const vsc_fl *f, double lam, const double *z, double *rat
   return 0;
 }
 
-int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi,
-                       double *rate, double *dF_dlam, double *dF_dxi,
+int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi, double *rate, double *dF_dlam, double *dF_dxi,
                        double *dR_dxi) {
   for (int b = 0; b < m->nb; b++) {
     const int k = m->off[b];

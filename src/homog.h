@@ -25,15 +25,15 @@
 #define VSC_HOMOG_MAX_VISCOUS (2 * VSC_MAX_BRANCHES)
 
 typedef struct vsc_homog {
-  int nb;                          /* number of branches */
-  int nv;                          /* viscous states: 1 per maxwell branch, 2 per finite-linear one */
-  double lp;                       /* prestretch */
-  double c_F_per_m3;               /* eps / H0^2 */
-  double w;                        /* electrode weight H2 lp^2 / H0 */
-  double load_Pa;                  /* sigma_p / lp */
-  double mu_ref_Pa;                /* scale for dimensionless residuals: sum of the initial shear moduli, Pa */
-  double lam_max_alpha;            /* admissible limit of spring alpha */
-  double lam_max_gamma;            /* admissible limit of lambda from gamma */
+  int nb;               /* number of branches */
+  int nv;               /* viscous states: 1 per maxwell branch, 2 per finite-linear one */
+  double lp;            /* prestretch */
+  double c_F_per_m3;    /* eps / H0^2 */
+  double w;             /* electrode weight H2 lp^2 / H0 */
+  double load_Pa;       /* sigma_p / lp */
+  double mu_ref_Pa;     /* scale for dimensionless residuals: sum of the initial shear moduli, Pa */
+  double lam_max_alpha; /* admissible limit of spring alpha */
+  double lam_max_gamma; /* admissible limit of lambda from gamma */
   vsc_spring alpha;
   vsc_spring gamma;
   vsc_spring beta[VSC_MAX_BRANCHES];
@@ -59,8 +59,7 @@ double vsc_homog_lambda_limit(const vsc_homog *m, const double *xi);
 
 /* A and its first two lambda-derivatives (A2 may be NULL). Returns -1 when
  * lambda is outside the admissible range. Units Pa, Pa, Pa. */
-int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
-                double *A1, double *A2);
+int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A, double *A1, double *A2);
 
 /* Rates of the viscous states (nv values, 1/s): dashpots dxi_b/dt =
  * (xi_b / eta_b) sigma_b(lambda/xi_b), finite-linear dz/dt = (r^-2 - z1,
@@ -68,8 +67,7 @@ int vsc_homog_A(const vsc_homog *m, double lam, const double *xi, double *A,
  * dlambda/dt (each state's rate depends on lambda and itself only):
  *   dF_dlam[k] = dF_k/dlambda, dF_dxi[k] = dF_k/dxi_k (explicit part),
  *   dR_dxi[k]  = dR/dxi_k. Any of the derivative arrays may be NULL. */
-int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi,
-                       double *rate, double *dF_dlam, double *dF_dxi,
+int vsc_homog_dashpots(const vsc_homog *m, double lam, const double *xi, double *rate, double *dF_dlam, double *dF_dxi,
                        double *dR_dxi);
 
 /* Viscous dissipation rate, W/m^3, from the states' rates: sum over the

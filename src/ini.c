@@ -29,9 +29,9 @@ typedef struct ini_override {
 } ini_override;
 
 typedef struct ini_dataset {
-  char *name;  /* NAME of [dataset.NAME] */
-  char *file;  /* resolved against the base folder; NULL: none */
-  int line;    /* of its first header */
+  char *name; /* NAME of [dataset.NAME] */
+  char *file; /* resolved against the base folder; NULL: none */
+  int line;   /* of its first header */
 } ini_dataset;
 
 struct vsc_ini {
@@ -634,8 +634,7 @@ static int split_dotted(const char *dotted, char *section, char *key) {
 
 /* "FILE:LINE: [section] key: reason" from an error err already holds. */
 static int at_key(const vsc_ini *ini, const ini_entry *e, vsc_error *err) {
-  return vsc_error_at(err, err->status, err->key, ini->file, e->line, "[%s] %s: %s", e->section, e->key,
-                      err->message);
+  return vsc_error_at(err, err->status, err->key, ini->file, e->line, "[%s] %s: %s", e->section, e->key, err->message);
 }
 
 /* A line of a [dataset.NAME] section: "file = DATA.csv", or an override
@@ -813,11 +812,11 @@ int vsc_ini_locate(const vsc_ini *ini, vsc_error *err) {
     const int line = vsc_ini_line(ini, section, NULL);
     if (line > 0) {
       return vsc_error_at(err, err->status, err->key, ini->file, line,
-                          "[%s] %s: %s (add it to the [%s] section that starts on line %d)", section, key,
-                          err->message, section, line);
+                          "[%s] %s: %s (add it to the [%s] section that starts on line %d)", section, key, err->message,
+                          section, line);
     }
-    return vsc_error_at(err, err->status, err->key, ini->file, 0, "[%s] %s: %s (the file has no [%s] section)",
-                        section, key, err->message, section);
+    return vsc_error_at(err, err->status, err->key, ini->file, 0, "[%s] %s: %s (the file has no [%s] section)", section,
+                        key, err->message, section);
   }
   for (size_t i = ini->n_ov; i-- > 0;) {
     if (strcmp(ini->ov[i].section, section) == 0 && strcmp(ini->ov[i].key, key) == 0) {
@@ -830,8 +829,8 @@ int vsc_ini_locate(const vsc_ini *ini, vsc_error *err) {
   }
   /* A default value that is out of range only together with another value
    * has no line: still the file and the key. */
-  return vsc_error_at(err, err->status, err->key, ini->file, vsc_ini_line(ini, section, key), "[%s] %s: %s",
-                      section, key, err->message);
+  return vsc_error_at(err, err->status, err->key, ini->file, vsc_ini_line(ini, section, key), "[%s] %s: %s", section,
+                      key, err->message);
 }
 
 /* ---- one-call readers --------------------------------------------------- */
@@ -879,8 +878,7 @@ const char *vsc_ini_text(const vsc_ini *ini, size_t *len) {
 
 size_t vsc_ini_n_entries(const vsc_ini *ini) { return ini ? ini->n : 0; }
 
-int vsc_ini_entry(const vsc_ini *ini, size_t i, const char **section, const char **key, const char **value,
-                  int *line) {
+int vsc_ini_entry(const vsc_ini *ini, size_t i, const char **section, const char **key, const char **value, int *line) {
   if (ini == NULL || i >= ini->n) {
     return VSC_ERANGE;
   }

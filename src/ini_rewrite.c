@@ -49,9 +49,7 @@ static void putf(sbuf *b, const char *fmt, ...) {
   }
 }
 
-static int is_blank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
+static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 /* One line of the input, classified by the library's INI reader: the
  * entry (section header or key) it holds, if any. */
@@ -239,6 +237,4 @@ int vsc_ini_rewrite(const vsc_ini *ini, const char *drop_prefix, const vsc_ini_v
   return VSC_OK;
 }
 
-void vsc_free(void *p) {
-  free(p);
-}
+void vsc_free(void *p) { free(p); }

@@ -10,9 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-int vsc_input_blank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
+int vsc_input_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 int vsc_input_read_file(const char *path, long max, const char *what, const char *too_big_tail, char **text,
                         size_t *len, vsc_error *err) {

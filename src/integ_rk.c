@@ -34,8 +34,8 @@
 #define SLOT_STEPS 128
 
 typedef struct slot_mem {
-  int n;                 /* steps recorded, 0 .. SLOT_STEPS */
-  double h[SLOT_STEPS];  /* step j to try the next time */
+  int n;                /* steps recorded, 0 .. SLOT_STEPS */
+  double h[SLOT_STEPS]; /* step j to try the next time */
 } slot_mem;
 /* after a recoverable failure of f (e.g. an equilibrium solve past a fold
  * inside a trial step) */
@@ -51,22 +51,22 @@ typedef struct rk_integ {
   int n;   /* error-controlled states */
   int dim; /* n + nq */
   int order;
-  double t1;         /* end of the piece */
-  double h;          /* next step to try */
+  double t1;           /* end of the piece */
+  double h;            /* next step to try */
   double h_acc, e_acc; /* the last accepted step and its error (predictive control) */
   double carry;        /* the step the controller wanted at the last piece's end, 0 before the first */
   slot_mem *slots;     /* n_slots */
   int n_slots;
-  int slot;            /* of the piece being integrated, -1 for none */
-  int j;               /* steps accepted since the start */
-  int slot_n;          /* what the slot held at the start */
-  double slot_scale;   /* the remembered steps stretched to end on the piece's end */
+  int slot;          /* of the piece being integrated, -1 for none */
+  int j;             /* steps accepted since the start */
+  int slot_n;        /* what the slot held at the start */
+  double slot_scale; /* the remembered steps stretched to end on the piece's end */
   double rtol;
-  double *y, *f;         /* state and f at t */
-  double *yp, *fp;       /* at t_prev */
-  double *ytry, *yerr;   /* trial step */
-  double *atol, *rest;   /* n each */
-  int f_rc;              /* status of the last failed f */
+  double *y, *f;       /* state and f at t */
+  double *yp, *fp;     /* at t_prev */
+  double *ytry, *yerr; /* trial step */
+  double *atol, *rest; /* n each */
+  int f_rc;            /* status of the last failed f */
 } rk_integ;
 
 static int gsl_f(double t, const double y[], double dydt[], void *params) {
@@ -93,13 +93,9 @@ static double wnorm(const rk_integ *r, const double *e, const double *y) {
 }
 
 /* x^(1/q): three square roots for rk8pd's q = 8 */
-static double root_q(double x, int q) {
-  return q == 8 ? sqrt(sqrt(sqrt(x))) : pow(x, 1.0 / q);
-}
+static double root_q(double x, int q) { return q == 8 ? sqrt(sqrt(sqrt(x))) : pow(x, 1.0 / q); }
 
-static int fail(vsc_error *err, int status, const char *msg) {
-  return vsc_error_set(err, status, NULL, "%s", msg);
-}
+static int fail(vsc_error *err, int status, const char *msg) { return vsc_error_set(err, status, NULL, "%s", msg); }
 
 static int f_failure(rk_integ *r, vsc_error *err) {
   if (r->f_rc < 0) {
@@ -244,7 +240,7 @@ static void after_step(rk_integ *r, double h, double e, int last, int planned) {
     /* next: what this piece's next step was worth last time, else the
      * controller's */
     r->h = (r->slot >= 0 && r->j < r->slot_n && r->j < SLOT_STEPS) ? r->slots[r->slot].h[r->j] * r->slot_scale
-                                                                    : h / quot;
+                                                                   : h / quot;
   }
 }
 

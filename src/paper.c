@@ -29,10 +29,8 @@ const paper_case paper_cases[PAPER_N_CASES] = {
     {{"carbon-grease-4kV-500", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 500.0, 0}, NULL},
     {{"carbon-grease-4kV-1000", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 1000.0, 0}, NULL},
     {{"carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, 0}, NULL},
-    {{"circular-carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, 1},
-     circular_ring30},
-    {{"circular-carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0, 1},
-     circular_ring30},
+    {{"circular-carbon-grease-3.5kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 3500.0, 250.0, 1}, circular_ring30},
+    {{"circular-carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0, 1}, circular_ring30},
     {{"circular-hydrogel-4kV-250", "hydrogel", VSC_SEED_HYDROGEL, 4000.0, 250.0, 1}, circular_ring30},
     {{"circular-ring100-carbon-grease-4kV-250", "carbon grease", VSC_SEED_CARBON_GREASE, 4000.0, 250.0, 1},
      circular_ring100},
@@ -82,8 +80,8 @@ static const vsc_paper_grid grids[PAPER_N_GRIDS] = {
 
 int paper_config_wang2016(vsc_config *cfg, vsc_error *err) {
   vsc_ini *ini = NULL;
-  int rc = vsc_ini_parse(paper_wang2016_ini, sizeof paper_wang2016_ini - 1, "examples/vhb4910-wang2016.ini", NULL,
-                         &ini, err);
+  int rc = vsc_ini_parse(paper_wang2016_ini, sizeof paper_wang2016_ini - 1, "examples/vhb4910-wang2016.ini", NULL, &ini,
+                         err);
   rc = rc == VSC_OK ? vsc_ini_config(ini, cfg, 0, err) : rc;
   vsc_ini_free(ini);
   if (rc != VSC_OK) {
@@ -418,9 +416,7 @@ void vsc_paper_free(vsc_paper *p) {
 
 int vsc_paper_n_cases(void) { return PAPER_N_CASES; }
 
-const vsc_paper_case *vsc_paper_case_info(int i) {
-  return (i >= 0 && i < PAPER_N_CASES) ? &paper_cases[i].pub : NULL;
-}
+const vsc_paper_case *vsc_paper_case_info(int i) { return (i >= 0 && i < PAPER_N_CASES) ? &paper_cases[i].pub : NULL; }
 
 int vsc_paper_case_find(const char *id) {
   int i = -1;
@@ -452,8 +448,7 @@ int vsc_paper_n_grids(void) { return PAPER_N_GRIDS; }
 const vsc_paper_grid *vsc_paper_grid_info(int g) { return (g >= 0 && g < PAPER_N_GRIDS) ? &grids[g] : NULL; }
 
 const vsc_sweep_row *vsc_paper_grid_rows(const vsc_paper *p, int g, long *n_rows) {
-  static const long counts[PAPER_N_GRIDS] = {PAPER_N_TAU * 3, PAPER_N_LP * 3, PAPER_N_PUB_LP * 2 * 3,
-                                             PAPER_N_SLOW * 3};
+  static const long counts[PAPER_N_GRIDS] = {PAPER_N_TAU * 3, PAPER_N_LP * 3, PAPER_N_PUB_LP * 2 * 3, PAPER_N_SLOW * 3};
   if (p == NULL || g < 0 || g >= PAPER_N_GRIDS) {
     return NULL;
   }

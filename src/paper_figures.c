@@ -11,35 +11,54 @@
 #include "paper.h"
 
 const vsc_paper_figure paper_figures[PAPER_N_FIGURES] = {
-    {"fig2a", "Fig. 2(a): hydrogel electrodes, 4 kV, 250 V/s",
-     "areal strain against voltage in cycles 1, 2 and 30 (hydrogel, 4 kV, 250 V/s)", VSC_PAPER_FIG_STRAIN_VOLTAGE,
-     {"hydrogel-4kV-250", NULL}, {1, 2, 30, 0}},
-    {"fig2b", "Fig. 2(b): hydrogel electrodes, 4 kV, 250 V/s",
-     "areal strain against time over the 30 cycles (hydrogel, 4 kV, 250 V/s)", VSC_PAPER_FIG_STRAIN_TIME,
-     {"hydrogel-4kV-250", NULL}, {0}},
-    {"fig3a", "Fig. 3(a): maximum strain per cycle, 250 V/s",
+    {"fig2a",
+     "Fig. 2(a): hydrogel electrodes, 4 kV, 250 V/s",
+     "areal strain against voltage in cycles 1, 2 and 30 (hydrogel, 4 kV, 250 V/s)",
+     VSC_PAPER_FIG_STRAIN_VOLTAGE,
+     {"hydrogel-4kV-250", NULL},
+     {1, 2, 30, 0}},
+    {"fig2b",
+     "Fig. 2(b): hydrogel electrodes, 4 kV, 250 V/s",
+     "areal strain against time over the 30 cycles (hydrogel, 4 kV, 250 V/s)",
+     VSC_PAPER_FIG_STRAIN_TIME,
+     {"hydrogel-4kV-250", NULL},
+     {0}},
+    {"fig3a",
+     "Fig. 3(a): maximum strain per cycle, 250 V/s",
      "per-cycle maximum strain: hydrogel 4 kV, carbon grease 3.5 kV and 4 kV, all at 250 V/s; dashed: the "
      "periodic steady state; bracket left of cycle 1: the shift",
-     VSC_PAPER_FIG_MAXIMA, {"hydrogel-4kV-250", "carbon-grease-3.5kV-250", "carbon-grease-4kV-250", NULL}, {0}},
-    {"fig3b", "Fig. 3(b): carbon grease, 4 kV",
+     VSC_PAPER_FIG_MAXIMA,
+     {"hydrogel-4kV-250", "carbon-grease-3.5kV-250", "carbon-grease-4kV-250", NULL},
+     {0}},
+    {"fig3b",
+     "Fig. 3(b): carbon grease, 4 kV",
      "per-cycle maximum strain at 250, 500 and 1000 V/s (carbon grease, 4 kV); dashed: the steady state; "
      "bracket left of cycle 1: the shift, from the first-cycle maximum to the steady state",
-     VSC_PAPER_FIG_MAXIMA, {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000", NULL}, {0}},
-    {"fig3c", "Fig. 3(c): hydrogel electrodes, 4 kV",
+     VSC_PAPER_FIG_MAXIMA,
+     {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000", NULL},
+     {0}},
+    {"fig3c",
+     "Fig. 3(c): hydrogel electrodes, 4 kV",
      "per-cycle maximum strain at 250, 500 and 1000 V/s (hydrogel, 4 kV); dashed: the steady state; bracket "
      "left of cycle 1: the shift, from the first-cycle maximum to the steady state",
-     VSC_PAPER_FIG_MAXIMA, {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000", NULL}, {0}},
-    {"fig4", "Homogeneous against circular, 4 kV, 250 V/s",
+     VSC_PAPER_FIG_MAXIMA,
+     {"hydrogel-4kV-250", "hydrogel-4kV-500", "hydrogel-4kV-1000", NULL},
+     {0}},
+    {"fig4",
+     "Homogeneous against circular, 4 kV, 250 V/s",
      "per-cycle maximum strain of the homogeneous model and of the circular boundary-value problem (electrode "
      "10 mm, ring 30 mm, assumed), carbon grease and hydrogel, 4 kV, 250 V/s; dashed: the steady state",
      VSC_PAPER_FIG_MAXIMA,
      {"carbon-grease-4kV-250", "circular-carbon-grease-4kV-250", "hydrogel-4kV-250", "circular-hydrogel-4kV-250"},
      {0}},
-    {"fig5", "Carbon grease, 4 kV: the 30-cycle shift against the ramp rate",
+    {"fig5",
+     "Carbon grease, 4 kV: the 30-cycle shift against the ramp rate",
      "cycle-30 max minus first max against the ramp rate (carbon grease, 4 kV): measured (the seed), the seed's "
      "model, Wang et al.'s three-branch VHB model at its prestretch 4 and at the seed's 3, the seed's with a slow "
      "finite-linear branch",
-     VSC_PAPER_FIG_SHIFTS, {NULL}, {0}},
+     VSC_PAPER_FIG_SHIFTS,
+     {NULL},
+     {0}},
 };
 
 int vsc_paper_n_figures(void) { return PAPER_N_FIGURES; }
@@ -123,10 +142,8 @@ int vsc_paper_case_label(int i, const char *case_id, char *out, size_t n) {
   return VSC_OK;
 }
 
-int vsc_paper_shift_series(const vsc_paper *p, int k, char *id, char *label, size_t n, double s30[3],
-                           double shift[3]) {
-  static const char *const seed_ids[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500",
-                                          "carbon-grease-4kV-1000"};
+int vsc_paper_shift_series(const vsc_paper *p, int k, char *id, char *label, size_t n, double s30[3], double shift[3]) {
+  static const char *const seed_ids[3] = {"carbon-grease-4kV-250", "carbon-grease-4kV-500", "carbon-grease-4kV-1000"};
   if (p == NULL || k < 0 || k >= SHIFT_SERIES) {
     return VSC_ERANGE;
   }

@@ -36,8 +36,9 @@ static int refuse_circular(const vsc_config *cfg, const char *what, vsc_error *e
     return VSC_OK;
   }
   return vsc_error_set(err, VSC_EINVAL, "geometry.shape",
-             "%s is available for shape = homogeneous only (for circular, use vsc_equilibrium_stretch "
-             "or a run)", what);
+                       "%s is available for shape = homogeneous only (for circular, use vsc_equilibrium_stretch "
+                       "or a run)",
+                       what);
 }
 
 /* Circular: follow the branch from V = 0 in voltage steps, Newton on the
@@ -138,8 +139,8 @@ int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode, double 
   return VSC_OK;
 }
 
-int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exists, double *voltage_V,
-                         double *stretch, vsc_error *err) {
+int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exists, double *voltage_V, double *stretch,
+                         vsc_error *err) {
   vsc_homog m;
   double xi[VSC_HOMOG_MAX_VISCOUS];
   int rc = setup(cfg, mode, &m, xi, err);

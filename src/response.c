@@ -155,8 +155,8 @@ int vsc_response_natural_frequency(const vsc_config *cfg, double *f0_Hz, vsc_err
 typedef struct worker {
   vsc_model model;
   vsc_driver *d;
-  double *full;  /* sys.n: the integrator's state */
-  long periods;  /* maps integrated */
+  double *full; /* sys.n: the integrator's state */
+  long periods; /* maps integrated */
   vsc_error err;
 } worker;
 
@@ -359,7 +359,7 @@ typedef struct fd_task {
   const double *px; /* P(x) (forward differences) */
   double ts;
   int central;
-  double *m;        /* n x n row-major: dP/dx */
+  double *m; /* n x n row-major: dP/dx */
   int rc;
   vsc_error err;
 } fd_task;
@@ -701,8 +701,8 @@ static int column(const vsc_system *sys, const char *name) {
  * strain, [film voltage, charge]): exp(integral of Re sigma dt), sigma the
  * eigenvalue of the frozen-coefficient inertial model with the largest
  * imaginary part. */
-static int adiabatic(const vsc_config *cfg0, const problem *p, const vsc_result *res, double period,
-                     double *re, double *im) {
+static int adiabatic(const vsc_config *cfg0, const problem *p, const vsc_result *res, double period, double *re,
+                     double *im) {
   vsc_inertial_sys is;
   vsc_system sys;
   vsc_config c = p->cfg;
@@ -885,12 +885,12 @@ static int orbit_metrics(const vsc_config *cfg0, problem *p, const double *x, do
 typedef struct orbit {
   int valid;
   int inertial;
-  int nv, rc;            /* homogeneous: viscous states (homog.h) */
+  int nv, rc; /* homogeneous: viscous states (homog.h) */
   double lam, vel, u;
   double xi[VSC_HOMOG_MAX_VISCOUS];
-  int ni, nx;            /* circular: interior nodes, dashpot states */
+  int ni, nx; /* circular: interior nodes, dashpot states */
   double *rad, *rate, *cxi;
-  double *jac;           /* n x n of the large inertial model, or NULL */
+  double *jac; /* n x n of the large inertial model, or NULL */
   int jac_n;
 } orbit;
 
@@ -1202,7 +1202,7 @@ int vsc_response_run(const vsc_config *cfg, const double *freq, size_t n, const 
   }
   orbit prev;
   memset(&prev, 0, sizeof prev);
-  const double ratio = o.qs_ratio > 0.0 ? o.qs_ratio
+  const double ratio = o.qs_ratio > 0.0                            ? o.qs_ratio
                        : cfg->geometry.shape == VSC_SHAPE_CIRCULAR ? VSC_RESPONSE_QS_RATIO_CIRCULAR
                                                                    : VSC_RESPONSE_QS_RATIO;
   for (size_t i = 0; i < n; i++) {

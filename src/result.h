@@ -19,7 +19,7 @@ struct vsc_result {
   size_t samp_rows;
   char (*names)[VSC_NAME_MAX + 8];
   /* radial profiles (shape = circular) */
-  vsc_profile *prof;     /* n_prof snapshots, data pointing into prof_data */
+  vsc_profile *prof; /* n_prof snapshots, data pointing into prof_data */
   double *prof_data;
   size_t n_prof, prof_rows, prof_cols;
   char (*prof_names)[VSC_NAME_MAX + 16];

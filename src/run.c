@@ -30,9 +30,7 @@ static void gsl_quiet(void) { gsl_set_error_handler_off(); }
 
 void vsc_gsl_quiet_once(void) { pthread_once(&gsl_once, gsl_quiet); }
 
-static int fail(vsc_error *err, int status, const char *msg) {
-  return vsc_error_set(err, status, NULL, "%s", msg);
-}
+static int fail(vsc_error *err, int status, const char *msg) { return vsc_error_set(err, status, NULL, "%s", msg); }
 
 void vsc_run_options_default(vsc_run_options *opt) {
   opt->record_history = 1;
@@ -73,13 +71,13 @@ static int check_samples(const vsc_run_options *o, double t_end_s, vsc_error *er
   for (size_t i = 0; i < o->n_sample_times; i++) {
     const double t = o->sample_times_s[i];
     if (!isfinite(t) || t < 0.0 || t > t_end_s) {
-      return vsc_error_set(err, VSC_EINVAL, NULL,
-               "sample time %zu = %.17g s is outside the run [0, %.17g] s", i, t, t_end_s);
+      return vsc_error_set(err, VSC_EINVAL, NULL, "sample time %zu = %.17g s is outside the run [0, %.17g] s", i, t,
+                           t_end_s);
     }
     if (i > 0 && !(t > o->sample_times_s[i - 1])) {
       return vsc_error_set(err, VSC_EINVAL, NULL,
-               "sample times must increase strictly: time %zu = %.17g s after %.17g s", i, t,
-               o->sample_times_s[i - 1]);
+                           "sample times must increase strictly: time %zu = %.17g s after %.17g s", i, t,
+                           o->sample_times_s[i - 1]);
     }
   }
   return VSC_OK;
@@ -164,8 +162,7 @@ vsc_integ_kind vsc_model_integrator(const vsc_config *cfg, const vsc_waveform *w
     return VSC_INTEG_RK8PD;
   }
   const double piece = mean_piece_s(wf);
-  const double frac =
-      cfg->geometry.shape == VSC_SHAPE_CIRCULAR ? STIFF_TAU_FRACTION_CIRCULAR : STIFF_TAU_FRACTION;
+  const double frac = cfg->geometry.shape == VSC_SHAPE_CIRCULAR ? STIFF_TAU_FRACTION_CIRCULAR : STIFF_TAU_FRACTION;
   for (int b = 0; b < cfg->n_branches; b++) {
     /* a finite-linear branch as a maxwell branch of 6 tau (docs/model.md);
      * measured: one such branch on the seed's triangle, the explicit
@@ -221,8 +218,8 @@ static void widen_explicit_tol(vsc_system *sys, const vsc_config *cfg, const vsc
   sys->explicit_tol.exact_rtol /= fmax(1.0, s / SMOOTH_WIDEN_KNEE);
 }
 
-static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wf,
-                      const vsc_system *sys, vsc_integ_kind kind, vsc_result **out, vsc_error *err);
+static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const vsc_waveform *wf, const vsc_system *sys,
+                      vsc_integ_kind kind, vsc_result **out, vsc_error *err);
 
 int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf, int energy, vsc_error *err) {
   /* zeroed: what vsc_model_free and response.c read, and the formulation
@@ -329,8 +326,8 @@ static int result_names(vsc_result *res, const vsc_system *sys, vsc_error *err) 
 
 /* Integrate, find the limit cycle, collect the result: the tracker writes
  * the cycles, history, samples and profiles straight into it. */
-static int run_system(const vsc_config *cfg, const vsc_run_options *o, const vsc_waveform *wf,
-                      const vsc_system *sys, vsc_integ_kind kind, vsc_result **out, vsc_error *err) {
+static int run_system(const vsc_config *cfg, const vsc_run_options *o, const vsc_waveform *wf, const vsc_system *sys,
+                      vsc_integ_kind kind, vsc_result **out, vsc_error *err) {
   vsc_result *res = calloc(1, sizeof *res);
   double *y = calloc((size_t)(2 * sys->n + 1), sizeof *y);
   if (res == NULL || y == NULL) {

@@ -99,18 +99,21 @@ typedef struct group_entry {
 
 /* In vsc_group order. */
 static group_entry groups[VSC_N_GROUPS] = {
-    {{"summary", "", "vsc_summary", sizeof(vsc_summary), N_(summary_fields), "the run as a whole", "run"}, summary_fields},
+    {{"summary", "", "vsc_summary", sizeof(vsc_summary), N_(summary_fields), "the run as a whole", "run"},
+     summary_fields},
     {{"cycle", "cycles", "vsc_cycle", sizeof(vsc_cycle), N_(cycle_fields),
       "one completed voltage cycle; energies per unit reference (unstretched) volume of the electroded "
       "elastomer, balanced as electrical_work + mechanical_work = stored_energy_change + dissipation "
-      "(docs/energy.md)", "run"},
+      "(docs/energy.md)",
+      "run"},
      cycle_fields},
     {{"instability", "instability", "vsc_instability", sizeof(vsc_instability), N_(instability_fields),
       "where the run stopped at an instability; null when it ended without one", "run"},
      instability_fields},
     {{"steady", "steady", "vsc_steady", sizeof(vsc_steady), N_(steady_fields),
       "the periodic steady state (limit cycle) of the cycle map, computed directly; its values are null "
-      "when it was not found", "run"},
+      "when it was not found",
+      "run"},
      steady_fields},
     {{"stats", "stats", "vsc_stats", sizeof(vsc_stats), N_(stats_fields),
       "solver statistics summed over the run, the steady state included", "run"},
@@ -122,7 +125,8 @@ static group_entry groups[VSC_N_GROUPS] = {
       "one case of `viscodea sweep`: its CSV row after the case number and the varied keys; the fields of "
       "the summary, the instability (prefix instability_), the last cycle (prefix last_) and, with "
       "--stability, the two quasi-static limits (prefixes instantaneous_, relaxed_) that the schema marks as "
-      "sweep columns, between status and error", NULL},
+      "sweep columns, between status and error",
+      NULL},
      sweep_fields},
     {{"stability_curve", NULL, "vsc_stability_curve", sizeof(vsc_stability_curve), N_(curve_fields),
       "one quasi-static limit of `viscodea stability` and its fold", NULL},
@@ -132,7 +136,8 @@ static group_entry groups[VSC_N_GROUPS] = {
      point_fields},
     {{"history", NULL, NULL, 0, N_(history_fields),
       "the columns of the time history (`run -o`), in this order; the resistance's only with "
-      "circuit.resistance > 0", NULL},
+      "circuit.resistance > 0",
+      NULL},
      history_fields},
     {{"profile_column", NULL, NULL, 0, N_(profile_column_fields),
       "the columns of a radial profile (`run --profiles`), per element from the centre to the ring", NULL},
@@ -149,8 +154,8 @@ static group_entry groups[VSC_N_GROUPS] = {
       "Jacobian)",
       "fit"},
      fit_direction_fields},
-    {{"fit_combination", "identifiability.determined_combinations", "vsc_fit_combination",
-      sizeof(vsc_fit_combination), N_(fit_combination_fields),
+    {{"fit_combination", "identifiability.determined_combinations", "vsc_fit_combination", sizeof(vsc_fit_combination),
+      N_(fit_combination_fields),
       "a combination of parameters that the data determine although its terms are not determined alone", "fit"},
      fit_combination_fields},
     {{"fit_dataset", "datasets", "vsc_fit_dataset_result", sizeof(vsc_fit_dataset_result), N_(fit_dataset_fields),
@@ -167,8 +172,7 @@ static group_entry groups[VSC_N_GROUPS] = {
       "when the status is not ok, with the Floquet multipliers when not periodic)",
       "response"},
      response_fields},
-    {{"paper_bisection", "bisections", "vsc_paper_bisection", sizeof(vsc_paper_bisection),
-      N_(paper_bisection_fields),
+    {{"paper_bisection", "bisections", "vsc_paper_bisection", sizeof(vsc_paper_bisection), N_(paper_bisection_fields),
       "one bisection of `viscodea paper`'s \"what it would take\" study: the hydrogel electrode's modulus or "
       "thickness at which the hydrogel case's steady max strain reaches a target (docs/paper.md)",
       "paper"},
@@ -263,7 +267,7 @@ static const struct {
   const char *name;
   int value;
 } flag_names[] = {
-    {"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},         {"energy", VSC_FIELD_ENERGY},
+    {"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},           {"energy", VSC_FIELD_ENERGY},
     {"table", VSC_FIELD_TABLE},       {"per_branch", VSC_FIELD_PER_BRANCH}, {"stability", VSC_FIELD_STABILITY},
     {"extra", VSC_FIELD_EXTRA},
 };
@@ -282,8 +286,8 @@ static const struct {
   const char *name;
   int value;
 } type_names[] = {
-    {"real", VSC_TYPE_REAL}, {"count", VSC_TYPE_COUNT}, {"bool", VSC_TYPE_BOOL},   {"enum", VSC_TYPE_ENUM},
-    {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT}, {"terms", VSC_TYPE_TERMS},
+    {"real", VSC_TYPE_REAL},     {"count", VSC_TYPE_COUNT}, {"bool", VSC_TYPE_BOOL},   {"enum", VSC_TYPE_ENUM},
+    {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT},   {"terms", VSC_TYPE_TERMS},
 };
 
 const char *vsc_schema_value_type(int i, int *value) {

@@ -19,8 +19,7 @@
  * Returns 0 inside the admissible range, -1 outside (a <= 0, at/after the
  * Gent limit or the Arruda-Boyce lock, or a stress that overflows); the
  * outputs are then untouched. d1/d2 may be NULL. */
-int vsc_spring_eval(const vsc_spring *s, double a, double *sigma_Pa,
-                    double *d1_Pa, double *d2_Pa);
+int vsc_spring_eval(const vsc_spring *s, double a, double *sigma_Pa, double *d1_Pa, double *d2_Pa);
 
 /* vsc_spring_eval with ia = 1/a given (a caller evaluating several springs
  * at related stretches shares one division between them): the Gent family
@@ -74,8 +73,7 @@ double vsc_spring_energy(const vsc_spring *s, double a);
  *     (dxi_i/dt)/xi_i = phi P_i / eta. Note 2 t_i - t_j - t_3
  *     = 2 b_i W_i - b_j W_j.
  * Returns 0, or -1 outside the admissible range (outputs then undefined). */
-int vsc_spring_eval2(const vsc_spring *s, double b1, double b2, double *w1,
-                     double *w2, double *flow);
+int vsc_spring_eval2(const vsc_spring *s, double b1, double b2, double *w1, double *w2, double *flow);
 
 /* The 2-D energy W(b1, b2), J/m^3; -1 outside the admissible range. */
 int vsc_spring_energy2(const vsc_spring *s, double b1, double b2, double *w_J_per_m3);

@@ -16,9 +16,7 @@
 
 static double or_zero(double v) { return isnan(v) ? 0.0 : v; }
 
-double vsc_ab_jlock(const vsc_spring *s) {
-  return 3.0 * (s->lambda_lock * s->lambda_lock - 1.0);
-}
+double vsc_ab_jlock(const vsc_spring *s) { return 3.0 * (s->lambda_lock * s->lambda_lock - 1.0); }
 
 /* F and its first three derivatives at x = I1 - 3 (f[0] = F, f[k] = d^k F /
  * dI1^k), and the coefficient of I2 - 3. -1 outside the admissible range

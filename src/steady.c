@@ -88,14 +88,14 @@ typedef struct map_ctx {
   const vsc_system *sys;
   const vsc_waveform *wf;
   double tol_scale;
-  double *full;  /* sys->n: the integrator's state (model, then quadratures) */
-  const double *base; /* sys->n: the states fixed by projection (and the rest) */
-  int first, n;  /* free states: full[first .. first + n) */
-  int unstable;  /* the map reached a fold */
-  int failed;    /* the integration failed */
-  int evals;     /* cycles of the map */
+  double *full;        /* sys->n: the integrator's state (model, then quadratures) */
+  const double *base;  /* sys->n: the states fixed by projection (and the rest) */
+  int first, n;        /* free states: full[first .. first + n) */
+  int unstable;        /* the map reached a fold */
+  int failed;          /* the integration failed */
+  int evals;           /* cycles of the map */
   const double *scale; /* n: a step's size is max |dx_j| / max(|x_j|, scale_j); NULL: max |dx| / max |x| */
-  var_map *var;  /* the Jacobian from the variational equations; NULL: by differences */
+  var_map *var;        /* the Jacobian from the variational equations; NULL: by differences */
   vsc_error err;
 } map_ctx;
 
@@ -297,7 +297,7 @@ static double check_fixed_point(map_ctx *mc, const double *x, const double *f, v
   }
   const double scale = mc->tol_scale;
   mc->tol_scale = scale * STEADY_REFINE;
-  double *ft = w->work;          /* free between solves */
+  double *ft = w->work; /* free between solves */
   double *dx = w->work + mc->n;
   const int rc = tracked_cycle(mc, x, ft, out);
   mc->tol_scale = scale;
@@ -323,8 +323,7 @@ static void not_found_note(vsc_steady *out, const map_ctx *mc, double fp_err) {
              "(tau >> period); a tighter integration still moves it by %.2g",
              fp_err);
   } else {
-    snprintf(out->note, sizeof out->note, "steady-state iteration did not converge in %d iterations",
-             out->iterations);
+    snprintf(out->note, sizeof out->note, "steady-state iteration did not converge in %d iterations", out->iterations);
   }
 }
 
@@ -332,8 +331,8 @@ static void not_found_note(vsc_steady *out, const map_ctx *mc, double fp_err) {
  * Jacobian by differences, or (var) a large one with the variational
  * equations' and its steps weighted by scale. */
 static int steady_newton(vsc_driver *d, const vsc_system *sys, const vsc_waveform *wf, const double *y_guess,
-                         const double *y_prev, double map_tol_scale, var_map *var, const double *scale,
-                         vsc_steady *out, vsc_error *err) {
+                         const double *y_prev, double map_tol_scale, var_map *var, const double *scale, vsc_steady *out,
+                         vsc_error *err) {
   const int n = n_model(sys) - sys->n_alg;
   const size_t sn = (size_t)(n > 0 ? n : 1);
   double *full = calloc(2 * (size_t)sys->n + 2 * sn, sizeof *full);
@@ -344,8 +343,16 @@ static int steady_newton(vsc_driver *d, const vsc_system *sys, const vsc_wavefor
   double *x = base + sys->n;
   double *f = x + sn;
   memcpy(base, y_guess, (size_t)sys->n * sizeof *base);
-  map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale, .full = full, .base = base,
-                .first = sys->n_alg, .n = n, .scale = scale, .var = var};
+  map_ctx mc = {.d = d,
+                .sys = sys,
+                .wf = wf,
+                .tol_scale = map_tol_scale,
+                .full = full,
+                .base = base,
+                .first = sys->n_alg,
+                .n = n,
+                .scale = scale,
+                .var = var};
   const vsc_fp_map map = {.ctx = &mc, .eval = fp_eval, .jacobian = fp_jacobian, .size = fp_size, .clear = fp_clear};
   memcpy(x, y_guess + sys->n_alg, (size_t)n * sizeof *x);
   if (n == 0) {
@@ -508,13 +515,20 @@ static int steady_large(vsc_driver *d, const vsc_system *sys, const vsc_waveform
     free(x);
     return vsc_error_set(err, VSC_ENOMEM, NULL, "out of memory in the steady-state solver");
   }
-  map_ctx mc = {.d = d, .sys = sys, .wf = wf, .tol_scale = map_tol_scale * AA_TOL_SCALE, .full = full,
-                .base = y_guess, .first = sys->n_alg, .n = n};
+  map_ctx mc = {.d = d,
+                .sys = sys,
+                .wf = wf,
+                .tol_scale = map_tol_scale * AA_TOL_SCALE,
+                .full = full,
+                .base = y_guess,
+                .first = sys->n_alg,
+                .n = n};
   memcpy(x, y_guess + sys->n_alg, (size_t)n * sizeof *x);
   out->iterations = anderson(&mc, x, out);
   if (!out->found) {
     if (mc.unstable) {
-      snprintf(out->note, sizeof out->note, "no limit cycle: cycling from the candidate states reaches the instability");
+      snprintf(out->note, sizeof out->note,
+               "no limit cycle: cycling from the candidate states reaches the instability");
     } else if (mc.failed) {
       snprintf(out->note, sizeof out->note, "no limit cycle: integration of the cycle map failed: %.100s",
                mc.err.message);

@@ -35,13 +35,13 @@
 /* Indices of the event functions. The first two every system provides;
  * VSC_EVENT_DFILM only a system whose film voltage is not the supply's. */
 enum {
-  VSC_EVENT_MARGIN = 0,  /* stability margin: > 0 stable, crosses 0 at a fold */
-  VSC_EVENT_DSTRAIN = 1, /* has the sign of d(strain)/dt */
-  VSC_EVENT_DFILM = 2,   /* has the sign of d|V_film|/dt */
-  VSC_EVENT_WRINKLE = 3, /* smallest principal nominal stress (scaled): crosses 0 when the membrane slackens */
-  VSC_EVENT_SWITCH = 4,  /* crosses 0 when the system must change its formulation (ops->restart):
+  VSC_EVENT_MARGIN = 0,    /* stability margin: > 0 stable, crosses 0 at a fold */
+  VSC_EVENT_DSTRAIN = 1,   /* has the sign of d(strain)/dt */
+  VSC_EVENT_DFILM = 2,     /* has the sign of d|V_film|/dt */
+  VSC_EVENT_WRINKLE = 3,   /* smallest principal nominal stress (scaled): crosses 0 when the membrane slackens */
+  VSC_EVENT_SWITCH = 4,    /* crosses 0 when the system must change its formulation (ops->restart):
                             the index-reduced model near a fold */
-  VSC_EVENT_RUNAWAY = 5, /* an inertial model: crosses 0 when the motion is unbounded (the stretch passes
+  VSC_EVENT_RUNAWAY = 5,   /* an inertial model: crosses 0 when the motion is unbounded (the stretch passes
                             the runaway bound, docs/dynamics.md); the run stops */
   VSC_EVENT_SNAP_BACK = 6, /* an inertial model: crosses 0 when the state goes back into the basin of the
                               lower branch (a snap-back; VSC_EVENT_MARGIN, reported, is the snap-through out
@@ -56,12 +56,7 @@ enum {
  * restart for the switch. A system overrides it in vsc_system.event_role
  * (an inertial model, whose fold is a snap-through and not an end, reports
  * its margin: the tracker records it as a snap-through). */
-enum {
-  VSC_EVENT_ROLE_DEFAULT = 0,
-  VSC_EVENT_ROLE_STOP = 1,
-  VSC_EVENT_ROLE_REPORT = 2,
-  VSC_EVENT_ROLE_RESTART = 3
-};
+enum { VSC_EVENT_ROLE_DEFAULT = 0, VSC_EVENT_ROLE_STOP = 1, VSC_EVENT_ROLE_REPORT = 2, VSC_EVENT_ROLE_RESTART = 3 };
 
 /* Where an event happened, for the report. */
 typedef struct vsc_event_site {
@@ -99,32 +94,25 @@ typedef struct vsc_system_ops {
   /* dy/dt (all n values, the quadratures' rates included). Returns 0, > 0
    * for a recoverable failure (the integrator retries with a smaller
    * step), < 0 for a fatal one. */
-  int (*rhs)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s,
-             const double *y, double *ydot);
+  int (*rhs)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y, double *ydot);
   /* Dense Jacobian d(ydot)/dy, column-major n x n. May be NULL. */
-  int (*jac)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s,
-             const double *y, double *jac);
+  int (*jac)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y, double *jac);
   /* Event functions g[n_events]. */
-  int (*events)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s,
-                const double *y, double *g);
+  int (*events)(void *ctx, double t_s, double voltage_V, double dvdt_V_per_s, const double *y, double *g);
   /* The tracked observables: stretch and areal strain of the actuator and
    * the voltage across the elastomer (the supply voltage when there is no
    * circuit), V. */
-  int (*observe)(void *ctx, double voltage_V, const double *y,
-                 double *stretch, double *strain, double *film_V);
+  int (*observe)(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V);
   /* History columns after time and voltage (n_hist of them). */
-  int (*history_row)(void *ctx, double voltage_V, const double *y,
-                     double *row);
+  int (*history_row)(void *ctx, double voltage_V, const double *y, double *row);
   /* Energy of one cycle into c's energy fields, from the supply voltage and
    * stretch at the cycle's start (v0, lam0, y0) and end (v1, lam1, y1) and
    * the quadratures summed over the cycle (quad[n_quad]). May be NULL (the
    * fields are then NaN). */
-  int (*cycle_energy)(void *ctx, double v0, double lam0, const double *y0,
-                      double v1, double lam1, const double *y1,
+  int (*cycle_energy)(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1, const double *y1,
                       const double *quad, vsc_cycle *c);
   /* Optional (may be NULL): where event `event` happened at state y. */
-  int (*locate)(void *ctx, int event, double voltage_V, const double *y,
-                vsc_event_site *site);
+  int (*locate)(void *ctx, int event, double voltage_V, const double *y, vsc_event_site *site);
   /* Optional (may be NULL): the radial profile, prof_rows x prof_cols. */
   int (*profile)(void *ctx, double voltage_V, const double *y, double *rows);
   /* Optional: put y onto the algebraic constraint (the index-reduced
@@ -169,29 +157,29 @@ typedef int (*vsc_jac_apply_fn)(void *ctx, double t_s, double voltage_V, double 
 typedef struct vsc_system {
   const vsc_system_ops *ops;
   void *ctx;
-  int n;         /* state size, quadratures included */
-  int n_quad;    /* the last n_quad states are quadratures */
-  int n_events;  /* 2, 3 with VSC_EVENT_DFILM, 4 with VSC_EVENT_WRINKLE (circular), 5 with VSC_EVENT_SWITCH */
+  int n;        /* state size, quadratures included */
+  int n_quad;   /* the last n_quad states are quadratures */
+  int n_events; /* 2, 3 with VSC_EVENT_DFILM, 4 with VSC_EVENT_WRINKLE (circular), 5 with VSC_EVENT_SWITCH */
   int event_role[VSC_MAX_EVENTS]; /* per event, VSC_EVENT_ROLE_* (0: the default above) */
-  int n_alg;     /* the first n_alg states are fixed by ops->project from the others: not unknowns of
+  int n_alg;                      /* the first n_alg states are fixed by ops->project from the others: not unknowns of
                     the limit cycle (0 for the dashpot formulation, 1 for the index-reduced one) */
-  int warm_len;  /* doubles of warm start (ops->warm_save), 0 for none */
-  int energy;    /* 1: energy accounting (the quadratures integrated, ops->cycle_energy called); 0: energies NaN */
-  vsc_explicit_tol explicit_tol; /* the explicit method's calibration (above) */
-  int large;     /* 1: no dense Jacobian (CVODE: fixed point or Newton-GMRES; the limit cycle:
+  int warm_len;                   /* doubles of warm start (ops->warm_save), 0 for none */
+  int energy; /* 1: energy accounting (the quadratures integrated, ops->cycle_energy called); 0: energies NaN */
+  vsc_explicit_tol explicit_tol;     /* the explicit method's calibration (above) */
+  int large;                         /* 1: no dense Jacobian (CVODE: fixed point or Newton-GMRES; the limit cycle:
                     Anderson acceleration instead of Newton on the cycle map) */
   double atol_scale[VSC_MAX_STATES]; /* absolute tolerance of y[i] = solver.atol * atol_scale[i];
                                         states beyond VSC_MAX_STATES (large systems) use 1; the
                                         quadratures are never in the error test */
-  const double *atol_scale_v; /* when not NULL: the scales of all n states, instead of atol_scale */
-  vsc_jac_apply_fn jac_apply; /* a large system with every model state free (n_alg = 0): its Jacobian
+  const double *atol_scale_v;        /* when not NULL: the scales of all n states, instead of atol_scale */
+  vsc_jac_apply_fn jac_apply;        /* a large system with every model state free (n_alg = 0): its Jacobian
                                  applied to a matrix, for the monodromy of its period map (the limit
                                  cycle by Newton, variational.h); NULL: none */
   void *jac_ctx;
-  int n_hist;    /* history columns provided by history_row */
+  int n_hist;                    /* history columns provided by history_row */
   const char *const *hist_names; /* n_hist names with units */
-  long *newton_iters; /* counter the system increments, may be NULL */
-  size_t prof_rows, prof_cols; /* profile size (0 without profiles) */
+  long *newton_iters;            /* counter the system increments, may be NULL */
+  size_t prof_rows, prof_cols;   /* profile size (0 without profiles) */
   const char *const *prof_names; /* prof_cols names with units */
 } vsc_system;
 

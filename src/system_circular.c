@@ -79,8 +79,8 @@ static int c_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
       double l1;
       double l2;
       vsc_circ_stretches(m, r, e, &l1, &l2);
-      if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL,
-                         NULL) != 0) {
+      if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL, NULL) !=
+          0) {
         return 1;
       }
     }
@@ -93,8 +93,8 @@ static int c_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
     double l2;
     double de = 0.0;
     vsc_circ_stretches(m, r, e, &l1, &l2);
-    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL,
-                       &de) != 0) {
+    if (vsc_circ_rates(m, e, l1, l2, y + (size_t)e * stride, voltage_V, 0.0, ydot + (size_t)e * stride, NULL, &de) !=
+        0) {
       return 1;
     }
     const double om = vsc_circ_weight(m, e);
@@ -167,8 +167,7 @@ static void edge_strain(const vsc_circ_sys *cs, double *stretch, double *strain)
   *strain = q * q - 1.0;
 }
 
-static int c_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
-                     double *film_V) {
+static int c_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V) {
   vsc_circ_sys *cs = ctx;
   *film_V = voltage_V;
   vsc_circ_eq eq;
@@ -184,8 +183,7 @@ static int c_observe(void *ctx, double voltage_V, const double *y, double *stret
   return 0;
 }
 
-static int cr_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
-                      double *film_V);
+static int cr_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V);
 
 /* Both formulations: the edge's stretch, the centre's dashpots, the strain. */
 static int c_history_row(void *ctx, double voltage_V, const double *y, double *row) {
@@ -377,8 +375,7 @@ static int c_locate(void *ctx, int event, double voltage_V, const double *y, vsc
     return 0;
   }
   vsc_circ_eq eq;
-  if ((cs->reduced ? cr_project_solve(cs, voltage_V, y, &eq) : vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq)) !=
-      0) {
+  if ((cs->reduced ? cr_project_solve(cs, voltage_V, y, &eq) : vsc_circ_sys_solve(cs, y, voltage_V, cs->r, &eq)) != 0) {
     return -1;
   }
   return wrinkle_site(cs, site);
@@ -400,8 +397,8 @@ static int stored_at(vsc_circ_sys *cs, const double *y, double voltage_V, double
   return vsc_circ_stored(cs->m, cs->r_cycle, xi, voltage_V, f, q);
 }
 
-static int c_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
-                          const double *y1, const double *quad, vsc_cycle *cy) {
+static int c_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1, const double *y1,
+                          const double *quad, vsc_cycle *cy) {
   (void)lam0;
   (void)lam1;
   vsc_circ_sys *cs = ctx;
@@ -499,8 +496,8 @@ static int r_solve(vsc_circ_sys *cs, const double *y, double voltage_V, vsc_circ
  * Hessian at r in m): ydot's dashpot part, and with dr (may be NULL) the
  * radii's rates -K^-1 q, q the rate of the gradient at fixed r; the
  * dissipation and the disc's area sum_disc weight l1^2 l2^2. */
-static int r_rates(vsc_circ_sys *cs, const double *r, const double *xi, double voltage_V, double dvdt,
-                   double *xid, double *dr, double *diss, double *area) {
+static int r_rates(vsc_circ_sys *cs, const double *r, const double *xi, double voltage_V, double dvdt, double *xid,
+                   double *dr, double *diss, double *area) {
   vsc_circ *m = cs->m;
   const int stride = m->nv;
   const int ni = cs->ni;
@@ -515,8 +512,8 @@ static int r_rates(vsc_circ_sys *cs, const double *r, const double *xi, double v
     double ds[2];
     double de = 0.0;
     vsc_circ_stretches(m, r, e, &l1, &l2);
-    if (vsc_circ_rates(m, e, l1, l2, xi + (size_t)e * stride, voltage_V, dvdt, xid + (size_t)e * stride,
-                       dr ? ds : NULL, &de) != 0) {
+    if (vsc_circ_rates(m, e, l1, l2, xi + (size_t)e * stride, voltage_V, dvdt, xid + (size_t)e * stride, dr ? ds : NULL,
+                       &de) != 0) {
       return -1;
     }
     const double om = vsc_circ_weight(m, e);
@@ -663,8 +660,7 @@ static int cr_project_solve(vsc_circ_sys *cs, double voltage_V, const double *y,
   return 0;
 }
 
-static int cr_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
-                      double *film_V) {
+static int cr_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V) {
   vsc_circ_sys *cs = ctx;
   *film_V = voltage_V;
   vsc_circ_eq eq;
@@ -786,9 +782,7 @@ int vsc_circ_system(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_sys
   return VSC_OK;
 }
 
-
-int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys,
-                            vsc_error *err) {
+int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys, vsc_error *err) {
   int rc = vsc_circ_system(cs, cfg, energy, sys, err);
   if (rc != VSC_OK) {
     return rc;
@@ -824,7 +818,8 @@ int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy,
   cr_initial(cs, y);
   double margin = 0.0;
   state_radii(cs, y, cs->r);
-  cs->margin_switch = vsc_circ_tangent(m, y + cs->ni, 0.0, cs->r, &margin, NULL) == 0 ? MARGIN_SWITCH_REL * margin : 0.0;
+  cs->margin_switch = vsc_circ_tangent(m, y + cs->ni, 0.0, cs->r, &margin, NULL) == 0 ? MARGIN_SWITCH_REL * margin
+                                                                                      : 0.0;
   free(y);
   /* the explicit method's calibration (system.h, docs/numerics.md) */
   sys->explicit_tol = (vsc_explicit_tol){CIRC_TOL_FACTOR, CIRC_TOL_EXACT, 1.0};

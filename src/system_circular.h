@@ -22,19 +22,19 @@
 
 typedef struct vsc_circ_sys {
   vsc_circ *m;
-  double *hint;  /* last converged nodal radii (ne + 1): warm start, never the answer */
-  double *r;     /* nodal radii of the evaluation in progress (ne + 1) */
-  double *r_cycle; /* equilibrium radii at the last cycle end (ne + 1): warm start of the energy balance */
-  int nq;        /* quadratures (0: energy accounting off, 2: on) */
-  double *q;     /* scratch, ne values */
-  double *rate;  /* scratch, nv values (circular.h) */
-  double *rate_all; /* index-reduced: scratch, nv ne values */
-  double *dr;    /* index-reduced: scratch, ne values */
-  double last_margin; /* Hessian margin of the last converged solve */
-  int last_crit;      /* node of its critical mode */
-  long newton;   /* Newton iterations */
-  int reduced;   /* 1: the index-reduced formulation */
-  int ni;        /* interior nodes, ne - 1: the radii's states (index-reduced) */
+  double *hint;         /* last converged nodal radii (ne + 1): warm start, never the answer */
+  double *r;            /* nodal radii of the evaluation in progress (ne + 1) */
+  double *r_cycle;      /* equilibrium radii at the last cycle end (ne + 1): warm start of the energy balance */
+  int nq;               /* quadratures (0: energy accounting off, 2: on) */
+  double *q;            /* scratch, ne values */
+  double *rate;         /* scratch, nv values (circular.h) */
+  double *rate_all;     /* index-reduced: scratch, nv ne values */
+  double *dr;           /* index-reduced: scratch, ne values */
+  double last_margin;   /* Hessian margin of the last converged solve */
+  int last_crit;        /* node of its critical mode */
+  long newton;          /* Newton iterations */
+  int reduced;          /* 1: the index-reduced formulation */
+  int ni;               /* interior nodes, ne - 1: the radii's states (index-reduced) */
   int newton_mode;      /* index-reduced: near a fold */
   double margin_switch; /* index-reduced: Newton mode below this Hessian margin */
   double *atol_v;       /* index-reduced: per-state absolute tolerance scales */
@@ -58,8 +58,7 @@ int vsc_circ_branch_names(const vsc_circ *m, const vsc_config *cfg, char (*names
 int vsc_circ_profile_names(const vsc_circ *m, const vsc_config *cfg, char (*p)[VSC_NAME_MAX + 16]);
 
 /* The index-reduced formulation (above); as vsc_circ_system otherwise. */
-int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys,
-                            vsc_error *err);
+int vsc_circ_system_reduced(vsc_circ_sys *cs, const vsc_config *cfg, int energy, vsc_system *sys, vsc_error *err);
 
 /* The extremes (ops->extremes) of the circular membrane at the full nodal
  * radii r with the viscous states xi, stride doubles per element: the

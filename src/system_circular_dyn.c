@@ -335,8 +335,8 @@ static int stored(vsc_circ_dyn_sys *cd, const double *y, double voltage_V, doubl
   return 0;
 }
 
-static int d_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
-                          const double *y1, const double *quad, vsc_cycle *cy) {
+static int d_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1, const double *y1,
+                          const double *quad, vsc_cycle *cy) {
   (void)lam0;
   (void)lam1;
   vsc_circ_dyn_sys *cd = ctx;
@@ -430,9 +430,9 @@ static int build_groups(vsc_circ_dyn_sys *cd) {
   for (size_t i = 0; i < (size_t)n * (size_t)g; i++) {
     cd->row_col[i] = -1;
   }
-#define MARK_(row, col)                                                                                          \
-  do {                                                                                                           \
-    cd->row_col[(size_t)(row) * (size_t)g + (size_t)cd->group[col]] = (col);                                      \
+#define MARK_(row, col)                                                      \
+  do {                                                                       \
+    cd->row_col[(size_t)(row) * (size_t)g + (size_t)cd->group[col]] = (col); \
   } while (0)
   for (int j = 0; j < ni; j++) {
     cd->group[j] = j % 3;
@@ -553,9 +553,8 @@ int vsc_circ_dyn_system(vsc_circ_dyn_sys *cd, const vsc_config *cfg, int energy,
   densities(cfg, &rho, &rho_disc);
   lumped_mass(m, rho, rho_disc, cd->mass);
   double f_ref = NAN;
-  cd->omega_ref = vsc_circ_natural_frequency(cfg, 0.0, &f_ref, NULL) == VSC_OK && f_ref > 0.0
-                      ? 2.0 * PI_VALUE * f_ref
-                      : 1.0;
+  cd->omega_ref = vsc_circ_natural_frequency(cfg, 0.0, &f_ref, NULL) == VSC_OK && f_ref > 0.0 ? 2.0 * PI_VALUE * f_ref
+                                                                                              : 1.0;
   int j = 0;
   snprintf(cd->names[j++], sizeof cd->names[0], "stretch");
   j += vsc_circ_branch_names(m, cfg, cd->names + j);
@@ -567,10 +566,10 @@ int vsc_circ_dyn_system(vsc_circ_dyn_sys *cd, const vsc_config *cfg, int energy,
   }
   for (int i = 0; i < n; i++) {
     /* radii in m; their rates ~ omega_ref m; stretches; energies in units of the modulus */
-    cd->atol_v[i] = i < cd->ni                    ? m->ring_m
-                    : i < 2 * cd->ni              ? m->ring_m * cd->omega_ref
-                    : i < 2 * cd->ni + cd->nx     ? 1.0
-                                                  : m->mu_ref_Pa;
+    cd->atol_v[i] = i < cd->ni                ? m->ring_m
+                    : i < 2 * cd->ni          ? m->ring_m * cd->omega_ref
+                    : i < 2 * cd->ni + cd->nx ? 1.0
+                                              : m->mu_ref_Pa;
   }
   sys->ops = &dyn_ops;
   sys->energy = energy;

@@ -31,16 +31,16 @@
 
 typedef struct vsc_circ_dyn_sys {
   vsc_circ *m;
-  int ni;            /* interior nodes: the radii's and the rates' states */
-  int nx;            /* dashpot states */
-  int stride;        /* dashpot states per element */
-  int nq;            /* quadratures (0 or 2) */
-  double *mass;      /* ni lumped masses per 2 pi H0, kg/m */
-  double *r;         /* ne + 1 nodal radii of the evaluation in progress */
-  double *g;         /* ni: gradient */
-  double *atol_v;    /* per-state absolute tolerance scales */
-  double v_start_V;  /* supply voltage at t = 0: the start is the equilibrium there */
-  double omega_ref;  /* the lowest radial natural frequency at rest, rad/s: the rates' scale */
+  int ni;           /* interior nodes: the radii's and the rates' states */
+  int nx;           /* dashpot states */
+  int stride;       /* dashpot states per element */
+  int nq;           /* quadratures (0 or 2) */
+  double *mass;     /* ni lumped masses per 2 pi H0, kg/m */
+  double *r;        /* ne + 1 nodal radii of the evaluation in progress */
+  double *g;        /* ni: gradient */
+  double *atol_v;   /* per-state absolute tolerance scales */
+  double v_start_V; /* supply voltage at t = 0: the start is the equilibrium there */
+  double omega_ref; /* the lowest radial natural frequency at rest, rad/s: the rates' scale */
   long newton;
   /* the Jacobian by grouped differences (vsc_circ_dyn_jac_apply): the
    * group of every state, and for every state (row) and group the state of
@@ -48,7 +48,7 @@ typedef struct vsc_circ_dyn_sys {
   int n_groups;
   int *group;
   int *row_col;
-  double *yp, *fp;   /* scratch: the perturbed state and its rates */
+  double *yp, *fp; /* scratch: the perturbed state and its rates */
   char (*names)[VSC_NAME_MAX + 16];
   const char **name_ptr;
 } vsc_circ_dyn_sys;

@@ -18,8 +18,8 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "branch_fl.h"
 #include "equilibrium.h"
@@ -34,8 +34,9 @@ enum { Q_ELEC = VSC_HQ_ELEC, Q_DISS = VSC_HQ_DISS, Q_HEAT = VSC_HQ_HEAT };
  * dA/dlambda at lambda (as vsc_homog_A), the dashpot rates and dR/dxi_b
  * (as vsc_homog_dashpots), and (drate, may be NULL) d rate_b / d lambda.
  * Returns -1 outside the admissible range. */
-static inline __attribute__((always_inline)) int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi, double *A, double *A1,
-                         double *rate, double *dR_dxi, double *drate) {
+static inline __attribute__((always_inline)) int reduced_terms(const vsc_homog_sys *hs, double lam, const double *xi,
+                                                               double *A, double *A1, double *rate, double *dR_dxi,
+                                                               double *drate) {
   const vsc_homog *m = &hs->m;
   double s = 0.0;
   double s1 = 0.0;
@@ -93,8 +94,7 @@ static int power(const vsc_homog_sys *hs) { return hs->rc ? VSC_EQ_CHARGE : VSC_
 /* The equilibrium on the branch at state y: from the last root (dashpot
  * form), or from the state's own lambda (index-reduced form, which keeps
  * no hidden warm start). */
-static int solve(vsc_homog_sys *hs, const double *y, double voltage_V,
-                 vsc_eq *eq) {
+static int solve(vsc_homog_sys *hs, const double *y, double voltage_V, vsc_eq *eq) {
   double hint = hs->hint;
   if (hs->ix) {
     /* the state's lambda; past the admissible limit (a near-rigid spring,
@@ -191,8 +191,7 @@ static int h_initial(void *ctx, double *y) {
   return 0;
 }
 
-static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt,
-                 const double *y, double *ydot) {
+static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *ydot) {
   (void)t_s;
   vsc_homog_sys *hs = ctx;
   vsc_eq eq;
@@ -229,8 +228,7 @@ static int h_rhs(void *ctx, double t_s, double voltage_V, double dvdt,
   return 0;
 }
 
-static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt,
-                 const double *y, double *jac) {
+static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *jac) {
   (void)t_s;
   vsc_homog_sys *hs = ctx;
   const vsc_homog *m = &hs->m;
@@ -322,8 +320,8 @@ static int h_jac(void *ctx, double t_s, double voltage_V, double dvdt,
 
 /* lambda' = num / R_lambda, num = -(sum_b R_xi_b xi_b' + R_X X'): the
  * numerator, and u' behind a resistance. */
-static inline double rate_numerator(const vsc_homog_sys *hs, double voltage_V, double dvdt, double lam,
-                                    const double *y, const double *rate, const double *r_x, double *udot) {
+static inline double rate_numerator(const vsc_homog_sys *hs, double voltage_V, double dvdt, double lam, const double *y,
+                                    const double *rate, const double *r_x, double *udot) {
   const double c = hs->m.c_F_per_m3;
   const double l2 = lam * lam;
   const double l4 = l2 * l2;
@@ -350,8 +348,7 @@ static double nonzero(double g) { return g == 0.0 ? DBL_MIN : g; }
  * integration's accuracy): as vsc_eq_solve would report them there.
  * Returns -1 when the state is outside the admissible range or past its
  * fold (the caller then solves). */
-static int at_state(const vsc_homog_sys *hs, double voltage_V, const double *y, vsc_eq *eq, double *rate,
-                    double *r_x) {
+static int at_state(const vsc_homog_sys *hs, double voltage_V, const double *y, vsc_eq *eq, double *rate, double *r_x) {
   const vsc_homog *m = &hs->m;
   const double lam = y[0];
   double a = 0.0;
@@ -382,8 +379,7 @@ static int at_state(const vsc_homog_sys *hs, double voltage_V, const double *y, 
   return 0;
 }
 
-static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
-                    const double *y, double *g) {
+static int h_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {
   (void)t_s;
   vsc_homog_sys *hs = ctx;
   vsc_eq eq;
@@ -428,8 +424,7 @@ static int h_events(void *ctx, double t_s, double voltage_V, double dvdt,
   return 0;
 }
 
-int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V,
-                          const double *y, double *lam, int *beyond) {
+int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V, const double *y, double *lam, int *beyond) {
   vsc_eq eq;
   if (project(hs, y, voltage_V, &eq) != 0) {
     return -1;
@@ -447,8 +442,7 @@ static double film_voltage(const vsc_homog_sys *hs, double voltage_V, double lam
   return y[hs->iu] / (l2 * l2);
 }
 
-static int h_observe(void *ctx, double voltage_V, const double *y,
-                     double *stretch, double *strain, double *film_V) {
+static int h_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V) {
   vsc_homog_sys *hs = ctx;
   int beyond = 0;
   if (vsc_homog_sys_stretch(hs, voltage_V, y, stretch, &beyond) != 0) {
@@ -500,8 +494,7 @@ static int h_extremes(void *ctx, double voltage_V, const double *y, vsc_extremes
   return 0;
 }
 
-static int h_history_row(void *ctx, double voltage_V, const double *y,
-                         double *row) {
+static int h_history_row(void *ctx, double voltage_V, const double *y, double *row) {
   vsc_homog_sys *hs = ctx;
   double lam = 0.0;
   double strain = 0.0;
@@ -526,8 +519,8 @@ static double free_energy(const vsc_homog_sys *hs, double voltage_V, double lam,
   return vsc_homog_free_energy(&hs->m, lam, y + hs->ix, film_voltage(hs, voltage_V, lam, y));
 }
 
-static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
-                          const double *y1, const double *quad, vsc_cycle *cy) {
+static int h_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1, const double *y1,
+                          const double *quad, vsc_cycle *cy) {
   vsc_homog_sys *hs = ctx;
   cy->stored_energy_change_J_per_m3 = free_energy(hs, v1, lam1, y1) - free_energy(hs, v0, lam0, y0);
   vsc_homog_cycle_work(&hs->m, hs->rc, v0, lam0, v1, lam1, quad, cy);

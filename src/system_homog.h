@@ -34,37 +34,36 @@
 
 typedef struct vsc_homog_sys {
   vsc_homog m;
-  int rc;            /* 1: series resistance, the charge u is a state */
-  int nq;            /* quadratures: 0 (no energy accounting), 2, or 3 with rc */
-  int iu;            /* index of u (rc) */
-  int iq;            /* index of the first quadrature */
-  double c0_F;       /* C0 = eps A_ref / H0, F */
-  double k_per_s;    /* 1 / (R C0), 1/s */
-  double heat_per_ohm_m3; /* 1 / (R V_ref): resistor power per unit reference volume per V^2, 1/(ohm m^3) */
-  double hint;     /* last equilibrium stretch: warm start, never the answer */
-  long newton;     /* Newton iterations */
-  double obs_lam;  /* the equilibrium stretch of the last observe (ops->extremes reuses it) */
-  int ix;          /* index of xi_1: 0, or 1 in the index-reduced formulation (y[0] = lambda) */
-  int newton_mode; /* index-reduced: 1 near a fold (lambda solved in every evaluation) */
-  double margin_switch; /* index-reduced: Newton mode below this stability margin */
-  double inv_lp;   /* 1 / lambda_p */
+  int rc;                           /* 1: series resistance, the charge u is a state */
+  int nq;                           /* quadratures: 0 (no energy accounting), 2, or 3 with rc */
+  int iu;                           /* index of u (rc) */
+  int iq;                           /* index of the first quadrature */
+  double c0_F;                      /* C0 = eps A_ref / H0, F */
+  double k_per_s;                   /* 1 / (R C0), 1/s */
+  double heat_per_ohm_m3;           /* 1 / (R V_ref): resistor power per unit reference volume per V^2, 1/(ohm m^3) */
+  double hint;                      /* last equilibrium stretch: warm start, never the answer */
+  long newton;                      /* Newton iterations */
+  double obs_lam;                   /* the equilibrium stretch of the last observe (ops->extremes reuses it) */
+  int ix;                           /* index of xi_1: 0, or 1 in the index-reduced formulation (y[0] = lambda) */
+  int newton_mode;                  /* index-reduced: 1 near a fold (lambda solved in every evaluation) */
+  double margin_switch;             /* index-reduced: Newton mode below this stability margin */
+  double inv_lp;                    /* 1 / lambda_p */
   double inv_eta[VSC_MAX_BRANCHES]; /* 1 / eta_b, 1/(Pa s) (maxwell branches) */
-  double mscale;   /* scale of the stability margin (equilibrium.c): 1, lambda_p^-8 under charge control */
+  double mscale; /* scale of the stability margin (equilibrium.c): 1, lambda_p^-8 under charge control */
   /* index-reduced: the last projection (system_homog.c, project), whose
    * result a second one of the same state at the same voltage takes (a
    * piece's end observed, then projected as the next piece's start) */
   int proj_valid;
-  double proj_v;                  /* its voltage, V */
-  double proj_y[VSC_MAX_STATES];  /* its state (lambda, xi, u) */
-  vsc_eq proj_eq;                 /* its answer */
-  long proj_iters;                /* the Newton iterations it took */
+  double proj_v;                                          /* its voltage, V */
+  double proj_y[VSC_MAX_STATES];                          /* its state (lambda, xi, u) */
+  vsc_eq proj_eq;                                         /* its answer */
+  long proj_iters;                                        /* the Newton iterations it took */
   char names[2 * VSC_MAX_BRANCHES + 4][VSC_NAME_MAX + 8]; /* history: xi_NAME (and xi3_NAME, finite-linear) */
   const char *name_ptr[2 * VSC_MAX_BRANCHES + 4];
 } vsc_homog_sys;
 
 /* energy = 0: no quadratures (the energy fields of the cycles stay NaN). */
-void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy,
-                      vsc_system *sys);
+void vsc_homog_system(vsc_homog_sys *hs, const vsc_config *cfg, int energy, vsc_system *sys);
 
 /* The index-reduced formulation (above); energy as for vsc_homog_system. */
 void vsc_homog_system_reduced(vsc_homog_sys *hs, const vsc_config *cfg, int energy, vsc_system *sys);
@@ -90,7 +89,6 @@ void vsc_homog_cycle_work(const vsc_homog *m, int rc, double v0, double lam0, do
 
 /* Equilibrium stretch at state y and supply voltage V; returns 0, or -1
  * when the equilibrium solve failed. *beyond = 1 past the fold. */
-int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V,
-                          const double *y, double *lam, int *beyond);
+int vsc_homog_sys_stretch(vsc_homog_sys *hs, double voltage_V, const double *y, double *lam, int *beyond);
 
 #endif

@@ -397,8 +397,7 @@ static int i_events(void *ctx, double t_s, double voltage_V, double dvdt, const 
   return 0;
 }
 
-static int i_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain,
-                     double *film_V) {
+static int i_observe(void *ctx, double voltage_V, const double *y, double *stretch, double *strain, double *film_V) {
   vsc_inertial_sys *is = ctx;
   *stretch = y[I_LAM];
   *strain = vsc_homog_strain(&is->m, y[I_LAM]);
@@ -432,12 +431,11 @@ static int i_history_row(void *ctx, double voltage_V, const double *y, double *r
  * the kinetic energy m lambda'^2, J/m^3. */
 static double stored(const vsc_inertial_sys *is, double voltage_V, const double *y) {
   const double v = y[I_VEL];
-  return vsc_homog_free_energy(&is->m, y[I_LAM], y + I_XI, film_voltage(is, voltage_V, y)) +
-         is->mass_Pa_s2 * v * v;
+  return vsc_homog_free_energy(&is->m, y[I_LAM], y + I_XI, film_voltage(is, voltage_V, y)) + is->mass_Pa_s2 * v * v;
 }
 
-static int i_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1,
-                          const double *y1, const double *quad, vsc_cycle *cy) {
+static int i_cycle_energy(void *ctx, double v0, double lam0, const double *y0, double v1, double lam1, const double *y1,
+                          const double *quad, vsc_cycle *cy) {
   vsc_inertial_sys *is = ctx;
   cy->stored_energy_change_J_per_m3 = stored(is, v1, y1) - stored(is, v0, y0);
   vsc_homog_cycle_work(&is->m, is->rc, v0, lam0, v1, lam1, quad, cy);
@@ -488,8 +486,7 @@ int vsc_inertial_natural_frequency(const vsc_config *cfg, double voltage_V, doub
   return VSC_OK;
 }
 
-void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy, double v_start_V,
-                         vsc_system *sys) {
+void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy, double v_start_V, vsc_system *sys) {
   memset(sys, 0, sizeof *sys);
   memset(is, 0, sizeof *is);
   vsc_homog *m = &is->m;

@@ -39,34 +39,33 @@
 
 typedef struct vsc_inertial_sys {
   vsc_homog m;
-  double mass_Pa_s2;  /* m = (R0^2/4)(rho + w rho_e): kinetic energy m lambda'^2 per unit reference volume,
+  double mass_Pa_s2;      /* m = (R0^2/4)(rho + w rho_e): kinetic energy m lambda'^2 per unit reference volume,
                          J s^2/m^3 = Pa s^2 */
-  double omega_ref;   /* natural angular frequency at rest (V = 0, dashpots at lambda_p), rad/s: the
+  double omega_ref;       /* natural angular frequency at rest (V = 0, dashpots at lambda_p), rad/s: the
                          velocity's scale */
-  double v_start_V;   /* supply voltage at t = 0: the start is the equilibrium there (set before use) */
-  double lam_run;     /* runaway bound VSC_RUNAWAY_RATIO lambda_p */
-  int rc;             /* 1: series resistance, the charge u is a state */
-  int nq;             /* quadratures: 0, 2, or 3 with rc */
-  int iu;             /* index of u (rc) */
-  int iq;             /* index of the first quadrature */
-  double c0_F;        /* C0 = eps A_ref / H0, F */
-  double k_per_s;     /* 1 / (R C0), 1/s */
+  double v_start_V;       /* supply voltage at t = 0: the start is the equilibrium there (set before use) */
+  double lam_run;         /* runaway bound VSC_RUNAWAY_RATIO lambda_p */
+  int rc;                 /* 1: series resistance, the charge u is a state */
+  int nq;                 /* quadratures: 0, 2, or 3 with rc */
+  int iu;                 /* index of u (rc) */
+  int iq;                 /* index of the first quadrature */
+  double c0_F;            /* C0 = eps A_ref / H0, F */
+  double k_per_s;         /* 1 / (R C0), 1/s */
   double heat_per_ohm_m3; /* 1 / (R V_ref), 1/(ohm m^3) */
-  vsc_homog land;     /* the landscape of the snap-throughs: m with only the branches frozen on the
+  vsc_homog land;         /* the landscape of the snap-throughs: m with only the branches frozen on the
                          membrane's time scale (tau' omega_ref >= 1); the faster ones are relaxed */
   int land_branch[VSC_MAX_BRANCHES]; /* their indices in m */
-  int has_fold;       /* f_p has a fold at the dashpots' rest state (lambda_p): snap-throughs possible */
-  double lam_fold0;   /* the fold's stretch there: the start of its Newton iteration at every state */
-  double lam_min0;    /* the stretch of the minimum of f_p after it (INFINITY: none) */
-  long newton;        /* Newton iterations (the start's equilibrium only) */
+  int has_fold;                      /* f_p has a fold at the dashpots' rest state (lambda_p): snap-throughs possible */
+  double lam_fold0;                  /* the fold's stretch there: the start of its Newton iteration at every state */
+  double lam_min0;                   /* the stretch of the minimum of f_p after it (INFINITY: none) */
+  long newton;                       /* Newton iterations (the start's equilibrium only) */
   char names[2 * VSC_MAX_BRANCHES + 5][VSC_NAME_MAX + 8]; /* history: xi_NAME (and xi3_NAME, finite-linear) */
   const char *name_ptr[2 * VSC_MAX_BRANCHES + 5];
 } vsc_inertial_sys;
 
 /* Build from a validated configuration with [inertia] (homogeneous shape).
  * energy = 0: no quadratures. v_start_V: the supply voltage at t = 0. */
-void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy, double v_start_V,
-                         vsc_system *sys);
+void vsc_inertial_system(vsc_inertial_sys *is, const vsc_config *cfg, int energy, double v_start_V, vsc_system *sys);
 
 /* The mass m (Pa s^2) of a configuration with [inertia]:
  * (R0^2/4)(rho + w rho_e), R0 = electrode_radius / lambda_p. */

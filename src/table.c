@@ -94,10 +94,10 @@ static int is_unit_word(const char *word) {
 /* ---- the table ---------------------------------------------------------- */
 
 typedef struct column {
-  char *name;     /* as written */
-  char *quantity; /* normalised name without its unit */
-  char *unit;     /* as written, "" for none */
-  double to_si;   /* factor applied to the values (1 for unknown quantities) */
+  char *name;            /* as written */
+  char *quantity;        /* normalised name without its unit */
+  char *unit;            /* as written, "" for none */
+  double to_si;          /* factor applied to the values (1 for unknown quantities) */
   const quantity_def *q; /* or NULL */
 } column;
 
@@ -231,9 +231,8 @@ static int name_column(parser *ps, column *col, size_t c, int line) {
   }
   const unit_def *u = find_unit(col->q, col->unit);
   if (u == NULL) {
-    return vsc_error_at(ps->err, VSC_EFORMAT, "", ps->file, line,
-                        "column %zu '%s': unit '%s' of %s is not one of %s", c + 1, col->name, col->unit,
-                        col->q->name, col->q->unit_list);
+    return vsc_error_at(ps->err, VSC_EFORMAT, "", ps->file, line, "column %zu '%s': unit '%s' of %s is not one of %s",
+                        c + 1, col->name, col->unit, col->q->name, col->q->unit_list);
   }
   col->to_si = u->to_si;
   for (size_t k = 0; k < c; k++) {
@@ -365,8 +364,8 @@ static int parse_row(parser *ps, const char *b, const char *e, int line) {
       for (const char *p = cb; p < e; p++) {
         got += *p == ',';
       }
-      return vsc_error_at(ps->err, VSC_EFORMAT, "", ps->file, line, "%zu cells, but the header (line %d) has %zu columns",
-                          got + 1, t->header_line, t->n_cols);
+      return vsc_error_at(ps->err, VSC_EFORMAT, "", ps->file, line,
+                          "%zu cells, but the header (line %d) has %zu columns", got + 1, t->header_line, t->n_cols);
     }
     const char *vb = cb;
     const char *ve = ce;

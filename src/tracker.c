@@ -3,15 +3,13 @@
 #include "tracker.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "spring.h"
 
-static int fail(vsc_error *err, int status, const char *msg) {
-  return vsc_error_set(err, status, NULL, "%s", msg);
-}
+static int fail(vsc_error *err, int status, const char *msg) { return vsc_error_set(err, status, NULL, "%s", msg); }
 
 static size_t n_states(const vsc_tracker *t) { return (size_t)(t->sys->n > 0 ? t->sys->n : 1); }
 
@@ -189,8 +187,7 @@ static const vsc_spring *spring_of(const vsc_config *cfg, int which) {
 /* The run's checks of a state (tracked states of the run only, not the
  * limit cycle's trial cycles): the largest supply voltage and true field,
  * and the strain-stiffening limit, a failure of the model (docs/model.md). */
-static int check_state(vsc_tracker *t, int k, double time_s, double v, double film, const double *y,
-                       vsc_error *err) {
+static int check_state(vsc_tracker *t, int k, double time_s, double v, double film, const double *y, vsc_error *err) {
   vsc_extremes x;
   if (t->res == NULL) {
     return VSC_OK;
@@ -223,15 +220,16 @@ static int check_state(vsc_tracker *t, int k, double time_s, double v, double fi
                        "at t = %.6g s (V = %.6g V, cycle %d) the %s spring (%s, %s = %.6g)%s has %.2g of "
                        "its extensibility at rest left (the limit is %g, docs/model.md); a real membrane "
                        "breaks down or ruptures before this: is the voltage (or another value) in its unit?",
-                       time_s, v, vsc_waveform_piece(t->wf, k).cycle + 1, spring_name(&r->cfg, x.lock_spring, name, sizeof name),
-                       vsc_spring_model_name(s->model), gent ? "jlim" : "lambda_lock",
-                       gent ? s->jlim : s->lambda_lock, where, x.lock_left, VSC_LOCK_LEFT_MIN);
+                       time_s, v, vsc_waveform_piece(t->wf, k).cycle + 1,
+                       spring_name(&r->cfg, x.lock_spring, name, sizeof name), vsc_spring_model_name(s->model),
+                       gent ? "jlim" : "lambda_lock", gent ? s->jlim : s->lambda_lock, where, x.lock_left,
+                       VSC_LOCK_LEFT_MIN);
 }
 
 /* Observe the state y at time_s and take it as a candidate maximum;
  * reset: the start of a cycle. */
-static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int reset, double *stretch,
-                     double *strain, vsc_error *err) {
+static int candidate(vsc_tracker *t, int k, double time_s, const double *y, int reset, double *stretch, double *strain,
+                     vsc_error *err) {
   double film = 0.0;
   const double v = volts(t, k, time_s);
   if (t->sys->ops->observe(t->sys->ctx, v, y, stretch, strain, &film) != 0) {
@@ -304,8 +302,7 @@ static double grid_time(const vsc_tracker *t) {
   if (!t->record_history || t->grid_i > t->per_piece) {
     return INFINITY;
   }
-  return t->grid_i == t->per_piece ? t->grid_t1
-                                   : t->grid_t0 + (t->grid_t1 - t->grid_t0) * t->grid_i / t->per_piece;
+  return t->grid_i == t->per_piece ? t->grid_t1 : t->grid_t0 + (t->grid_t1 - t->grid_t0) * t->grid_i / t->per_piece;
 }
 
 double vsc_tracker_next_time(const vsc_tracker *t) {
@@ -329,8 +326,8 @@ int vsc_tracker_output(vsc_tracker *t, int k, double time_s, const double *y, vs
 /* A snap-through at time_s (an inertial model's state crossing the
  * boundary between the basins of the lower and the stiffened branch, out
  * or back): into the result's list. */
-static int push_snap(vsc_tracker *t, int k, int event, double time_s, const double *y, double stretch,
-                     double strain, vsc_error *err) {
+static int push_snap(vsc_tracker *t, int k, int event, double time_s, const double *y, double stretch, double strain,
+                     vsc_error *err) {
   t->n_snaps++;
   vsc_result *r = t->res;
   if (r == NULL) {

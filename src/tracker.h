@@ -22,13 +22,13 @@
 typedef struct vsc_tracker {
   const vsc_system *sys;
   const vsc_waveform *wf;
-  vsc_result *res;  /* cycles, instability, history, samples, profiles (NULL in one-cycle mode) */
-  vsc_cycle *one;   /* one-cycle mode: the (last) completed cycle goes here */
-  int one_done;     /* one-cycle mode: a cycle completed */
+  vsc_result *res; /* cycles, instability, history, samples, profiles (NULL in one-cycle mode) */
+  vsc_cycle *one;  /* one-cycle mode: the (last) completed cycle goes here */
+  int one_done;    /* one-cycle mode: a cycle completed */
   int record_history;
-  int per_piece;    /* history rows per waveform piece (samples_per_segment) */
+  int per_piece; /* history rows per waveform piece (samples_per_segment) */
   int record_profiles;
-  size_t prof_len;  /* rows x cols of one profile */
+  size_t prof_len; /* rows x cols of one profile */
   /* capacities of the result's arrays */
   size_t cap_rows, cap_prof;
   int cap_cycles;
@@ -42,12 +42,12 @@ typedef struct vsc_tracker {
   /* the current cycle: running maximum (and minimum), its start, its quadratures */
   double max_strain, max_time_s, max_stretch, max_v;
   double min_strain, min_time_s; /* the running minimum: exact at located minima when track_minima */
-  long n_snaps;      /* snap-throughs recorded so far (also in one-cycle mode) */
+  long n_snaps;                  /* snap-throughs recorded so far (also in one-cycle mode) */
   size_t cap_snaps;
   double film_max_V;
-  double *max_prof;  /* profile at the running maximum */
+  double *max_prof; /* profile at the running maximum */
   double v0, lam0;
-  double *y0;        /* state at the cycle's start (n values) */
+  double *y0; /* state at the cycle's start (n values) */
   double quad[VSC_MAX_QUAD];
   vsc_run_callback progress; /* the run's (res mode only), or NULL */
   double end_s;              /* the run's end time, s */
@@ -61,8 +61,7 @@ typedef struct vsc_tracker {
 int vsc_tracker_init(vsc_tracker *t, const vsc_system *sys, const vsc_waveform *wf, vsc_result *res,
                      const vsc_run_options *opt, int per_piece, vsc_error *err);
 /* Track one cycle's metrics into *one (the limit cycle). */
-int vsc_tracker_init_one(vsc_tracker *t, const vsc_system *sys, const vsc_waveform *wf, vsc_cycle *one,
-                         vsc_error *err);
+int vsc_tracker_init_one(vsc_tracker *t, const vsc_system *sys, const vsc_waveform *wf, vsc_cycle *one, vsc_error *err);
 /* Frees the tracker's own scratch (never the result's arrays). */
 void vsc_tracker_free(vsc_tracker *t);
 

@@ -26,8 +26,10 @@ static int v_rhs(void *ctx, double t_s, double voltage_V, double dvdt, const dou
   for (int i = 0; i < n; i++) {
     v->s[i * n + i] += 1.0;
   }
-  return v->inner->jac_apply(v->inner->jac_ctx, t_s, voltage_V, dvdt, y, ydot, v->s, ydot + vsc_variational_offset(v)) == 0 ? 0
-                                                                                                            : 1;
+  return v->inner->jac_apply(v->inner->jac_ctx, t_s, voltage_V, dvdt, y, ydot, v->s,
+                             ydot + vsc_variational_offset(v)) == 0
+             ? 0
+             : 1;
 }
 
 static int v_events(void *ctx, double t_s, double voltage_V, double dvdt, const double *y, double *g) {

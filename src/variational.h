@@ -21,12 +21,12 @@
 
 typedef struct vsc_variational {
   const vsc_system *inner; /* with its jac_apply and jac_ctx */
-  vsc_system sys;     /* the wrapper */
+  vsc_system sys;          /* the wrapper */
   vsc_system_ops ops;
-  int n;              /* model states of the inner system */
-  int nq_in;          /* its quadratures */
-  double *atol_v;     /* the wrapper's absolute tolerance scales */
-  double *s;          /* n x n scratch: I + D */
+  int n;          /* model states of the inner system */
+  int nq_in;      /* its quadratures */
+  double *atol_v; /* the wrapper's absolute tolerance scales */
+  double *s;      /* n x n scratch: I + D */
 } vsc_variational;
 
 /* VSC_OK, VSC_EINVAL (the inner system applies no Jacobian) or

@@ -137,8 +137,7 @@ static int csv_pieces(vsc_waveform *w, const trace *tr, vsc_error *err) {
      * finish within the default step limit anyway. */
     if (k > 1e6) {
       char msg[240];
-      snprintf(msg, sizeof msg, "voltage.period = %g s cuts the %g s trace into %.3g cycles; at most 1e6", per,
-               dur, k);
+      snprintf(msg, sizeof msg, "voltage.period = %g s cuts the %g s trace into %.3g cycles; at most 1e6", per, dur, k);
       return bad(err, "voltage.period", msg);
     }
     n_cycles = (int)k;
@@ -215,7 +214,8 @@ int vsc_waveform_init(vsc_waveform *w, const vsc_voltage_params *p, vsc_error *e
       const double off = isnan(p->offset_V) ? 0.0 : p->offset_V;
       if (!(p->frequency_Hz > 0.0) || !(p->amplitude_V >= 0.0) || !isfinite(p->amplitude_V) || !isfinite(off) ||
           p->cycles < 1) {
-        return bad(err, "voltage", "sine waveform needs amplitude >= 0 V, a finite offset, frequency > 0 Hz, cycles >= 1");
+        return bad(err, "voltage",
+                   "sine waveform needs amplitude >= 0 V, a finite offset, frequency > 0 Hz, cycles >= 1");
       }
       w->period_s = 1.0 / p->frequency_Hz;
       w->amp_V = p->amplitude_V;
@@ -345,9 +345,7 @@ void vsc_waveform_free(vsc_waveform *w) {
   w->cycle_first = NULL;
 }
 
-int vsc_waveform_n_pieces(const vsc_waveform *w) {
-  return w->periodic ? w->n_cycles * w->n_seg : w->n_seg;
-}
+int vsc_waveform_n_pieces(const vsc_waveform *w) { return w->periodic ? w->n_cycles * w->n_seg : w->n_seg; }
 
 int vsc_waveform_n_cycles(const vsc_waveform *w) { return w->n_cycles; }
 

@@ -38,25 +38,25 @@ typedef struct vsc_seg {
 
 typedef struct vsc_waveform {
   vsc_voltage_params p;
-  int periodic;     /* 1: every cycle is the same (a limit cycle can exist) */
-  double period_s;  /* duration of one cycle, s (periodic); of the run otherwise */
+  int periodic;    /* 1: every cycle is the same (a limit cycle can exist) */
+  double period_s; /* duration of one cycle, s (periodic); of the run otherwise */
   int n_cycles;
-  int n_seg;        /* stored pieces: one cycle's (periodic) or all */
-  vsc_seg *seg;     /* fixed[] for the periodic shapes, allocated for csv */
+  int n_seg;    /* stored pieces: one cycle's (periodic) or all */
+  vsc_seg *seg; /* fixed[] for the periodic shapes, allocated for csv */
   vsc_seg fixed[4];
   int *cycle_first; /* non-periodic: first piece of cycle c, n_cycles + 1 entries */
   int fixed_first[2];
-  double amp_V;            /* sine amplitude */
-  double omega_rad_per_s;  /* sine angular frequency */
-  double off_V;            /* sine, bias-plus-signal form: the bias */
+  double amp_V;           /* sine amplitude */
+  double omega_rad_per_s; /* sine angular frequency */
+  double off_V;           /* sine, bias-plus-signal form: the bias */
 } vsc_waveform;
 
 typedef struct vsc_piece {
-  double t0_s;   /* start, s */
-  double t1_s;   /* end, s */
-  int cycle;     /* 0-based cycle it belongs to */
+  double t0_s;      /* start, s */
+  double t1_s;      /* end, s */
+  int cycle;        /* 0-based cycle it belongs to */
   int starts_cycle; /* 1 when t0 is the start of its cycle */
-  int ends_cycle; /* 1 when t1 is the end of its cycle */
+  int ends_cycle;   /* 1 when t1 is the end of its cycle */
 } vsc_piece;
 
 /* Returns VSC_OK (0), or a negative status with a message in err:
@@ -64,8 +64,7 @@ typedef struct vsc_piece {
  * file cannot be read, VSC_EFORMAT for a malformed one (err->key
  * "voltage.file", the message names the file and line: vsc_table_read()).
  * Free with vsc_waveform_free(). */
-int vsc_waveform_init(vsc_waveform *w, const vsc_voltage_params *p,
-                      vsc_error *err);
+int vsc_waveform_init(vsc_waveform *w, const vsc_voltage_params *p, vsc_error *err);
 
 /* The csv waveform of a trace already in memory (n rows, times strictly
  * increasing), cut by p->period_s as vsc_waveform_init() does: for the fuzz
@@ -89,15 +88,14 @@ void vsc_waveform_cycle_pieces(const vsc_waveform *w, int c, int *k0, int *k1);
 vsc_piece vsc_waveform_piece(const vsc_waveform *w, int k);
 
 /* V (V) and dV/dt (V/s) at time t using the formula of piece k. */
-double vsc_waveform_eval(const vsc_waveform *w, int k, double t_s,
-                         double *dvdt_V_per_s);
+double vsc_waveform_eval(const vsc_waveform *w, int k, double t_s, double *dvdt_V_per_s);
 
 /* The formula of piece k, for evaluating it many times (the integrator's
  * right-hand side): vsc_formula_eval(f, t) == vsc_waveform_eval(w, k, t). */
 typedef struct vsc_formula {
   vsc_seg_kind kind;
-  double t_off;         /* subtracted from t: the start of the cycle (periodic) */
-  double t0_s;          /* linear: start of the stored segment */
+  double t_off; /* subtracted from t: the start of the cycle (periodic) */
+  double t0_s;  /* linear: start of the stored segment */
   double v0_V, slope_V_per_s;
   double amp_V, omega_rad_per_s;
   double off_V; /* VSC_SEG_BIASED */

@@ -1,6 +1,6 @@
 /* Checks shared by the model tests: a run that must succeed, the energy
  * balance of a run's cycles and a system's analytic Jacobian against
- * differences of its right-hand side. Include after vtest.h. */
+ * differences of its right-hand side. */
 #ifndef VSC_TEST_CHECKS_H
 #define VSC_TEST_CHECKS_H
 
@@ -10,6 +10,7 @@
 
 #include "system.h"
 #include "viscodea/viscodea.h"
+#include "vtest.h"
 
 /* A finite-linear branch of modulus g_Pa (key mu) and time tau_s. */
 static inline vsc_branch checks_fl_branch(const char *name, double g_Pa, double tau_s) {

@@ -54,13 +54,11 @@ int main(void) {
   check_field("vsc_cycle", "cycle", offsetof(vsc_cycle, cycle), VSC_FIELD_INT, sizeof(int));
   check_field("vsc_cycle", "max_strain", offsetof(vsc_cycle, max_strain), VSC_FIELD_DOUBLE, sizeof(double));
   check_field("vsc_cycle", "time_of_max_s", offsetof(vsc_cycle, time_of_max_s), VSC_FIELD_DOUBLE, sizeof(double));
-  check_field("vsc_cycle", "residual_strain", offsetof(vsc_cycle, residual_strain), VSC_FIELD_DOUBLE,
-              sizeof(double));
+  check_field("vsc_cycle", "residual_strain", offsetof(vsc_cycle, residual_strain), VSC_FIELD_DOUBLE, sizeof(double));
   check_field("vsc_error", "status", offsetof(vsc_error, status), VSC_FIELD_INT, sizeof(int));
   check_field("vsc_error", "key", offsetof(vsc_error, key), VSC_FIELD_CHARS, sizeof err.key);
   check_field("vsc_error", "message", offsetof(vsc_error, message), VSC_FIELD_CHARS, sizeof err.message);
-  check_field("vsc_instability", "voltage_V", offsetof(vsc_instability, voltage_V), VSC_FIELD_DOUBLE,
-              sizeof(double));
+  check_field("vsc_instability", "voltage_V", offsetof(vsc_instability, voltage_V), VSC_FIELD_DOUBLE, sizeof(double));
   check_field("vsc_steady", "note", offsetof(vsc_steady, note), VSC_FIELD_CHARS, sizeof(((vsc_steady *)0)->note));
   check_field("vsc_stats", "steps", offsetof(vsc_stats, steps), VSC_FIELD_LONG, sizeof(long));
   check_field("vsc_run_options", "compute_steady", offsetof(vsc_run_options, compute_steady), VSC_FIELD_INT,
@@ -75,10 +73,9 @@ int main(void) {
               sizeof(int));
   check_field("vsc_response_point", "multiplier_im", offsetof(vsc_response_point, multiplier_im), VSC_FIELD_DOUBLE,
               VSC_RESPONSE_MULTIPLIERS * sizeof(double));
-  check_field("vsc_sweep_options", "compute_stability", offsetof(vsc_sweep_options, compute_stability),
-              VSC_FIELD_INT, sizeof(int));
-  check_field("vsc_run_options", "progress", offsetof(vsc_run_options, progress), VSC_FIELD_POINTER,
-              sizeof(void *));
+  check_field("vsc_sweep_options", "compute_stability", offsetof(vsc_sweep_options, compute_stability), VSC_FIELD_INT,
+              sizeof(int));
+  check_field("vsc_run_options", "progress", offsetof(vsc_run_options, progress), VSC_FIELD_POINTER, sizeof(void *));
   /* Optional outputs may be NULL. */
   CHECK(vsc_struct_field("vsc_cycle", "max_strain", NULL, NULL, NULL) == VSC_OK);
 

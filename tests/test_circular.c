@@ -317,7 +317,6 @@ static void check_instability_profile(const vsc_result *r) {
   }
 }
 
-
 /* Wrinkling of the disc (the seed's membrane at 9 kV) and pull-in of a
  * neo-Hookean membrane on a wide ring: both stop the run and say where.
  * Their voltages are checked against the shooting solution in

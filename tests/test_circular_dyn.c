@@ -52,8 +52,8 @@ static double gent_w11(double mu, double jm, double b) {
   const double i1 = 2.0 * b * b + pow(b, -4.0) - 3.0;
   const double f1 = 0.5 * mu / (1.0 - i1 / jm);
   const double f2 = 0.5 * mu / (jm * (1.0 - i1 / jm) * (1.0 - i1 / jm));
-  const double d1 = 2.0 * b - 2.0 * pow(b, -5.0);  /* dI/db1 at b1 = b2 = b */
-  const double d11 = 2.0 + 6.0 * pow(b, -6.0);      /* d2I/db1^2 */
+  const double d1 = 2.0 * b - 2.0 * pow(b, -5.0); /* dI/db1 at b1 = b2 = b */
+  const double d11 = 2.0 + 6.0 * pow(b, -6.0);    /* d2I/db1^2 */
   return f1 * d11 + f2 * d1 * d1;
 }
 
@@ -203,9 +203,8 @@ static void test_low_frequency_limit(void) {
     CHECK(pi[i].status == VSC_RESPONSE_OK && pq[i].status == VSC_RESPONSE_OK);
     CHECK(pi[i].inertial == 1 && pq[i].inertial == 0);
     gap[i] = fabs(pi[i].h1_amplitude - pq[i].h1_amplitude) / pq[i].h1_amplitude;
-    printf("f = %.4g Hz (f0/%g): inertial h1 %.10e, quasi-static %.10e, gap %.3e, (f/f0)^2 %.3e; floquet %.8f\n",
-           f[i], f0 / f[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], (f[i] / f0) * (f[i] / f0),
-           pi[i].floquet_max);
+    printf("f = %.4g Hz (f0/%g): inertial h1 %.10e, quasi-static %.10e, gap %.3e, (f/f0)^2 %.3e; floquet %.8f\n", f[i],
+           f0 / f[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], (f[i] / f0) * (f[i] / f0), pi[i].floquet_max);
     CHECK(pi[i].floquet_max < 1.0);
   }
   CHECK(gap[1] / gap[0] > 3.5 && gap[1] / gap[0] < 4.5);

@@ -179,7 +179,8 @@ int main(void) {
   expect_invalid("voltage", "peak", "inf", VSC_EINVAL, "finite");
   expect_invalid("voltage", "cycles", "2.5", VSC_EINVAL, "whole number");
   /* a whole number written as a real is read as one: 1e9 is out of range, not "not whole" */
-  expect_invalid("voltage", "cycles", "1e9", VSC_EINVAL, "voltage.cycles = 1000000000: must be between 1 and 100000000");
+  expect_invalid("voltage", "cycles", "1e9", VSC_EINVAL,
+                 "voltage.cycles = 1000000000: must be between 1 and 100000000");
   expect_invalid("voltage", "cycles", "1e99", VSC_EINVAL, "must be between 1 and 100000000");
   /* non-physical values */
   expect_invalid("elastomer", "thickness", "0", VSC_EINVAL, "> 0");
@@ -219,14 +220,22 @@ int main(void) {
       m.voltage.cycles = 0;
     } else {
       double *field = NULL;
-      if (strcmp(required[i], "elastomer.thickness") == 0) field = &m.thickness_m;
-      if (strcmp(required[i], "elastomer.prestretch") == 0) field = &m.prestretch;
-      if (strcmp(required[i], "elastomer.permittivity") == 0) field = &m.permittivity_F_per_m;
-      if (strcmp(required[i], "equilibrium.mu") == 0) field = &m.equilibrium.mu_Pa;
-      if (strcmp(required[i], "equilibrium.jlim") == 0) field = &m.equilibrium.jlim;
-      if (strcmp(required[i], "branch.beta.tau") == 0) field = &m.branch[0].tau_s;
-      if (strcmp(required[i], "voltage.peak") == 0) field = &m.voltage.peak_V;
-      if (strcmp(required[i], "voltage.ramp") == 0) field = &m.voltage.ramp_V_per_s;
+      if (strcmp(required[i], "elastomer.thickness") == 0)
+        field = &m.thickness_m;
+      if (strcmp(required[i], "elastomer.prestretch") == 0)
+        field = &m.prestretch;
+      if (strcmp(required[i], "elastomer.permittivity") == 0)
+        field = &m.permittivity_F_per_m;
+      if (strcmp(required[i], "equilibrium.mu") == 0)
+        field = &m.equilibrium.mu_Pa;
+      if (strcmp(required[i], "equilibrium.jlim") == 0)
+        field = &m.equilibrium.jlim;
+      if (strcmp(required[i], "branch.beta.tau") == 0)
+        field = &m.branch[0].tau_s;
+      if (strcmp(required[i], "voltage.peak") == 0)
+        field = &m.voltage.peak_V;
+      if (strcmp(required[i], "voltage.ramp") == 0)
+        field = &m.voltage.ramp_V_per_s;
       *field = NAN;
     }
     CHECK(vsc_config_validate(&m, &e) == VSC_EMISSING);

@@ -12,9 +12,13 @@
 /* A configuration from "section.key=value" lines (the last dot separates
  * the key), on top of a base of the seed's carbon-grease case written as
  * keys. Returns the first failing status of set or validate, with err. */
-static const char *const BASE[] = {
-    "elastomer.thickness=1e-3", "elastomer.prestretch=3", "voltage.peak=3000", "voltage.ramp=250",
-    "voltage.cycles=2",         "branch.beta.tau=400",    NULL};
+static const char *const BASE[] = {"elastomer.thickness=1e-3",
+                                   "elastomer.prestretch=3",
+                                   "voltage.peak=3000",
+                                   "voltage.ramp=250",
+                                   "voltage.cycles=2",
+                                   "branch.beta.tau=400",
+                                   NULL};
 
 static int build(vsc_config *c, const char *const *lines, vsc_error *err) {
   vsc_config_init(c);
@@ -76,9 +80,9 @@ static void test_each_law_accepted(void) {
   /* the key order does not matter: the keys before the model */
   accepted(LINES(SPRINGS, "equilibrium.c10=10e3", "equilibrium.model=yeoh"), &c);
   CHECK(c.equilibrium.model == VSC_SPRING_YEOH && c.equilibrium.c20_Pa == 0.0 && c.equilibrium.c30_Pa == 0.0);
-  accepted(LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=10e3", "equilibrium.c20=-100",
-                 "equilibrium.c30=5"),
-           &c);
+  accepted(
+      LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=10e3", "equilibrium.c20=-100", "equilibrium.c30=5"),
+      &c);
   accepted(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=20e3", "equilibrium.alpha1=1.3",
                  "equilibrium.mu2=100", "equilibrium.alpha2=5", "equilibrium.mu3=4e3", "equilibrium.alpha3=-2"),
            &c);
@@ -97,8 +101,7 @@ static void test_each_law_accepted(void) {
   /* any law in a branch and in the electrode */
   accepted(LINES("elastomer.permittivity=4.11e-11", "equilibrium.mu=24.5e3", "equilibrium.jlim=110",
                  "branch.beta.model=ogden", "branch.beta.mu1=40e3", "branch.beta.alpha1=2",
-                 "electrode.thickness=0.5e-3", "electrode.model=mooney-rivlin", "electrode.c10=300",
-                 "electrode.c01=0"),
+                 "electrode.thickness=0.5e-3", "electrode.model=mooney-rivlin", "electrode.c10=300", "electrode.c01=0"),
            &c);
   CHECK(c.branch[0].spring.model == VSC_SPRING_OGDEN && c.electrode.model == VSC_SPRING_MOONEY_RIVLIN);
   /* a neo-Hookean spring ignores a jlim (model = neo-hookean swept over a Gent file) */
@@ -108,9 +111,9 @@ static void test_each_law_accepted(void) {
 static void test_keys_of_another_law(void) {
   refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "equilibrium.c10=5e3"), VSC_EINVAL,
           "equilibrium.c10", "not a key of model = gent", "its keys: mu, jlim");
-  refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2",
-                "equilibrium.mu=24.5e3"),
-          VSC_EINVAL, "equilibrium.mu", "not a key of model = ogden", "mu1, alpha1");
+  refused(
+      LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2", "equilibrium.mu=24.5e3"),
+      VSC_EINVAL, "equilibrium.mu", "not a key of model = ogden", "mu1, alpha1");
   refused(LINES(SPRINGS, "equilibrium.model=neo-hookean", "equilibrium.mu=1e3", "equilibrium.lambda_lock=5"),
           VSC_EINVAL, "equilibrium.lambda_lock", "model = neo-hookean", "its keys: mu)");
   refused(LINES(SPRINGS, "equilibrium.model=arruda-boyce", "equilibrium.mu=1e3", "equilibrium.lambda_lock=5",
@@ -119,8 +122,7 @@ static void test_keys_of_another_law(void) {
   refused(LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=1e3", "equilibrium.c01=1e3"), VSC_EINVAL,
           "equilibrium.c01", "model = yeoh", "c10, c20, c30");
   refused(LINES("elastomer.permittivity=4.11e-11", "equilibrium.mu=24.5e3", "equilibrium.jlim=110",
-                "branch.beta.model=mooney-rivlin", "branch.beta.c10=1e3", "branch.beta.c01=0",
-                "branch.beta.alpha1=2"),
+                "branch.beta.model=mooney-rivlin", "branch.beta.c10=1e3", "branch.beta.c01=0", "branch.beta.alpha1=2"),
           VSC_EINVAL, "branch.beta.alpha1", "model = mooney-rivlin", "c10, c01");
 }
 
@@ -137,17 +139,16 @@ static void test_ranges_and_missing(void) {
   refused(LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=1e3", "equilibrium.c30=-1"), VSC_EINVAL,
           "equilibrium.c30", ">= 0", NULL);
   /* c20 < 0 needs c20^2 < 3 c10 c30: 1e4 > 3 * 1e3 * 1 */
-  refused(LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=1e3", "equilibrium.c20=-100",
-                "equilibrium.c30=1"),
+  refused(LINES(SPRINGS, "equilibrium.model=yeoh", "equilibrium.c10=1e3", "equilibrium.c20=-100", "equilibrium.c30=1"),
           VSC_EINVAL, "equilibrium.c20", "c20^2 < 3 c10 c30", "3000");
   refused(LINES(SPRINGS, "equilibrium.model=ogden"), VSC_EMISSING, "equilibrium.mu1", "missing", NULL);
   refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3"), VSC_EMISSING, "equilibrium.alpha1",
           "missing", NULL);
-  refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2",
-                "equilibrium.alpha2=3"),
-          VSC_EMISSING, "equilibrium.mu2", "missing", NULL);
-  refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2",
-                "equilibrium.mu2=-5", "equilibrium.alpha2=-2"),
+  refused(
+      LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2", "equilibrium.alpha2=3"),
+      VSC_EMISSING, "equilibrium.mu2", "missing", NULL);
+  refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=2", "equilibrium.mu2=-5",
+                "equilibrium.alpha2=-2"),
           VSC_EINVAL, "equilibrium.mu2", "must be > 0", "term 2");
   refused(LINES(SPRINGS, "equilibrium.model=ogden", "equilibrium.mu1=1e3", "equilibrium.alpha1=0"), VSC_EINVAL,
           "equilibrium.alpha1", "nonzero", "term 1");
@@ -202,10 +203,11 @@ static void test_permittivity_and_viscosity(void) {
   CHECK(vsc_branch_viscosity_Pa_s(&v.branch[0]) == 400.0 * 40e3);
   refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "branch.beta.viscosity=1e7"), VSC_EINVAL,
           "branch.beta.viscosity", "not both", NULL);
-  refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "branch.slow.model=neo-hookean", "branch.slow.mu=1e3"), VSC_EMISSING,
-          "branch.slow.tau", "or branch.slow.viscosity", NULL);
-  refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "branch.slow.model=neo-hookean", "branch.slow.mu=1e3",
-                "branch.slow.viscosity=-3"),
+  refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "branch.slow.model=neo-hookean",
+                "branch.slow.mu=1e3"),
+          VSC_EMISSING, "branch.slow.tau", "or branch.slow.viscosity", NULL);
+  refused(LINES(SPRINGS, "equilibrium.mu=24.5e3", "equilibrium.jlim=110", "branch.slow.model=neo-hookean",
+                "branch.slow.mu=1e3", "branch.slow.viscosity=-3"),
           VSC_EINVAL, "branch.slow.viscosity", "> 0", NULL);
   /* set/get by dotted name on the new keys (what fit --free and sweep --vary use) */
   double x = 0.0;

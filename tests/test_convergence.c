@@ -37,9 +37,8 @@ int main(void) {
     vsc_seed_case which;
     double peak_V, ramp_V_per_s;
   } cases[] = {
-      {VSC_SEED_HYDROGEL, 4000, 250},      {VSC_SEED_HYDROGEL, 4000, 500},
-      {VSC_SEED_HYDROGEL, 4000, 1000},     {VSC_SEED_CARBON_GREASE, 4000, 250},
-      {VSC_SEED_CARBON_GREASE, 3500, 250}, {VSC_SEED_CARBON_GREASE, 4000, 500},
+      {VSC_SEED_HYDROGEL, 4000, 250},       {VSC_SEED_HYDROGEL, 4000, 500},      {VSC_SEED_HYDROGEL, 4000, 1000},
+      {VSC_SEED_CARBON_GREASE, 4000, 250},  {VSC_SEED_CARBON_GREASE, 3500, 250}, {VSC_SEED_CARBON_GREASE, 4000, 500},
       {VSC_SEED_CARBON_GREASE, 4000, 1000},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {

@@ -50,8 +50,8 @@ static double worst_balance(const vsc_config *cfg, const char *what, int *n_cycl
     worst = fmax(worst, fabs(bal) / scale);
   }
   const vsc_cycle *c1 = vsc_result_cycle(r, 0);
-  printf("%-22s cycle 1: We %.6f Wm %.6f dF %.6f D %.6f J/m^3; worst |imbalance|/max term %.2e over %d cycles\n",
-         what, c1->electrical_work_J_per_m3, c1->mechanical_work_J_per_m3, c1->stored_energy_change_J_per_m3,
+  printf("%-22s cycle 1: We %.6f Wm %.6f dF %.6f D %.6f J/m^3; worst |imbalance|/max term %.2e over %d cycles\n", what,
+         c1->electrical_work_J_per_m3, c1->mechanical_work_J_per_m3, c1->stored_energy_change_J_per_m3,
          c1->dissipation_J_per_m3, worst, *n_cycles);
   vsc_result_free(r);
   return worst;

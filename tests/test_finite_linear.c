@@ -23,13 +23,13 @@
 #include <string.h>
 
 #include "branch_fl.h"
+#include "checks.h"
 #include "circular.h"
 #include "homog.h"
 #include "system_homog.h"
 #include "viscodea/schema.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
-#include "checks.h"
 
 /* A maxwell branch with a neo-Hookean spring. */
 static vsc_branch nh_branch(const char *name, double mu_Pa, double tau_s) {
@@ -284,8 +284,8 @@ static void test_branch_physics(void) {
   CHECK(worst_diss < 1e-8);
 
   /* the 2-D form: principal stretches (l1, l2), z = (z1, z2, z3) */
-  const double p2[4][5] = {{3.7, 4.6, 1.2, 0.8, 0.9}, {5.1, 3.3, 0.6, 1.5, 1.7}, {4.2, 4.2, 0.9, 0.9, 1.3},
-                           {2.9, 5.8, 1.9, 0.4, 2.2}};
+  const double p2[4][5] = {
+      {3.7, 4.6, 1.2, 0.8, 0.9}, {5.1, 3.3, 0.6, 1.5, 1.7}, {4.2, 4.2, 0.9, 0.9, 1.3}, {2.9, 5.8, 1.9, 0.4, 2.2}};
   double worst2 = 0.0;
   double worst_eq = 0.0;
   for (int p = 0; p < 4; p++) {
@@ -323,7 +323,8 @@ static void test_branch_physics(void) {
     }
     CHECK(d > 0.0);
     worst2 = fmax(worst2, fabs(d - d_fd) / d);
-    worst2 = fmax(worst2, fmax(fabs(dsdt[0] - ds_fd[0]), fabs(dsdt[1] - ds_fd[1])) / fmax(fabs(dsdt[0]), fabs(dsdt[1])));
+    worst2 = fmax(worst2,
+                  fmax(fabs(dsdt[0] - ds_fd[0]), fabs(dsdt[1] - ds_fd[1])) / fmax(fabs(dsdt[0]), fabs(dsdt[1])));
     /* equibiaxially the homogeneous form */
     const double lam = pr.l1;
     const double ze[3] = {pr.z[0], pr.z[0], pr.z[2]};
@@ -478,7 +479,7 @@ static void test_rest(void) {
       double worst_xi = 0.0;
       for (size_t j = 0; j < cols; j++) {
         const char *name = vsc_result_history_name(r, j);
-        const double want = strncmp(name, "xi3_", 4) == 0 ? 1.0 / (c.prestretch * c.prestretch)
+        const double want = strncmp(name, "xi3_", 4) == 0  ? 1.0 / (c.prestretch * c.prestretch)
                             : strncmp(name, "xi_", 3) == 0 ? c.prestretch
                                                            : NAN;
         for (size_t i = 0; i < rows && !isnan(want); i++) {
@@ -689,8 +690,8 @@ static void test_tolerance(void) {
       err[t] = cycles_distance(r, ref);
       vsc_result_free(r);
     }
-    printf("finite-linear %s against rtol 1e-13: rtol 1e-6 %.1e, 1e-8 %.1e, 1e-10 %.1e\n",
-           method ? "bdf" : "explicit", err[0], err[1], err[2]);
+    printf("finite-linear %s against rtol 1e-13: rtol 1e-6 %.1e, 1e-8 %.1e, 1e-10 %.1e\n", method ? "bdf" : "explicit",
+           err[0], err[1], err[2]);
     CHECK(err[2] < err[1] && err[1] < err[0]);
     CHECK(err[1] < 1e-6 && err[2] < 1e-8);
   }
@@ -886,8 +887,8 @@ static void test_schema_columns(void) {
   if (r == NULL) {
     return;
   }
-  const char *const hist[] = {"time", "voltage", "stretch", "xi_beta", "xi_slow", "xi3_slow", "xi_fast", "xi3_fast",
-                              "areal_strain"};
+  const char *const hist[] = {"time",     "voltage", "stretch",  "xi_beta",     "xi_slow",
+                              "xi3_slow", "xi_fast", "xi3_fast", "areal_strain"};
   const char *const prof[] = {"R",        "r",        "lambda1",  "lambda2",  "xi1_beta", "xi2_beta", "xi1_slow",
                               "xi2_slow", "xi3_slow", "xi1_fast", "xi2_fast", "xi3_fast", "s1",       "s2"};
   CHECK(vsc_result_history_cols(r) == sizeof hist / sizeof hist[0]);

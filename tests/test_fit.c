@@ -639,7 +639,8 @@ static void check_records(const vsc_fit *f, size_t n_points) {
   CHECK(vsc_fit_get_direction(f, 0, &d) == VSC_OK && vsc_fit_get_direction(f, 1, &d) == VSC_EINVAL);
   CHECK(vsc_fit_get_direction(f, 0, &d) == VSC_OK);
   CHECK(d.singular_value == r->singular_value[1] && d.rank_deficient == 1);
-  CHECK(fabs(fabs(d.coefficients[0]) - 2.0 / sqrt(5.0)) < 1e-4 && fabs(fabs(d.coefficients[1]) - 1.0 / sqrt(5.0)) < 1e-4);
+  CHECK(fabs(fabs(d.coefficients[0]) - 2.0 / sqrt(5.0)) < 1e-4 &&
+        fabs(fabs(d.coefficients[1]) - 1.0 / sqrt(5.0)) < 1e-4);
   CHECK(d.coefficients[2] == 0.0 && strstr(d.text, "ln(elastomer.permittivity)") != NULL);
   CHECK(vsc_fit_n_combinations(f) == 1);
   vsc_fit_combination c;
@@ -790,7 +791,7 @@ static void test_interval_admissible(void) {
   const vsc_fit_report *r = vsc_fit_get_report(f);
   CHECK(r->identified && r->identifiable[0]);
   const double half = r->t_quantile * r->std_error[0] / r->value[0]; /* in ln p */
-  CHECK(r->value[0] * exp(-half) < 1.0); /* the unclipped end is inadmissible */
+  CHECK(r->value[0] * exp(-half) < 1.0);                             /* the unclipped end is inadmissible */
   CHECK(r->ci_clipped[0] == 1);
   CHECK(r->ci_low[0] > 1.0 && r->ci_low[0] < 1.0 + 1e-9);
   CHECK_CLOSE(r->ci_high[0], r->value[0] * exp(half), 1e-12, 0.0);
@@ -868,8 +869,7 @@ static void test_bad_input(void) {
 
   CHECK(vsc_fit_run(f, &e) == VSC_EINVAL && strstr(e.message, "no dataset"));
   CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_OK);
-  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_EINVAL &&
-        strstr(e.message, "twice"));
+  CHECK(vsc_fit_add_dataset(f, "a", &c, VSC_FIT_HISTORY, t, y, 4, &e) == VSC_EINVAL && strstr(e.message, "twice"));
   CHECK(vsc_fit_run(f, &e) == VSC_EINVAL && strstr(e.message, "no free parameter"));
 
   /* keys that cannot be fitted */
@@ -928,8 +928,7 @@ static void test_bad_input(void) {
   CHECK(vsc_fit_add_dataset(f, "a", &soft, VSC_FIT_HISTORY, t_fold, y, 4, &e) == VSC_OK);
   vsc_fit_add_parameter(f, "equilibrium.mu", VSC_FIT_AUTO, NAN, NAN, &e);
   int rc = vsc_fit_run(f, &e);
-  CHECK(rc == VSC_EINVAL && strstr(e.message, "fails at the starting values") &&
-        strstr(e.message, "instability"));
+  CHECK(rc == VSC_EINVAL && strstr(e.message, "fails at the starting values") && strstr(e.message, "instability"));
   vsc_fit_free(f);
 
   /* options */

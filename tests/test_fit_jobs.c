@@ -82,9 +82,8 @@ static void check_same(const char *what, const outcome *a, const outcome *b) {
     fprintf(stderr,
             "%s: the outcomes differ:\n  rc %d / %d, iterations %d / %d, evaluations %ld / %ld, failed %ld / %ld,\n"
             "  rms %.17g / %.17g, value[0] %.17g / %.17g\n  '%s'\n  '%s'\n",
-            what, a->rc, b->rc, x->iterations, y->iterations, x->evaluations, y->evaluations,
-            x->failed_evaluations, y->failed_evaluations, x->rms, y->rms, x->value[0], y->value[0], a->err.message,
-            b->err.message);
+            what, a->rc, b->rc, x->iterations, y->iterations, x->evaluations, y->evaluations, x->failed_evaluations,
+            y->failed_evaluations, x->rms, y->rms, x->value[0], y->value[0], a->err.message, b->err.message);
   }
   CHECK(same);
 }
@@ -291,8 +290,8 @@ static void test_jobs_range(void) {
   vsc_fit_params p;
   vsc_fit_params_default(&p);
   p.jobs = 0;
-  CHECK(vsc_fit_set_params(f, &p, &e) == VSC_EINVAL && strcmp(e.key, "jobs") == 0 &&
-        strstr(e.message, "jobs = 0") && strstr(e.message, "1 to 4096"));
+  CHECK(vsc_fit_set_params(f, &p, &e) == VSC_EINVAL && strcmp(e.key, "jobs") == 0 && strstr(e.message, "jobs = 0") &&
+        strstr(e.message, "1 to 4096"));
   p.jobs = 1000000;
   CHECK(vsc_fit_set_params(f, &p, &e) == VSC_EINVAL && strcmp(e.key, "jobs") == 0 &&
         strstr(e.message, "jobs = 1000000") && strstr(e.message, "1 to 4096"));

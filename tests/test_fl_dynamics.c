@@ -24,9 +24,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "checks.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
-#include "checks.h"
 
 #define RHO 1000.0 /* kg/m^3, Wang et al. */
 #define R_E 0.01   /* electrode radius after prestretch, m */
@@ -203,8 +203,8 @@ static void limit_gaps(vsc_config *c, const char *what, const double k[2], doubl
     CHECK(pi[i].status == VSC_RESPONSE_OK && pq[i].status == VSC_RESPONSE_OK);
     CHECK(pi[i].inertial == 1 && pq[i].inertial == 0 && pi[i].floquet_max < 1.0);
     gap[i] = fabs(pi[i].h1_amplitude - pq[i].h1_amplitude) / pq[i].h1_amplitude;
-    printf("%s, f0 %.6g Hz, at f0/%.0f: inertial h1 %.12e, quasi-static %.12e, gap %.3e, (f/f0)^2 %.3e\n", what,
-           f0, k[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], 1.0 / (k[i] * k[i]));
+    printf("%s, f0 %.6g Hz, at f0/%.0f: inertial h1 %.12e, quasi-static %.12e, gap %.3e, (f/f0)^2 %.3e\n", what, f0,
+           k[i], pi[i].h1_amplitude, pq[i].h1_amplitude, gap[i], 1.0 / (k[i] * k[i]));
   }
   CHECK(gap[0] < bound / (k[0] * k[0]));
   CHECK(gap[1] / gap[0] > 3.0 && gap[1] / gap[0] < 5.0);
@@ -288,8 +288,8 @@ static void test_energy(void) {
   for (int rc = 0; rc < 2; rc++) {
     c.circuit.resistance_ohm = rc ? 1e6 : 0.0;
     const double worst = run_worst_imbalance(&c);
-    printf("homogeneous with inertia, finite-linear, %s: worst imbalance %.3e\n",
-           rc ? "1 MOhm" : "no resistance", worst);
+    printf("homogeneous with inertia, finite-linear, %s: worst imbalance %.3e\n", rc ? "1 MOhm" : "no resistance",
+           worst);
     CHECK(worst < 1e-8);
   }
   circular(&c);

@@ -118,15 +118,18 @@ static void test_ini_grammar(void) {
   CHECK(config_of("[elastomer] ; \xC2\xB5m, \xE2\x80\x94, \xF0\x9F\x98\x80\nthickness = 1e-3\n", 0, &b, &err) ==
         VSC_OK);
   /* the keys' meaning, at their line */
-  expect_ini_error("[elastomr]\n", VSC_EUNKNOWN_SECTION, "t.ini:1: [elastomr]: unknown section [elastomr] (did you mean 'elastomer'?)");
-  expect_ini_error("[datset.grease]\n", VSC_EUNKNOWN_SECTION, "t.ini:1: [datset.grease]: unknown section [datset.grease] (did you mean 'dataset.grease'?)");
+  expect_ini_error("[elastomr]\n", VSC_EUNKNOWN_SECTION,
+                   "t.ini:1: [elastomr]: unknown section [elastomr] (did you mean 'elastomer'?)");
+  expect_ini_error("[datset.grease]\n", VSC_EUNKNOWN_SECTION,
+                   "t.ini:1: [datset.grease]: unknown section [datset.grease] (did you mean 'dataset.grease'?)");
   expect_ini_error("[elastomer]\nthicknes = 1\n", VSC_EUNKNOWN_KEY,
                    "t.ini:2: [elastomer] thicknes: unknown key 'thicknes' in [elastomer] (did you mean 'thickness'?)");
   expect_ini_error("[branch.a b]\n", VSC_EINVAL, "t.ini:1: [branch.a b]: [branch.a b]: a branch name is 1 to 47");
   /* the first error in the file is the one reported: in order of lines */
   expect_ini_error("[elastomer]\nthicknes = 1\n[voltag]\n", VSC_EUNKNOWN_KEY, "t.ini:2:");
   /* a fit's configuration run as a simulation: the hint */
-  expect_ini_error("[dataset.grease]\nfile = g.csv\n", VSC_EUNKNOWN_SECTION, "t.ini:1: [dataset.grease]: unknown section");
+  expect_ini_error("[dataset.grease]\nfile = g.csv\n", VSC_EUNKNOWN_SECTION,
+                   "t.ini:1: [dataset.grease]: unknown section");
   CHECK(config_of("[dataset.grease]\nfile = g.csv\n", 0, &b, &err) == VSC_EUNKNOWN_SECTION);
   CHECK(contains(err.message, "`viscodea fit`") && contains(err.message, "viscodea fit -o"));
   /* too big */
@@ -183,10 +186,13 @@ static void test_ini_entries_and_locate(void) {
   CHECK(vsc_ini_override(ini, "voltage.peak=3500", NULL, &err) == VSC_OK);
   CHECK(vsc_ini_override(ini, "equilibrium.jlim=15", NULL, &err) == VSC_OK);
   CHECK(vsc_ini_override(ini, "voltage.peak 3000", NULL, &err) == VSC_EINVAL);
-  CHECK(strcmp(err.message, "--set voltage.peak 3000: no '=': expected SECTION.KEY=VALUE, e.g. branch.beta.tau=150") == 0);
-  CHECK(vsc_ini_override(ini, "peak=3", NULL, &err) == VSC_EINVAL && contains(err.message, "'peak' is not SECTION.KEY"));
+  CHECK(strcmp(err.message, "--set voltage.peak 3000: no '=': expected SECTION.KEY=VALUE, e.g. branch.beta.tau=150") ==
+        0);
+  CHECK(vsc_ini_override(ini, "peak=3", NULL, &err) == VSC_EINVAL &&
+        contains(err.message, "'peak' is not SECTION.KEY"));
   CHECK(vsc_ini_override(ini, "voltage.peek=3", "set voltage.peek", &err) == VSC_EUNKNOWN_KEY);
-  CHECK(strncmp(err.message, "set voltage.peek: unknown key 'peek'", strlen("set voltage.peek: unknown key 'peek'")) == 0 &&
+  CHECK(strncmp(err.message, "set voltage.peek: unknown key 'peek'", strlen("set voltage.peek: unknown key 'peek'")) ==
+            0 &&
         strcmp(err.key, "voltage.peek") == 0);
   CHECK(vsc_ini_override(ini, "voltag.peak=3", NULL, &err) == VSC_EUNKNOWN_SECTION);
   CHECK(vsc_ini_override(ini, "voltage.cycles=0", NULL, &err) == VSC_EINVAL);
@@ -232,7 +238,8 @@ static void test_ini_entries_and_locate(void) {
   /* vsc_config_override: the same syntax on a configuration */
   vsc_config_init_seed(&cfg, VSC_SEED_HYDROGEL);
   CHECK(vsc_config_override(&cfg, "branch.beta.tau=150", NULL, &err) == VSC_OK && cfg.branch[0].tau_s == 150.0);
-  CHECK(vsc_config_override(&cfg, "branch.beta.tau", "set x", &err) == VSC_EINVAL && contains(err.message, "set x: no '='"));
+  CHECK(vsc_config_override(&cfg, "branch.beta.tau", "set x", &err) == VSC_EINVAL &&
+        contains(err.message, "set x: no '='"));
   /* text of a key, read back by vsc_config_set to the same value */
   char text_buf[64];
   CHECK(vsc_config_get_text(&cfg, "branch.beta.tau", text_buf, sizeof text_buf, &err) == VSC_OK);
@@ -269,7 +276,8 @@ static void test_ini_datasets_and_paths(void) {
   /* a relative path in the file is beside it; an absolute one as it is */
   CHECK(strcmp(cfg.voltage.file, "/cfg/dir/trace.csv") == 0);
   CHECK(vsc_ini_n_datasets(ini) == 2);
-  CHECK(strcmp(vsc_ini_dataset_name(ini, 0), "grease") == 0 && strcmp(vsc_ini_dataset_file(ini, 0), "/cfg/dir/grease.csv") == 0);
+  CHECK(strcmp(vsc_ini_dataset_name(ini, 0), "grease") == 0 &&
+        strcmp(vsc_ini_dataset_file(ini, 0), "/cfg/dir/grease.csv") == 0);
   CHECK(strcmp(vsc_ini_dataset_file(ini, 1), "/data/h.csv") == 0 && vsc_ini_dataset_name(ini, 2) == NULL);
   vsc_config d;
   CHECK(vsc_ini_dataset_config(ini, 0, &cfg, &d, &err) == VSC_OK && d.electrode_thickness_m == 0.0);
@@ -298,8 +306,7 @@ static void test_ini_datasets_and_paths(void) {
   CHECK(contains(err.message, "t.ini:3: [dataset.a] thickness: expected 'file = DATA.csv' or an override"));
   CHECK(config_of("[dataset.a]\nfile =\n", VSC_INI_DATASETS, &cfg, &err) == VSC_EINVAL);
   CHECK(contains(err.message, "t.ini:2: [dataset.a] file: expected the name of a data file"));
-  CHECK(config_of("[dataset.a]\nfile = x\nelectrode.thicknes = 0\n", VSC_INI_DATASETS, &cfg, &err) ==
-        VSC_EUNKNOWN_KEY);
+  CHECK(config_of("[dataset.a]\nfile = x\nelectrode.thicknes = 0\n", VSC_INI_DATASETS, &cfg, &err) == VSC_EUNKNOWN_KEY);
   CHECK(contains(err.message, "t.ini:3: [dataset.a] electrode.thicknes: unknown key") &&
         contains(err.message, "did you mean 'thickness'"));
 }
@@ -434,7 +441,8 @@ static void test_table_grammar(void) {
       {"a;b\n1;2\n", "f.csv:2: column 'a;b': '1;2' is not a number"},
       {"a,b\n1,\xff\n", "f.csv:2: not UTF-8 text"},
       /* the column-name rule */
-      {"time (hours),x\n1,2\n", "f.csv:1: column 1 'time (hours)': unit 'hours' of time is not one of none (s), s, ms, min or h"},
+      {"time (hours),x\n1,2\n",
+       "f.csv:1: column 1 'time (hours)': unit 'hours' of time is not one of none (s), s, ms, min or h"},
       {"Voltage [mV]\n1\n", "f.csv:1: column 1 'Voltage [mV]': unit 'mV' of voltage is not one of none (V), V or kV"},
       {"areal_strain (pct)\n1\n", "f.csv:1: column 1 'areal_strain (pct)': unit 'pct' of areal_strain is not one of"},
       {"cycle [s]\n1\n", "f.csv:1: column 1 'cycle [s]': unit 's' of cycle is not one of none or -"},
@@ -459,7 +467,8 @@ static void test_table_grammar(void) {
   strcpy(longcell, "a\n");
   memset(longcell + 2, '1', 1500);
   strcpy(longcell + 1502, "\n");
-  CHECK(vsc_table_parse(longcell, strlen(longcell), "f.csv", &t, &err) == VSC_EFORMAT && contains(err.message, "f.csv:2:"));
+  CHECK(vsc_table_parse(longcell, strlen(longcell), "f.csv", &t, &err) == VSC_EFORMAT &&
+        contains(err.message, "f.csv:2:"));
   free(longcell);
   /* the file reader */
   CHECK(vsc_table_read("/nonexistent/data.csv", &t, &err) == VSC_EIO && t == NULL);
@@ -530,4 +539,3 @@ int main(void) {
   test_table_units();
   VTEST_DONE();
 }
-

@@ -21,13 +21,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "checks.h"
 #include "circular.h"
 #include "homog.h"
 #include "laws.h"
 #include "spring.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
-#include "checks.h"
 
 /* The seed's case with every spring of law l (moduli of the seed's). */
 static void seed_law(vsc_config *c, vsc_seed_case which, int l) {
@@ -311,8 +311,8 @@ static void test_stability(void) {
       double ls = NAN;
       const int found = scan_fold(&c, (vsc_quasistatic)mode, hi, &vs, &ls);
       printf("%-13s%s %-13s: critical voltage %s %.6f V at %.6f, scan %.6f V at %.6f\n",
-             vsc_spring_model_name((vsc_spring_model)l), soft ? ", soft" : "      ",
-             mode ? "relaxed" : "instantaneous", exists ? "" : "(none)", vc, lc, vs, ls);
+             vsc_spring_model_name((vsc_spring_model)l), soft ? ", soft" : "      ", mode ? "relaxed" : "instantaneous",
+             exists ? "" : "(none)", vc, lc, vs, ls);
       CHECK(exists == found);
       folds += exists;
       if (exists && found) {

@@ -12,11 +12,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "checks.h"
 #include "equilibrium.h"
 #include "system_homog.h"
 #include "viscodea/viscodea.h"
 #include "vtest.h"
-#include "checks.h"
 
 #define PI 3.14159265358979323846
 #define LP 2.0
@@ -178,8 +178,8 @@ static void test_small_resistance(void) {
       return;
     }
     const double gap = fabs(vsc_result_cycle(r, 2)->max_strain - vsc_result_cycle(r0, 2)->max_strain);
-    printf("R = %g ohm: cycle-3 max strain %.12f, R = 0: %.12f, gap %.3e\n", rs[i],
-           vsc_result_cycle(r, 2)->max_strain, vsc_result_cycle(r0, 2)->max_strain, gap);
+    printf("R = %g ohm: cycle-3 max strain %.12f, R = 0: %.12f, gap %.3e\n", rs[i], vsc_result_cycle(r, 2)->max_strain,
+           vsc_result_cycle(r0, 2)->max_strain, gap);
     /* the lag behind the supply makes the strain smaller */
     CHECK(vsc_result_cycle(r, 2)->max_strain < vsc_result_cycle(r0, 2)->max_strain);
     CHECK(i == 0 || (gap < 0.2 * prev && gap > 0.05 * prev)); /* ~ R */
@@ -219,8 +219,8 @@ static void test_jacobian(void) {
       const double v = 3500.0;
       const double dv = 250.0;
       const double worst = jacobian_worst(&sys, y, v, dv);
-      printf("Jacobian (energy %d, resistance %d, n = %d): worst relative difference to FD %.2e\n", energy, rcmode,
-             n, worst);
+      printf("Jacobian (energy %d, resistance %d, n = %d): worst relative difference to FD %.2e\n", energy, rcmode, n,
+             worst);
       CHECK(worst < 1e-5);
     }
   }

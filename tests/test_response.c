@@ -53,7 +53,7 @@ typedef struct linear {
   double drive; /* d(force)/dV = 2 c V0 lambda0^4, Pa/V */
   double mass;  /* m lambda0, Pa s^2 */
   double eta;
-  double sb1;   /* sigma_b'(1) */
+  double sb1; /* sigma_b'(1) */
 } linear;
 
 /* The model (1') with inertia, one Maxwell branch, compliant electrodes,
@@ -218,8 +218,7 @@ static void test_brute_force(void) {
   printf("brute force, cycle 300 (cycle 1): max %.12f (%.6f), heat %.9e, work %.9e; shooting: max %.12f, min %.12f, "
          "heat %.9e, work %.9e, floquet %.6f, %d periods\n",
          c->max_strain, c0->max_strain, c->dissipation_J_per_m3, c->electrical_work_J_per_m3, pt.strain_max,
-         pt.strain_min, pt.heat_per_cycle_J_per_m3, pt.electrical_work_per_cycle_J_per_m3, pt.floquet_max,
-         pt.periods);
+         pt.strain_min, pt.heat_per_cycle_J_per_m3, pt.electrical_work_per_cycle_J_per_m3, pt.floquet_max, pt.periods);
   CHECK(fabs(c0->max_strain - c->max_strain) > 1e-4); /* the transient is not trivial */
   CHECK_CLOSE(pt.strain_max, c->max_strain, 0.0, 1e-8);
   CHECK_CLOSE(pt.heat_per_cycle_J_per_m3, c->dissipation_J_per_m3, 1e-6, 0.0);
@@ -265,8 +264,8 @@ static void test_low_frequency_limit(void) {
   CHECK(vsc_response_natural_frequency(&cfg, &f0, NULL) == VSC_OK);
   const double ratio = (f / f0) * (f / f0);
   const double d = fabs(pi.h1_amplitude - pq.h1_amplitude) / pq.h1_amplitude;
-  printf("1 Hz: inertial h1 %.12e, quasi-static %.12e: rel %.3e, (f/f0)^2 = %.3e\n", pi.h1_amplitude,
-         pq.h1_amplitude, d, ratio);
+  printf("1 Hz: inertial h1 %.12e, quasi-static %.12e: rel %.3e, (f/f0)^2 = %.3e\n", pi.h1_amplitude, pq.h1_amplitude,
+         d, ratio);
   CHECK(pi.inertial == 1 && pq.inertial == 0);
   CHECK(d < 10.0 * ratio);
   CHECK_CLOSE(pi.strain_mean, pq.strain_mean, 0.0, 1e-7);
@@ -312,8 +311,7 @@ static void test_snap_through(void) {
   printf("snap-through: fold %.2f V at stretch %.4f; %zu events:", vc, lc, ns);
   for (size_t i = 0; i < ns; i++) {
     const vsc_snap_through *s = vsc_result_snap_through(r, i);
-    printf(" [t %.5f s, %.1f V, %s, stretch %.4f]", s->time_s, s->voltage_V, s->direction ? "back" : "out",
-           s->stretch);
+    printf(" [t %.5f s, %.1f V, %s, stretch %.4f]", s->time_s, s->voltage_V, s->direction ? "back" : "out", s->stretch);
   }
   printf("\n");
   /* out of the lower basin and back, alternately (the ringing after a

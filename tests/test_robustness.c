@@ -192,8 +192,8 @@ static void test_tau_tiny_stiff(void) {
     CHECK_CLOSE(s->max_strain, vsc_result_cycle(r, 0)->max_strain, 0.0, 1e-8);
     vsc_result_free(r);
   }
-  printf("  relaxed-form deviation: tau 1e-3: %.3g, tau 1e-2: %.3g (ratio %.3f, first order: 10)\n", dev[0],
-         dev[1], dev[1] / dev[0]);
+  printf("  relaxed-form deviation: tau 1e-3: %.3g, tau 1e-2: %.3g (ratio %.3f, first order: 10)\n", dev[0], dev[1],
+         dev[1] / dev[0]);
   /* the branch still carries a little tension at the maximum, so the
    * stretch stays below the relaxed one at the peak voltage */
   CHECK(dev[0] < 0.0 && dev[1] < 0.0);
@@ -380,8 +380,8 @@ static void test_tau_huge(void) {
   double sres = NAN;
   CHECK(frozen_limit_cycle(&c, &smax, &sres) == 0);
   const vsc_steady *s = vsc_result_steady(r);
-  printf("  limit cycle: %s %.9f; averaged tau -> infinity closed form %.9f (%s)\n",
-         s->found ? "library" : "not found", s->max_strain, smax, s->found ? "" : s->note);
+  printf("  limit cycle: %s %.9f; averaged tau -> infinity closed form %.9f (%s)\n", s->found ? "library" : "not found",
+         s->max_strain, smax, s->found ? "" : s->note);
   CHECK(s->found ? fabs(s->max_strain - smax) < 2e-6 : strstr(s->note, "accuracy") != NULL);
   vsc_result_free(r);
 

@@ -120,9 +120,10 @@ static void test_layout(void) {
 static void test_names(void) {
   static const struct {
     const char *unit, *token;
-  } tokens[] = {{"", ""},       {"s", "_s"},    {"V", "_V"}, {"m", "_m"},
-                {"m^3", "_m3"}, {"Pa", "_Pa"},  {"C", "_C"}, {"J/m^3", "_J_per_m3"},
-                {"Hz", "_Hz"},  {"deg", "_deg"}, {"V/m", "_V_per_m"}, {"1/s", "_per_s"}, {"m/s", "_m_per_s"}};
+  } tokens[] = {{"", ""},           {"s", "_s"},     {"V", "_V"},         {"m", "_m"},
+                {"m^3", "_m3"},     {"Pa", "_Pa"},   {"C", "_C"},         {"J/m^3", "_J_per_m3"},
+                {"Hz", "_Hz"},      {"deg", "_deg"}, {"V/m", "_V_per_m"}, {"1/s", "_per_s"},
+                {"m/s", "_m_per_s"}};
   for (int g = 0; g < VSC_N_GROUPS; g++) {
     const int n = vsc_schema_n_fields(g);
     for (int i = 0; i < n; i++) {
@@ -282,10 +283,10 @@ static void test_flags(void) {
   static const struct {
     const char *name;
     int value;
-  } want[] = {{"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},
-              {"energy", VSC_FIELD_ENERGY},     {"table", VSC_FIELD_TABLE},
-              {"per_branch", VSC_FIELD_PER_BRANCH}, {"stability", VSC_FIELD_STABILITY},
-              {"extra", VSC_FIELD_EXTRA}};
+  } want[] = {
+      {"presence", VSC_FIELD_PRESENCE}, {"sweep", VSC_FIELD_SWEEP},           {"energy", VSC_FIELD_ENERGY},
+      {"table", VSC_FIELD_TABLE},       {"per_branch", VSC_FIELD_PER_BRANCH}, {"stability", VSC_FIELD_STABILITY},
+      {"extra", VSC_FIELD_EXTRA}};
   const int n = (int)(sizeof want / sizeof want[0]);
   int all = 0;
   for (int i = 0; i < n; i++) {
@@ -300,8 +301,8 @@ static void test_flags(void) {
   const struct {
     const char *name;
     int value;
-  } types[] = {{"real", VSC_TYPE_REAL}, {"count", VSC_TYPE_COUNT}, {"bool", VSC_TYPE_BOOL},
-               {"enum", VSC_TYPE_ENUM}, {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT},
+  } types[] = {{"real", VSC_TYPE_REAL},  {"count", VSC_TYPE_COUNT},   {"bool", VSC_TYPE_BOOL},
+               {"enum", VSC_TYPE_ENUM},  {"status", VSC_TYPE_STATUS}, {"text", VSC_TYPE_TEXT},
                {"terms", VSC_TYPE_TERMS}};
   const int nt = (int)(sizeof types / sizeof types[0]);
   for (int i = 0; i < nt; i++) {

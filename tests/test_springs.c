@@ -66,8 +66,7 @@ static void test_equibiaxial(void) {
       double d2 = 0.0;
       CHECK(vsc_spring_eval(&s, a, &sig, &d1, &d2) == 0);
       const double h = 1e-3 * a;
-      const double fd[3] = {0.5 * a * diff1(equi, &s, a, h, 0), diff1(equi, &s, a, h, 1),
-                            diff1(equi, &s, a, h, 2)};
+      const double fd[3] = {0.5 * a * diff1(equi, &s, a, h, 0), diff1(equi, &s, a, h, 1), diff1(equi, &s, a, h, 2)};
       const double an[3] = {sig, d1, d2};
       for (int j = 0; j < 3; j++) {
         /* relative to the value, with a floor of G0 (values through 0) */
@@ -136,7 +135,8 @@ static void test_plane(void) {
       const double h21 = d_plane(&s, b1, b2, 1, 2);
       const double h22 = d_plane(&s, b1, b2, 2, 2);
       const double hs = fmax(fmax(fabs(h11), fabs(h22)), fabs(h12)) + g0;
-      const double e2 = fmax(fmax(fabs(w2[0] - h11), fabs(w2[2] - h22)), fmax(fabs(w2[1] - h12), fabs(w2[1] - h21))) / hs;
+      const double e2 = fmax(fmax(fabs(w2[0] - h11), fabs(w2[2] - h22)), fmax(fabs(w2[1] - h12), fabs(w2[1] - h21))) /
+                        hs;
       /* deviatoric Cauchy stresses: 2 t_i - t_j - t_3 = 2 b_i W_i - b_j W_j */
       const double t1 = 2.0 * b1 * f1 - b2 * f2;
       const double t2 = 2.0 * b2 * f2 - b1 * f1;
@@ -150,8 +150,8 @@ static void test_plane(void) {
       worst[2] = fmax(worst[2], e3);
     }
     CHECK(tried == 40);
-    printf("%-14s 2-D vs differences: W_i %.1e, W_ij %.1e, flow %.1e (%d points)\n", law_name(&s), worst[0],
-           worst[1], worst[2], tried);
+    printf("%-14s 2-D vs differences: W_i %.1e, W_ij %.1e, flow %.1e (%d points)\n", law_name(&s), worst[0], worst[1],
+           worst[2], tried);
   }
 }
 

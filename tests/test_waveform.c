@@ -57,9 +57,9 @@ static void test_shapes(void) {
   CHECK(vsc_waveform_init(&w, &p, &err) == 0);
   CHECK(w.periodic == 1);
   CHECK_CLOSE(w.period_s, 2.0, 1e-15, 0.0);
-  CHECK_CLOSE(eval_at(&w, 0.5, &dv), 500.0, 1e-13, 0.0); /* quarter period: half the peak */
-  CHECK_CLOSE(dv, 1000.0 * PI * 0.5, 1e-13, 0.0);          /* peak pi f sin(pi/2) */
-  CHECK_CLOSE(eval_at(&w, 3.0, &dv), 1000.0, 1e-13, 0.0);  /* second cycle's peak */
+  CHECK_CLOSE(eval_at(&w, 0.5, &dv), 500.0, 1e-13, 0.0);  /* quarter period: half the peak */
+  CHECK_CLOSE(dv, 1000.0 * PI * 0.5, 1e-13, 0.0);         /* peak pi f sin(pi/2) */
+  CHECK_CLOSE(eval_at(&w, 3.0, &dv), 1000.0, 1e-13, 0.0); /* second cycle's peak */
   CHECK_CLOSE(eval_at(&w, 4.0 / 3.0, &dv), 1000.0 * (1.0 - cos(2.0 * PI * 0.5 * 4.0 / 3.0)) / 2.0, 1e-13, 0.0);
   /* the peak is a piece boundary */
   CHECK_CLOSE(vsc_waveform_piece(&w, 0).t1_s, 1.0, 1e-15, 0.0);
@@ -141,8 +141,9 @@ static void test_csv(void) {
   vsc_waveform_free(&w);
   /* the same trace in ms and kV, with a BOM and CRLF: the units are read
    * from the names and converted */
-  snprintf(p.file, sizeof p.file, "%s",
-           write_file("wf_units.csv", "\xEF\xBB\xBFTime (ms),Voltage [kV]\r\n1000,0\r\n2000,0.1\r\n4000,0.3\r\n5000,0\r\n"));
+  snprintf(
+      p.file, sizeof p.file, "%s",
+      write_file("wf_units.csv", "\xEF\xBB\xBFTime (ms),Voltage [kV]\r\n1000,0\r\n2000,0.1\r\n4000,0.3\r\n5000,0\r\n"));
   CHECK(vsc_waveform_init(&w, &p, &err) == 0);
   CHECK(vsc_waveform_n_pieces(&w) == 3);
   CHECK_CLOSE(eval_at(&w, 0.5, &dv), 50.0, 1e-12, 0.0);

@@ -123,7 +123,7 @@ static void test_slow_sine(void) {
     const double gap = e_relaxed - vsc_result_cycle(r, 0)->max_strain;
     printf("sine f = %g Hz: max strain %.10f, relaxed curve %.10f, gap %.3e\n", freqs[i],
            vsc_result_cycle(r, 0)->max_strain, e_relaxed, gap);
-    CHECK(gap > 0.0);          /* the dashpot lags: below the relaxed curve */
+    CHECK(gap > 0.0);                                           /* the dashpot lags: below the relaxed curve */
     CHECK(i == 0 || (gap < 0.02 * prev && gap > 0.005 * prev)); /* ~ f^2: x100 per decade */
     prev = gap;
     vsc_result_free(r);
@@ -195,8 +195,7 @@ static double creep_error(double peak_V) {
     dmax = fmax(dmax, fabs(dl));
   }
   vsc_result_free(r);
-  printf("creep at %g V: max |d| %.4e, max |d - linearised| %.3e (relative %.3e)\n", peak_V, dmax, worst,
-         worst / dmax);
+  printf("creep at %g V: max |d| %.4e, max |d - linearised| %.3e (relative %.3e)\n", peak_V, dmax, worst, worst / dmax);
   return worst / dmax;
 }
 

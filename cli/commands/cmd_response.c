@@ -297,8 +297,7 @@ static cJSON *json_response(const resp_data *d) {
 static void print_table(FILE *out, const resp_data *d, const char *config) {
   fprintf(out, "viscodea %s: frequency response of %s\n", vsc_version(), config);
   if (isfinite(d->f0_Hz)) {
-    fprintf(out, "  natural frequency %.6g Hz (linearised about the offset, dashpots frozen at lambda_p)\n",
-            d->f0_Hz);
+    fprintf(out, "  natural frequency %.6g Hz (linearised about the offset, dashpots frozen at lambda_p)\n", d->f0_Hz);
   } else if (!isnan(d->cfg->inertia.density_kg_per_m3)) {
     fprintf(out, "  no natural frequency: no stable equilibrium at the offset\n");
   } else {
@@ -368,8 +367,8 @@ static int points_status(const vsc_response_point *pts, size_t n) {
 }
 
 static int write_all(const resp_args *a, const resp_data *d) {
-  cli_figure *fig =
-      a->plot ? resp_plot_figure(d->pts, d->n, d->f0_Hz, a->config.items[0], a->sets.items, a->sets.n) : NULL;
+  cli_figure *fig = a->plot ? resp_plot_figure(d->pts, d->n, d->f0_Hz, a->config.items[0], a->sets.items, a->sets.n)
+                            : NULL;
   if (a->plot && fig == NULL) {
     cli_errorf("response: out of memory building the plot");
     return CLI_EXIT_NUMERIC;

@@ -27,9 +27,9 @@
 CLI_COMMAND(run);
 
 typedef struct run_args {
-  cli_list config;        /* the positional CONFIG.ini */
-  cli_list sets;          /* --set, in order */
-  cli_list unsets;        /* --unset, in order */
+  cli_list config; /* the positional CONFIG.ini */
+  cli_list sets;   /* --set, in order */
+  cli_list unsets; /* --unset, in order */
   int json;
   int help;
   const char *history;    /* -o */
@@ -155,10 +155,8 @@ static int check_outputs(const run_args *a) {
   return CLI_EXIT_OK;
 }
 
-
 /* Everything after a successful vsc_run(): files, then stdout. */
-static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res,
-                const cli_measured *measured) {
+static int emit(const run_args *a, const vsc_config *cfg, const vsc_result *res, const cli_measured *measured) {
   cJSON *json = NULL;
   if (a->json && (json = cli_json_run(cfg, res)) == NULL) {
     cli_errorf("out of memory building the JSON output");
@@ -214,8 +212,7 @@ static int run_progress(const vsc_run_progress *rp, void *user) {
     cli_progress_force(p, NAN, "cycles done, solving for the periodic steady state");
     return 0;
   }
-  snprintf(detail, sizeof detail, "cycle %d of %d, t = %.4g of %.4g s", rp->cycle, rp->n_cycles, rp->time_s,
-           rp->end_s);
+  snprintf(detail, sizeof detail, "cycle %d of %d, t = %.4g of %.4g s", rp->cycle, rp->n_cycles, rp->time_s, rp->end_s);
   cli_progress_update(p, rp->end_s > 0.0 ? rp->time_s / rp->end_s : 0.0, detail);
   return 0;
 }
@@ -279,11 +276,10 @@ int cli_cmd_run(int argc, char **argv) {
     if (in->kind == VSC_INSTAB_WRINKLING) {
       cli_errorf("the run ended when the membrane wrinkled (the %s stress reached zero at r = %.3f mm) at "
                  "t = %.3f s (V = %.1f V, cycle %d)",
-                 in->direction == 1 ? "radial" : "hoop", 1e3 * in->radius_m, in->time_s, in->voltage_V,
-                 in->cycle);
+                 in->direction == 1 ? "radial" : "hoop", 1e3 * in->radius_m, in->time_s, in->voltage_V, in->cycle);
     } else {
-      cli_errorf("the run ended at an electromechanical instability at t = %.3f s (V = %.1f V, cycle %d)",
-                 in->time_s, in->voltage_V, in->cycle);
+      cli_errorf("the run ended at an electromechanical instability at t = %.3f s (V = %.1f V, cycle %d)", in->time_s,
+                 in->voltage_V, in->cycle);
     }
     rc = CLI_EXIT_INSTABILITY;
   }

@@ -148,8 +148,8 @@ static void summary(FILE *f, const vsc_stability *d, const vsc_config *cfg) {
   for (int m = 0; m < 2; m++) {
     const vsc_stability_curve *c = vsc_stability_curve_of(d, m);
     if (c->exists) {
-      fprintf(f, "%s: critical voltage %.6g V at stretch %.6g (areal strain %.4g)\n", what[m],
-              c->critical_voltage_V, c->critical_stretch, c->critical_strain);
+      fprintf(f, "%s: critical voltage %.6g V at stretch %.6g (areal strain %.4g)\n", what[m], c->critical_voltage_V,
+              c->critical_stretch, c->critical_strain);
     } else if (isfinite(c->stretch_limit)) {
       const double strain = (c->stretch_limit / lp) * (c->stretch_limit / lp) - 1.0;
       fprintf(f,

@@ -233,9 +233,8 @@ static int parse_bound(fit_state *s, const char *arg) {
   const char *eq = strchr(arg, '=');
   const char *colon = eq ? strchr(eq + 1, ':') : NULL;
   if (eq == NULL || colon == NULL || eq == arg || (size_t)(eq - arg) >= 96) {
-    cli_errorf(
-        "fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
-        arg);
+    cli_errorf("fit: --bound %s: expected KEY=LO:HI (either side may be empty), e.g. --bound branch.beta.tau=10:1e4",
+               arg);
     return CLI_EXIT_USAGE;
   }
   char key[96];
@@ -347,8 +346,8 @@ static int ini_datasets(fit_state *s) {
 }
 
 static int load_config(fit_state *s) {
-  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, &s->a.unsets, CLI_LOAD_VALIDATE | CLI_LOAD_RUN_COST,
-                               &s->base, &s->ini);
+  const int rc = cli_load_config(s->a.config, VSC_INI_DATASETS, &s->a.sets, &s->a.unsets,
+                                 CLI_LOAD_VALIDATE | CLI_LOAD_RUN_COST, &s->base, &s->ini);
   if (rc != CLI_EXIT_OK) {
     return rc;
   }
@@ -433,11 +432,11 @@ static int setup_fit(fit_state *s) {
   }
   if (total <= (size_t)s->n_fp) {
     if (s->n_ds == 1) {
-      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path,
-              total, total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
+      fprintf(stderr, "%s: %zu data point%s for %d free parameter%s: need at least %d\n", s->ds[0].path, total,
+              total == 1 ? "" : "s", s->n_fp, s->n_fp == 1 ? "" : "s", s->n_fp + 1);
     } else {
-      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds,
-                 s->n_fp, s->n_fp + 1);
+      cli_errorf("%zu data points in %d files for %d free parameters: need at least %d", total, s->n_ds, s->n_fp,
+                 s->n_fp + 1);
     }
     return CLI_EXIT_USAGE;
   }
@@ -506,14 +505,12 @@ static int check_outputs(const fit_state *s) {
     cli_errorf("fit: --json and an output '-' would both write to standard output");
     rc = CLI_EXIT_USAGE;
   }
-  if (rc == CLI_EXIT_OK && s->a.plot &&
-      (rc = cli_plot_check_format(s->a.plot, msg, sizeof msg)) != CLI_EXIT_OK) {
+  if (rc == CLI_EXIT_OK && s->a.plot && (rc = cli_plot_check_format(s->a.plot, msg, sizeof msg)) != CLI_EXIT_OK) {
     cli_errorf("--plot %s", msg);
   }
   if (rc == CLI_EXIT_OK && s->a.plot && s->n_ds > CLI_PLOT_MAX_PANELS) {
-    cli_errorf(
-        "--plot draws one panel per dataset, at most %d; this fit has %d datasets (use --residuals for all)",
-        CLI_PLOT_MAX_PANELS, s->n_ds);
+    cli_errorf("--plot draws one panel per dataset, at most %d; this fit has %d datasets (use --residuals for all)",
+               CLI_PLOT_MAX_PANELS, s->n_ds);
     rc = CLI_EXIT_USAGE;
   }
   return rc;
@@ -590,8 +587,8 @@ static cli_figure *fit_figure(const fit_state *s) {
      * (named after it) by the file alone */
     char title[300];
     const dataset *d = &s->ds[i];
-    snprintf(title, sizeof title, "%s%s%s%s: rms %.3g%s", d->line > 0 ? d->name : "", d->line > 0 ? " (" : "",
-             d->file, d->line > 0 ? ")" : "", cli_fit_dataset_rms(s, i),
+    snprintf(title, sizeof title, "%s%s%s%s: rms %.3g%s", d->line > 0 ? d->name : "", d->line > 0 ? " (" : "", d->file,
+             d->line > 0 ? ")" : "", cli_fit_dataset_rms(s, i),
              !r->converged ? ", NOT CONVERGED" : (!r->identified ? ", not identified" : ""));
     const int hist = s->ds[i].kind == VSC_FIT_HISTORY;
     if (!hist) {
@@ -600,9 +597,9 @@ static cli_figure *fit_figure(const fit_state *s) {
     ok = cli_panel_labels(fig, i, title, hist ? "Time [s]" : "Cycle number [-]",
                           hist ? "Areal strain [-]" : "Maximum areal strain [-]") == 0 &&
          /* the model first (solid), the points drawn over it */
-         (dense ? cli_panel_series(fig, i, "fitted model", cx, cy, cn, CLI_PLOT_LINE)
-                : cli_panel_series(fig, i, "fitted model (at the data points)", s->ds[i].x, m, n, CLI_PLOT_LINE)) >=
-             0 &&
+         (dense
+              ? cli_panel_series(fig, i, "fitted model", cx, cy, cn, CLI_PLOT_LINE)
+              : cli_panel_series(fig, i, "fitted model (at the data points)", s->ds[i].x, m, n, CLI_PLOT_LINE)) >= 0 &&
          cli_panel_series(fig, i, "measured", s->ds[i].x, s->ds[i].y, n, CLI_PLOT_MARKERS) >= 0;
     free(cx);
     free(cy);

@@ -37,21 +37,21 @@ typedef struct dataset {
 } dataset;
 
 typedef struct fit_args {
-  cli_list positional;  /* CONFIG.ini, then the data files */
-  const char *config;   /* positional.items[0] */
+  cli_list positional;     /* CONFIG.ini, then the data files */
+  const char *config;      /* positional.items[0] */
   const char *const *data; /* the data files: positional.items + 1 */
   int n_data;
-  cli_list sets;        /* --set */
-  cli_list unsets;      /* --unset */
-  cli_list frees;       /* --free arguments (comma lists) */
-  cli_list bounds;      /* --bound KEY=LO:HI */
-  cli_list linears;     /* --linear KEY[,KEY] */
+  cli_list sets;    /* --set */
+  cli_list unsets;  /* --unset */
+  cli_list frees;   /* --free arguments (comma lists) */
+  cli_list bounds;  /* --bound KEY=LO:HI */
+  cli_list linears; /* --linear KEY[,KEY] */
   int json, help, quiet;
-  const char *output;    /* -o fitted.ini */
-  const char *plot;      /* --plot FILE.png|svg|pdf */
-  const char *residuals; /* --residuals FILE.csv */
+  const char *output;          /* -o fitted.ini */
+  const char *plot;            /* --plot FILE.png|svg|pdf */
+  const char *residuals;       /* --residuals FILE.csv */
   long starts, seed, max_iter; /* into prm */
-  long threads;          /* -j; 0: cli_default_threads() */
+  long threads;                /* -j; 0: cli_default_threads() */
   double xtol, gtol;
   vsc_fit_params prm;
 } fit_args;
@@ -72,13 +72,12 @@ typedef struct fit_state {
   free_param fp[VSC_FIT_MAX_PARAMS];
   int n_fp;
   vsc_fit *fit;
-  int progress; /* print progress on stderr */
+  int progress;         /* print progress on stderr */
   double progress_t0_s; /* cli_now_s() at the fit's start */
 } fit_state;
 
 /* fit_state.c: the free parameter named key, or NULL. */
 free_param *cli_fit_find_free(const fit_state *s, const char *key);
-
 
 /* fit_data.c: reads d->path into d->x, d->y with the library's table
  * reader and vsc_fit_table_points() (its rule for measured strain, every
@@ -91,8 +90,8 @@ const char *cli_fit_kind_name(vsc_fit_data_kind k);
 
 /* fit_report.c, after vsc_fit_run(). */
 void cli_fit_report_text(FILE *out, const fit_state *s);
-cJSON *cli_fit_report_json(const fit_state *s); /* NULL when out of memory */
-char *cli_fit_ini(const fit_state *s);          /* the fitted INI; NULL when out of memory */
+cJSON *cli_fit_report_json(const fit_state *s);                   /* NULL when out of memory */
+char *cli_fit_ini(const fit_state *s);                            /* the fitted INI; NULL when out of memory */
 int cli_fit_write_residuals(FILE *fp, const void *fit_state_ctx); /* a cli_write_fn */
 double cli_fit_dataset_rms(const fit_state *s, int i);
 

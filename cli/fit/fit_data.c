@@ -7,9 +7,7 @@
 #include "cli.h"
 #include "fit/fit_cli.h"
 
-const char *cli_fit_kind_name(vsc_fit_data_kind k) {
-  return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima";
-}
+const char *cli_fit_kind_name(vsc_fit_data_kind k) { return k == VSC_FIT_HISTORY ? "time history" : "cycle maxima"; }
 
 int cli_fit_read_data(dataset *d, const char *config) {
   vsc_error err;

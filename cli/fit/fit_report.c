@@ -8,9 +8,7 @@
 #include "fit/fit_cli.h"
 #include "io/json_out.h"
 
-static const char *space_name(vsc_fit_space sp) {
-  return sp == VSC_FIT_LOG ? "log" : "linear";
-}
+static const char *space_name(vsc_fit_space sp) { return sp == VSC_FIT_LOG ? "log" : "linear"; }
 
 double cli_fit_dataset_rms(const fit_state *s, int i) {
   vsc_fit_dataset_result d;
@@ -67,7 +65,9 @@ static void identifiability_text(FILE *out, const fit_state *s) {
     vsc_fit_combination_string(s->fit, r->singular_vector + k * np, text, sizeof text);
     const double sv = r->singular_value[k];
     if (!(sv > VSC_FIT_RANK_RTOL * r->singular_value[0])) {
-      fprintf(out, "    free direction (singular value %.3g, below %g of the largest: the fit does not change along it):\n      %s\n",
+      fprintf(out,
+              "    free direction (singular value %.3g, below %g of the largest: the fit does not change along it):\n  "
+              "    %s\n",
               sv, VSC_FIT_RANK_RTOL, text);
     } else {
       fprintf(out, "    poorly determined direction (singular value %.3g, 95 %% half-width %.3g):\n      %s\n", sv,
@@ -96,12 +96,14 @@ static void identifiability_text(FILE *out, const fit_state *s) {
     fprintf(out, ": %s\n", listed == 1 ? "not determined" : "each alone is not determined");
     const int fix = listed - r->n_combinations;
     if (r->n_combinations > 0) {
-      fprintf(out, "    To fit them, fix %d of them at a known value (--set KEY=VALUE, not in --free), or add\n"
-                   "    data that separate them (another experiment in a [dataset.NAME] section).\n",
+      fprintf(out,
+              "    To fit them, fix %d of them at a known value (--set KEY=VALUE, not in --free), or add\n"
+              "    data that separate them (another experiment in a [dataset.NAME] section).\n",
               fix);
     } else {
-      fprintf(out, "    Fix %s at a known value (--set KEY=VALUE, not in --free), or add data that depend\n"
-                   "    on %s more strongly.\n",
+      fprintf(out,
+              "    Fix %s at a known value (--set KEY=VALUE, not in --free), or add data that depend\n"
+              "    on %s more strongly.\n",
               listed == 1 ? "it" : "them", listed == 1 ? "it" : "them");
     }
   }
@@ -115,22 +117,20 @@ void cli_fit_report_text(FILE *out, const fit_state *s) {
   fprintf(out, "  %-16s %7s  %-13s %12s  %s\n", "dataset", "points", "kind", "rms", "file");
   for (int i = 0; i < s->n_ds; i++) {
     const dataset *d = &s->ds[i];
-    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, cli_fit_kind_name(d->kind),
-            cli_fit_dataset_rms(s, i), d->path);
+    fprintf(out, "  %-16s %7zu  %-13s %12.4e  %s", d->name, d->n, cli_fit_kind_name(d->kind), cli_fit_dataset_rms(s, i),
+            d->path);
     for (int k = 0; k < d->n_ovs; k++) {
       fprintf(out, "%s%s.%s=%s", k ? ", " : "  (", d->ovs[k].section, d->ovs[k].key, d->ovs[k].value);
     }
     fputs(d->n_ovs ? ")\n" : "\n", out);
   }
   fprintf(out, "\n%s\n", r->converged ? vsc_fit_reason_string(r->reason) : vsc_fit_reason_string(r->reason));
-  fprintf(
-      out,
-      "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
-      "%ld failed\n",
-      r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts, r->starts_converged,
-      r->evaluations, r->failed_evaluations);
-  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms,
-          r->sigma, r->dof);
+  fprintf(out,
+          "  %d iteration%s (start %d of %d, %d converged), %ld evaluations (one simulation per dataset each), "
+          "%ld failed\n",
+          r->iterations, r->iterations == 1 ? "" : "s", r->best_start + 1, r->starts, r->starts_converged,
+          r->evaluations, r->failed_evaluations);
+  fprintf(out, "  residual rms %.4e (areal strain), sigma %.4e with %d degrees of freedom\n", r->rms, r->sigma, r->dof);
   if (!r->converged) {
     fputs("  NOT CONVERGED: the values below are the last iterate, not a fit; their errors are not "
           "meaningful\n",
@@ -140,8 +140,8 @@ void cli_fit_report_text(FILE *out, const fit_state *s) {
           r->converged ? "fitted" : "last", "std error", "95 % interval");
   int clipped = 0;
   for (int j = 0; j < r->n_params; j++) {
-    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j),
-            space_name(r->space[j]), s->fp[j].start, r->value[j]);
+    fprintf(out, "  [%d] %-22s %-6s %13.6g %13.6g ", j + 1, vsc_fit_param_key(s->fit, j), space_name(r->space[j]),
+            s->fp[j].start, r->value[j]);
     if (r->identifiable[j]) {
       fprintf(out, "%12.4g   [%.6g%s, %.6g%s]\n", r->std_error[j], r->ci_low[j], r->ci_clipped[j] & 1 ? "*" : "",
               r->ci_high[j], r->ci_clipped[j] & 2 ? "*" : "");
@@ -189,8 +189,7 @@ void cli_fit_report_text(FILE *out, const fit_state *s) {
  * of memory. */
 typedef int (*fit_getter)(const vsc_fit *, int, void *);
 
-static cJSON *add_records(cJSON *o, int group, int n, fit_getter get, const fit_state *s,
-                          const char *const *terms) {
+static cJSON *add_records(cJSON *o, int group, int n, fit_getter get, const fit_state *s, const char *const *terms) {
   const vsc_group_desc *g = vsc_schema_group(group);
   const char *dot = strchr(g->key, '.');
   cJSON *parent = o;
@@ -324,8 +323,7 @@ char *cli_fit_ini(const fit_state *s) {
       snprintf(notes[k], sizeof notes[k], "fitted: std error %.3g, 95 %% interval [%.6g, %.6g]; start %.6g",
                r->std_error[j], r->ci_low[j], r->ci_high[j], s->fp[j].start);
     } else {
-      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g",
-               s->fp[j].start);
+      snprintf(notes[k], sizeof notes[k], "fitted, but not determined by the data; start %.6g", s->fp[j].start);
     }
     vals[k] = (vsc_ini_value){secs[k], keys[k], texts[k], notes[k]};
     k++;
@@ -333,11 +331,11 @@ char *cli_fit_ini(const fit_state *s) {
   size_t used = (size_t)snprintf(preamble, sizeof preamble,
                                  "Fitted by viscodea %s: viscodea fit %s (%s, %d iterations)\n"
                                  "residual rms %.4e over %zu points of %d dataset(s):",
-                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations,
-                                 r->rms, r->n_points, s->n_ds);
+                                 vsc_version(), s->a.config, vsc_fit_reason_string(r->reason), r->iterations, r->rms,
+                                 r->n_points, s->n_ds);
   for (int i = 0; i < s->n_ds && used < sizeof preamble; i++) {
-    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "",
-                             s->ds[i].name, s->ds[i].path);
+    used += (size_t)snprintf(preamble + used, sizeof preamble - used, "%s %s (%s)", i ? "," : "", s->ds[i].name,
+                             s->ds[i].path);
   }
   if (used < sizeof preamble) {
     snprintf(preamble + used, sizeof preamble - used,
@@ -369,8 +367,8 @@ int cli_fit_write_residuals(FILE *fp, const void *ctx) {
     size_t n = 0;
     const double *m = vsc_fit_dataset_model(s->fit, i, &n);
     for (size_t k = 0; m && k < n; k++) {
-      fprintf(fp, "%s,%s,%.17g,%.17g,%.17g,%.17g\n", d->name,
-              d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max", d->x[k], d->y[k], m[k], m[k] - d->y[k]);
+      fprintf(fp, "%s,%s,%.17g,%.17g,%.17g,%.17g\n", d->name, d->kind == VSC_FIT_HISTORY ? "history" : "cycle_max",
+              d->x[k], d->y[k], m[k], m[k] - d->y[k]);
     }
   }
   return ferror(fp) ? -1 : 0;

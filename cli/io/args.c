@@ -138,8 +138,8 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, void *args) {
      * word would be taken for a configuration file */
     if (o->metavar != NULL && strchr(o->metavar, '=') != NULL && strchr(value, '=') == NULL) {
       if (i + 1 < argc && argv[i + 1][0] != '-') {
-        cli_errorf("%s: %s %s: expected %s, with '='; did you mean '%s %s=%s'?", spec->command, name, value,
-                   o->metavar, name, value, argv[i + 1]);
+        cli_errorf("%s: %s %s: expected %s, with '='; did you mean '%s %s=%s'?", spec->command, name, value, o->metavar,
+                   name, value, argv[i + 1]);
       } else {
         cli_errorf("%s: %s %s: expected %s, with '='", spec->command, name, value, o->metavar);
       }

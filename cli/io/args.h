@@ -46,12 +46,12 @@ typedef struct cli_spec {
   const char *about;   /* what the command does: paragraphs before "Options:" */
   const cli_opt *opts;
   size_t n_opts;
-  size_t positional;         /* offset of the cli_list of the positional arguments */
-  int min_positional;        /* fewer: the no_positional message */
-  int max_positional;        /* more: refused; -1: any number */
-  const char *no_positional; /* "no configuration file; usage: ..." */
-  const char *epilogue;      /* after the options (output files, exit status) */
-  size_t size;               /* sizeof the argument struct */
+  size_t positional;            /* offset of the cli_list of the positional arguments */
+  int min_positional;           /* fewer: the no_positional message */
+  int max_positional;           /* more: refused; -1: any number */
+  const char *no_positional;    /* "no configuration file; usage: ..." */
+  const char *epilogue;         /* after the options (output files, exit status) */
+  size_t size;                  /* sizeof the argument struct */
   void (*defaults)(void *args); /* the values before any option; NULL: all zero */
 } cli_spec;
 

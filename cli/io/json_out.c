@@ -316,8 +316,8 @@ cJSON *cli_json_run(const vsc_config *cfg, const vsc_result *res) {
                                  vsc_result_instability(res)) == 0;
   ok = ok && cli_json_add_record(root, vsc_schema_group(VSC_GROUP_STEADY)->key, VSC_GROUP_STEADY,
                                  vsc_result_steady(res)) == 0;
-  ok = ok && cli_json_add_record(root, vsc_schema_group(VSC_GROUP_STATS)->key, VSC_GROUP_STATS,
-                                 vsc_result_stats(res)) == 0;
+  ok = ok &&
+       cli_json_add_record(root, vsc_schema_group(VSC_GROUP_STATS)->key, VSC_GROUP_STATS, vsc_result_stats(res)) == 0;
   if (ok && !isnan(cfg->inertia.density_kg_per_m3)) {
     /* the snap-throughs of a run with inertia (absent without it) */
     cJSON *snaps = cJSON_AddArrayToObject(root, vsc_schema_group(VSC_GROUP_SNAP_THROUGH)->key);

@@ -46,8 +46,8 @@ static void draw(cli_progress *p, double now, double fraction, const char *detai
   duration(r, sizeof r, eta);
   /* \033[K clears what a longer previous line left */
   if (isfinite(fraction)) {
-    fprintf(stderr, "\r%s: %3.0f%% (%s), %s elapsed, ETA %s\033[K", p->what, 100.0 * fraction,
-            detail ? detail : "", e, r);
+    fprintf(stderr, "\r%s: %3.0f%% (%s), %s elapsed, ETA %s\033[K", p->what, 100.0 * fraction, detail ? detail : "", e,
+            r);
   } else {
     fprintf(stderr, "\r%s: %s, %s elapsed\033[K", p->what, detail ? detail : "", e);
   }

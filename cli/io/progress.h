@@ -11,12 +11,12 @@
 #define CLI_PROGRESS_AFTER_S 1.0
 
 typedef struct cli_progress {
-  double after_s;  /* CLI_PROGRESS_AFTER_S, or $VISCODEA_PROGRESS_AFTER (the tests: 0) */
-  int on;          /* draw at all (stderr is a terminal, the user did not ask for quiet) */
+  double after_s;   /* CLI_PROGRESS_AFTER_S, or $VISCODEA_PROGRESS_AFTER (the tests: 0) */
+  int on;           /* draw at all (stderr is a terminal, the user did not ask for quiet) */
   const char *what; /* "run", "sweep": the line's head */
-  double start_s;  /* monotonic clock at the start */
-  double last_s;   /* last line drawn */
-  int drawn;       /* a line is on the screen */
+  double start_s;   /* monotonic clock at the start */
+  double last_s;    /* last line drawn */
+  int drawn;        /* a line is on the screen */
 } cli_progress;
 
 /* Monotonic clock, s. */

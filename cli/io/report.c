@@ -16,21 +16,20 @@ static void voltage(FILE *out, const vsc_voltage_params *v, double period_s) {
   case VSC_WAVE_SINE:
     if (!isnan(v->amplitude_V) || !isnan(v->offset_V)) {
       fprintf(out, "  voltage     sine, offset %g V + amplitude %g V, frequency %g Hz, period %g s, %d cycle%s\n",
-              isnan(v->offset_V) ? 0.0 : v->offset_V, v->amplitude_V, v->frequency_Hz, period_s, v->cycles,
-              plural);
+              isnan(v->offset_V) ? 0.0 : v->offset_V, v->amplitude_V, v->frequency_Hz, period_s, v->cycles, plural);
       break;
     }
     fprintf(out, "  voltage     sine (%s), peak %g V, frequency %g Hz, period %g s, %d cycle%s\n",
             v->bipolar ? "bipolar" : "raised cosine", v->peak_V, v->frequency_Hz, period_s, v->cycles, plural);
     break;
   case VSC_WAVE_TRAPEZOID:
-    fprintf(out, "  voltage     trapezoid, peak %g V, ramp %g V/s, hold high %g s, hold low %g s, period %g s, "
-            "%d cycle%s\n", v->peak_V, v->ramp_V_per_s, v->hold_high_s, v->hold_low_s, period_s, v->cycles,
-            plural);
+    fprintf(out,
+            "  voltage     trapezoid, peak %g V, ramp %g V/s, hold high %g s, hold low %g s, period %g s, "
+            "%d cycle%s\n",
+            v->peak_V, v->ramp_V_per_s, v->hold_high_s, v->hold_low_s, period_s, v->cycles, plural);
     break;
   case VSC_WAVE_STEP:
-    fprintf(out, "  voltage     step (creep test), peak %g V, rise %g s, hold %g s\n", v->peak_V, v->rise_s,
-            v->hold_s);
+    fprintf(out, "  voltage     step (creep test), peak %g V, rise %g s, hold %g s\n", v->peak_V, v->rise_s, v->hold_s);
     break;
   case VSC_WAVE_CSV:
     if (isnan(v->period_s)) {
@@ -56,11 +55,11 @@ static void spring(FILE *out, const vsc_spring *s) {
 static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
   fprintf(out, "viscodea run %s\n", config_path);
   if (isnan(cfg->relative_permittivity)) {
-    fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, permittivity = %g F/m\n", cfg->thickness_m,
-            cfg->prestretch, cfg->permittivity_F_per_m);
+    fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, permittivity = %g F/m\n", cfg->thickness_m, cfg->prestretch,
+            cfg->permittivity_F_per_m);
   } else {
-    fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, relative permittivity = %g (%g F/m)\n",
-            cfg->thickness_m, cfg->prestretch, cfg->relative_permittivity, vsc_config_permittivity_F_per_m(cfg));
+    fprintf(out, "  elastomer   H0 = %g m, prestretch = %g, relative permittivity = %g (%g F/m)\n", cfg->thickness_m,
+            cfg->prestretch, cfg->relative_permittivity, vsc_config_permittivity_F_per_m(cfg));
   }
   fputs("  equilibrium ", out);
   spring(out, &cfg->equilibrium);
@@ -88,9 +87,8 @@ static void inputs(FILE *out, const char *config_path, const vsc_config *cfg) {
   }
   voltage(out, &cfg->voltage, vsc_config_period_s(cfg));
   if (cfg->geometry.shape != VSC_SHAPE_HOMOGENEOUS) {
-    fprintf(out, "  geometry    %s, electrode radius %g m, ring radius %g m\n",
-            vsc_shape_name(cfg->geometry.shape), cfg->geometry.electrode_radius_m,
-            cfg->geometry.ring_radius_m);
+    fprintf(out, "  geometry    %s, electrode radius %g m, ring radius %g m\n", vsc_shape_name(cfg->geometry.shape),
+            cfg->geometry.electrode_radius_m, cfg->geometry.ring_radius_m);
   }
   if (cfg->circuit.resistance_ohm > 0.0) {
     fprintf(out, "  circuit     series resistance %g ohm\n", cfg->circuit.resistance_ohm);
@@ -242,8 +240,7 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
             "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
             "  %-26s (runaway: with inertia the motion is unbounded, the stretch passed %g lambda_p;\n"
             "  %-26s  the run stopped there)\n",
-            "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "", VSC_RUNAWAY_RATIO,
-            "");
+            "instability", in->time_s, in->voltage_V, in->stretch, in->strain, in->cycle, "", VSC_RUNAWAY_RATIO, "");
   } else if (in->occurred) {
     fprintf(out,
             "  %-26s at t = %.3f s, V = %.1f V, stretch = %.6f, strain = %.6f, in cycle %d\n"
@@ -270,8 +267,7 @@ static void summary(FILE *out, const vsc_config *cfg, const vsc_result *res) {
     }
   }
   const vsc_stats *s = vsc_result_stats(res);
-  fprintf(out,
-          "  %-26s %ld steps, %ld rhs evals, %ld Jacobians, %ld root evals, %ld Newton iterations (%s)\n",
+  fprintf(out, "  %-26s %ld steps, %ld rhs evals, %ld Jacobians, %ld root evals, %ld Newton iterations (%s)\n",
           "solver", s->steps, s->rhs_evals, s->jac_evals, s->root_evals, s->newton_iters,
           vsc_method_name(cfg->solver.method));
 }

@@ -226,8 +226,8 @@ static int add_grids(cJSON *root, const vsc_paper *p) {
     for (int a = 0; ok && a < gr->n_axes; a++) {
       cJSON *ax = cJSON_CreateObject();
       cJSON *vals = cJSON_CreateArray();
-      ok = ax != NULL && vals != NULL && cJSON_AddItemToArray(axes, ax) && cJSON_AddStringToObject(ax, "key", gr->keys[a]) &&
-           cJSON_AddItemToObject(ax, "values", vals);
+      ok = ax != NULL && vals != NULL && cJSON_AddItemToArray(axes, ax) &&
+           cJSON_AddStringToObject(ax, "key", gr->keys[a]) && cJSON_AddItemToObject(ax, "values", vals);
       for (int i = 0; ok && i < gr->counts[a]; i++) {
         cJSON *v = cli_json_create_number(gr->values[a][i]);
         ok = v != NULL && cJSON_AddItemToArray(vals, v);

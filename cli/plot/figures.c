@@ -105,8 +105,8 @@ int cli_fig_strain_history(cli_figure *fig, int panel, const vsc_result *res, co
   return add_columns(fig, panel, res, cli_history_col(res, "time"), 0, rows - 1, label, flags);
 }
 
-int cli_fig_strain_voltage(cli_figure *fig, int panel, const vsc_result *res, double period_s, int c,
-                           const char *label, int flags) {
+int cli_fig_strain_voltage(cli_figure *fig, int panel, const vsc_result *res, double period_s, int c, const char *label,
+                           int flags) {
   size_t a, b;
   if (cli_history_cycle_rows(res, period_s, c, &a, &b) != 0) {
     return -1;

@@ -41,8 +41,8 @@ int cli_fig_strain_history(cli_figure *fig, int panel, const vsc_result *res, co
 
 /* Adds the strain against voltage over cycle c. -1 when out of memory or
  * the cycle is not in the history. */
-int cli_fig_strain_voltage(cli_figure *fig, int panel, const vsc_result *res, double period_s, int c,
-                           const char *label, int flags);
+int cli_fig_strain_voltage(cli_figure *fig, int panel, const vsc_result *res, double period_s, int c, const char *label,
+                           int flags);
 
 /* Adds the per-cycle maximum strain against the cycle number (line and
  * markers). With mark_steady and a steady state, adds a dashed line at the

@@ -24,10 +24,10 @@ typedef struct series {
   double *x, *y;
   size_t n;
   int flags;
-  int style;       /* colour, marker and line style index; -1: black */
-  int hline;       /* 1: a horizontal reference line at yline */
+  int style; /* colour, marker and line style index; -1: black */
+  int hline; /* 1: a horizontal reference line at yline */
   double yline;
-  int mark;        /* MARK_FLAG series: the cli_mark_shape */
+  int mark; /* MARK_FLAG series: the cli_mark_shape */
 } series;
 
 /* A heat map's grid (cli_panel_heatmap). */
@@ -62,8 +62,8 @@ struct cli_figure {
  * blue, vermillion, bluish green, reddish purple, orange, sky blue, then
  * a brown and a dark grey. The markers and line styles below, not the
  * colours alone, keep series apart in grey. */
-static const unsigned char palette[][3] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115}, {204, 121, 167},
-                                           {230, 159, 0},  {86, 180, 233}, {120, 90, 20}, {60, 60, 60}};
+static const unsigned char palette[][3] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
+                                           {230, 159, 0}, {86, 180, 233}, {120, 90, 20}, {60, 60, 60}};
 #define N_PALETTE ((int)(sizeof palette / sizeof palette[0]))
 #define COL_BG 0
 #define COL_FG 1
@@ -77,7 +77,7 @@ static const char *const markers[] = {"●", "■", "▲", "◆", "▼", "○", 
 static const int line_styles[] = {1, 3, 5, 4, 2, 6, 7, 8};
 #define N_LINE_STYLES ((int)(sizeof line_styles / sizeof line_styles[0]))
 
-#define TEXT_SCALE 0.9 /* legend text, relative to the tick labels */
+#define TEXT_SCALE 0.9     /* legend text, relative to the tick labels */
 #define COLOUR_BAR_W 0.025 /* colour bar width, fraction of the page */
 #define COLOUR_BAR_GAP 0.02
 #define LEGEND_GAP 0.015 /* between the axes and a legend outside them, fraction of the viewport */
@@ -185,8 +185,7 @@ static series *new_series(panel *p) {
 /* A new series of panel i with a copy of label and of the n points; NULL
  * when out of memory. The caller sets its kind and style, then counts it
  * (p->n_s++). */
-static series *points_series(cli_figure *fig, int i, const char *label, const double *x, const double *y,
-                             size_t n) {
+static series *points_series(cli_figure *fig, int i, const char *label, const double *x, const double *y, size_t n) {
   panel *p = get_panel(fig, i);
   series *s = p ? new_series(p) : NULL;
   if (s == NULL) {
@@ -209,8 +208,7 @@ static series *points_series(cli_figure *fig, int i, const char *label, const do
   return s;
 }
 
-int cli_panel_series(cli_figure *fig, int i, const char *label, const double *x, const double *y, size_t n,
-                     int flags) {
+int cli_panel_series(cli_figure *fig, int i, const char *label, const double *x, const double *y, size_t n, int flags) {
   series *s = points_series(fig, i, label, x, y, n);
   if (s == NULL) {
     return -1;
@@ -313,8 +311,8 @@ static double *copy_doubles(const double *v, size_t n) {
   return out;
 }
 
-int cli_panel_heatmap(cli_figure *fig, int i, const double *x, size_t nx, const double *y, size_t ny,
-                      const double *z, const char *zlabel) {
+int cli_panel_heatmap(cli_figure *fig, int i, const double *x, size_t nx, const double *y, size_t ny, const double *z,
+                      const char *zlabel) {
   panel *p = get_panel(fig, i);
   if (p == NULL || p->heat != NULL || nx == 0 || ny == 0) {
     return -1;
@@ -474,8 +472,7 @@ int cli_plot_check_format(const char *path, char *msg, size_t n) {
     return CLI_EXIT_IO;
   }
   if (!device_installed(f->device)) {
-    cli_msgf(msg, n, "'%s': PLplot's %s driver is not installed (Debian: plplot-driver-cairo)", path,
-             f->device);
+    cli_msgf(msg, n, "'%s': PLplot's %s driver is not installed (Debian: plplot-driver-cairo)", path, f->device);
     return CLI_EXIT_IO;
   }
   return CLI_EXIT_OK;
@@ -510,11 +507,11 @@ static void data_range(const panel *p, double xr[2], double yr[2]) {
   if (p->heat != NULL) {
     const heat *h = p->heat;
     xr[0] = h->x[0] - (h->nx > 1 ? 0.5 * (h->x[1] - h->x[0]) : (h->x[0] != 0.0 ? 0.05 * fabs(h->x[0]) : 0.5));
-    xr[1] = h->x[h->nx - 1] + (h->nx > 1 ? 0.5 * (h->x[h->nx - 1] - h->x[h->nx - 2])
-                                          : (h->x[0] != 0.0 ? 0.05 * fabs(h->x[0]) : 0.5));
+    xr[1] = h->x[h->nx - 1] +
+            (h->nx > 1 ? 0.5 * (h->x[h->nx - 1] - h->x[h->nx - 2]) : (h->x[0] != 0.0 ? 0.05 * fabs(h->x[0]) : 0.5));
     yr[0] = h->y[0] - (h->ny > 1 ? 0.5 * (h->y[1] - h->y[0]) : (h->y[0] != 0.0 ? 0.05 * fabs(h->y[0]) : 0.5));
-    yr[1] = h->y[h->ny - 1] + (h->ny > 1 ? 0.5 * (h->y[h->ny - 1] - h->y[h->ny - 2])
-                                          : (h->y[0] != 0.0 ? 0.05 * fabs(h->y[0]) : 0.5));
+    yr[1] = h->y[h->ny - 1] +
+            (h->ny > 1 ? 0.5 * (h->y[h->ny - 1] - h->y[h->ny - 2]) : (h->y[0] != 0.0 ? 0.05 * fabs(h->y[0]) : 0.5));
   }
   for (int k = 0; k < p->n_s; k++) {
     const series *s = &p->s[k];
@@ -698,8 +695,7 @@ typedef struct legend_box {
 /* Points of the data (samples and points along each segment) inside the
  * box of width w and height hgt (fractions of the axes) at corner or side
  * c, plus a margin. */
-static long points_in_box(const panel *p, const double xr[2], const double yr[2], legend_box c, double w,
-                          double hgt) {
+static long points_in_box(const panel *p, const double xr[2], const double yr[2], legend_box c, double w, double hgt) {
   const double mx = 0.02 + 0.02, my = 0.03 + 0.02; /* pllegend's offsets plus a clearance */
   double fx0 = c.h < 0 ? 0.0 : (c.h > 0 ? 1.0 - w - mx : 0.5 - 0.5 * w);
   double fy0 = c.v < 0 ? 0.0 : (c.v > 0 ? 1.0 - hgt - my : 0.5 - 0.5 * hgt);
@@ -808,8 +804,7 @@ static int legend_size(const panel *p, double text_scale, double *est_w, double 
  * the data holds it. Call with the viewport set. Returns 0 when the legend
  * fits inside the axes (or there is none), -1 when it would hide data
  * wherever it went: it belongs outside. */
-static int legend_headroom(const panel *p, const double xr[2], double yr[2], double y_data_max,
-                           double text_scale) {
+static int legend_headroom(const panel *p, const double xr[2], double yr[2], double y_data_max, double text_scale) {
   double w = 0.0, h = 0.0;
   if (p->legend != CLI_LEGEND_AUTO || !legend_size(p, text_scale, &w, &h)) {
     return 0;
@@ -877,9 +872,8 @@ static void draw_legend(const panel *p, const double xr[2], const double yr[2], 
   const PLINT pos = outside ? PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT | PL_POSITION_RIGHT
                             : legend_position(p, xr, yr, est_w, est_h);
   const double dx = outside ? LEGEND_GAP : 0.02, dy = outside ? 0.0 : 0.03;
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, pos, dx, dy, 0.08,
-           COL_BG, COL_FG, 1, 0, 0, n, opt, 0.8, text_scale, 1.7, 0.0, tcol, text, NULL, NULL, NULL, NULL,
-           lcol, lsty, lwid, scol, sscale, snum, sym);
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, pos, dx, dy, 0.08, COL_BG, COL_FG, 1, 0, 0, n, opt,
+           0.8, text_scale, 1.7, 0.0, tcol, text, NULL, NULL, NULL, NULL, lcol, lsty, lwid, scol, sscale, snum, sym);
 }
 
 /* ---- tick labels -------------------------------------------------------- */
@@ -902,8 +896,8 @@ static double tick_step(double lo, double hi, double target) {
 
 typedef struct tick_axis {
   double step;
-  int exponent; /* the labels are value / 10^exponent; the axis label says "(x10^exponent)" */
-  int nsub;     /* minor intervals per step; 0: PLplot's choice */
+  int exponent;       /* the labels are value / 10^exponent; the axis label says "(x10^exponent)" */
+  int nsub;           /* minor intervals per step; 0: PLplot's choice */
   char *const *names; /* categories: the label of tick k is names[k]; NULL: numbers */
   size_t n_names;
 } tick_axis;
@@ -935,8 +929,7 @@ static void tick_text(const tick_axis *a, double value, char *label, size_t n) {
 /* The ticks of [lo, hi]: integer ticks at whole numbers only (minor ticks
  * at each whole number when the step is small); names: one tick per
  * category. */
-static tick_axis tick_axis_of(double lo, double hi, double target, int integer, char *const *names,
-                              size_t n_names) {
+static tick_axis tick_axis_of(double lo, double hi, double target, int integer, char *const *names, size_t n_names) {
   tick_axis a = {tick_step(lo, hi, target), 0, 0, names, n_names};
   if (names != NULL) {
     a.step = 1.0;
@@ -966,12 +959,12 @@ static tick_axis tick_axis_of(double lo, double hi, double target, int integer, 
  * widths (cairo's "sans"; 1/1000 em, ASCII 32-126; 838 for anything else,
  * e.g. the minus sign), at the em size the cairo drivers give PLplot's
  * character height. */
-static const short ascii_advance[95] = {
-    318, 401, 460, 838, 636, 950, 780, 275, 390, 390, 500, 838, 318, 361, 318, 337, 636, 636, 636,
-    636, 636, 636, 636, 636, 636, 636, 337, 337, 838, 838, 838, 531, 1000, 684, 686, 698, 770, 632,
-    575, 775, 752, 295, 295, 656, 557, 863, 748, 787, 603, 787, 695, 635, 611, 732, 684, 989, 685,
-    611, 685, 390, 337, 390, 838, 500, 500, 613, 635, 550, 635, 615, 352, 635, 634, 278, 278, 579,
-    278, 974, 634, 612, 635, 635, 411, 521, 392, 634, 592, 818, 592, 592, 525, 636, 337, 636, 838};
+static const short ascii_advance[95] = {318,  401, 460, 838, 636, 950, 780, 275, 390, 390, 500, 838, 318, 361, 318, 337,
+                                        636,  636, 636, 636, 636, 636, 636, 636, 636, 636, 337, 337, 838, 838, 838, 531,
+                                        1000, 684, 686, 698, 770, 632, 575, 775, 752, 295, 295, 656, 557, 863, 748, 787,
+                                        603,  787, 695, 635, 611, 732, 684, 989, 685, 611, 685, 390, 337, 390, 838, 500,
+                                        500,  613, 635, 550, 635, 615, 352, 635, 634, 278, 278, 579, 278, 974, 634, 612,
+                                        635,  635, 411, 521, 392, 634, 592, 818, 592, 592, 525, 636, 337, 636, 838};
 #define EM_PER_CHAR_HEIGHT 1.333
 
 static double text_mm(const char *text) {
@@ -1027,7 +1020,6 @@ typedef struct layout {
   double ylabel_disp; /* the y label's distance from the axes, character heights */
   double page_w_mm;
 } layout;
-
 
 /* The axes' ranges of panel p, with the viewport set: the data's range
  * with a margin (none around a heat map), at least the panel's minimum y
@@ -1143,8 +1135,8 @@ static void fit_left_margin(const cli_figure *fig, layout *L, double (*vy)[2]) {
 /* Viridis (colour-blind safe, increasing luminance), as PLplot's colour map 1. */
 static void viridis(void) {
   static const double pos[] = {0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0};
-  static const double rgb[][3] = {{68, 1, 84},     {71, 44, 122},  {59, 81, 139},   {44, 113, 142}, {33, 144, 141},
-                                  {39, 173, 129},  {92, 200, 99},  {170, 220, 50},  {253, 231, 37}};
+  static const double rgb[][3] = {{68, 1, 84},    {71, 44, 122}, {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
+                                  {39, 173, 129}, {92, 200, 99}, {170, 220, 50}, {253, 231, 37}};
   PLFLT r[9], g[9], b[9], p[9];
   for (int i = 0; i < 9; i++) {
     p[i] = pos[i];

@@ -90,8 +90,8 @@ int cli_panel_labels(cli_figure *fig, int panel, const char *title, const char *
 /* Adds a series of n points (x[i], y[i]); label NULL keeps it out of the
  * legend. Returns the series' index in the panel (its style), or -1 when
  * out of memory. */
-int cli_panel_series(cli_figure *fig, int panel, const char *label, const double *x, const double *y,
-                     size_t n, int flags);
+int cli_panel_series(cli_figure *fig, int panel, const char *label, const double *x, const double *y, size_t n,
+                     int flags);
 
 /* A dashed horizontal line across the panel at y, in the colour of
  * series like_series (-1: black); label NULL keeps it out of the legend.

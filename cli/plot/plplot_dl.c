@@ -32,14 +32,14 @@ int cli_plplot_load(char *msg, size_t n) {
   memset(&api, 0, sizeof api);
   /* a function pointer from dlsym's void * (POSIX guarantees the
    * conversion; C does not, hence memcpy) */
-#define CLI_PLPLOT_RESOLVE(name, sym)                                                                                  \
-  {                                                                                                                    \
-    void *p = dlsym(lib, #sym);                                                                                        \
-    if (p == NULL) {                                                                                                   \
-      cli_msgf(msg, n, "cannot load the plotting library %s: it has no %s", CLI_PLPLOT_SONAME, #sym);                 \
-      return -1;                                                                                                       \
-    }                                                                                                                  \
-    memcpy(&api.sym, &p, sizeof p);                                                                                    \
+#define CLI_PLPLOT_RESOLVE(name, sym)                                                                 \
+  {                                                                                                   \
+    void *p = dlsym(lib, #sym);                                                                       \
+    if (p == NULL) {                                                                                  \
+      cli_msgf(msg, n, "cannot load the plotting library %s: it has no %s", CLI_PLPLOT_SONAME, #sym); \
+      return -1;                                                                                      \
+    }                                                                                                 \
+    memcpy(&api.sym, &p, sizeof p);                                                                   \
   }
   CLI_PLPLOT_FUNCTIONS(CLI_PLPLOT_RESOLVE)
 #undef CLI_PLPLOT_RESOLVE

@@ -11,37 +11,37 @@
 #include <stddef.h>
 
 /* Every PLplot function plot.c calls: X(name, the library's symbol). */
-#define CLI_PLPLOT_FUNCTIONS(X)                                                                                        \
-  X(pladv, c_pladv)                                                                                                    \
-  X(plbox, c_plbox)                                                                                                    \
-  X(plcol0, c_plcol0)                                                                                                  \
-  X(plcol1, c_plcol1)                                                                                                  \
-  X(plend1, c_plend1)                                                                                                  \
-  X(plfill, c_plfill)                                                                                                  \
-  X(plgchr, c_plgchr)                                                                                                  \
-  X(plgDevs, plgDevs)                                                                                                  \
-  X(plgspa, c_plgspa)                                                                                                  \
-  X(plgvpd, c_plgvpd)                                                                                                  \
-  X(plinit, c_plinit)                                                                                                  \
-  X(pllegend, c_pllegend)                                                                                              \
-  X(pllsty, c_pllsty)                                                                                                  \
-  X(plline, c_plline)                                                                                                  \
-  X(plmkstrm, c_plmkstrm)                                                                                              \
-  X(plmtex, c_plmtex)                                                                                                  \
-  X(plscmap0n, c_plscmap0n)                                                                                            \
-  X(plscmap1l, c_plscmap1l)                                                                                            \
-  X(plscmap1n, c_plscmap1n)                                                                                            \
-  X(plschr, c_plschr)                                                                                                  \
-  X(plscol0, c_plscol0)                                                                                                \
-  X(plscolbg, c_plscolbg)                                                                                              \
-  X(plsdev, c_plsdev)                                                                                                  \
-  X(plsexit, plsexit)                                                                                                  \
-  X(plsfnam, c_plsfnam)                                                                                                \
-  X(plslabelfunc, c_plslabelfunc)                                                                                      \
-  X(plspage, c_plspage)                                                                                                \
-  X(plstyl, c_plstyl)                                                                                                  \
-  X(plvpor, c_plvpor)                                                                                                  \
-  X(plwidth, c_plwidth)                                                                                                \
+#define CLI_PLPLOT_FUNCTIONS(X)   \
+  X(pladv, c_pladv)               \
+  X(plbox, c_plbox)               \
+  X(plcol0, c_plcol0)             \
+  X(plcol1, c_plcol1)             \
+  X(plend1, c_plend1)             \
+  X(plfill, c_plfill)             \
+  X(plgchr, c_plgchr)             \
+  X(plgDevs, plgDevs)             \
+  X(plgspa, c_plgspa)             \
+  X(plgvpd, c_plgvpd)             \
+  X(plinit, c_plinit)             \
+  X(pllegend, c_pllegend)         \
+  X(pllsty, c_pllsty)             \
+  X(plline, c_plline)             \
+  X(plmkstrm, c_plmkstrm)         \
+  X(plmtex, c_plmtex)             \
+  X(plscmap0n, c_plscmap0n)       \
+  X(plscmap1l, c_plscmap1l)       \
+  X(plscmap1n, c_plscmap1n)       \
+  X(plschr, c_plschr)             \
+  X(plscol0, c_plscol0)           \
+  X(plscolbg, c_plscolbg)         \
+  X(plsdev, c_plsdev)             \
+  X(plsexit, plsexit)             \
+  X(plsfnam, c_plsfnam)           \
+  X(plslabelfunc, c_plslabelfunc) \
+  X(plspage, c_plspage)           \
+  X(plstyl, c_plstyl)             \
+  X(plvpor, c_plvpor)             \
+  X(plwidth, c_plwidth)           \
   X(plwind, c_plwind)
 
 /* The loaded functions, typed as plplot.h declares them (members named by

@@ -120,8 +120,8 @@ static int voltage_panel(cli_figure *fig, int p, const vsc_result *res) {
     snprintf(ylabel, sizeof ylabel, "%s [%s]", vf ? "Voltage" : "Supply voltage", unit);
     ok = cli_panel_labels(fig, p, NULL, "Time [s]", ylabel) == 0 &&
          cli_panel_series(fig, p, "supply", t, v, rows, CLI_PLOT_LINE) >= 0 &&
-         (vf == NULL || cli_panel_series(fig, p, "film (behind the series resistance)", t, vf, rows,
-                                         CLI_PLOT_LINE) >= 0);
+         (vf == NULL ||
+          cli_panel_series(fig, p, "film (behind the series resistance)", t, vf, rows, CLI_PLOT_LINE) >= 0);
     if (ok && in->occurred) {
       ok = cli_panel_vline(fig, p, in->time_s) == 0;
       if (ok && vf == NULL) {
@@ -237,8 +237,8 @@ static int profile_panels(cli_figure *fig, int p0, const vsc_config *cfg, const 
   size_t used = (size_t)snprintf(title, sizeof title, "Radial profiles, cycle %d (", cycle);
   for (size_t k = k0; k < np && used < sizeof title; k++) {
     const vsc_profile *pr = vsc_result_profile(res, k);
-    used += (size_t)snprintf(title + used, sizeof title - used, "%s%s: t = %.4g s", k > k0 ? ", " : "",
-                             profile_at(pr), pr->time_s);
+    used += (size_t)snprintf(title + used, sizeof title - used, "%s%s: t = %.4g s", k > k0 ? ", " : "", profile_at(pr),
+                             pr->time_s);
   }
   if (used < sizeof title) {
     snprintf(title + used, sizeof title - used, ")");

@@ -23,13 +23,13 @@
 #include "viscodea/viscodea.h"
 
 typedef struct cli_run_plot {
-  const char *config;       /* the INI file's path */
-  const char *const *sets;  /* the --set arguments as given */
+  const char *config;      /* the INI file's path */
+  const char *const *sets; /* the --set arguments as given */
   int n_sets;
-  const char *data;         /* the --data file's path, or NULL */
+  const char *data;             /* the --data file's path, or NULL */
   const cli_measured *measured; /* its points, or NULL */
   const vsc_config *cfg;
-  const vsc_result *res;    /* with its history (and profiles) */
+  const vsc_result *res; /* with its history (and profiles) */
 } cli_run_plot;
 
 /* The figure, or NULL when out of memory. The caller frees it. */

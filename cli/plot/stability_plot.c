@@ -59,8 +59,8 @@ static double full_top_kV(const vsc_stability *d, const vsc_config *cfg) {
  * window), their critical points and the peak voltage: over the whole
  * grid of d with x_hi <= 0 (--points), else on n points of stretch up to
  * the areal strain x_hi. */
-static int add_curves(cli_figure *fig, int p, const vsc_stability *d, const vsc_config *cfg, double x_hi,
-                      double top_kV, size_t n) {
+static int add_curves(cli_figure *fig, int p, const vsc_stability *d, const vsc_config *cfg, double x_hi, double top_kV,
+                      size_t n) {
   const double lp = vsc_stability_prestretch(d);
   const int own = x_hi > 0.0;
   const double end = vsc_stability_stretch_end(d);
@@ -96,9 +96,8 @@ static int add_curves(cli_figure *fig, int p, const vsc_stability *d, const vsc_
       const double cx = curve(d, m)->critical_strain;
       const double cy = 1e-3 * curve(d, m)->critical_voltage_V;
       char label[128];
-      snprintf(label, sizeof label, "pull-in, %s: %.4g kV at λ = %.4g", m == VSC_QS_INSTANTANEOUS ? "instantaneous"
-                                                                                                : "relaxed",
-               cy, curve(d, m)->critical_stretch);
+      snprintf(label, sizeof label, "pull-in, %s: %.4g kV at λ = %.4g",
+               m == VSC_QS_INSTANTANEOUS ? "instantaneous" : "relaxed", cy, curve(d, m)->critical_stretch);
       ok = cli_panel_series(fig, p, label, &cx, &cy, 1, CLI_PLOT_MARKERS) >= 0;
     }
   }
@@ -112,8 +111,8 @@ static int add_curves(cli_figure *fig, int p, const vsc_stability *d, const vsc_
   return ok ? 0 : -1;
 }
 
-cli_figure *stab_plot_figure(const vsc_stability *d, const vsc_config *cfg, const char *config,
-                             const char *const *sets, int n_sets) {
+cli_figure *stab_plot_figure(const vsc_stability *d, const vsc_config *cfg, const char *config, const char *const *sets,
+                             int n_sets) {
   size_t n_grid = 0;
   const vsc_stability_point *pts = vsc_stability_points(d, &n_grid);
   const double full_x = pts[n_grid - 1].areal_strain;
@@ -151,8 +150,7 @@ cli_figure *stab_plot_figure(const vsc_stability *d, const vsc_config *cfg, cons
     char t2[160];
     snprintf(t2, sizeof t2, "The whole range, to the stiffening limit (dotted: the range above)");
     ok = ok && cli_panel_labels(fig, 1, t2, xlabel, "Voltage [kV]") == 0 &&
-         add_curves(fig, 1, d, cfg, 0.0, full_top, 0) == 0 &&
-         cli_panel_vline(fig, 1, zoom_x) == 0;
+         add_curves(fig, 1, d, cfg, 0.0, full_top, 0) == 0 && cli_panel_vline(fig, 1, zoom_x) == 0;
     cli_panel_legend(fig, 1, CLI_LEGEND_NONE); /* the same curves as above */
     cli_panel_xrange(fig, 1, 0.0, full_x);
     cli_panel_yrange(fig, 1, 0.0, full_top);

@@ -14,7 +14,7 @@
 
 /* The figure (the caller frees it with cli_figure_free()), or NULL when
  * out of memory. */
-cli_figure *stab_plot_figure(const vsc_stability *d, const vsc_config *cfg, const char *config,
-                             const char *const *sets, int n_sets);
+cli_figure *stab_plot_figure(const vsc_stability *d, const vsc_config *cfg, const char *config, const char *const *sets,
+                             int n_sets);
 
 #endif

@@ -48,8 +48,9 @@ static int choose_axes(sweep_plot *pl, const vsc_sweep *sw, const char *x_key, c
     }
   }
   if (n_dims > 2) {
-    snprintf(msg, n, "--plot draws against one or two varied keys; this sweep varies %d keys with more than one "
-                     "value (write the CSV with -o and plot it, or fix all but two with --set)",
+    snprintf(msg, n,
+             "--plot draws against one or two varied keys; this sweep varies %d keys with more than one "
+             "value (write the CSV with -o and plot it, or fix all but two with --set)",
              n_dims);
     return -1;
   }
@@ -85,8 +86,8 @@ static int choose_axes(sweep_plot *pl, const vsc_sweep *sw, const char *x_key, c
   return 0;
 }
 
-int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key,
-                    char *msg, size_t n) {
+int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key, char *msg,
+                    size_t n) {
   memset(pl, 0, sizeof *pl);
   pl->sweep = sw;
   pl->s_axis = -1;
@@ -101,8 +102,8 @@ int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char 
     if (strcmp(f->column, want) == 0) {
       pl->y = f;
     }
-    used += (size_t)snprintf(names + used, used < sizeof names ? sizeof names - used : 0, "%s%s",
-                             used ? ", " : "", f->column);
+    used += (size_t)snprintf(names + used, used < sizeof names ? sizeof names - used : 0, "%s%s", used ? ", " : "",
+                             f->column);
   }
   if (pl->y == NULL) {
     snprintf(msg, n, "--plot-y %s: not a result column of this sweep; one of: %s", want, names);
@@ -261,8 +262,8 @@ static int layout_make(const vsc_sweep *sw, int axis, layout_axis *l) {
 
 /* The lines: one per value of the series axis, with the cases that ended
  * at an instability or failed marked in the line's colour. */
-static int draw_lines(cli_figure *fig, const sweep_plot *pl, const layout_axis *lx, const layout_axis *ls,
-                      double scale, long counts[3], int *on_edge) {
+static int draw_lines(cli_figure *fig, const sweep_plot *pl, const layout_axis *lx, const layout_axis *ls, double scale,
+                      long counts[3], int *on_edge) {
   const vsc_sweep *sw = pl->sweep;
   double *buf = malloc(8 * (size_t)lx->n * sizeof *buf);
   if (buf == NULL) {
@@ -312,8 +313,8 @@ static int draw_lines(cli_figure *fig, const sweep_plot *pl, const layout_axis *
 }
 
 /* The heat map over both axes, the marks at their cells' centres. */
-static int draw_heat(cli_figure *fig, const sweep_plot *pl, const layout_axis *lx, const layout_axis *ls,
-                     double scale, const char *zlabel, long counts[3]) {
+static int draw_heat(cli_figure *fig, const sweep_plot *pl, const layout_axis *lx, const layout_axis *ls, double scale,
+                     const char *zlabel, long counts[3]) {
   const vsc_sweep *sw = pl->sweep;
   const size_t cells = (size_t)lx->n * (size_t)ls->n;
   double *z = malloc(cells * sizeof *z);

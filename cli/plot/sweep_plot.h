@@ -24,11 +24,11 @@
 typedef struct sweep_plot {
   const vsc_sweep *sweep;
   const vsc_field_desc *y; /* the plotted column: a field of VSC_GROUP_SWEEP */
-  int x_axis;          /* the spec's axis on x */
-  int s_axis;          /* the axis of the lines or of the heat map's y; -1: none */
-  int heat;            /* 1: a heat map */
-  double *value;       /* per case: the column's value (NaN: none) */
-  signed char *status; /* per case: 0 ok, 1 instability, -1 failed, -2 not run */
+  int x_axis;              /* the spec's axis on x */
+  int s_axis;              /* the axis of the lines or of the heat map's y; -1: none */
+  int heat;                /* 1: a heat map */
+  double *value;           /* per case: the column's value (NaN: none) */
+  signed char *status;     /* per case: 0 ok, 1 instability, -1 failed, -2 not run */
 } sweep_plot;
 
 /* Chooses what to draw: the column y_name (NULL: the default; a numeric
@@ -38,8 +38,8 @@ typedef struct sweep_plot {
  * numeric one before names). Returns 0, or -1 with msg saying what is
  * wrong (an unknown column or key, more than two keys with several
  * values, too many cases, out of memory). */
-int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key,
-                    char *msg, size_t n);
+int sweep_plot_init(sweep_plot *pl, const vsc_sweep *sw, int extras, const char *y_name, const char *x_key, char *msg,
+                    size_t n);
 void sweep_plot_free(sweep_plot *pl);
 
 /* Records the outcome of case case_index. */

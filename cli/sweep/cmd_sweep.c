@@ -36,9 +36,9 @@ typedef struct sweep_args {
   cli_list sets;
   cli_list unsets;
   cli_list varies;
-  long threads; /* 0: default */
-  long chunk;   /* --chunk; 0: default */
-  int energy;   /* --energy */
+  long threads;  /* 0: default */
+  long chunk;    /* --chunk; 0: default */
+  int energy;    /* --energy */
   int stability; /* --stability */
   int help;
   const char *output;
@@ -197,12 +197,12 @@ static int load(const sweep_args *a, vsc_ini **ini, vsc_sweep **sw) {
 /* ---- progress on stderr -------------------------------------------------- */
 
 typedef struct progress {
-  int on;          /* stderr is a terminal (and this is rank 0) */
-  double start_s;  /* monotonic clock at the start */
-  double last_s;   /* last line printed */
+  int on;           /* stderr is a terminal (and this is rank 0) */
+  double start_s;   /* monotonic clock at the start */
+  double last_s;    /* last line printed */
   long done_before; /* this rank's cases finished in earlier chunks */
-  long mine;       /* this rank's cases in all */
-  long total;      /* all cases: shown counts are this rank's scaled to it */
+  long mine;        /* this rank's cases in all */
+  long total;       /* all cases: shown counts are this rank's scaled to it */
 } progress;
 
 /* vsc_sweep_callback: done and total count the current chunk. */
@@ -236,8 +236,7 @@ static int show_progress(long done_in_chunk, long chunk_total, void *ctx) {
 static int gather_rows(vsc_sweep_row *all, const vsc_sweep_row *mine, vsc_sweep_row *recv, long n, int rank, int size) {
   if (rank != 0) {
     const long count = n > rank ? (n - rank + size - 1) / size : 0;
-    return MPI_Send(mine, (int)(count * (long)sizeof *mine), MPI_BYTE, 0, 1, MPI_COMM_WORLD) == MPI_SUCCESS ? 0
-                                                                                                      : -1;
+    return MPI_Send(mine, (int)(count * (long)sizeof *mine), MPI_BYTE, 0, 1, MPI_COMM_WORLD) == MPI_SUCCESS ? 0 : -1;
   }
   const long count0 = (n + size - 1) / size;
   for (long k = 0; k < count0; k++) {
@@ -273,15 +272,15 @@ typedef struct sweep_job {
   const vsc_sweep *sweep;
   int extras; /* the optional columns: VSC_FIELD_ENERGY, VSC_FIELD_STABILITY */
   int rank, size, threads;
-  long chunk;      /* cases per chunk, a multiple of size */
+  long chunk;          /* cases per chunk, a multiple of size */
   vsc_sweep_row *rows; /* this rank's rows of one chunk */
   vsc_sweep_row *recv; /* rank 0 with several ranks: another rank's rows */
   vsc_sweep_row *all;  /* rank 0 with several ranks: one chunk's rows in case order */
   progress prog;
-  sweep_plot *plot; /* rank 0 with --plot: collects each case's value; NULL otherwise */
+  sweep_plot *plot;         /* rank 0 with --plot: collects each case's value; NULL otherwise */
   long n_ok, n_inst, n_err; /* rank 0 */
-  int ran;         /* run_chunks was called */
-  int comm_failed; /* an MPI call failed */
+  int ran;                  /* run_chunks was called */
+  int comm_failed;          /* an MPI call failed */
 } sweep_job;
 
 /* Runs every chunk; rank 0 writes the header and each chunk's rows to fp
@@ -455,8 +454,8 @@ static long chunk_cases(long chunk, int size) {
 static int run_job(const sweep_args *a, sweep_job *j) {
   const long n = vsc_sweep_n_cases(j->sweep);
   const int rank = j->rank, size = j->size;
-  j->prog = (progress){isatty(STDERR_FILENO) && rank == 0, cli_now_s(), 0.0, 0,
-                       n > rank ? (n - rank + size - 1) / size : 1, n};
+  j->prog = (progress){
+      isatty(STDERR_FILENO) && rank == 0, cli_now_s(), 0.0, 0, n > rank ? (n - rank + size - 1) / size : 1, n};
   if (j->prog.mine < 1) {
     j->prog.mine = 1;
   }

@@ -14,15 +14,12 @@
 /* The seed paper's actuator with hydrogel electrodes, in config-file terms
  * (section, key, value; SI units). */
 static const char *const keys[][3] = {
-    {"elastomer", "thickness", "1e-3"},     {"elastomer", "prestretch", "3"},
-    {"elastomer", "permittivity", "4.11e-11"}, {"equilibrium", "model", "gent"},
-    {"equilibrium", "mu", "24.5e3"},        {"equilibrium", "jlim", "110"},
-    {"branch.beta", "model", "gent"},       {"branch.beta", "mu", "40e3"},
-    {"branch.beta", "jlim", "55"},          {"branch.beta", "tau", "400"},
-    {"electrode", "thickness", "0.5e-3"},   {"electrode", "model", "gent"},
-    {"electrode", "mu", "0.6e3"},           {"electrode", "jlim", "500"},
-    {"voltage", "waveform", "triangle"},    {"voltage", "peak", "4000"},
-    {"voltage", "ramp", "250"},             {"voltage", "cycles", "3"},
+    {"elastomer", "thickness", "1e-3"}, {"elastomer", "prestretch", "3"},     {"elastomer", "permittivity", "4.11e-11"},
+    {"equilibrium", "model", "gent"},   {"equilibrium", "mu", "24.5e3"},      {"equilibrium", "jlim", "110"},
+    {"branch.beta", "model", "gent"},   {"branch.beta", "mu", "40e3"},        {"branch.beta", "jlim", "55"},
+    {"branch.beta", "tau", "400"},      {"electrode", "thickness", "0.5e-3"}, {"electrode", "model", "gent"},
+    {"electrode", "mu", "0.6e3"},       {"electrode", "jlim", "500"},         {"voltage", "waveform", "triangle"},
+    {"voltage", "peak", "4000"},        {"voltage", "ramp", "250"},           {"voltage", "cycles", "3"},
 };
 
 int main(void) {

@@ -99,14 +99,14 @@ typedef enum vsc_value_type {
 
 /** Field flags (vsc_field_desc.flags). */
 enum vsc_field_flag {
-  VSC_FIELD_PRESENCE = 1,   /**< not an output: the record holds values only when this int is non-zero
+  VSC_FIELD_PRESENCE = 1,    /**< not an output: the record holds values only when this int is non-zero
                                  (vsc_instability.occurred); otherwise the record is written as null. When
                                  fields are named "NAME.KEY" after this field's NAME, it is theirs alone: the
                                  object NAME is null without it (vsc_fit_combination's "product") */
-  VSC_FIELD_SWEEP = 2,      /**< a result column of `viscodea sweep` (VSC_GROUP_SWEEP) */
-  VSC_FIELD_ENERGY = 4,     /**< computed with energy accounting only (vsc_run_options.compute_energy),
+  VSC_FIELD_SWEEP = 2,       /**< a result column of `viscodea sweep` (VSC_GROUP_SWEEP) */
+  VSC_FIELD_ENERGY = 4,      /**< computed with energy accounting only (vsc_run_options.compute_energy),
                                  NaN without it; a sweep writes it with --energy */
-  VSC_FIELD_TABLE = 8,      /**< a column of the text report's table of cycles */
+  VSC_FIELD_TABLE = 8,       /**< a column of the text report's table of cycles */
   VSC_FIELD_PER_BRANCH = 16, /**< a column per branch: NAME_BRANCH (xi_beta); "xi3" per finite-linear branch only */
   VSC_FIELD_STABILITY = 32,  /**< a sweep column computed with vsc_sweep_options.compute_stability only
                                   (`viscodea sweep --stability`) */
@@ -151,26 +151,26 @@ typedef struct vsc_field_desc {
 
 /** The groups of result fields. */
 typedef enum vsc_group {
-  VSC_GROUP_SUMMARY = 0,         /**< vsc_summary: the run as a whole (top level of run --json) */
-  VSC_GROUP_CYCLE = 1,           /**< vsc_cycle: one completed cycle ("cycles") */
-  VSC_GROUP_INSTABILITY = 2,     /**< vsc_instability: what ended the run ("instability", null when none) */
-  VSC_GROUP_STEADY = 3,          /**< vsc_steady: the periodic steady state ("steady") */
-  VSC_GROUP_STATS = 4,           /**< vsc_stats: solver counters ("stats") */
-  VSC_GROUP_PROFILE = 5,         /**< vsc_profile: one radial snapshot (shape = circular) */
-  VSC_GROUP_SWEEP = 6,           /**< vsc_sweep_row: one case of a sweep (its CSV row) */
-  VSC_GROUP_STABILITY_CURVE = 7, /**< vsc_stability_curve: one quasi-static limit and its fold */
-  VSC_GROUP_STABILITY_POINT = 8, /**< vsc_stability_point: one stretch of the stability curves */
-  VSC_GROUP_HISTORY = 9,         /**< columns of the time history (vsc_result_history_name()) */
-  VSC_GROUP_PROFILE_COLUMN = 10, /**< columns of a radial profile (vsc_result_profile_name()) */
-  VSC_GROUP_FIT = 11,            /**< vsc_fit_summary: a fit as a whole (top level of fit --json) */
-  VSC_GROUP_FIT_PARAMETER = 12,  /**< vsc_fit_parameter: one free parameter ("parameters") */
-  VSC_GROUP_FIT_DIRECTION = 13,  /**< vsc_fit_direction: an undetermined direction */
+  VSC_GROUP_SUMMARY = 0,          /**< vsc_summary: the run as a whole (top level of run --json) */
+  VSC_GROUP_CYCLE = 1,            /**< vsc_cycle: one completed cycle ("cycles") */
+  VSC_GROUP_INSTABILITY = 2,      /**< vsc_instability: what ended the run ("instability", null when none) */
+  VSC_GROUP_STEADY = 3,           /**< vsc_steady: the periodic steady state ("steady") */
+  VSC_GROUP_STATS = 4,            /**< vsc_stats: solver counters ("stats") */
+  VSC_GROUP_PROFILE = 5,          /**< vsc_profile: one radial snapshot (shape = circular) */
+  VSC_GROUP_SWEEP = 6,            /**< vsc_sweep_row: one case of a sweep (its CSV row) */
+  VSC_GROUP_STABILITY_CURVE = 7,  /**< vsc_stability_curve: one quasi-static limit and its fold */
+  VSC_GROUP_STABILITY_POINT = 8,  /**< vsc_stability_point: one stretch of the stability curves */
+  VSC_GROUP_HISTORY = 9,          /**< columns of the time history (vsc_result_history_name()) */
+  VSC_GROUP_PROFILE_COLUMN = 10,  /**< columns of a radial profile (vsc_result_profile_name()) */
+  VSC_GROUP_FIT = 11,             /**< vsc_fit_summary: a fit as a whole (top level of fit --json) */
+  VSC_GROUP_FIT_PARAMETER = 12,   /**< vsc_fit_parameter: one free parameter ("parameters") */
+  VSC_GROUP_FIT_DIRECTION = 13,   /**< vsc_fit_direction: an undetermined direction */
   VSC_GROUP_FIT_COMBINATION = 14, /**< vsc_fit_combination: a determined combination */
-  VSC_GROUP_FIT_DATASET = 15,    /**< vsc_fit_dataset_result: one dataset ("datasets") */
-  VSC_GROUP_SNAP_THROUGH = 16,   /**< vsc_snap_through: one snap-through of a run with inertia ("snap_throughs") */
-  VSC_GROUP_RESPONSE = 17,       /**< vsc_response_point: one frequency of `viscodea response` */
+  VSC_GROUP_FIT_DATASET = 15,     /**< vsc_fit_dataset_result: one dataset ("datasets") */
+  VSC_GROUP_SNAP_THROUGH = 16,    /**< vsc_snap_through: one snap-through of a run with inertia ("snap_throughs") */
+  VSC_GROUP_RESPONSE = 17,        /**< vsc_response_point: one frequency of `viscodea response` */
   VSC_GROUP_PAPER_BISECTION = 18, /**< vsc_paper_bisection: one bisection of the paper's study */
-  VSC_N_GROUPS = 19              /**< number of groups */
+  VSC_N_GROUPS = 19               /**< number of groups */
 } vsc_group;
 
 /** A group (vsc_schema_group()). Static data of the library. */

@@ -49,25 +49,25 @@ VSC_API int vsc_version_number(void);
  * ------------------------------------------------------------------------ */
 /** Every status code once, as X(name, value, text): the enum vsc_status
  *  and vsc_status_string() are generated from it. */
-#define VSC_STATUS_TABLE(X)                                                   \
-  X(VSC_OK, 0, "success")                                                     \
-  X(VSC_INSTABILITY, 1,                                                       \
-    "the run ended at an instability (pull-in: fold of the equilibrium "      \
+#define VSC_STATUS_TABLE(X)                                                  \
+  X(VSC_OK, 0, "success")                                                    \
+  X(VSC_INSTABILITY, 1,                                                      \
+    "the run ended at an instability (pull-in: fold of the equilibrium "     \
     "branch; or wrinkling of the circular membrane)")                        \
-  X(VSC_EINVAL, -1, "invalid argument or parameter")                          \
-  X(VSC_ENOMEM, -2, "out of memory")                                          \
-  X(VSC_ESOLVER, -3, "the time integrator failed")                            \
-  X(VSC_ENOEQUIL, -4, "no mechanical equilibrium")                            \
-  X(VSC_ENOCONV, -5, "an iteration did not converge")                         \
-  X(VSC_ERANGE, -6, "index out of range")                                     \
-  X(VSC_EUNKNOWN_KEY, -7, "unknown configuration key")                        \
+  X(VSC_EINVAL, -1, "invalid argument or parameter")                         \
+  X(VSC_ENOMEM, -2, "out of memory")                                         \
+  X(VSC_ESOLVER, -3, "the time integrator failed")                           \
+  X(VSC_ENOEQUIL, -4, "no mechanical equilibrium")                           \
+  X(VSC_ENOCONV, -5, "an iteration did not converge")                        \
+  X(VSC_ERANGE, -6, "index out of range")                                    \
+  X(VSC_EUNKNOWN_KEY, -7, "unknown configuration key")                       \
   X(VSC_EMISSING, -8, "a required configuration key is missing")             \
-  X(VSC_EUNKNOWN_SECTION, -9, "unknown configuration section")                \
-  X(VSC_EIO, -10, "an input file cannot be read")                             \
-  X(VSC_EFORMAT, -11, "malformed input text (INI or CSV grammar)")          \
+  X(VSC_EUNKNOWN_SECTION, -9, "unknown configuration section")               \
+  X(VSC_EIO, -10, "an input file cannot be read")                            \
+  X(VSC_EFORMAT, -11, "malformed input text (INI or CSV grammar)")           \
   X(VSC_ESTOPPED, -12, "stopped by the caller's progress callback")          \
-  X(VSC_ELIMIT, -13,                                                          \
-    "a spring reached its strain-stiffening limit: the model does not hold "  \
+  X(VSC_ELIMIT, -13,                                                         \
+    "a spring reached its strain-stiffening limit: the model does not hold " \
     "there")
 
 /** @cond VSC_INTERNAL */
@@ -99,11 +99,11 @@ VSC_API const char *vsc_status_name(int status);
  *  as well, for programs. Whether an error is of one kind or another is
  *  its status, never its text. */
 typedef struct vsc_error {
-  int status;         /**< the vsc_status returned */
-  char key[96];       /**< "section.key" concerned, or "" */
-  char message[1024]; /**< human-readable reason, with the accepted range */
+  int status;              /**< the vsc_status returned */
+  char key[96];            /**< "section.key" concerned, or "" */
+  char message[1024];      /**< human-readable reason, with the accepted range */
   char file[VSC_PATH_MAX]; /**< the input file whose content is at fault (message starts with it), or "" */
-  int line;           /**< 1-based line in file, 0 when the error is about the file as a whole or none */
+  int line;                /**< 1-based line in file, 0 when the error is about the file as a whole or none */
 } vsc_error;
 
 /** The one way an error is recorded: fills err (when not NULL) with status,
@@ -128,15 +128,16 @@ typedef enum vsc_spring_model {
   VSC_SPRING_NEO_HOOKEAN = 1,   /**< neo-Hookean, the limit J -> infinity: W = (mu/2)(I1-3) */
   VSC_SPRING_MOONEY_RIVLIN = 2, /**< Mooney-Rivlin: W = c10 (I1-3) + c01 (I2-3) */
   VSC_SPRING_YEOH = 3,          /**< Yeoh: W = c10 (I1-3) + c20 (I1-3)^2 + c30 (I1-3)^3 */
-  VSC_SPRING_OGDEN = 4,         /**< Ogden: W = sum_p (2 mu_p/alpha_p^2)(lambda1^alpha_p + lambda2^alpha_p + lambda3^alpha_p - 3) */
-  VSC_SPRING_ARRUDA_BOYCE = 5   /**< Arruda-Boyce with Cohen's Pade approximant of the inverse Langevin
+  VSC_SPRING_OGDEN =
+      4, /**< Ogden: W = sum_p (2 mu_p/alpha_p^2)(lambda1^alpha_p + lambda2^alpha_p + lambda3^alpha_p - 3) */
+  VSC_SPRING_ARRUDA_BOYCE = 5 /**< Arruda-Boyce with Cohen's Pade approximant of the inverse Langevin
                                      function: Cauchy stress mu zeta dev B, zeta = (lambda_L/(3 lambda_bar))
                                      z (3 - z^2)/(1 - z^2), z = lambda_bar/lambda_L, lambda_bar = sqrt(I1/3);
                                      locks at z = 1 */
 } vsc_spring_model;
 
-#define VSC_SPRING_N_MODELS 6      /**< number of vsc_spring_model values */
-#define VSC_OGDEN_MAX_TERMS 6      /**< most terms of an Ogden spring (keys mu1, alpha1 .. mu6, alpha6) */
+#define VSC_SPRING_N_MODELS 6 /**< number of vsc_spring_model values */
+#define VSC_OGDEN_MAX_TERMS 6 /**< most terms of an Ogden spring (keys mu1, alpha1 .. mu6, alpha6) */
 
 /** A hyperelastic spring. Each law reads its own fields (the others are
  *  ignored, and a configuration file may set only the keys of its law):
@@ -147,13 +148,13 @@ typedef enum vsc_spring_model {
  *  vsc_spring_shear_modulus_Pa(). */
 typedef struct vsc_spring {
   vsc_spring_model model; /**< strain-energy law */
-  double mu_Pa; /**< key mu, Pa (> 0): gent and neo-hookean, the shear modulus; arruda-boyce, the modulus mu
+  double mu_Pa;           /**< key mu, Pa (> 0): gent and neo-hookean, the shear modulus; arruda-boyce, the modulus mu
                      of its stress (initial shear modulus mu (3 lambda_L^2 - 1)/(3 (lambda_L^2 - 1))) */
-  double jlim;  /**< key jlim, gent: extension limit of I1 - 3 (> 0); ignored by the other laws */
-  double c10_Pa; /**< key c10, mooney-rivlin and yeoh: coefficient of (I1 - 3), Pa (> 0) */
-  double c01_Pa; /**< key c01, mooney-rivlin: coefficient of (I2 - 3), Pa (>= 0) */
-  double c20_Pa; /**< key c20, yeoh: coefficient of (I1 - 3)^2, Pa (default 0) */
-  double c30_Pa; /**< key c30, yeoh: coefficient of (I1 - 3)^3, Pa (default 0, >= 0) */
+  double jlim;            /**< key jlim, gent: extension limit of I1 - 3 (> 0); ignored by the other laws */
+  double c10_Pa;          /**< key c10, mooney-rivlin and yeoh: coefficient of (I1 - 3), Pa (> 0) */
+  double c01_Pa;          /**< key c01, mooney-rivlin: coefficient of (I2 - 3), Pa (>= 0) */
+  double c20_Pa;          /**< key c20, yeoh: coefficient of (I1 - 3)^2, Pa (default 0) */
+  double c30_Pa;          /**< key c30, yeoh: coefficient of (I1 - 3)^3, Pa (default 0, >= 0) */
   double ogden_mu_Pa[VSC_OGDEN_MAX_TERMS]; /**< keys mu1 .. mu6, ogden: term p's share of the initial shear
                                                 modulus, Pa (> 0); the terms are the leading ones with a
                                                 value other than NaN or 0 */
@@ -179,17 +180,16 @@ VSC_API double vsc_spring_shear_modulus_Pa(const vsc_spring *spring);
  *  alpha1, mu2, ... for its terms): what a report or an echo of the
  *  parameters prints. model itself is not listed. Returns VSC_OK, or
  *  VSC_ERANGE past the last key. Any output pointer may be NULL. */
-VSC_API int vsc_spring_key(const vsc_spring *spring, int i, const char **key, double *value,
-                           const char **unit);
+VSC_API int vsc_spring_key(const vsc_spring *spring, int i, const char **key, double *value, const char **unit);
 
 #define VSC_MAX_BRANCHES 16 /**< most Maxwell branches a configuration holds */
 #define VSC_NAME_MAX 48     /**< size of a branch name buffer, NUL included */
 
 /** How a branch relaxes (key kind of [branch.NAME]; docs/model.md). */
 typedef enum vsc_branch_kind {
-  VSC_BRANCH_MAXWELL = 0,       /**< "maxwell": spring in series with a Newtonian dashpot (the seed's law, and
+  VSC_BRANCH_MAXWELL = 0,      /**< "maxwell": spring in series with a Newtonian dashpot (the seed's law, and
                                      its 2-D form) */
-  VSC_BRANCH_FINITE_LINEAR = 1  /**< "finite-linear" (Linder, Tkachuk & Miehe 2011): an internal tensor A
+  VSC_BRANCH_FINITE_LINEAR = 1 /**< "finite-linear" (Linder, Tkachuk & Miehe 2011): an internal tensor A
                                      with dA/dt = (C^-1 - A)/tau and Cauchy stress G (F A F^T - (A:C)/3 I),
                                      free energy (G/2)(tr(A C) - 3 - ln det A); relaxed at the prestretch */
 } vsc_branch_kind;
@@ -210,11 +210,11 @@ typedef enum vsc_branch_kind {
  *  viscosity, may be given. */
 typedef struct vsc_branch {
   char name[VSC_NAME_MAX]; /**< the NAME of its [branch.NAME] section */
-  vsc_spring spring; /**< the branch's spring, sees lambda / xi (finite-linear: mu_Pa is G, Pa) */
-  double tau_s; /**< key tau: relaxation time, s (> 0); NaN (or 0) when viscosity_Pa_s is given */
-  double viscosity_Pa_s; /**< key viscosity: dashpot viscosity eta, Pa s (> 0); NaN or 0 when tau_s is given
+  vsc_spring spring;       /**< the branch's spring, sees lambda / xi (finite-linear: mu_Pa is G, Pa) */
+  double tau_s;            /**< key tau: relaxation time, s (> 0); NaN (or 0) when viscosity_Pa_s is given */
+  double viscosity_Pa_s;   /**< key viscosity: dashpot viscosity eta, Pa s (> 0); NaN or 0 when tau_s is given
                               (maxwell only) */
-  vsc_branch_kind kind;  /**< key kind: VSC_BRANCH_MAXWELL (0, the default) or VSC_BRANCH_FINITE_LINEAR */
+  vsc_branch_kind kind;    /**< key kind: VSC_BRANCH_MAXWELL (0, the default) or VSC_BRANCH_FINITE_LINEAR */
 } vsc_branch;
 
 /** Dashpot viscosity of a maxwell branch, Pa s: viscosity_Pa_s when
@@ -251,43 +251,43 @@ typedef enum vsc_waveform_kind {
  *  csv: file, period_s. */
 typedef struct vsc_voltage_params {
   vsc_waveform_kind waveform; /**< shape of one cycle */
-  double peak_V;       /**< peak voltage, V (>= 0) */
-  double ramp_V_per_s; /**< ramp rate, V/s (> 0) */
-  int cycles;          /**< number of cycles (>= 1) */
-  double frequency_Hz; /**< sine: frequency, Hz (> 0) */
-  int bipolar;         /**< sine: 0 raised cosine 0..peak (default), 1 peak sin(2 pi f t) */
-  double hold_high_s;  /**< trapezoid: hold at peak, s (>= 0, default 0) */
-  double hold_low_s;   /**< trapezoid: hold at 0 V after the ramp down, s (>= 0, default 0) */
-  double rise_s;       /**< step: duration of the linear rise to peak, s (> 0) */
-  double hold_s;       /**< step: hold at peak after the rise, s (>= 0) */
-  char file[VSC_PATH_MAX]; /**< csv: a CSV table (vsc_table_parse()) with columns time and voltage;
+  double peak_V;              /**< peak voltage, V (>= 0) */
+  double ramp_V_per_s;        /**< ramp rate, V/s (> 0) */
+  int cycles;                 /**< number of cycles (>= 1) */
+  double frequency_Hz;        /**< sine: frequency, Hz (> 0) */
+  int bipolar;                /**< sine: 0 raised cosine 0..peak (default), 1 peak sin(2 pi f t) */
+  double hold_high_s;         /**< trapezoid: hold at peak, s (>= 0, default 0) */
+  double hold_low_s;          /**< trapezoid: hold at 0 V after the ramp down, s (>= 0, default 0) */
+  double rise_s;              /**< step: duration of the linear rise to peak, s (> 0) */
+  double hold_s;              /**< step: hold at peak after the rise, s (>= 0) */
+  char file[VSC_PATH_MAX];    /**< csv: a CSV table (vsc_table_parse()) with columns time and voltage;
                                 opened by vsc_run() as given (relative to the working directory;
                                 the INI reader makes a relative path in a file relative to that
                                 file's folder) */
-  double period_s;     /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
-  double offset_V;     /**< sine, bias-plus-signal form: the bias, V (any sign; NaN: unset, 0 when amplitude_V
+  double period_s;            /**< csv: cut the trace into cycles of this length, s (> 0); NaN: one cycle */
+  double offset_V;            /**< sine, bias-plus-signal form: the bias, V (any sign; NaN: unset, 0 when amplitude_V
                             is given) */
-  double amplitude_V;  /**< sine, bias-plus-signal form: the signal's amplitude, V (>= 0; NaN: unset, the
+  double amplitude_V;         /**< sine, bias-plus-signal form: the signal's amplitude, V (>= 0; NaN: unset, the
                             peak form) */
 } vsc_voltage_params;
 
 /** Time integrator ([solver] method; docs/numerics.md). */
 typedef enum vsc_method {
-  VSC_METHOD_AUTO = 0,     /**< explicit unless a relaxation time (or R C) is short against the waveform's
+  VSC_METHOD_AUTO = 0,    /**< explicit unless a relaxation time (or R C) is short against the waveform's
                                 pieces (stiff): BDF */
-  VSC_METHOD_ADAMS = 1,    /**< CVODE Adams-Moulton, orders 1-12, on the dashpot stretches */
-  VSC_METHOD_BDF = 2,      /**< CVODE BDF, orders 1-5: stiff problems (tau << period) */
-  VSC_METHOD_EXPLICIT = 3  /**< GSL rk8pd (Runge-Kutta Prince-Dormand 8(9)) on the index-reduced model:
+  VSC_METHOD_ADAMS = 1,   /**< CVODE Adams-Moulton, orders 1-12, on the dashpot stretches */
+  VSC_METHOD_BDF = 2,     /**< CVODE BDF, orders 1-5: stiff problems (tau << period) */
+  VSC_METHOD_EXPLICIT = 3 /**< GSL rk8pd (Runge-Kutta Prince-Dormand 8(9)) on the index-reduced model:
                                 non-stiff problems, the fastest there */
 } vsc_method;
 
 /** Numerical options. Tolerances are parameters, not constants. */
 typedef struct vsc_solver_params {
-  vsc_method method; /**< default VSC_METHOD_AUTO */
-  double rtol;    /**< relative tolerance, on the departure of each state from the relaxed rest state
+  vsc_method method;       /**< default VSC_METHOD_AUTO */
+  double rtol;             /**< relative tolerance, on the departure of each state from the relaxed rest state
                        (default 1e-9) */
-  double atol;    /**< absolute tolerance on stretches (default 1e-11) */
-  long max_steps; /**< step limit for a whole run (default 5e6); exceeding it is an error */
+  double atol;             /**< absolute tolerance on stretches (default 1e-11) */
+  long max_steps;          /**< step limit for a whole run (default 5e6); exceeding it is an error */
   int samples_per_segment; /**< history samples per smooth piece of the waveform (default 64) */
 } vsc_solver_params;
 
@@ -320,9 +320,9 @@ typedef struct vsc_circuit_params {
 /** A complete model + load + numerics description. Plain data: copy it freely. */
 typedef struct vsc_config {
   /* [elastomer] */
-  double thickness_m;          /**< H0, unstretched elastomer thickness, m */
-  double prestretch;           /**< lambda_p, equibiaxial prestretch (> 1) */
-  double permittivity_F_per_m; /**< key permittivity, epsilon, F/m: absolute, from the vacuum permittivity
+  double thickness_m;           /**< H0, unstretched elastomer thickness, m */
+  double prestretch;            /**< lambda_p, equibiaxial prestretch (> 1) */
+  double permittivity_F_per_m;  /**< key permittivity, epsilon, F/m: absolute, from the vacuum permittivity
                                     8.854e-12 to 1e-6; NaN when relative_permittivity is given (use
                                     vsc_config_permittivity_F_per_m()) */
   double relative_permittivity; /**< key relative_permittivity, epsilon_r (1 to 1e5): the alternative to
@@ -333,8 +333,8 @@ typedef struct vsc_config {
   int n_branches;                      /**< 0 .. VSC_MAX_BRANCHES */
   vsc_branch branch[VSC_MAX_BRANCHES]; /**< spring beta_k sees lambda/xi_k */
   /* [electrode] */
-  double electrode_thickness_m; /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
-  vsc_spring electrode;         /**< spring gamma, sees lambda/lambda_p */
+  double electrode_thickness_m;       /**< H2, total thickness of both electrode layers as attached, m; 0 = compliant */
+  vsc_spring electrode;               /**< spring gamma, sees lambda/lambda_p */
   double electrode_density_kg_per_m3; /**< key electrode.density: mass density of a solid electrode layer,
                                            kg/m^3 (NaN: unset); required with inertia when H2 > 0 */
   /* [voltage] */
@@ -370,8 +370,7 @@ VSC_API void vsc_config_init_seed(vsc_config *cfg, vsc_seed_case which);
  *  constraints between keys are checked by vsc_config_validate().
  *  Returns VSC_OK, VSC_EUNKNOWN_SECTION or VSC_EUNKNOWN_KEY (the message
  *  carries a did-you-mean and the known names), or VSC_EINVAL. */
-VSC_API int vsc_config_set(vsc_config *cfg, const char *section,
-                           const char *key, const char *value, vsc_error *err);
+VSC_API int vsc_config_set(vsc_config *cfg, const char *section, const char *key, const char *value, vsc_error *err);
 
 /** Declare a section as a "[name]" header does, before or without any key:
  *  checks that name is a section of a configuration ("elastomer", ...,
@@ -384,13 +383,10 @@ VSC_API int vsc_config_declare_section(vsc_config *cfg, const char *section, vsc
 
 /** Set a numeric key by its dotted name "section.key" (last dot separates
  *  the key). Only keys whose value is a number; VSC_EINVAL otherwise. */
-VSC_API int vsc_config_set_number(vsc_config *cfg, const char *dotted_key,
-                                  double value, vsc_error *err);
+VSC_API int vsc_config_set_number(vsc_config *cfg, const char *dotted_key, double value, vsc_error *err);
 
 /** Read a numeric key by its dotted name. */
-VSC_API int vsc_config_get_number(const vsc_config *cfg,
-                                  const char *dotted_key, double *value,
-                                  vsc_error *err);
+VSC_API int vsc_config_get_number(const vsc_config *cfg, const char *dotted_key, double *value, vsc_error *err);
 
 /** Any key by its dotted name, as the text vsc_config_set() reads back to
  *  the same value: a number in the fewest digits that round-trip, an enum
@@ -398,16 +394,15 @@ VSC_API int vsc_config_get_number(const vsc_config *cfg,
  *  "nan" for unset). Into buf (n bytes). VSC_OK, VSC_EUNKNOWN_SECTION,
  *  VSC_EUNKNOWN_KEY (also for a branch the configuration lacks),
  *  VSC_EINVAL (bad arguments; buf too small). */
-VSC_API int vsc_config_get_text(const vsc_config *cfg, const char *dotted_key, char *buf, size_t n,
-                                vsc_error *err);
+VSC_API int vsc_config_get_text(const vsc_config *cfg, const char *dotted_key, char *buf, size_t n, vsc_error *err);
 
 /** The admissible range of a numeric key (vsc_config_key_range()). */
 typedef struct vsc_key_range {
-  double lo;      /**< lower bound (-INFINITY: none) */
-  double hi;      /**< upper bound (+INFINITY: none) */
-  int lo_open;    /**< 1: the value must be > lo; 0: >= lo */
-  int hi_open;    /**< 1: the value must be < hi; 0: <= hi */
-  int integer;    /**< 1: whole numbers only (voltage.cycles, solver.max_steps, ...) */
+  double lo;   /**< lower bound (-INFINITY: none) */
+  double hi;   /**< upper bound (+INFINITY: none) */
+  int lo_open; /**< 1: the value must be > lo; 0: >= lo */
+  int hi_open; /**< 1: the value must be < hi; 0: <= hi */
+  int integer; /**< 1: whole numbers only (voltage.cycles, solver.max_steps, ...) */
 } vsc_key_range;
 
 /** The range of a numeric key (dotted; "branch.NAME.tau" for any NAME),
@@ -468,12 +463,12 @@ VSC_API double vsc_config_prestress_Pa(const vsc_config *cfg);
 
 /** What a run reports to its progress callback (vsc_run_options.progress). */
 typedef struct vsc_run_progress {
-  int phase;        /**< VSC_PROGRESS_RUN: the cycles; VSC_PROGRESS_STEADY: the periodic steady state
+  int phase;     /**< VSC_PROGRESS_RUN: the cycles; VSC_PROGRESS_STEADY: the periodic steady state
                          (one call as it starts; its duration is a few cycles' worth) */
-  double time_s;    /**< simulated time reached, s (VSC_PROGRESS_RUN) */
-  double end_s;     /**< the run's end time, s */
-  int cycle;        /**< 1-based cycle time_s is in */
-  int n_cycles;     /**< cycles of the waveform */
+  double time_s; /**< simulated time reached, s (VSC_PROGRESS_RUN) */
+  double end_s;  /**< the run's end time, s */
+  int cycle;     /**< 1-based cycle time_s is in */
+  int n_cycles;  /**< cycles of the waveform */
 } vsc_run_progress;
 
 #define VSC_PROGRESS_RUN 0    /**< vsc_run_progress.phase: integrating the cycles */
@@ -500,8 +495,8 @@ typedef struct vsc_run_options {
    *  the explicit method), taken without changing any step; the rows are
    *  read with vsc_result_sample_data(). Borrowed for the call only. */
   const double *sample_times_s;
-  size_t n_sample_times; /**< length of sample_times_s (default 0) */
-  int record_profiles; /**< shape = circular: keep radial profiles at every cycle's strain maximum
+  size_t n_sample_times;     /**< length of sample_times_s (default 0) */
+  int record_profiles;       /**< shape = circular: keep radial profiles at every cycle's strain maximum
                             and end (default 1; see vsc_result_profile()) */
   vsc_run_callback progress; /**< default NULL: none */
   void *user;                /**< passed to progress */
@@ -513,13 +508,13 @@ VSC_API void vsc_run_options_default(vsc_run_options *opt);
 
 /** Metrics of one completed voltage cycle. */
 typedef struct vsc_cycle {
-  int cycle;              /**< 1-based cycle number */
-  double max_strain;      /**< maximum areal strain over the cycle (continuous solution) */
-  double time_of_max_s;   /**< time of that maximum, s from the start of the run */
-  double max_stretch;     /**< lambda at the maximum */
-  double residual_strain; /**< areal strain at the end of the cycle (V back to 0) */
-  double residual_stretch;/**< lambda at the end of the cycle */
-  double end_time_s;      /**< time at the end of the cycle, s */
+  int cycle;               /**< 1-based cycle number */
+  double max_strain;       /**< maximum areal strain over the cycle (continuous solution) */
+  double time_of_max_s;    /**< time of that maximum, s from the start of the run */
+  double max_stretch;      /**< lambda at the maximum */
+  double residual_strain;  /**< areal strain at the end of the cycle (V back to 0) */
+  double residual_stretch; /**< lambda at the end of the cycle */
+  double end_time_s;       /**< time at the end of the cycle, s */
   /* Energy over the cycle per unit reference (unstretched) volume of
    * elastomer, J/m^3. They balance:
    *   electrical_work + mechanical_work = stored_energy_change + dissipation
@@ -528,22 +523,22 @@ typedef struct vsc_cycle {
    * reference volume of the electroded disc (vsc_config_active_volume_m3),
    * q = eps V lambda1^2 lambda2^2 / H0^2 on the disc, the 2-D dashpot
    * dissipation, no mechanical work (the ring is fixed). */
-  double electrical_work_J_per_m3;  /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
-  double dissipation_J_per_m3;      /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt over the maxwell
+  double electrical_work_J_per_m3;      /**< integral of V_film dq, q = eps V_film lambda^4 / H0^2 */
+  double dissipation_J_per_m3;          /**< viscous: integral of sum_b 2 sigma_b^2 / eta_b dt over the maxwell
                                          branches, plus -dpsi/dA : dA/dt of the finite-linear ones */
-  double mechanical_work_J_per_m3;  /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda;
+  double mechanical_work_J_per_m3;      /**< work of the prestretch load, 2 (sigma_p/lambda_p) delta lambda;
                                          0 for shape = circular */
   double stored_energy_change_J_per_m3; /**< change of springs + hydrogel + electrostatic energy */
-  double resistor_heat_J_per_m3;    /**< heat in the series resistance, integral of (V - V_film)^2 / R dt,
+  double resistor_heat_J_per_m3;        /**< heat in the series resistance, integral of (V - V_film)^2 / R dt,
                                          per unit reference volume of the electroded elastomer; 0 for R = 0 */
-  double film_peak_V;               /**< largest |voltage across the elastomer| over the cycle, V
+  double film_peak_V;                   /**< largest |voltage across the elastomer| over the cycle, V
                                          (the supply's for R = 0) */
 } vsc_cycle;
 
 /** What stopped a run early. */
 typedef enum vsc_instability_kind {
   VSC_INSTAB_NONE = 0,
-  VSC_INSTAB_PULL_IN = 1,  /**< fold of the equilibrium branch: the equilibrium Hessian stops being positive definite */
+  VSC_INSTAB_PULL_IN = 1, /**< fold of the equilibrium branch: the equilibrium Hessian stops being positive definite */
   VSC_INSTAB_WRINKLING = 2, /**< shape = circular: a principal nominal stress reached zero (the membrane slackens) */
   VSC_INSTAB_RUNAWAY = 3    /**< with [inertia]: the motion is unbounded, the stretch passed the runaway bound
                                  VSC_RUNAWAY_RATIO x lambda_p (a law without a lock past its fold;
@@ -558,19 +553,19 @@ typedef enum vsc_instability_kind {
 
 /** Where the run stopped at an instability (pull-in or wrinkling). */
 typedef struct vsc_instability {
-  int occurred;     /**< 0: none */
-  double time_s;    /**< time of the event, s */
-  double voltage_V; /**< voltage at the event, V */
-  double stretch;   /**< lambda at the event (circular: r(A)/A at the electrode edge) */
-  double strain;    /**< areal strain at the event */
-  int cycle;        /**< 1-based cycle in which it happened */
+  int occurred;              /**< 0: none */
+  double time_s;             /**< time of the event, s */
+  double voltage_V;          /**< voltage at the event, V */
+  double stretch;            /**< lambda at the event (circular: r(A)/A at the electrode edge) */
+  double strain;             /**< areal strain at the event */
+  int cycle;                 /**< 1-based cycle in which it happened */
   vsc_instability_kind kind; /**< pull-in or wrinkling */
-  double radius_m;  /**< shape = circular: where, as a radius in the prestretched state
+  double radius_m;           /**< shape = circular: where, as a radius in the prestretched state
                          (the frame of geometry.electrode_radius), m: for pull-in the largest
                          amplitude of the critical mode, for wrinkling the slack point; NaN for
                          the homogeneous model */
-  double deformed_radius_m; /**< the same point's current radius r, m (NaN for homogeneous) */
-  int direction;    /**< wrinkling: 1 the radial, 2 the hoop stress reached zero; 0 otherwise */
+  double deformed_radius_m;  /**< the same point's current radius r, m (NaN for homogeneous) */
+  int direction;             /**< wrinkling: 1 the radial, 2 the hoop stress reached zero; 0 otherwise */
 } vsc_instability;
 
 /** A snap-through of an inertial model ([inertia]): the stretch entered the
@@ -589,26 +584,26 @@ typedef struct vsc_snap_through {
 
 /** The periodic steady state (limit cycle) of the cycle map. */
 typedef struct vsc_steady {
-  int found;              /**< 1 when computed; 0 if it does not exist or failed */
-  double max_strain;      /**< maximum areal strain over the limit cycle */
-  double time_of_max_s;   /**< time of that maximum within the cycle, s from the cycle start */
-  double residual_strain; /**< areal strain at the end of the limit cycle */
-  int iterations;         /**< root-finder iterations */
-  double map_residual;    /**< max_k |xi_k(T) - xi_k(0)| at the solution (over the free states: dashpot
+  int found;                       /**< 1 when computed; 0 if it does not exist or failed */
+  double max_strain;               /**< maximum areal strain over the limit cycle */
+  double time_of_max_s;            /**< time of that maximum within the cycle, s from the cycle start */
+  double residual_strain;          /**< areal strain at the end of the limit cycle */
+  int iterations;                  /**< root-finder iterations */
+  double map_residual;             /**< max_k |xi_k(T) - xi_k(0)| at the solution (over the free states: dashpot
                                stretches, finite-linear branches' internal tensors in the prestretched frame) */
   double dissipation_J_per_m3;     /**< viscous heat per limit cycle, J/m^3 of reference elastomer */
   double electrical_work_J_per_m3; /**< electrical work per limit cycle, J/m^3 (equals the heat there) */
   double resistor_heat_J_per_m3;   /**< series-resistance heat per limit cycle, J/m^3 */
   double film_peak_V;              /**< largest |film voltage| over the limit cycle, V */
-  char note[160];         /**< why it was not found, when found == 0 */
+  char note[160];                  /**< why it was not found, when found == 0 */
 } vsc_steady;
 
 /** Solver statistics summed over the whole run (steady state included). */
 typedef struct vsc_stats {
-  long steps;      /**< accepted steps of the integrator (rk8pd or CVODE) */
-  long rhs_evals;  /**< right-hand-side evaluations */
-  long jac_evals;  /**< Jacobian evaluations */
-  long root_evals; /**< event-function evaluations (step ends and their location) */
+  long steps;        /**< accepted steps of the integrator (rk8pd or CVODE) */
+  long rhs_evals;    /**< right-hand-side evaluations */
+  long jac_evals;    /**< Jacobian evaluations */
+  long root_evals;   /**< event-function evaluations (step ends and their location) */
   long newton_iters; /**< Newton iterations of the equilibrium solve */
 } vsc_stats;
 
@@ -619,8 +614,7 @@ typedef struct vsc_result vsc_result;
 /** Simulate cfg (validated first). On VSC_OK or VSC_INSTABILITY, *out holds
  *  a result the caller frees with vsc_result_free(). On failure (< 0) *out
  *  is NULL and err says why. opt may be NULL for defaults; err may be NULL. */
-VSC_API int vsc_run(const vsc_config *cfg, const vsc_run_options *opt,
-                    vsc_result **out, vsc_error *err);
+VSC_API int vsc_run(const vsc_config *cfg, const vsc_run_options *opt, vsc_result **out, vsc_error *err);
 
 /** Free a result and everything its accessors returned; NULL is accepted. */
 VSC_API void vsc_result_free(vsc_result *res);
@@ -751,8 +745,7 @@ typedef enum vsc_quasistatic {
 /** Closed form of (1') solved for V: the voltage (V) that holds the
  *  membrane at stretch lambda. Returns VSC_EINVAL when lambda is outside
  *  the admissible range or no real voltage holds it (V^2 < 0). */
-VSC_API int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode,
-                                    double stretch, double *voltage_V,
+VSC_API int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode, double stretch, double *voltage_V,
                                     vsc_error *err);
 
 /** Equilibrium stretch at voltage V on the branch continuous with V = 0.
@@ -762,8 +755,7 @@ VSC_API int vsc_equilibrium_voltage(const vsc_config *cfg, vsc_quasistatic mode,
  *  electrode edge, so the areal strain is (stretch/lambda_p)^2 - 1.
  *  vsc_equilibrium_voltage and vsc_critical_voltage are homogeneous-only
  *  and return VSC_EINVAL for shape = circular. */
-VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
-                                    double voltage_V, double *stretch,
+VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode, double voltage_V, double *stretch,
                                     vsc_error *err);
 
 /** How far vsc_critical_voltage() looks for a fold when no spring locks:
@@ -776,8 +768,7 @@ VSC_API int vsc_equilibrium_stretch(const vsc_config *cfg, vsc_quasistatic mode,
  *  limit (no pull-in), or, when no spring has one (laws without a lock), up
  *  to stretch VSC_FOLD_SCAN_RATIO x lambda_p; voltage_V and stretch are then
  *  left untouched. */
-VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode,
-                                 int *exists, double *voltage_V,
+VSC_API int vsc_critical_voltage(const vsc_config *cfg, vsc_quasistatic mode, int *exists, double *voltage_V,
                                  double *stretch, vsc_error *err);
 
 /** One quasi-static limit of the voltage-stretch curves (schema group
@@ -839,19 +830,19 @@ VSC_API double vsc_stability_prestretch(const vsc_stability *s);
  * library's own (docs/library.md).
  * ------------------------------------------------------------------------ */
 
-#define VSC_SWEEP_MAX_AXES 16      /**< most keys one sweep varies */
+#define VSC_SWEEP_MAX_AXES 16          /**< most keys one sweep varies */
 #define VSC_SWEEP_MAX_CASES 100000000L /**< most cases of one sweep */
-#define VSC_SWEEP_ERROR_MAX 512    /**< size of vsc_sweep_row.error */
-#define VSC_SWEEP_VALUE_MAX 1024   /**< room for a value's text (vsc_sweep_axis_value()) */
+#define VSC_SWEEP_ERROR_MAX 512        /**< size of vsc_sweep_row.error */
+#define VSC_SWEEP_VALUE_MAX 1024       /**< room for a value's text (vsc_sweep_axis_value()) */
 
 /** What one case produced (schema group VSC_GROUP_SWEEP). Plain data of
  *  fixed size. */
 typedef struct vsc_sweep_row {
-  int status;                   /**< vsc_run()'s: VSC_OK, VSC_INSTABILITY, or < 0 (failed) */
-  vsc_summary summary;          /**< the run as a whole; NaN-filled when the case failed */
-  vsc_instability instability;  /**< occurred 0 when none */
-  vsc_cycle last_cycle;         /**< the last completed cycle; cycle 0 and NaN values when none */
-  char error[VSC_SWEEP_ERROR_MAX]; /**< the library's message (naming its key) when status < 0, else "" */
+  int status;                                  /**< vsc_run()'s: VSC_OK, VSC_INSTABILITY, or < 0 (failed) */
+  vsc_summary summary;                         /**< the run as a whole; NaN-filled when the case failed */
+  vsc_instability instability;                 /**< occurred 0 when none */
+  vsc_cycle last_cycle;                        /**< the last completed cycle; cycle 0 and NaN values when none */
+  char error[VSC_SWEEP_ERROR_MAX];             /**< the library's message (naming its key) when status < 0, else "" */
   vsc_stability_curve stability_instantaneous; /**< with vsc_sweep_options.compute_stability: the case's
                                                     quasi-static limit with the dashpots frozen (as
                                                     vsc_stability_compute() on 400 points); NaN otherwise */
@@ -989,28 +980,28 @@ VSC_API const char *vsc_response_status_name(int status);
  *  phi_k). Energies per cycle per unit reference volume of elastomer (as
  *  the cycle energies of vsc_cycle). */
 typedef struct vsc_response_point {
-  double frequency_Hz;        /**< the drive's frequency, Hz */
-  int status;                 /**< a vsc_response_status */
-  double strain_mean;         /**< time average of the strain over the period */
-  double strain_amplitude;    /**< (strain_max - strain_min) / 2 */
-  double strain_max;          /**< largest strain over the period (of the continuous solution) */
-  double strain_min;          /**< smallest strain over the period */
-  double h1_amplitude;        /**< A_1, the first harmonic's amplitude (strain) */
-  double h1_phase_deg;        /**< phi_1, degrees in (-180, 180] */
-  double h2_amplitude;        /**< A_2 */
-  double h2_phase_deg;        /**< phi_2, degrees in (-180, 180] */
+  double frequency_Hz;                       /**< the drive's frequency, Hz */
+  int status;                                /**< a vsc_response_status */
+  double strain_mean;                        /**< time average of the strain over the period */
+  double strain_amplitude;                   /**< (strain_max - strain_min) / 2 */
+  double strain_max;                         /**< largest strain over the period (of the continuous solution) */
+  double strain_min;                         /**< smallest strain over the period */
+  double h1_amplitude;                       /**< A_1, the first harmonic's amplitude (strain) */
+  double h1_phase_deg;                       /**< phi_1, degrees in (-180, 180] */
+  double h2_amplitude;                       /**< A_2 */
+  double h2_phase_deg;                       /**< phi_2, degrees in (-180, 180] */
   double heat_per_cycle_J_per_m3;            /**< viscous dissipation over the period, J/m^3 */
   double electrical_work_per_cycle_J_per_m3; /**< electrical work into the film over the period, J/m^3 (equals
                                                   the heat in the steady state) */
-  double floquet_max;         /**< largest |multiplier| of the one-period map at the orbit (< 1: stable) */
-  int n_multipliers;          /**< multipliers stored below (at most VSC_RESPONSE_MULTIPLIERS, the largest by
+  double floquet_max; /**< largest |multiplier| of the one-period map at the orbit (< 1: stable) */
+  int n_multipliers;  /**< multipliers stored below (at most VSC_RESPONSE_MULTIPLIERS, the largest by
                                    modulus, in decreasing modulus) */
   double multiplier_re[VSC_RESPONSE_MULTIPLIERS]; /**< their real parts */
   double multiplier_im[VSC_RESPONSE_MULTIPLIERS]; /**< their imaginary parts */
-  int inertial;               /**< 1: computed with the inertial model, 0: the quasi-static one */
-  int periods;                /**< one-period maps integrated for this point (the cost) */
-  long steps;                 /**< integrator steps for this point */
-  double map_residual;        /**< largest |P(x) - x| of the free states at the orbit (scaled, dimensionless) */
+  int inertial;                                   /**< 1: computed with the inertial model, 0: the quasi-static one */
+  int periods;                                    /**< one-period maps integrated for this point (the cost) */
+  long steps;                                     /**< integrator steps for this point */
+  double map_residual;              /**< largest |P(x) - x| of the free states at the orbit (scaled, dimensionless) */
   char note[VSC_RESPONSE_NOTE_MAX]; /**< why the status is not ok; for an ok point what the reader should know
                                          (a quasi-static limit above (f/f0)^2 = 1e-6, snap-throughs per
                                          period), else "" */
@@ -1079,8 +1070,9 @@ VSC_API int vsc_response_natural_frequency(const vsc_config *cfg, double *f0_Hz,
 
 /** What a dataset's points are. */
 typedef enum vsc_fit_data_kind {
-  VSC_FIT_HISTORY = 0,  /**< x = time, s from the start of the run (strictly increasing); y = areal strain then */
-  VSC_FIT_CYCLE_MAX = 1 /**< x = cycle number, 1-based whole numbers (strictly increasing); y = that cycle's maximum areal strain */
+  VSC_FIT_HISTORY = 0, /**< x = time, s from the start of the run (strictly increasing); y = areal strain then */
+  VSC_FIT_CYCLE_MAX =
+      1 /**< x = cycle number, 1-based whole numbers (strictly increasing); y = that cycle's maximum areal strain */
 } vsc_fit_data_kind;
 
 /** The space a parameter is fitted in (before its bounds transform). */
@@ -1093,13 +1085,13 @@ typedef enum vsc_fit_space {
 /** Every reason a fit stops, once, as X(name, outcome, detail): the enum
  *  vsc_fit_reason and vsc_fit_reason_string() (outcome followed by detail:
  *  "converged: the step became smaller than xtol") are generated from it. */
-#define VSC_FIT_REASON_TABLE(X)                                                                 \
-  X(VSC_FIT_NOT_RUN, "", "not run")                                                             \
-  X(VSC_FIT_SMALL_STEP, "converged: ", "the step became smaller than xtol")                     \
-  X(VSC_FIT_SMALL_GRADIENT, "converged: ", "the gradient became smaller than gtol")             \
-  X(VSC_FIT_MAX_ITERATIONS, "not converged: ", "max_iterations reached")                        \
+#define VSC_FIT_REASON_TABLE(X)                                                                      \
+  X(VSC_FIT_NOT_RUN, "", "not run")                                                                  \
+  X(VSC_FIT_SMALL_STEP, "converged: ", "the step became smaller than xtol")                          \
+  X(VSC_FIT_SMALL_GRADIENT, "converged: ", "the gradient became smaller than gtol")                  \
+  X(VSC_FIT_MAX_ITERATIONS, "not converged: ", "max_iterations reached")                             \
   X(VSC_FIT_NO_PROGRESS, "not converged: ", "no step reduces the residual (trust region collapsed)") \
-  X(VSC_FIT_STOPPED, "", "stopped by the progress callback")                                    \
+  X(VSC_FIT_STOPPED, "", "stopped by the progress callback")                                         \
   X(VSC_FIT_FAILED, "failed: ", "the simulation cannot be evaluated")
 
 /** @cond VSC_INTERNAL */
@@ -1115,15 +1107,16 @@ VSC_API const char *vsc_fit_reason_string(vsc_fit_reason reason);
 
 /** Options of the minimiser, by value; fill with vsc_fit_params_default(). */
 typedef struct vsc_fit_params {
-  int max_iterations;  /**< accepted LM iterations per start (default 100) */
-  double xtol;         /**< small-step test of gsl_multifit_nlinear_test on the transformed parameters (default 1e-8) */
-  double gtol;         /**< small-gradient test, ditto (default 1e-10; the residuals are strains, O(0.01-1)) */
-  double fd_step;      /**< central-difference step of the Jacobian in the transformed parameter u, times max(1, |u|), or
+  int max_iterations; /**< accepted LM iterations per start (default 100) */
+  double xtol;        /**< small-step test of gsl_multifit_nlinear_test on the transformed parameters (default 1e-8) */
+  double gtol;        /**< small-gradient test, ditto (default 1e-10; the residuals are strains, O(0.01-1)) */
+  double fd_step;     /**< central-difference step of the Jacobian in the transformed parameter u, times max(1, |u|), or
                             itself for a log-space parameter without bounds (u = ln p; default 1e-4) */
-  int starts;          /**< number of starts (default 1): start 0 is the configured values, the others random (see start_spread) */
-  double start_spread; /**< random starts: the transformed value g plus start_spread * N(0,1) (default 0.5: a factor e^0.5 in log space), or uniform inside two bounds */
-  unsigned long seed;  /**< seed of the random starts (default 1): the fit is deterministic */
-  int jobs;            /**< threads for the simulations of a residual or Jacobian evaluation (default 1, at most
+  int starts; /**< number of starts (default 1): start 0 is the configured values, the others random (see start_spread) */
+  double
+      start_spread; /**< random starts: the transformed value g plus start_spread * N(0,1) (default 0.5: a factor e^0.5 in log space), or uniform inside two bounds */
+  unsigned long seed; /**< seed of the random starts (default 1): the fit is deterministic */
+  int jobs;           /**< threads for the simulations of a residual or Jacobian evaluation (default 1, at most
                             4096): the Jacobian's 2 x parameters x datasets runs, a residual's datasets; every
                             number of the report is the same, bit for bit, for any jobs */
 } vsc_fit_params;
@@ -1133,11 +1126,11 @@ VSC_API void vsc_fit_params_default(vsc_fit_params *p);
 
 /** Passed to the progress callback once per iteration of every start. */
 typedef struct vsc_fit_progress {
-  int start;            /**< 0-based start */
-  int iteration;        /**< 0 for the starting point */
-  double rms;           /**< residual RMS at the current point (areal strain) */
-  int n_params;         /**< number of free parameters */
-  const double *values; /**< current parameter values, physical units, n_params */
+  int start;               /**< 0-based start */
+  int iteration;           /**< 0 for the starting point */
+  double rms;              /**< residual RMS at the current point (areal strain) */
+  int n_params;            /**< number of free parameters */
+  const double *values;    /**< current parameter values, physical units, n_params */
   const char *const *keys; /**< their dotted keys */
 } vsc_fit_progress;
 
@@ -1149,14 +1142,14 @@ typedef int (*vsc_fit_callback)(const vsc_fit_progress *progress, void *user);
  *  spaces g (ln p, or p / |p0|), scaled by the noise level sigma:
  *  docs/fit.md, "Identifiability". */
 typedef enum vsc_fit_determination {
-  VSC_FIT_DETERMINED = 0,   /**< its 95 % interval has a half-width in g of at most VSC_FIT_HALFWIDTH_MAX */
-  VSC_FIT_NO_EFFECT = 1,    /**< the data do not depend on it at all (its Jacobian column is zero) */
-  VSC_FIT_COMBINATION = 2,  /**< the data depend on it only through a combination with other free
+  VSC_FIT_DETERMINED = 0,        /**< its 95 % interval has a half-width in g of at most VSC_FIT_HALFWIDTH_MAX */
+  VSC_FIT_NO_EFFECT = 1,         /**< the data do not depend on it at all (its Jacobian column is zero) */
+  VSC_FIT_COMBINATION = 2,       /**< the data depend on it only through a combination with other free
                                  parameters (rank-deficient Jacobian): see vsc_fit_report.combination */
   VSC_FIT_POORLY_DETERMINED = 3, /**< determined in principle, but its 95 % interval is wider than
                                  VSC_FIT_HALFWIDTH_MAX in g (near-degenerate) */
-  VSC_FIT_AT_BOUND = 4,     /**< the fit ended on one of its --bound values */
-  VSC_FIT_NO_ERRORS = 5     /**< no Jacobian at the solution (the fit failed): nothing is known */
+  VSC_FIT_AT_BOUND = 4,          /**< the fit ended on one of its --bound values */
+  VSC_FIT_NO_ERRORS = 5          /**< no Jacobian at the solution (the fit failed): nothing is known */
 } vsc_fit_determination;
 
 /** Short name of a determination, for machine-readable output: "determined",
@@ -1176,57 +1169,61 @@ VSC_API const char *vsc_fit_determination_name(vsc_fit_determination d);
 
 /** Outcome of vsc_fit_run(), for the best start (lowest residual). */
 typedef struct vsc_fit_report {
-  int converged;          /**< 1 when the best start passed a convergence test */
-  vsc_fit_reason reason;  /**< why the best start stopped */
-  char note[384];         /**< details: a failed simulation's message, a rank-deficient Jacobian, ... ("" if none) */
-  int iterations;         /**< LM iterations of the best start */
-  long evaluations;       /**< residual evaluations over all starts (each one vsc_run per dataset) */
-  long failed_evaluations;/**< evaluations where a simulation failed or ended in an instability (penalised) */
-  int starts;             /**< starts run */
-  int starts_converged;   /**< of which converged */
-  int best_start;         /**< 0-based */
-  size_t n_points;        /**< data points, all datasets */
-  int n_params;           /**< free parameters */
-  int dof;                /**< n_points - n_params */
-  double ssr;             /**< sum of squared residuals at the best point (strain^2) */
-  double rms;             /**< sqrt(ssr / n_points), areal strain */
-  double sigma;           /**< sqrt(ssr / dof): the noise level the errors are scaled by */
-  double t_quantile;      /**< Student t quantile 0.975 at dof: half-width = t * standard error in g */
-  double value[VSC_FIT_MAX_PARAMS];     /**< fitted values, physical units of each key */
-  double std_error[VSC_FIT_MAX_PARAMS]; /**< linearised standard errors, physical units (delta method); NaN when not identifiable */
+  int converged;           /**< 1 when the best start passed a convergence test */
+  vsc_fit_reason reason;   /**< why the best start stopped */
+  char note[384];          /**< details: a failed simulation's message, a rank-deficient Jacobian, ... ("" if none) */
+  int iterations;          /**< LM iterations of the best start */
+  long evaluations;        /**< residual evaluations over all starts (each one vsc_run per dataset) */
+  long failed_evaluations; /**< evaluations where a simulation failed or ended in an instability (penalised) */
+  int starts;              /**< starts run */
+  int starts_converged;    /**< of which converged */
+  int best_start;          /**< 0-based */
+  size_t n_points;         /**< data points, all datasets */
+  int n_params;            /**< free parameters */
+  int dof;                 /**< n_points - n_params */
+  double ssr;              /**< sum of squared residuals at the best point (strain^2) */
+  double rms;              /**< sqrt(ssr / n_points), areal strain */
+  double sigma;            /**< sqrt(ssr / dof): the noise level the errors are scaled by */
+  double t_quantile;       /**< Student t quantile 0.975 at dof: half-width = t * standard error in g */
+  double value[VSC_FIT_MAX_PARAMS]; /**< fitted values, physical units of each key */
+  double std_error
+      [VSC_FIT_MAX_PARAMS]; /**< linearised standard errors, physical units (delta method); NaN when not identifiable */
   double ci_low[VSC_FIT_MAX_PARAMS];    /**< 95 % interval: g +- t sigma_g mapped back (asymmetric in log space), inside
                                              the key's admissible range and the bounds (ci_clipped); NaN when not identifiable */
   double ci_high[VSC_FIT_MAX_PARAMS];   /**< upper end of the 95 % interval */
   int identifiable[VSC_FIT_MAX_PARAMS]; /**< 1 when the data determine it (determination[j] == VSC_FIT_DETERMINED);
                                              0: not determined alone, too wide, or at a bound (see determination) */
   vsc_fit_space space[VSC_FIT_MAX_PARAMS]; /**< resolved space (never AUTO) */
-  double correlation[VSC_FIT_MAX_PARAMS * VSC_FIT_MAX_PARAMS]; /**< row-major n_params x n_params, in g space; NaN rows for non-identifiable ones */
+  double correlation
+      [VSC_FIT_MAX_PARAMS *
+       VSC_FIT_MAX_PARAMS]; /**< row-major n_params x n_params, in g space; NaN rows for non-identifiable ones */
   /* Identifiability (docs/fit.md, "Identifiability"). J_g is the Jacobian of
    * the residuals with respect to the fitted-space values g (ln p, or
    * p / |p0|) of the parameters not at a bound: strain per unit of g. */
-  int identified;         /**< 1 when every free parameter is VSC_FIT_DETERMINED (identifiable[] all 1) */
-  vsc_fit_determination determination[VSC_FIT_MAX_PARAMS]; /**< per parameter; identifiable[j] == (determination[j] == VSC_FIT_DETERMINED) */
+  int identified; /**< 1 when every free parameter is VSC_FIT_DETERMINED (identifiable[] all 1) */
+  vsc_fit_determination determination
+      [VSC_FIT_MAX_PARAMS]; /**< per parameter; identifiable[j] == (determination[j] == VSC_FIT_DETERMINED) */
   double halfwidth_g[VSC_FIT_MAX_PARAMS]; /**< 95 % half-width of g_j, t sigma sqrt(((J_g^T J_g)^+)_jj), also when
                                                it is too wide to be a result; +inf when the parameter lies in
                                                a null direction of J_g; NaN at a bound or without a Jacobian */
   int ci_clipped[VSC_FIT_MAX_PARAMS];     /**< bit 0: ci_low, bit 1: ci_high was moved in to the end of the
                                                key's admissible range (or of its bounds) */
-  int n_singular;         /**< singular values of J_g: the parameters not at a bound (0 without a Jacobian) */
-  int rank;               /**< of them, those above VSC_FIT_RANK_RTOL times the largest */
-  double singular_value[VSC_FIT_MAX_PARAMS]; /**< of J_g, descending, strain per unit of g */
+  int n_singular; /**< singular values of J_g: the parameters not at a bound (0 without a Jacobian) */
+  int rank;       /**< of them, those above VSC_FIT_RANK_RTOL times the largest */
+  double singular_value[VSC_FIT_MAX_PARAMS];                       /**< of J_g, descending, strain per unit of g */
   double singular_vector[VSC_FIT_MAX_PARAMS * VSC_FIT_MAX_PARAMS]; /**< row k (k < n_singular): the right
                                                singular vector of singular_value[k], n_params components
                                                on the g of each parameter (0 for those at a bound) */
-  int n_undetermined;     /**< the last n_undetermined singular vectors are the undetermined directions:
+  int n_undetermined; /**< the last n_undetermined singular vectors are the undetermined directions:
                                a singular value below the rank threshold, or a 95 % half-width
                                t sigma / singular_value above VSC_FIT_HALFWIDTH_MAX */
-  int n_combinations;     /**< combinations of the parameters that are not determined alone which
+  int n_combinations; /**< combinations of the parameters that are not determined alone which
                                are determined: orthogonal to every undetermined direction */
   double combination[VSC_FIT_MAX_PARAMS * VSC_FIT_MAX_PARAMS]; /**< row i: n_params coefficients on g
                                                (0 for the parameters not involved); scaled so that the
                                                smallest non-zero |coefficient| is 1 and the first is > 0 */
-  double combination_value[VSC_FIT_MAX_PARAMS];     /**< sum_j combination[i][j] g_j at the fit */
-  double combination_halfwidth[VSC_FIT_MAX_PARAMS]; /**< its 95 % half-width (same units) */
+  double combination_value[VSC_FIT_MAX_PARAMS];                /**< sum_j combination[i][j] g_j at the fit */
+  double combination_halfwidth[VSC_FIT_MAX_PARAMS];            /**< its 95 % half-width (same units) */
 } vsc_fit_report;
 
 /** Opaque fit: datasets, free parameters, options, and after
@@ -1245,9 +1242,8 @@ VSC_API void vsc_fit_free(vsc_fit *fit);
  *  Points must be finite; history times strictly increasing inside
  *  [0, cycles * period]; cycle numbers whole, strictly increasing, in
  *  1 .. voltage.cycles. VSC_EINVAL with the index of the offending point. */
-VSC_API int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config *cfg,
-                                vsc_fit_data_kind kind, const double *x, const double *y,
-                                size_t n, vsc_error *err);
+VSC_API int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config *cfg, vsc_fit_data_kind kind,
+                                const double *x, const double *y, size_t n, vsc_error *err);
 
 /** Free a parameter: a real-valued numeric key (not an enum, not an
  *  integer such as voltage.cycles) present in every dataset's
@@ -1255,8 +1251,8 @@ VSC_API int vsc_fit_add_dataset(vsc_fit *fit, const char *name, const vsc_config
  *  are optional bounds (NaN or +-inf for none), strictly around the start.
  *  VSC_FIT_LOG needs a positive start. Datasets added later are checked by
  *  vsc_fit_run(). */
-VSC_API int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space,
-                                  double lower, double upper, vsc_error *err);
+VSC_API int vsc_fit_add_parameter(vsc_fit *fit, const char *dotted_key, vsc_fit_space space, double lower, double upper,
+                                  vsc_error *err);
 
 /** Replace the minimiser's options (checked: VSC_EINVAL naming the field). */
 VSC_API int vsc_fit_set_params(vsc_fit *fit, const vsc_fit_params *params, vsc_error *err);
@@ -1342,20 +1338,20 @@ typedef struct vsc_fit_summary {
 
 /** One free parameter's outcome (schema group VSC_GROUP_FIT_PARAMETER). */
 typedef struct vsc_fit_parameter {
-  char key[96];          /**< its dotted key */
-  int space;             /**< a vsc_fit_space, resolved (log or linear) after a run */
-  double start;          /**< starting value (the first dataset's), physical units */
-  double value;          /**< fitted value */
-  double std_error;      /**< linearised standard error; NaN when not identifiable */
-  double ci_low;         /**< 95 % interval, low end; NaN when not identifiable */
-  double ci_high;        /**< 95 % interval, high end */
-  int ci_low_clipped;    /**< 1: ci_low was moved in to the admissible range (or a bound) */
-  int ci_high_clipped;   /**< 1: ci_high was */
-  int identifiable;      /**< 1 when determination is VSC_FIT_DETERMINED */
-  int determination;     /**< a vsc_fit_determination */
-  double halfwidth_g;    /**< 95 % half-width in the fitted space g */
-  double lower_bound;    /**< the bound it was given; NaN for none */
-  double upper_bound;    /**< the bound it was given; NaN for none */
+  char key[96];        /**< its dotted key */
+  int space;           /**< a vsc_fit_space, resolved (log or linear) after a run */
+  double start;        /**< starting value (the first dataset's), physical units */
+  double value;        /**< fitted value */
+  double std_error;    /**< linearised standard error; NaN when not identifiable */
+  double ci_low;       /**< 95 % interval, low end; NaN when not identifiable */
+  double ci_high;      /**< 95 % interval, high end */
+  int ci_low_clipped;  /**< 1: ci_low was moved in to the admissible range (or a bound) */
+  int ci_high_clipped; /**< 1: ci_high was */
+  int identifiable;    /**< 1 when determination is VSC_FIT_DETERMINED */
+  int determination;   /**< a vsc_fit_determination */
+  double halfwidth_g;  /**< 95 % half-width in the fitted space g */
+  double lower_bound;  /**< the bound it was given; NaN for none */
+  double upper_bound;  /**< the bound it was given; NaN for none */
 } vsc_fit_parameter;
 
 /** An undetermined direction of the parameters (schema group
@@ -1368,21 +1364,21 @@ typedef struct vsc_fit_direction {
   double halfwidth;      /**< t sigma / singular value (+inf for a zero one) */
   double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g, in the order of the parameters; those
                                                 below 1e-3 of the largest are 0 */
-  char text[1024];       /**< vsc_fit_combination_string() of the coefficients */
+  char text[1024];                         /**< vsc_fit_combination_string() of the coefficients */
 } vsc_fit_direction;
 
 /** A combination of parameters the data determine although its terms are
  *  not determined alone (schema group VSC_GROUP_FIT_COMBINATION). */
 typedef struct vsc_fit_combination {
   double coefficients[VSC_FIT_MAX_PARAMS]; /**< on each parameter's g (as vsc_fit_direction's) */
-  char text[1024];       /**< vsc_fit_combination_string() */
-  double value;          /**< sum_j coefficients[j] g_j at the fit */
-  double halfwidth;      /**< its 95 % half-width */
-  int has_product;       /**< 1 when every term is a log-space parameter: the combination is a product */
+  char text[1024];                         /**< vsc_fit_combination_string() */
+  double value;                            /**< sum_j coefficients[j] g_j at the fit */
+  double halfwidth;                        /**< its 95 % half-width */
+  int has_product;        /**< 1 when every term is a log-space parameter: the combination is a product */
   char product_text[512]; /**< the product prod_j p_j^c_j ("equilibrium.mu * elastomer.thickness^-2") */
-  double product_value;  /**< exp(value) */
-  double product_low;    /**< exp(value - halfwidth) */
-  double product_high;   /**< exp(value + halfwidth) */
+  double product_value;   /**< exp(value) */
+  double product_low;     /**< exp(value - halfwidth) */
+  double product_high;    /**< exp(value + halfwidth) */
 } vsc_fit_combination;
 
 /** One dataset's fit (schema group VSC_GROUP_FIT_DATASET). */
@@ -1470,8 +1466,8 @@ typedef struct vsc_ini vsc_ini;
  *  directory). Syntax only: the keys are checked by vsc_ini_config().
  *  VSC_OK and *out; VSC_EFORMAT (err: "FILE:LINE: reason") or VSC_ENOMEM,
  *  *out NULL. */
-VSC_API int vsc_ini_parse(const char *text, size_t len, const char *file_name, const char *base_dir,
-                          vsc_ini **out, vsc_error *err);
+VSC_API int vsc_ini_parse(const char *text, size_t len, const char *file_name, const char *base_dir, vsc_ini **out,
+                          vsc_error *err);
 
 /** vsc_ini_parse() of the file at path (a pipe works too), named path in
  *  messages, base folder that of path. VSC_EIO when it cannot be read
@@ -1555,8 +1551,8 @@ VSC_API size_t vsc_ini_n_entries(const vsc_ini *ini);
 /** Entry i (0-based): its section, its key and value (NULL for a section
  *  header) and its 1-based line; any pointer may be NULL. Strings owned by
  *  ini. VSC_OK, or VSC_ERANGE out of range. */
-VSC_API int vsc_ini_entry(const vsc_ini *ini, size_t i, const char **section, const char **key,
-                          const char **value, int *line);
+VSC_API int vsc_ini_entry(const vsc_ini *ini, size_t i, const char **section, const char **key, const char **value,
+                          int *line);
 /** The line of "key = value" in [section] (key NULL: of the section's first
  *  header), 0 when the file has none. */
 VSC_API int vsc_ini_line(const vsc_ini *ini, const char *section, const char *key);
@@ -1575,8 +1571,7 @@ VSC_API const char *vsc_ini_dataset_file(const vsc_ini *ini, int d);
  *  line: "FILE:LINE: [dataset.NAME] SECTION.KEY: reason" for a key the
  *  dataset sets, "FILE:LINE: [dataset.NAME]: reason" (its header) for any
  *  other. VSC_OK or the error's status. */
-VSC_API int vsc_ini_dataset_config(const vsc_ini *ini, int d, const vsc_config *base, vsc_config *cfg,
-                                   vsc_error *err);
+VSC_API int vsc_ini_dataset_config(const vsc_ini *ini, int d, const vsc_config *base, vsc_config *cfg, vsc_error *err);
 
 /** One value for vsc_ini_rewrite(). */
 typedef struct vsc_ini_value {
@@ -1648,8 +1643,7 @@ typedef struct vsc_table vsc_table;
 /** Parse len bytes of text by the grammar above; file_name names it in
  *  messages (NULL: "(input)"). VSC_OK and *out; VSC_EFORMAT (err:
  *  "FILE:LINE: reason" or "FILE: reason") or VSC_ENOMEM, *out NULL. */
-VSC_API int vsc_table_parse(const char *text, size_t len, const char *file_name, vsc_table **out,
-                            vsc_error *err);
+VSC_API int vsc_table_parse(const char *text, size_t len, const char *file_name, vsc_table **out, vsc_error *err);
 /** vsc_table_parse() of the file at path; VSC_EIO ("cannot read 'PATH':
  *  reason", err->key "") when it cannot be read, VSC_EFORMAT when it is
  *  larger than VSC_TABLE_MAX_BYTES. */
@@ -1690,8 +1684,8 @@ VSC_API int vsc_table_find(const vsc_table *t, const char *quantity, size_t *col
  *  none, or for maxima); any output pointer may be NULL. VSC_OK, or
  *  VSC_EFORMAT "FILE:LINE: ..." (the header's line) when the columns are
  *  neither, incomplete, or both. */
-VSC_API int vsc_table_strain_columns(const vsc_table *t, vsc_fit_data_kind *kind, size_t *x_col,
-                                     size_t *y_col, size_t *voltage_col, vsc_error *err);
+VSC_API int vsc_table_strain_columns(const vsc_table *t, vsc_fit_data_kind *kind, size_t *x_col, size_t *y_col,
+                                     size_t *voltage_col, vsc_error *err);
 
 /** A history's voltage column must follow the configured waveform to this
  *  fraction of the peak voltage (a measured ramp is not perfectly linear):
@@ -1710,8 +1704,8 @@ VSC_API int vsc_table_strain_columns(const vsc_table *t, vsc_fit_data_kind *kind
  *  messages ("dataset 'NAME': ..."). VSC_OK; VSC_EFORMAT for the columns;
  *  VSC_EINVAL for a point, the voltage, or a simulation that fails. Then
  *  vsc_fit_add_dataset(fit, name, cfg, *kind, x, y, rows, err). */
-VSC_API int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc_config *cfg,
-                                 vsc_fit_data_kind *kind, double *x, double *y, vsc_error *err);
+VSC_API int vsc_fit_table_points(const vsc_table *t, const char *name, const vsc_config *cfg, vsc_fit_data_kind *kind,
+                                 double *x, double *y, vsc_error *err);
 
 /* ------------------------------------------------------------------------
  * The seed paper's study (`viscodea paper`, docs/paper.md).
@@ -1754,12 +1748,12 @@ typedef enum vsc_paper_figure_kind {
 
 /** One figure of the study (static data of the library). */
 typedef struct vsc_paper_figure {
-  const char *name;  /**< file stem: NAME.png, NAME.svg, NAME.csv */
-  const char *title; /**< its first title line ("Fig. 2(a): ...") */
-  const char *what;  /**< one sentence for the report */
-  int kind;          /**< a vsc_paper_figure_kind */
+  const char *name;                              /**< file stem: NAME.png, NAME.svg, NAME.csv */
+  const char *title;                             /**< its first title line ("Fig. 2(a): ...") */
+  const char *what;                              /**< one sentence for the report */
+  int kind;                                      /**< a vsc_paper_figure_kind */
   const char *case_ids[VSC_PAPER_FIG_MAX_CASES]; /**< its cases, NULL-terminated when fewer */
-  int cycles[4];     /**< VSC_PAPER_FIG_STRAIN_VOLTAGE: the cycles drawn, 0-terminated */
+  int cycles[4];                                 /**< VSC_PAPER_FIG_STRAIN_VOLTAGE: the cycles drawn, 0-terminated */
 } vsc_paper_figure;
 
 /** Number of cases of the study. */
@@ -1816,15 +1810,15 @@ VSC_API int vsc_paper_n_runs(const vsc_paper *p);
 
 /** A parameter of the hydrogel case found by bisection (vsc_paper_bisection_of()). */
 typedef struct vsc_paper_bisection {
-  char name[32];                /**< "electrode_mu_half", "electrode_mu_35", "electrode_thickness_half",
+  char name[32];              /**< "electrode_mu_half", "electrode_mu_35", "electrode_thickness_half",
                                      "electrode_thickness_35" */
-  char parameter[32];           /**< its key: "electrode.mu" or "electrode.thickness" */
-  double target_max_strain;     /**< the steady max strain sought: half of carbon grease at 4 kV (_half), or
+  char parameter[32];         /**< its key: "electrode.mu" or "electrode.thickness" */
+  double target_max_strain;   /**< the steady max strain sought: half of carbon grease at 4 kV (_half), or
                                      carbon grease at 3.5 kV (_35), 250 V/s */
-  double value;                 /**< the parameter's value (Pa or m) that gives it; NaN when not found */
-  double achieved_max_strain;   /**< the steady max strain at value */
-  int runs;                     /**< runs of the bisection */
-  char note[160];               /**< why it was not found (empty when it was) */
+  double value;               /**< the parameter's value (Pa or m) that gives it; NaN when not found */
+  double achieved_max_strain; /**< the steady max strain at value */
+  int runs;                   /**< runs of the bisection */
+  char note[160];             /**< why it was not found (empty when it was) */
 } vsc_paper_bisection;
 
 /** Number of bisections of the study (4). */
@@ -1836,11 +1830,11 @@ VSC_API const vsc_paper_bisection *vsc_paper_bisection_of(const vsc_paper *p, in
  *  are the product of its axes, the last axis fastest, as vsc_sweep_run()
  *  orders them. */
 typedef struct vsc_paper_grid {
-  const char *name;     /**< "relaxation_time", "prestretch", "wang2016", "slow_branch" */
-  const char *what;     /**< one sentence */
-  int n_axes;           /**< its axes (at most 3) */
-  const char *keys[3];  /**< each axis's key */
-  int counts[3];        /**< each axis's number of values */
+  const char *name;        /**< "relaxation_time", "prestretch", "wang2016", "slow_branch" */
+  const char *what;        /**< one sentence */
+  int n_axes;              /**< its axes (at most 3) */
+  const char *keys[3];     /**< each axis's key */
+  int counts[3];           /**< each axis's number of values */
   const double *values[3]; /**< each axis's values */
 } vsc_paper_grid;
 
@@ -1876,8 +1870,7 @@ VSC_API int vsc_paper_figure_csv(const vsc_paper *p, int i, char **out, vsc_erro
  *  waveform of period period_s, both boundary samples included (a
  *  relative slack of 1e-9 periods absorbs their rounding). 0, or -1 when
  *  the history does not cover the cycle. */
-VSC_API int vsc_result_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first,
-                                          size_t *last);
+VSC_API int vsc_result_history_cycle_rows(const vsc_result *res, double period_s, int c, size_t *first, size_t *last);
 
 /* ------------------------------------------------------------------------
  * Language bindings: heap configurations and struct layouts.
@@ -1928,8 +1921,7 @@ VSC_API size_t vsc_struct_size(const char *type);
  *  Fills *offset (bytes from the start of the struct), *kind (a
  *  vsc_field_kind) and *size (bytes); any of them may be NULL.
  *  Returns VSC_OK, or VSC_EINVAL for an unknown type or field. */
-VSC_API int vsc_struct_field(const char *type, const char *field,
-                             size_t *offset, int *kind, size_t *size);
+VSC_API int vsc_struct_field(const char *type, const char *field, size_t *offset, int *kind, size_t *size);
 
 #ifdef __cplusplus
 }

@@ -10,24 +10,24 @@
 
 /* Every status of the library's table has its documented exit status. */
 static void test_exit_map(void) {
-#define EXPECT_(name, value, text)                                                                                 \
-  {                                                                                                                \
-    const int code = cli_exit_for_status(name);                                                                  \
-    int want = CLI_EXIT_USAGE;                                                                                    \
-    if (name == VSC_OK) {                                                                                         \
-      want = CLI_EXIT_OK;                                                                                         \
-    } else if (name == VSC_INSTABILITY) {                                                                         \
-      want = CLI_EXIT_INSTABILITY;                                                                                \
-    } else if (name == VSC_EIO) {                                                                                 \
-      want = CLI_EXIT_IO;                                                                                         \
-    } else if (name == VSC_ENOMEM || name == VSC_ESOLVER || name == VSC_ENOEQUIL || name == VSC_ENOCONV ||        \
-               name == VSC_ESTOPPED || name == VSC_ELIMIT) {                                                                            \
-      want = CLI_EXIT_NUMERIC;                                                                                    \
-    }                                                                                                             \
-    CHECK(code == want);                                                                                          \
-    if (code != want) {                                                                                           \
-      fprintf(stderr, "  %s -> %d, want %d\n", #name, code, want);                                               \
-    }                                                                                                             \
+#define EXPECT_(name, value, text)                                                                         \
+  {                                                                                                        \
+    const int code = cli_exit_for_status(name);                                                            \
+    int want = CLI_EXIT_USAGE;                                                                             \
+    if (name == VSC_OK) {                                                                                  \
+      want = CLI_EXIT_OK;                                                                                  \
+    } else if (name == VSC_INSTABILITY) {                                                                  \
+      want = CLI_EXIT_INSTABILITY;                                                                         \
+    } else if (name == VSC_EIO) {                                                                          \
+      want = CLI_EXIT_IO;                                                                                  \
+    } else if (name == VSC_ENOMEM || name == VSC_ESOLVER || name == VSC_ENOEQUIL || name == VSC_ENOCONV || \
+               name == VSC_ESTOPPED || name == VSC_ELIMIT) {                                               \
+      want = CLI_EXIT_NUMERIC;                                                                             \
+    }                                                                                                      \
+    CHECK(code == want);                                                                                   \
+    if (code != want) {                                                                                    \
+      fprintf(stderr, "  %s -> %d, want %d\n", #name, code, want);                                         \
+    }                                                                                                      \
   }
   VSC_STATUS_TABLE(EXPECT_)
 #undef EXPECT_

@@ -16,12 +16,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* A property the code must have for every input. Failing it aborts, which
  * libFuzzer records as a crash with its input, like a sanitizer error. */
-#define FUZZ_ASSERT(cond)                                                                                    \
-  do {                                                                                                       \
-    if (!(cond)) {                                                                                           \
-      fprintf(stderr, "%s:%d: FUZZ_ASSERT failed: %s\n", __FILE__, __LINE__, #cond);                         \
-      abort();                                                                                               \
-    }                                                                                                        \
+#define FUZZ_ASSERT(cond)                                                            \
+  do {                                                                               \
+    if (!(cond)) {                                                                   \
+      fprintf(stderr, "%s:%d: FUZZ_ASSERT failed: %s\n", __FILE__, __LINE__, #cond); \
+      abort();                                                                       \
+    }                                                                                \
   } while (0)
 
 #endif /* VISCODEA_FUZZ_H */

@@ -68,8 +68,8 @@ static void check_valid(const vsc_config *c) {
   const int periodic = c->voltage.waveform == VSC_WAVE_TRIANGLE || c->voltage.waveform == VSC_WAVE_SINE ||
                        c->voltage.waveform == VSC_WAVE_TRAPEZOID;
   FUZZ_ASSERT(!periodic || c->voltage.cycles >= 1);
-  const int biased =
-      c->voltage.waveform == VSC_WAVE_SINE && (!isnan(c->voltage.amplitude_V) || !isnan(c->voltage.offset_V));
+  const int biased = c->voltage.waveform == VSC_WAVE_SINE &&
+                     (!isnan(c->voltage.amplitude_V) || !isnan(c->voltage.offset_V));
   if (biased) {
     /* the bias-plus-signal sine: offset and amplitude, no peak */
     FUZZ_ASSERT(isnan(c->voltage.peak_V) && !c->voltage.bipolar);
@@ -83,12 +83,11 @@ static void check_valid(const vsc_config *c) {
     FUZZ_ASSERT(!isnan(period) && period > 0.0);
   }
   FUZZ_ASSERT(c->solver.max_steps >= 100);
-  static const char *const keys[] = {"elastomer.thickness", "elastomer.prestretch", "elastomer.permittivity",
-                                     "equilibrium.mu",      "solver.rtol",          "solver.atol",
-                                     "solver.max_steps",    "voltage.peak",         "voltage.ramp",
-                                     "voltage.period",      "circuit.resistance",   "geometry.ring_radius",
-                                     "voltage.offset",      "voltage.amplitude",    "inertia.density",
-                                     "electrode.density"};
+  static const char *const keys[] = {
+      "elastomer.thickness", "elastomer.prestretch", "elastomer.permittivity", "equilibrium.mu",
+      "solver.rtol",         "solver.atol",          "solver.max_steps",       "voltage.peak",
+      "voltage.ramp",        "voltage.period",       "circuit.resistance",     "geometry.ring_radius",
+      "voltage.offset",      "voltage.amplitude",    "inertia.density",        "electrode.density"};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
     check_in_range(c, keys[i]);
   }

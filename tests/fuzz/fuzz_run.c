@@ -41,8 +41,7 @@ static void check_result(const vsc_config *cfg, const vsc_result *r, int rc) {
   const vsc_instability *in = vsc_result_instability(r);
   FUZZ_ASSERT((rc == VSC_INSTABILITY) == (in->occurred != 0));
   if (in->occurred) {
-    FUZZ_ASSERT(isfinite(in->time_s) && isfinite(in->voltage_V) && isfinite(in->stretch) &&
-                isfinite(in->strain));
+    FUZZ_ASSERT(isfinite(in->time_s) && isfinite(in->voltage_V) && isfinite(in->stretch) && isfinite(in->strain));
   }
   const vsc_steady *s = vsc_result_steady(r);
   if (s->found) {
@@ -165,8 +164,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   memset(&err, 0, sizeof err);
   const int run_rc = vsc_run(&cfg, &opt, &r, &err);
   FUZZ_ASSERT(run_rc == VSC_OK || run_rc == VSC_INSTABILITY || run_rc == VSC_EINVAL || run_rc == VSC_ENOMEM ||
-              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV ||
-              run_rc == VSC_ELIMIT);
+              run_rc == VSC_ESOLVER || run_rc == VSC_ENOEQUIL || run_rc == VSC_ENOCONV || run_rc == VSC_ELIMIT);
   if (run_rc < 0) {
     FUZZ_ASSERT(r == NULL);
     FUZZ_ASSERT(err.status == run_rc && err.message[0] != '\0');

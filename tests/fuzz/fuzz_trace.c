@@ -109,9 +109,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   vsc_error err;
   memset(&err, 0, sizeof err);
   const int rc = vsc_run(&cfg, NULL, &r, &err);
-  FUZZ_ASSERT(rc == VSC_OK || rc == VSC_INSTABILITY || rc == VSC_EINVAL || rc == VSC_EFORMAT ||
-              rc == VSC_ENOMEM || rc == VSC_ESOLVER || rc == VSC_ENOEQUIL || rc == VSC_ENOCONV ||
-              rc == VSC_ELIMIT);
+  FUZZ_ASSERT(rc == VSC_OK || rc == VSC_INSTABILITY || rc == VSC_EINVAL || rc == VSC_EFORMAT || rc == VSC_ENOMEM ||
+              rc == VSC_ESOLVER || rc == VSC_ENOEQUIL || rc == VSC_ENOCONV || rc == VSC_ELIMIT);
   if (rc < 0) {
     FUZZ_ASSERT(r == NULL && err.message[0] != '\0');
     if (strcmp(err.key, "voltage.file") == 0) {
