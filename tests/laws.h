@@ -15,18 +15,10 @@
  * (three terms, one with a negative exponent), arruda-boyce (lambda_L of
  * Wang et al. 2016). */
 static vsc_spring test_law(int i, double g0_Pa) {
-  vsc_spring s = {.model = VSC_SPRING_GENT,
-                  .mu_Pa = NAN,
-                  .jlim = NAN,
-                  .c10_Pa = NAN,
-                  .c01_Pa = NAN,
-                  .c20_Pa = 0.0,
-                  .c30_Pa = 0.0,
-                  .lambda_lock = NAN};
-  for (int p = 0; p < VSC_OGDEN_MAX_TERMS; p++) {
-    s.ogden_mu_Pa[p] = NAN;
-    s.ogden_alpha[p] = NAN;
-  }
+  /* every key unset, as a configuration file starts a spring */
+  vsc_config unset;
+  vsc_config_init(&unset);
+  vsc_spring s = unset.equilibrium;
   switch (i) {
   case 0:
     s.model = VSC_SPRING_GENT;
