@@ -222,8 +222,9 @@ static int run_system(const vsc_config *cfg, const vsc_run_options *opt, const v
                       vsc_integ_kind kind, vsc_result **out, vsc_error *err);
 
 int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf, int energy, vsc_error *err) {
-  /* zeroed: what vsc_model_free and response.c read, and the formulation
-   * built below (not the whole 17 kB of all of them: 1.5 % of a seed run) */
+  /* zeroed: what vsc_model_free and response.c read; each builder below
+   * zeroes its own formulation (not the whole 17 kB of all of them: 1.5 %
+   * of a seed run) */
   memset(&m->sys, 0, sizeof m->sys);
   memset(&m->cs, 0, sizeof m->cs);
   memset(&m->cd, 0, sizeof m->cd);
@@ -243,11 +244,9 @@ int vsc_model_build(vsc_model *m, const vsc_config *cfg, const vsc_waveform *wf,
                                     : vsc_circ_system(&m->cs, cfg, energy, &m->sys, err);
   } else if (m->kind == VSC_INTEG_RK8PD) {
     /* the explicit method integrates the index-reduced formulation */
-    memset(&m->hs, 0, sizeof m->hs);
     vsc_homog_system_reduced(&m->hs, cfg, energy, &m->sys);
     widen_explicit_tol(&m->sys, cfg, wf);
   } else {
-    memset(&m->hs, 0, sizeof m->hs);
     vsc_homog_system(&m->hs, cfg, energy, &m->sys);
   }
   return rc;

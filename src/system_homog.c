@@ -693,12 +693,12 @@ static const vsc_system_ops homog_ops = {
 /* What both formulations share; ix = 0 (dashpot form) or 1 (lambda first). */
 static void build(vsc_homog_sys *hs, const vsc_config *cfg, int energy, int ix, vsc_system *sys) {
   memset(sys, 0, sizeof *sys);
+  memset(hs, 0, sizeof *hs);
   vsc_homog_init(&hs->m, cfg);
   hs->hint = hs->m.lp;
   hs->newton = 0;
   hs->ix = ix;
   hs->newton_mode = 0;
-  hs->proj_valid = 0;
   hs->inv_lp = 1.0 / hs->m.lp;
   for (int b = 0; b < hs->m.nb; b++) {
     hs->inv_eta[b] = hs->m.fl[b] ? 0.0 : 1.0 / hs->m.eta_Pa_s[b]; /* finite-linear: no dashpot */
